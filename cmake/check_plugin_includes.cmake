@@ -1,0 +1,20 @@
+# Fails when a file of the plugin core includes a GPU, window, UI or JSON header.
+# The core must stay engine-agnostic: a game links toonamp::toonamp and gets GLM only.
+# Usage: cmake -DROOTS="dir;dir" -P check_plugin_includes.cmake
+set(forbidden "vulkan/|GLFW/|imgui|nlohmann/|tiny_gltf|png\\.h|gif_lib|cairo")
+set(bad "")
+foreach(root IN LISTS ROOTS)
+  file(GLOB_RECURSE files "${root}/*.h" "${root}/*.hpp" "${root}/*.cpp" "${root}/*.inl")
+  foreach(f IN LISTS files)
+    file(STRINGS "${f}" lines REGEX "^[ \t]*#[ \t]*include")
+    set(n 0)
+    foreach(line IN LISTS lines)
+      if(line MATCHES "#[ \t]*include[ \t]*[<\"](${forbidden})")
+        string(APPEND bad "${f}: includes a header the plugin core must not use: ${line}\n")
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+if(bad)
+  message(FATAL_ERROR "plugin/ must link GLM only (DESIGN.md §1):\n${bad}")
+endif()

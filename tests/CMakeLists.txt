@@ -1,0 +1,68 @@
+include(GoogleTest)
+
+# Tests find the project's files and the shared data (../shared, absent in a user's fresh clone).
+set(TOONAMP_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Shared data (mocap, glTF); tests skip when absent")
+add_library(toonamp_test_paths INTERFACE)
+target_compile_definitions(toonamp_test_paths INTERFACE
+  TOONAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TOONAMP_SHARED_DIR="${TOONAMP_SHARED_DIR}"
+  TOONAMP_BINARY_DIR="${PROJECT_BINARY_DIR}")
+target_include_directories(toonamp_test_paths INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+
+# toonamp_gtest(NAME SOURCES LIBS [LABEL]) - one executable, tests discovered at build time.
+function(toonamp_gtest name sources libs label)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE ${libs} tp::gtest tp::gtest_main toonamp_test_paths toonamp_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label}
+    ENVIRONMENT "TOONAMP_VALIDATION=1;ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+endfunction()
+
+file(GLOB_RECURSE PLUGIN_TEST_SOURCES CONFIGURE_DEPENDS unit/plugin/*.cpp)
+toonamp_gtest(toonamp-unit "${PLUGIN_TEST_SOURCES}" "toonamp::toonamp" plugin)
+if(TOONAMP_SANITIZE_TESTS AND PLUGIN_TEST_SOURCES)
+  # The same tests against the same sources built with ASan + UBSan; test names get an "asan." prefix.
+  add_executable(toonamp-unit-asan ${PLUGIN_TEST_SOURCES})
+  target_link_libraries(toonamp-unit-asan PRIVATE toonamp_asan tp::gtest tp::gtest_main toonamp_test_paths toonamp_warnings)
+  gtest_discover_tests(toonamp-unit-asan DISCOVERY_TIMEOUT 120 TEST_PREFIX "asan." PROPERTIES LABELS plugin-asan
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+endif()
+
+# The include check must itself be able to fail: run it on a fixture that includes Vulkan.
+add_test(NAME build.plugin_include_check_rejects_vulkan
+  COMMAND ${CMAKE_COMMAND} -DROOTS=${CMAKE_CURRENT_SOURCE_DIR}/fixtures/bad_plugin -P ${PROJECT_SOURCE_DIR}/cmake/check_plugin_includes.cmake)
+set_tests_properties(build.plugin_include_check_rejects_vulkan PROPERTIES WILL_FAIL TRUE LABELS build)
+add_test(NAME build.plugin_include_check_passes_plugin
+  COMMAND ${CMAKE_COMMAND} "-DROOTS=${PROJECT_SOURCE_DIR}/plugin/include/toonamp\;${PROJECT_SOURCE_DIR}/plugin/src" -P ${PROJECT_SOURCE_DIR}/cmake/check_plugin_includes.cmake)
+set_tests_properties(build.plugin_include_check_passes_plugin PROPERTIES LABELS build)
+
+if(TOONAMP_BUILD_IO)
+  file(GLOB_RECURSE IO_TEST_SOURCES CONFIGURE_DEPENDS unit/io/*.cpp)
+  toonamp_gtest(toonamp-io-tests "${IO_TEST_SOURCES}" "toonamp::io" io)
+  file(GLOB_RECURSE FUZZ_SOURCES CONFIGURE_DEPENDS fuzz/*.cpp)
+endif()
+
+if(TOONAMP_BUILD_ENGINE)
+  file(GLOB_RECURSE RENDER_TEST_SOURCES CONFIGURE_DEPENDS unit/render/*.cpp golden/*.cpp)
+  toonamp_gtest(toonamp-render-tests "${RENDER_TEST_SOURCES}" "toonamp::render;toonamp::io;tp::cairo" render)
+
+  # CLI behaviour: exit codes, messages, no partial output (tests/cli/*.sh).
+  file(GLOB CLI_TESTS CONFIGURE_DEPENDS cli/*.sh)
+  foreach(t IN LISTS CLI_TESTS)
+    get_filename_component(n ${t} NAME_WE)
+    add_test(NAME cli.${n} COMMAND bash ${t} $<TARGET_FILE:toonamp-cli> ${PROJECT_SOURCE_DIR})
+    set_tests_properties(cli.${n} PROPERTIES LABELS cli ENVIRONMENT "TOONAMP_VALIDATION=1")
+  endforeach()
+endif()
+
+file(GLOB_RECURSE BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
+if(BENCH_SOURCES)
+  add_executable(toonamp-bench ${BENCH_SOURCES})
+  set(bench_libs toonamp::toonamp tp::benchmark toonamp_test_paths)
+  if(TOONAMP_BUILD_ENGINE)
+    list(APPEND bench_libs toonamp::render toonamp::io)
+  endif()
+  target_link_libraries(toonamp-bench PRIVATE ${bench_libs})
+endif()
