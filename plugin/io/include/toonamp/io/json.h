@@ -1,0 +1,89 @@
+#pragma once
+// A small JSON reader/writer that remembers where every value came from, so that scene
+// errors can name the line and column. Only toonamp::io uses it; the plugin core never does.
+
+#include <cstdint>
+#include <initializer_list>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "toonamp/io/error.h"
+
+namespace toonamp::io {
+
+class Json {
+ public:
+  enum class Kind { null, boolean, number, string, array, object };
+
+  Kind kind = Kind::null;
+  bool boolean = false;
+  double number = 0.0;
+  bool single = false;  // written as the shortest text of a float (exact float round trip)
+  std::string string;
+  std::vector<Json> items;                            // array
+  std::vector<std::pair<std::string, Json>> members;  // object, in file order
+  std::uint32_t line = 0, column = 0;                 // where the value starts (1-based)
+
+  static Json make_number(double v);
+  static Json make_float(float v);
+  static Json make_string(std::string v);
+  static Json make_bool(bool v);
+  static Json make_array(std::vector<Json> v = {});
+  static Json make_object();
+  Json& add(std::string key, Json value);  // object member, appended in order
+
+  const Json* find(std::string_view key) const;
+  static const char* kind_name(Kind k);
+};
+
+struct JsonLimits {
+  std::uint32_t max_depth = 64;           // nesting; deeper input is refused, never a stack overflow
+  std::size_t max_values = 20'000'000;    // total values in a document
+};
+
+// Parses text (UTF-8). Throws ParseError(file, line, column, what) on the first problem:
+// syntax, duplicate keys, trailing data, numbers out of range, control characters in strings.
+// Costs O(size of text).
+Json parse_json(std::string_view text, const std::string& file, const JsonLimits& limits = {});
+
+// Writes JSON with two-space indentation; arrays of numbers stay on one line. Numbers use the
+// shortest text that reads back to the same double, so a round trip is exact.
+std::string write_json(const Json& value);
+
+std::string number_text(double v);  // shortest round-trip text of a double
+
+// Helpers for readers built on Json: every failure names the file, line and column.
+[[noreturn]] void fail_at(const std::string& file, const Json& at, const std::string& message);
+
+// Reads the members of one object and reports any it did not ask for.
+class JsonObjectReader {
+ public:
+  JsonObjectReader(const std::string& file, const Json& object, std::string what);
+  const Json* optional(std::string_view key);  // nullptr when absent
+  const Json& required(std::string_view key);
+  // Throws on the first member that was never asked for: "unknown field 'x' in <what>".
+  void finish() const;
+
+  const std::string& file() const { return file_; }
+  const Json& object() const { return object_; }
+
+ private:
+  const std::string& file_;
+  const Json& object_;
+  std::string what_;
+  std::vector<std::string_view> asked_;
+};
+
+double read_number(const std::string& file, const Json& v, std::string_view what, double lo,
+                   double hi);
+std::int64_t read_integer(const std::string& file, const Json& v, std::string_view what,
+                          std::int64_t lo, std::int64_t hi);
+bool read_bool(const std::string& file, const Json& v, std::string_view what);
+const std::string& read_string(const std::string& file, const Json& v, std::string_view what);
+// An array with between lo and hi items.
+const std::vector<Json>& read_array(const std::string& file, const Json& v, std::string_view what,
+                                    std::size_t lo, std::size_t hi);
+
+}  // namespace toonamp::io
