@@ -182,6 +182,8 @@ class Parser {
       advance();
       skip_space();
       Json child = value(depth + 1);
+      child.key_line = key_line;
+      child.key_column = key_column;
       v.members.emplace_back(std::move(key), std::move(child));
       skip_space();
       if (peek() == ',') {
@@ -479,7 +481,7 @@ void JsonObjectReader::finish() const {
     std::string expected;
     for (std::size_t i = 0; i < asked_.size(); ++i)
       expected += (i ? ", " : "") + std::string(asked_[i]);
-    fail_at(file_, value,
+    throw ParseError(file_, value.key_line, value.key_column,
             "unknown field '" + key + "' in " + what_ + " (known fields: " + expected + ")");
   }
 }

@@ -103,7 +103,7 @@ TEST(SceneFile, VersionIsRequiredAndChecked) {
 TEST(SceneFile, SemanticErrorsPointAtTheValue) {
   ParseError e = expect_error("{\"toonamp\": 1,\n \"strokes\": [{\"points\": [[1, 2]], \"colour\": \"#fff\"}]}");
   EXPECT_EQ(e.line(), 2u);
-  EXPECT_EQ(e.column(), 45u);
+  EXPECT_EQ(e.column(), 35u);
   EXPECT_NE(e.message().find("unknown field 'colour' in a stroke"), std::string::npos) << e.what();
 
   e = expect_error("{\"toonamp\": 1, \"strokes\": [{\"points\": [[1, \"a\"]]}]}");

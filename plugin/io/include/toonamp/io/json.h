@@ -25,6 +25,7 @@ class Json {
   std::vector<Json> items;                            // array
   std::vector<std::pair<std::string, Json>> members;  // object, in file order
   std::uint32_t line = 0, column = 0;                 // where the value starts (1-based)
+  std::uint32_t key_line = 0, key_column = 0;         // where its field name starts, in an object
 
   static Json make_number(double v);
   static Json make_float(float v);
