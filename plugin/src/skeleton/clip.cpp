@@ -1,0 +1,64 @@
+#include "toonamp/skeleton/clip.h"
+
+#include <cmath>
+#include <string>
+
+#include "toonamp/skeleton/rotation.h"
+
+namespace toonamp {
+
+KeyPosition key_position(double frame_time, int frame_count, double time, Wrap wrap) {
+  KeyPosition k;
+  if (frame_count <= 1 || !(frame_time > 0.0) || !std::isfinite(time)) return k;
+  const double last = static_cast<double>(frame_count - 1);
+  double f = time / frame_time;
+  if (wrap == Wrap::loop) {
+    // The loop's period covers the last key back to the first: the last key is reached at
+    // `duration` and the clip wraps there.
+    f = std::fmod(f, last);
+    if (f < 0.0) f += last;
+  } else {
+    f = f < 0.0 ? 0.0 : (f > last ? last : f);
+  }
+  int key = static_cast<int>(f);
+  if (key >= frame_count - 1) key = frame_count - 1;
+  k.key = key;
+  k.next = key + 1 < frame_count ? key + 1 : key;
+  k.alpha = static_cast<float>(f - key);
+  return k;
+}
+
+void sample(const Clip& clip, double time, Pose& out, Wrap wrap) {
+  const KeyPosition k = key_position(clip.frame_time, clip.frame_count, time, wrap);
+  const int n = clip.joint_count;
+  if (clip.frame_count == 0) return;
+  const glm::quat* ra = &clip.rotations[static_cast<size_t>(k.key) * n];
+  const glm::quat* rb = &clip.rotations[static_cast<size_t>(k.next) * n];
+  const glm::vec3* ta = &clip.translations[static_cast<size_t>(k.key) * n];
+  const glm::vec3* tb = &clip.translations[static_cast<size_t>(k.next) * n];
+  const float a = k.alpha;
+  for (int j = 0; j < n; ++j) {
+    out.rotations[j] = nlerp(ra[j], rb[j], a);
+    out.translations[j] = ta[j] + (tb[j] - ta[j]) * a;
+  }
+}
+
+std::string validate(const Skeleton& skeleton, const Clip& clip) {
+  if (clip.joint_count != skeleton.size())
+    return "clip has " + std::to_string(clip.joint_count) + " joints, skeleton has " +
+           std::to_string(skeleton.size());
+  const size_t keys = static_cast<size_t>(clip.frame_count) * clip.joint_count;
+  if (clip.rotations.size() != keys || clip.translations.size() != keys)
+    return "clip key arrays do not match frame_count * joint_count";
+  for (int f = 0; f < clip.frame_count; ++f)
+    for (int j = 0; j < clip.joint_count; ++j) {
+      const glm::quat& q = clip.rotation(f, j);
+      const glm::vec3& t = clip.translation(f, j);
+      if (!std::isfinite(q.x + q.y + q.z + q.w) || !std::isfinite(t.x + t.y + t.z))
+        return "frame " + std::to_string(f) + ", joint '" + skeleton.joints[j].name +
+               "' is not finite";
+    }
+  return {};
+}
+
+}  // namespace toonamp
