@@ -12,6 +12,8 @@ KeyPosition key_position(double frame_time, int frame_count, double time, Wrap w
   if (frame_count <= 1 || !(frame_time > 0.0) || !std::isfinite(time)) return k;
   const double last = static_cast<double>(frame_count - 1);
   double f = time / frame_time;
+  // A time computed as frame * frame_time lands on that key, not a hair before it.
+  if (const double r = std::round(f); std::fabs(f - r) < 1e-6) f = r;
   if (wrap == Wrap::loop) {
     // The loop's period covers the last key back to the first: the last key is reached at
     // `duration` and the clip wraps there.

@@ -1,0 +1,81 @@
+#pragma once
+// Foot lock: while a foot bears weight it stays where it landed; two-bone IK on the leg keeps
+// it there and the lock blends in and out (paper §3.5, DESIGN.md §4). Contacts come from the
+// original clip (the ankle near its local height minimum and slow), so they do not depend on
+// how strongly the clip is exaggerated, and the lock can follow a live C.
+
+#include <glm/mat4x4.hpp>
+#include <span>
+#include <vector>
+
+#include "toonamp/skeleton/clip.h"
+#include "toonamp/skeleton/pose.h"
+#include "toonamp/skeleton/two_bone_ik.h"
+
+namespace toonamp {
+
+struct FootLockSettings {
+  // Up direction; zero = detect from the clip (the axis from the feet to the hips).
+  glm::vec3 up{0.f};
+  // A frame is a contact when the ankle is within this fraction of the leg's length of its
+  // lowest height over the surrounding `window` seconds...
+  float height_tolerance = 0.06f;
+  float window = 0.6f;
+  // ...and moves horizontally slower than this many leg lengths per second.
+  float speed_tolerance = 0.6f;
+  // Seconds over which the lock blends in before a contact and out after it.
+  float blend_time = 0.12f;
+};
+
+// One contact: frames [first, last] of the original clip with the foot planted at `anchor`
+// (the original ankle position at its lowest frame of the contact).
+struct Contact {
+  int first = 0, last = 0;
+  glm::vec3 anchor{0.f};
+};
+
+struct LockedFoot {
+  Limb leg;
+  std::vector<Contact> contacts;  // in time order, not overlapping
+};
+
+// Prepared data for one clip.
+struct FootLock {
+  FootLockSettings settings;
+  glm::vec3 up{0.f, 1.f, 0.f};
+  double frame_time = 1.0 / 30.0;
+  std::vector<LockedFoot> feet;
+};
+
+// Takes a skeleton; returns its legs, found by name: each joint whose name contains "foot" or
+// "ankle" (any case; not "toe") with a parent and grandparent becomes end / middle / upper.
+// Empty when there are none. Allocates.
+std::vector<Limb> find_legs(const Skeleton& skeleton);
+
+// Takes a skeleton, its original (un-exaggerated) clip, the legs and settings; returns the
+// contacts of every leg. Costs forward kinematics on every frame once; allocates.
+FootLock prepare_foot_lock(const Skeleton& skeleton, const Clip& clip, std::span<const Limb> legs,
+                           const FootLockSettings& settings = {});
+
+// Takes a foot and a time in seconds; returns the lock weight in [0, 1] (1 inside a contact,
+// smooth ramps of blend_time around it) and the contact it belongs to (-1 for none).
+float lock_weight(const FootLock& lock, const LockedFoot& foot, double time, int* contact);
+
+// Scratch for apply_foot_lock, sized once per skeleton so the per-frame call never allocates.
+struct FootLockState {
+  std::vector<glm::mat4> world;
+};
+FootLockState make_foot_lock_state(const Skeleton& skeleton);
+
+// Takes the prepared lock, a time on the original clip's timeline and the local pose for that
+// time (e.g. an exaggerated sample); moves each locked leg so its ankle goes to the contact's
+// anchor by the lock weight, the knee bending towards where it bent before. Costs one forward
+// kinematics pass plus an IK solve per locked foot; no allocation.
+void apply_foot_lock(const Skeleton& skeleton, const FootLock& lock, double time, Pose& pose,
+                     FootLockState& state);
+
+// Foot skate: the summed horizontal travel of the ankle over consecutive frames that are both
+// inside contacts (the contacts of `lock`), for a clip. The test measure of DESIGN.md §4.
+double foot_skate(const Skeleton& skeleton, const Clip& clip, const FootLock& lock);
+
+}  // namespace toonamp

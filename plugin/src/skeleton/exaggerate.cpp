@@ -1,0 +1,251 @@
+// Exaggeration (paper §3.3.1, eq. 1), prepared as offset curves so C stays live.
+
+#include "toonamp/skeleton/exaggerate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "toonamp/skeleton/rotation.h"
+
+namespace toonamp {
+
+namespace {
+constexpr float kDegToRad = std::numbers::pi_v<float> / 180.f;
+
+float median_of(std::span<const float> x) {
+  std::vector<float> v(x.begin(), x.end());
+  const size_t mid = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + mid, v.end());
+  if (v.size() % 2 == 1) return v[mid];
+  const float upper = v[mid];
+  const float lower = *std::max_element(v.begin(), v.begin() + mid);
+  return 0.5f * (lower + upper);
+}
+
+// Eq. (1)'s factor: x' = x + C * factor. Away from the median, scaled by how far x is
+// towards the global maximum (above m) or minimum (below m).
+float factor(float x, const ChannelExaggeration& c) {
+  if (x >= c.median) return c.maximum > c.median ? (x - c.median) / (c.maximum - c.median) : 0.f;
+  return c.minimum < c.median ? -(x - c.median) / (c.minimum - c.median) : 0.f;
+}
+
+// Rotation vector of q relative to `median`, in degrees, the 2π copy nearest `previous` so a
+// joint turning past 180° from its median keeps a continuous curve.
+glm::vec3 unwrapped_rotation_vector(const glm::quat& median, const glm::quat& q,
+                                    const glm::vec3& previous) {
+  const glm::vec3 v = rotation_vector(glm::conjugate(median) * q);
+  const float len = glm::length(v);
+  glm::vec3 best = v;
+  if (len > 1e-6f) {
+    const glm::vec3 axis = v / len;
+    const float two_pi = 2.f * std::numbers::pi_v<float>;
+    for (int k = -2; k <= 2; ++k) {
+      const glm::vec3 c = v + axis * (two_pi * float(k));
+      if (glm::dot(c - previous, c - previous) < glm::dot(best - previous, best - previous))
+        best = c;
+    }
+  }
+  return best;
+}
+
+glm::quat euler_to_quat_f(const std::array<int, 3>& axes, float a0, float a1, float a2) {
+  const float a[3] = {a0, a1, a2};
+  glm::quat q(1.f, 0.f, 0.f, 0.f);
+  for (int i = 0; i < 3; ++i) {
+    const float s = std::sin(0.5f * a[i]), c = std::cos(0.5f * a[i]);
+    glm::quat r(c, 0.f, 0.f, 0.f);
+    r[axes[i]] = s;  // glm::quat indexes x, y, z, w
+    q = q * r;
+  }
+  return q;
+}
+}  // namespace
+
+ChannelExaggeration exaggerate_curve(std::span<const float> x, ExaggerateMode mode,
+                                     const ExtremaSettings& extrema, std::span<float> base,
+                                     std::span<float> offset, double frame_time) {
+  ChannelExaggeration c;
+  const int n = static_cast<int>(x.size());
+  if (n == 0) return c;
+  c.median = median_of(x);
+  const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
+  c.minimum = *lo;
+  c.maximum = *hi;
+  c.extrema = find_extrema(x, extrema, frame_time);
+  std::vector<int> knots;
+  knots.reserve(c.extrema.size() + 2);
+  knots.push_back(0);
+  for (int e : c.extrema) knots.push_back(e);
+  if (n > 1) knots.push_back(n - 1);
+  std::vector<float> knot_offset(knots.size()), knot_value(knots.size());
+  for (size_t k = 0; k < knots.size(); ++k) {
+    knot_value[k] = x[knots[k]];
+    knot_offset[k] = factor(knot_value[k], c);
+  }
+  interpolate_knots(knots, knot_offset, offset);
+  if (mode == ExaggerateMode::paper)
+    interpolate_knots(knots, knot_value, base);
+  else
+    std::copy(x.begin(), x.end(), base.begin());
+  return c;
+}
+
+ExaggeratedClip prepare_exaggeration(const Skeleton& skeleton, const Clip& clip,
+                                     const ChannelCurves* curves,
+                                     const ExaggerateSettings& settings) {
+  ExaggeratedClip e;
+  e.space = settings.space;
+  e.frame_time = clip.frame_time;
+  e.frame_count = clip.frame_count;
+  e.joint_count = clip.joint_count;
+  const int nf = clip.frame_count, nj = clip.joint_count;
+  const bool euler = settings.space == RotationSpace::euler_channels && curves != nullptr &&
+                     static_cast<int>(curves->layout.size()) == nj;
+  if (settings.space == RotationSpace::euler_channels && !euler) e.space = RotationSpace::rotation_vectors;
+  e.base.assign(static_cast<size_t>(nf) * 3 * nj, 0.f);
+  e.offset.assign(static_cast<size_t>(nf) * 3 * nj, 0.f);
+  e.median.assign(static_cast<size_t>(nj), glm::quat(1.f, 0.f, 0.f, 0.f));
+  e.axes.assign(static_cast<size_t>(nj), {2, 0, 1});
+  e.channels.resize(static_cast<size_t>(nj) * 3);
+  auto at = [&](int f, int c, int j) { return (static_cast<size_t>(f) * 3 + c) * nj + j; };
+
+  std::vector<float> curve(nf), base(nf), offset(nf);
+  std::vector<glm::quat> rotations(nf);
+  for (int j = 0; j < nj; ++j) {
+    const float weight = j < static_cast<int>(settings.joint_weights.size())
+                             ? settings.joint_weights[j]
+                             : 1.f;
+    const bool moves = !skeleton.joints[j].end_site && weight != 0.f;
+    // The three curves of this joint, in degrees.
+    std::vector<std::array<float, 3>> param(nf);
+    bool listed[3] = {true, true, true};
+    if (e.space == RotationSpace::rotation_vectors) {
+      for (int f = 0; f < nf; ++f) rotations[f] = clip.rotation(f, j);
+      e.median[j] = median_rotation(rotations);
+      glm::vec3 previous(0.f);
+      for (int f = 0; f < nf; ++f) {
+        previous = unwrapped_rotation_vector(e.median[j], rotations[f], previous);
+        param[f] = {previous.x / kDegToRad, previous.y / kDegToRad, previous.z / kDegToRad};
+      }
+    } else {
+      const JointChannels& jc = curves->layout[j];
+      int axes[3] = {-1, -1, -1}, slot[3] = {-1, -1, -1}, n = 0;
+      bool used[3] = {};
+      for (int c = 0; c < jc.count; ++c)
+        if (is_rotation(jc.channels[c])) {
+          axes[n] = channel_axis(jc.channels[c]);
+          used[axes[n]] = true;
+          slot[n++] = c;
+        }
+      const int listed_count = n;
+      for (int a = 0; a < 3 && n < 3; ++a)
+        if (!used[a]) axes[n++] = a;
+      e.axes[j] = {axes[0], axes[1], axes[2]};
+      for (int r = 0; r < 3; ++r) listed[r] = r < listed_count;
+      if (listed_count == 0) {
+        // No rotation channels: the rest rotation, held, as Euler angles in the default order.
+        const glm::dvec3 a =
+            quat_to_euler(glm::dquat(skeleton.joints[j].rest_rotation), axes, glm::dvec3(0.0));
+        for (int f = 0; f < nf; ++f)
+          param[f] = {float(a.x) / kDegToRad, float(a.y) / kDegToRad, float(a.z) / kDegToRad};
+      } else {
+        const int first = curves->first_channel[j];
+        for (int f = 0; f < nf; ++f)
+          for (int r = 0; r < 3; ++r)
+            param[f][r] = r < listed_count ? curves->value(f, first + slot[r]) : 0.f;
+      }
+    }
+    for (int c = 0; c < 3; ++c) {
+      for (int f = 0; f < nf; ++f) curve[f] = param[f][c];
+      if (e.space == RotationSpace::euler_channels) unwrap_degrees(curve);
+      if (moves && listed[c]) {
+        e.channels[j * 3 + c] = exaggerate_curve(curve, settings.mode, settings.extrema, base, offset, clip.frame_time);
+      } else {
+        base = curve;
+        std::fill(offset.begin(), offset.end(), 0.f);
+      }
+      for (int f = 0; f < nf; ++f) {
+        e.base[at(f, c, j)] = base[f] * kDegToRad;
+        e.offset[at(f, c, j)] = offset[f] * weight * kDegToRad;
+      }
+    }
+  }
+
+  e.translation_base = clip.translations;
+  if (settings.root_translation) {
+    e.translation_offset.assign(e.translation_base.size(), glm::vec3(0.f));
+    for (int j = 0; j < nj; ++j) {
+      if (skeleton.joints[j].parent >= 0) continue;
+      const float weight = j < static_cast<int>(settings.joint_weights.size())
+                               ? settings.joint_weights[j]
+                               : 1.f;
+      for (int c = 0; c < 3; ++c) {
+        for (int f = 0; f < nf; ++f) curve[f] = clip.translation(f, j)[c];
+        e.channels.push_back(exaggerate_curve(curve, settings.mode, settings.extrema, base, offset, clip.frame_time));
+        for (int f = 0; f < nf; ++f) {
+          e.translation_base[static_cast<size_t>(f) * nj + j][c] = base[f];
+          e.translation_offset[static_cast<size_t>(f) * nj + j][c] = offset[f] * weight;
+        }
+      }
+    }
+  }
+  return e;
+}
+
+void sample(const ExaggeratedClip& e, float coefficient, double time, Pose& out, Wrap wrap) {
+  if (e.frame_count == 0) return;
+  const KeyPosition k = key_position(e.frame_time, e.frame_count, time, wrap);
+  const int nj = e.joint_count;
+  const float a = k.alpha, C = coefficient;
+  const float* b0 = &e.base[static_cast<size_t>(k.key) * 3 * nj];
+  const float* b1 = &e.base[static_cast<size_t>(k.next) * 3 * nj];
+  const float* o0 = &e.offset[static_cast<size_t>(k.key) * 3 * nj];
+  const float* o1 = &e.offset[static_cast<size_t>(k.next) * 3 * nj];
+  for (int j = 0; j < nj; ++j) {
+    float r[3];
+    for (int c = 0; c < 3; ++c) {
+      const size_t i = static_cast<size_t>(c) * nj + j;
+      const float v0 = b0[i] + C * o0[i], v1 = b1[i] + C * o1[i];
+      r[c] = v0 + (v1 - v0) * a;
+    }
+    if (e.space == RotationSpace::rotation_vectors)
+      out.rotations[j] = e.median[j] * from_rotation_vector(glm::vec3(r[0], r[1], r[2]));
+    else
+      out.rotations[j] = euler_to_quat_f(e.axes[j], r[0], r[1], r[2]);
+  }
+  const glm::vec3* t0 = &e.translation_base[static_cast<size_t>(k.key) * nj];
+  const glm::vec3* t1 = &e.translation_base[static_cast<size_t>(k.next) * nj];
+  if (e.translation_offset.empty()) {
+    for (int j = 0; j < nj; ++j) out.translations[j] = t0[j] + (t1[j] - t0[j]) * a;
+  } else {
+    const glm::vec3* u0 = &e.translation_offset[static_cast<size_t>(k.key) * nj];
+    const glm::vec3* u1 = &e.translation_offset[static_cast<size_t>(k.next) * nj];
+    for (int j = 0; j < nj; ++j) {
+      const glm::vec3 v0 = t0[j] + C * u0[j], v1 = t1[j] + C * u1[j];
+      out.translations[j] = v0 + (v1 - v0) * a;
+    }
+  }
+}
+
+Clip bake(const ExaggeratedClip& e, float coefficient) {
+  Clip clip;
+  clip.frame_time = e.frame_time;
+  clip.frame_count = e.frame_count;
+  clip.joint_count = e.joint_count;
+  clip.rotations.resize(static_cast<size_t>(e.frame_count) * e.joint_count);
+  clip.translations.resize(clip.rotations.size());
+  Pose pose;
+  pose.rotations.resize(e.joint_count);
+  pose.translations.resize(e.joint_count);
+  for (int f = 0; f < e.frame_count; ++f) {
+    sample(e, coefficient, f * e.frame_time, pose);
+    std::copy(pose.rotations.begin(), pose.rotations.end(),
+              clip.rotations.begin() + static_cast<std::ptrdiff_t>(f) * e.joint_count);
+    std::copy(pose.translations.begin(), pose.translations.end(),
+              clip.translations.begin() + static_cast<std::ptrdiff_t>(f) * e.joint_count);
+  }
+  return clip;
+}
+
+}  // namespace toonamp

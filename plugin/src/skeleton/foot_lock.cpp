@@ -1,0 +1,183 @@
+// Foot lock (paper §3.5): contacts from the ankle's local height minima, held by two-bone IK.
+
+#include "toonamp/skeleton/foot_lock.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <string>
+
+namespace toonamp {
+
+namespace {
+std::string lower(const std::string& s) {
+  std::string out = s;
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+glm::vec3 horizontal(const glm::vec3& v, const glm::vec3& up) { return v - up * glm::dot(v, up); }
+float smooth(float x) {
+  x = std::clamp(x, 0.f, 1.f);
+  return x * x * (3.f - 2.f * x);
+}
+
+// World positions of every joint for every frame, frame-major.
+std::vector<glm::vec3> all_positions(const Skeleton& skeleton, const Clip& clip) {
+  std::vector<glm::vec3> out(static_cast<size_t>(clip.frame_count) * skeleton.size());
+  Pose pose = rest_pose(skeleton);
+  std::vector<glm::mat4> world(skeleton.joints.size());
+  for (int f = 0; f < clip.frame_count; ++f) {
+    for (int j = 0; j < skeleton.size(); ++j) {
+      pose.rotations[j] = clip.rotation(f, j);
+      pose.translations[j] = clip.translation(f, j);
+    }
+    forward_kinematics(skeleton, pose, world);
+    for (int j = 0; j < skeleton.size(); ++j)
+      out[static_cast<size_t>(f) * skeleton.size() + j] = position_of(world[j]);
+  }
+  return out;
+}
+}  // namespace
+
+std::vector<Limb> find_legs(const Skeleton& skeleton) {
+  std::vector<Limb> legs;
+  for (int j = 0; j < skeleton.size(); ++j) {
+    const Joint& joint = skeleton.joints[j];
+    if (joint.end_site) continue;
+    const std::string n = lower(joint.name);
+    if ((n.find("foot") == std::string::npos && n.find("ankle") == std::string::npos) ||
+        n.find("toe") != std::string::npos)
+      continue;
+    const int middle = joint.parent;
+    if (middle < 0 || skeleton.joints[middle].parent < 0) continue;
+    legs.push_back({skeleton.joints[middle].parent, middle, j});
+  }
+  return legs;
+}
+
+FootLock prepare_foot_lock(const Skeleton& skeleton, const Clip& clip, std::span<const Limb> legs,
+                           const FootLockSettings& settings) {
+  FootLock lock;
+  lock.settings = settings;
+  lock.frame_time = clip.frame_time;
+  const int nf = clip.frame_count, nj = skeleton.size();
+  if (nf == 0 || legs.empty()) return lock;
+  const std::vector<glm::vec3> p = all_positions(skeleton, clip);
+  auto at = [&](int f, int j) { return p[static_cast<size_t>(f) * nj + j]; };
+
+  if (glm::dot(settings.up, settings.up) > 0.f) {
+    lock.up = glm::normalize(settings.up);
+  } else {
+    // The axis along which the hips sit above the feet, on average over the clip.
+    glm::vec3 sum(0.f);
+    for (int f = 0; f < nf; ++f)
+      for (const Limb& leg : legs) sum += at(f, leg.upper) - at(f, leg.end);
+    int axis = 0;
+    for (int a = 1; a < 3; ++a)
+      if (std::fabs(sum[a]) > std::fabs(sum[axis])) axis = a;
+    lock.up = glm::vec3(0.f);
+    lock.up[axis] = sum[axis] >= 0.f ? 1.f : -1.f;
+  }
+
+  const double dt = clip.frame_time;
+  const int half_window = std::max(1, static_cast<int>(std::lround(0.5 * settings.window / dt)));
+  std::vector<float> height(nf), speed(nf);
+  std::vector<char> planted(nf);
+  for (const Limb& leg : legs) {
+    LockedFoot foot;
+    foot.leg = leg;
+    const float length = glm::length(at(0, leg.middle) - at(0, leg.upper)) +
+                         glm::length(at(0, leg.end) - at(0, leg.middle));
+    for (int f = 0; f < nf; ++f) {
+      height[f] = glm::dot(at(f, leg.end), lock.up);
+      const int a = std::max(0, f - 1), b = std::min(nf - 1, f + 1);
+      speed[f] = b > a ? glm::length(horizontal(at(b, leg.end) - at(a, leg.end), lock.up)) /
+                             static_cast<float>((b - a) * dt)
+                       : 0.f;
+    }
+    for (int f = 0; f < nf; ++f) {
+      float lowest = height[f];
+      for (int g = std::max(0, f - half_window); g <= std::min(nf - 1, f + half_window); ++g)
+        lowest = std::min(lowest, height[g]);
+      planted[f] = height[f] <= lowest + settings.height_tolerance * length &&
+                   speed[f] <= settings.speed_tolerance * length;
+    }
+    for (int f = 0; f < nf;) {
+      if (!planted[f]) {
+        ++f;
+        continue;
+      }
+      int g = f;
+      while (g + 1 < nf && planted[g + 1]) ++g;
+      if (g > f) {
+        int low = f;
+        for (int k = f; k <= g; ++k)
+          if (height[k] < height[low]) low = k;
+        foot.contacts.push_back({f, g, at(low, leg.end)});
+      }
+      f = g + 1;
+    }
+    lock.feet.push_back(std::move(foot));
+  }
+  return lock;
+}
+
+float lock_weight(const FootLock& lock, const LockedFoot& foot, double time, int* contact) {
+  if (contact) *contact = -1;
+  if (foot.contacts.empty() || !(lock.frame_time > 0.0)) return 0.f;
+  const double t = time / lock.frame_time;
+  const double blend = std::max(1e-6, lock.settings.blend_time / lock.frame_time);
+  // First contact whose blend-out has not ended by t.
+  const auto it = std::lower_bound(foot.contacts.begin(), foot.contacts.end(), t,
+                                   [&](const Contact& c, double v) { return c.last + blend < v; });
+  float best = 0.f;
+  for (auto c = it; c != foot.contacts.end() && c->first - blend <= t; ++c) {
+    float w;
+    if (t >= c->first && t <= c->last) w = 1.f;
+    else if (t < c->first) w = smooth(static_cast<float>(1.0 - (c->first - t) / blend));
+    else w = smooth(static_cast<float>(1.0 - (t - c->last) / blend));
+    if (w > best) {
+      best = w;
+      if (contact) *contact = static_cast<int>(c - foot.contacts.begin());
+    }
+  }
+  return best;
+}
+
+FootLockState make_foot_lock_state(const Skeleton& skeleton) {
+  FootLockState s;
+  s.world.resize(skeleton.joints.size());
+  return s;
+}
+
+void apply_foot_lock(const Skeleton& skeleton, const FootLock& lock, double time, Pose& pose,
+                     FootLockState& state) {
+  if (lock.feet.empty()) return;
+  forward_kinematics(skeleton, pose, state.world);
+  for (const LockedFoot& foot : lock.feet) {
+    int contact = -1;
+    const float w = lock_weight(lock, foot, time, &contact);
+    if (w <= 0.f || contact < 0) continue;
+    const glm::vec3 hip = position_of(state.world[foot.leg.upper]);
+    const glm::vec3 knee = position_of(state.world[foot.leg.middle]);
+    const glm::vec3 ankle = position_of(state.world[foot.leg.end]);
+    // Bend the knee where it bent before: a pole in front of the knee, off the hip-ankle line.
+    const glm::vec3 pole = knee + (knee - 0.5f * (hip + ankle));
+    apply_two_bone_ik(skeleton, pose, state.world, foot.leg, foot.contacts[contact].anchor, pole, w);
+  }
+}
+
+double foot_skate(const Skeleton& skeleton, const Clip& clip, const FootLock& lock) {
+  const std::vector<glm::vec3> p = all_positions(skeleton, clip);
+  const int nj = skeleton.size();
+  double travel = 0.0;
+  for (const LockedFoot& foot : lock.feet)
+    for (const Contact& c : foot.contacts)
+      for (int f = c.first; f < c.last && f + 1 < clip.frame_count; ++f)
+        travel += glm::length(horizontal(p[static_cast<size_t>(f + 1) * nj + foot.leg.end] -
+                                             p[static_cast<size_t>(f) * nj + foot.leg.end],
+                                         lock.up));
+  return travel;
+}
+
+}  // namespace toonamp

@@ -1,0 +1,150 @@
+// Exaggeration, foot lock and friends on every shared motion-capture clip (kept in the io test
+// binary: it reads files and is not run under ASan, so large clips stay cheap).
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "toonamp/io/bvh.h"
+#include "toonamp/skeleton/exaggerate.h"
+#include "toonamp/skeleton/extrema.h"
+#include "toonamp/skeleton/foot_lock.h"
+
+namespace toonamp::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path mocap_dir() { return fs::path(TOONAMP_SHARED_DIR) / "data" / "mocap"; }
+
+std::vector<fs::path> mocap_files() {
+  std::vector<fs::path> files;
+  if (!fs::is_directory(mocap_dir())) return files;
+  for (const auto& e : fs::recursive_directory_iterator(mocap_dir()))
+    if (e.is_regular_file() && e.path().extension() == ".bvh") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+#define SKIP_WITHOUT_MOCAP()                                             \
+  if (!fs::is_directory(mocap_dir()))                                    \
+  GTEST_SKIP() << "shared mocap folder absent (" << mocap_dir().string() \
+               << "); set TOONAMP_SHARED_DIR to run the mocap tests"
+
+int joint_of(const ChannelCurves& c, int channel) {
+  int j = 0;
+  for (int k = 0; k < static_cast<int>(c.layout.size()); ++k)
+    if (c.first_channel[k] <= channel && c.layout[k].count > 0) j = k;
+  return j;
+}
+Channel channel_of(const ChannelCurves& c, int channel) {
+  const int j = joint_of(c, channel);
+  return c.layout[j].channels[channel - c.first_channel[j]];
+}
+
+// On real, jittery mocap the extremes are the beats of the motion, not the noise: no channel
+// has more than 8 a second (jitter would give one every frame or two, i.e. 15-60 a second).
+TEST(ExaggerateMocap, ExtremaAreRobustOnEveryClip) {
+  SKIP_WITHOUT_MOCAP();
+  for (const fs::path& file : mocap_files()) {
+    SCOPED_TRACE(file.filename().string());
+    const Bvh b = read_bvh(file.string());
+    const ChannelCurves& c = b.curves;
+    long naive = 0, robust = 0;
+    int busiest = 0;
+    std::vector<float> curve(c.frame_count);
+    for (int ch = 0; ch < c.channel_count; ++ch) {
+      for (int f = 0; f < c.frame_count; ++f) curve[f] = c.value(f, ch);
+      if (ch - c.first_channel[joint_of(c, ch)] >= 0 && is_rotation(channel_of(c, ch)))
+        unwrap_degrees(curve);  // what the exaggerator sees: no ±360° exporter wraps
+      for (int f = 1; f + 1 < c.frame_count; ++f)
+        naive += ((curve[f] - curve[f - 1]) * (curve[f + 1] - curve[f]) < 0.f) ? 1 : 0;
+      const std::vector<int> e = find_extrema(curve, {}, c.frame_time);
+      robust += static_cast<long>(e.size());
+      busiest = std::max(busiest, static_cast<int>(e.size()));
+    }
+    // Human motion has at most a few beats per second; jitter would give one per frame or two.
+    const double seconds = c.frame_count * c.frame_time;
+    EXPECT_LE(busiest, 8.0 * seconds + 4) << "busiest channel";
+    std::printf("  %-45s %5d frames  extremes: robust %6ld  naive %7ld  busiest channel %.1f/s\n",
+                file.filename().string().c_str(), c.frame_count, robust, naive, busiest / seconds);
+    EXPECT_LE(robust, naive);
+  }
+}
+
+// Eq. (1) exact at every extreme of every rotation channel of a real walk, both modes.
+TEST(ExaggerateMocap, EquationOneExactOnRealChannels) {
+  SKIP_WITHOUT_MOCAP();
+  const Bvh b = read_bvh((mocap_dir() / "cmu_12_01_walk.bvh").string());
+  const ChannelCurves& c = b.curves;
+  std::vector<float> curve(c.frame_count), base(c.frame_count), offset(c.frame_count);
+  int checked = 0;
+  for (ExaggerateMode mode : {ExaggerateMode::paper, ExaggerateMode::detail_preserving})
+    for (int ch = 0; ch < c.channel_count; ++ch) {
+      for (int f = 0; f < c.frame_count; ++f) curve[f] = c.value(f, ch);
+      unwrap_degrees(curve);
+      const ChannelExaggeration e = exaggerate_curve(curve, mode, {}, base, offset, c.frame_time);
+      const float C = 12.f;
+      for (int f : e.extrema) {
+        const float x = curve[f];
+        const float M = x >= e.median ? e.maximum : e.minimum;
+        const float expected =
+            M == e.median ? x : x + (x >= e.median ? 1.f : -1.f) * C * (x - e.median) / (M - e.median);
+        EXPECT_NEAR(base[f] + C * offset[f], expected, 1e-3f) << "channel " << ch << " frame " << f;
+        ++checked;
+      }
+    }
+  EXPECT_GT(checked, 200);
+}
+
+// On every clip with legs: exaggerate (C = 15 degrees, detail-preserving, rotation vectors),
+// then with the foot lock: every pose finite, and the horizontal ankle travel during contacts
+// cut by at least 90 % against the same exaggeration without the lock.
+TEST(ExaggerateMocap, FootLockCutsSkateOnEveryClip) {
+  SKIP_WITHOUT_MOCAP();
+  int clips_with_contacts = 0;
+  for (const fs::path& file : mocap_files()) {
+    SCOPED_TRACE(file.filename().string());
+    const Bvh b = read_bvh(file.string());
+    const std::vector<Limb> legs = find_legs(b.skeleton);
+    if (legs.size() < 2) {
+      std::printf("  %s: no legs found by name, foot lock not applicable\n",
+                  file.filename().string().c_str());
+      continue;
+    }
+    const Clip clip = to_clip(b.skeleton, b.curves);
+    const FootLock lock = prepare_foot_lock(b.skeleton, clip, legs);
+    const float C = 15.f;
+    const ExaggeratedClip e = prepare_exaggeration(b.skeleton, clip, &b.curves);
+    const Clip loose = bake(e, C);
+    Clip locked = loose;
+    FootLockState state = make_foot_lock_state(b.skeleton);
+    Pose pose = rest_pose(b.skeleton);
+    for (int f = 0; f < clip.frame_count; ++f) {
+      const double t = f * clip.frame_time;
+      sample(e, C, t, pose);
+      apply_foot_lock(b.skeleton, lock, t, pose, state);
+      for (int j = 0; j < b.skeleton.size(); ++j) {
+        locked.rotation(f, j) = pose.rotations[j];
+        locked.translation(f, j) = pose.translations[j];
+      }
+    }
+    ASSERT_TRUE(validate(b.skeleton, locked).empty()) << validate(b.skeleton, locked);
+    size_t contacts = 0;
+    for (const LockedFoot& foot : lock.feet) contacts += foot.contacts.size();
+    const double original = foot_skate(b.skeleton, clip, lock);
+    const double without = foot_skate(b.skeleton, loose, lock);
+    const double with = foot_skate(b.skeleton, locked, lock);
+    std::printf("  %-45s contacts %3zu  skate: original %9.3f  exaggerated %9.3f  locked %8.3f\n",
+                file.filename().string().c_str(), contacts, original, without, with);
+    if (contacts == 0) continue;
+    ++clips_with_contacts;
+    EXPECT_LE(with, 0.1 * without) << "original " << original;
+  }
+  EXPECT_GE(clips_with_contacts, 14);
+}
+
+}  // namespace
+}  // namespace toonamp::io
