@@ -1,0 +1,90 @@
+#pragma once
+// CPU tessellation of strokes into the GPU's capsule quads (DESIGN.md §5: anti-aliased
+// variable-width ribbons with round joins and caps).
+//
+// Shape model: a stroke is the union, over its segments, of the convex hull of the two discs
+// at the segment's ends (radius = width / 2): a "tapered capsule". Round joins and caps fall
+// out of the discs; a one-point stroke is a disc (a dot).
+//
+// Each segment becomes one StrokeSegment: a quad that covers the capsule plus the
+// anti-aliasing band, and the capsule's exact signed-distance parameters. stroke.frag turns
+// the distance into coverage; see stroke_renderer.h for how a stroke's own overlaps are blended
+// once.
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+#include "toonamp/stroke.h"
+
+namespace toonamp::render {
+
+// pixel = (canvas_point - origin) * scale; widths scale too.
+struct View {
+  glm::vec2 origin{0.f};
+  float scale = 1.f;
+};
+
+// One capsule quad, laid out exactly as the storage buffer stroke.vert reads (std430).
+struct StrokeSegment {
+  std::array<glm::vec2, 4> corners;  // quad corners in pixels, strip order (two triangles 0-1-2, 2-1-3)
+  glm::vec2 a{0.f};                  // first end (pixels); the larger disc's centre for a dot
+  glm::vec2 dir{1.f, 0.f};           // unit vector from a to b
+  float length = 0.f;                // |b - a|; 0 when one disc contains the other (a dot)
+  float sin_taper = 0.f;             // (ra - rb) / length
+  float cos_taper = 1.f;             // sqrt(1 - sin_taper^2)
+  float ra = 0.f;                    // radius at a (pixels)
+  float rb = 0.f;                    // radius at b (pixels)
+  std::uint32_t color = 0;           // straight RGBA8, red in the low byte; alpha includes thin-line fade
+  float depth = 1.f;                 // the stroke's depth level (see stroke_renderer.h)
+  // How many records before and after this one are segments of the same stroke whose capsules
+  // (grown by the anti-aliasing band) overlap this one's: stroke.frag compares distances with
+  // them to decide which segment shades an edge pixel. At most kOwnershipWindow each.
+  std::uint16_t before = 0, after = 0;
+};
+static_assert(sizeof(StrokeSegment) == 80, "must match struct Segment in shaders/stroke.vert");
+
+struct StrokeGeometry {
+  std::vector<StrokeSegment> segments;  // strokes in array order, each stroke's segments in order
+  // Segment index where each depth epoch starts (see kStrokesPerDepthEpoch); epochs[0] == 0
+  // when there are segments. The renderer clears depth between epochs.
+  std::vector<std::uint32_t> epochs;
+  std::uint32_t strokes_drawn = 0;  // strokes that produced at least one segment
+  std::size_t triangles() const { return segments.size() * 2; }
+  std::size_t vertices() const { return segments.size() * 4; }
+};
+
+// Strokes that share one depth buffer clear; beyond it the renderer clears depth and starts
+// again (later strokes still land on top: the clear only affects depth).
+constexpr std::uint32_t kStrokesPerDepthEpoch = 16383;
+// Largest number of neighbours on each side a segment compares itself with (see `before`).
+constexpr std::uint16_t kOwnershipWindow = 24;
+// Pixels of margin around each capsule in its quad: the 1 px anti-aliasing ramp plus slack.
+constexpr float kQuadMargin = 1.0f;
+// Consecutive points closer than this (pixels) are merged, keeping the larger width.
+constexpr float kMergeDistance = 1e-3f;
+// Radii are clamped to this many pixels, positions further than kMaxCoordinate from the
+// origin are dropped, so float maths in the shaders stays finite.
+constexpr float kMaxRadius = 1.0e6f;
+constexpr float kMaxCoordinate = 1.0e7f;
+
+// Turns strokes into capsule quads in pixel space. What it promises:
+// - strokes in array order (later on top), each stroke's segments in point order;
+// - a point with a non-finite position or width is skipped; negative widths count as 0;
+// - a segment whose two widths are 0 draws nothing; a stroke with colour alpha <= 0 draws
+//   nothing; a one-point stroke (or all points merged) is one dot segment;
+// - strokes thinner than 1 px are drawn 1 px wide with their alpha scaled by the width
+//   (keeps them anti-aliased instead of vanishing between pixel centres);
+// - every quad covers its capsule grown by kQuadMargin; no output value is NaN or infinite.
+// Cost: O(points), one allocation per output vector (reuses `out`'s capacity).
+void tessellate_strokes(std::span<const Stroke> strokes, const View& view, StrokeGeometry& out);
+StrokeGeometry tessellate_strokes(std::span<const Stroke> strokes, const View& view = {});
+
+// Signed distance (pixels) from p to the segment's capsule: < 0 inside. The same formula as
+// capsule_distance in shaders/stroke.frag (an uneven capsule, after Inigo Quilez).
+float capsule_distance(const StrokeSegment& segment, glm::vec2 p);
+
+}  // namespace toonamp::render

@@ -1,0 +1,84 @@
+#pragma once
+// Offscreen stroke rendering on the GPU, with readback to an Image.
+//
+// How a semi-transparent stroke is blended once even where its own segments overlap (joins,
+// 180° turns, loops): every segment is a quad whose fragment shader computes the exact signed
+// distance to its capsule and, in the anti-aliasing band, to the capsules of the stroke's
+// neighbouring segments that overlap it (StrokeSegment::before/after, up to kOwnershipWindow).
+//  1. Ownership: an edge pixel is shaded only by the nearest of those segments (ties allowed),
+//     so exactly one segment shades it, with the union's coverage (the least distance) --
+//     joins and runs of short wide segments get no seam and no double blend.
+//  2. Depth: each stroke has its own depth level (later strokes nearer) and a fragment writes
+//     level + (1 - coverage) * step, with the test LESS. A stroke's interior (coverage 1) is
+//     blended at most once however many of its segments cover it; a part of the stroke that
+//     comes back over itself (a loop) replaces a lower coverage by a higher one, so an opaque
+//     stroke is exact everywhere, and a translucent one can only be slightly too dark on the
+//     1-pixel anti-aliased edge where it crosses itself.
+// Colours blend premultiplied in sRGB-encoded space (R8G8B8A8_UNORM), as Cairo does.
+// All strokes of a frame go in one indexed draw (one per kStrokesPerDepthEpoch strokes).
+
+#include <cstdint>
+#include <memory>
+#include <span>
+
+#include "toonamp/render/device.h"
+#include "toonamp/render/image.h"
+#include "toonamp/render/stroke_geometry.h"
+#include "toonamp/stroke.h"
+
+namespace toonamp::render {
+
+// Largest width or height of a frame.
+constexpr std::uint32_t kMaxTargetSize = 16384;
+// Largest frame, in bytes of RGBA8 (the Image the CPU holds): 512 MiB, e.g. 16384 x 8192.
+// 16384 x 16384 (1 GiB) is refused. The GPU side is tiled, so its memory stays small.
+constexpr std::uint64_t kMaxImageBytes = std::uint64_t(512) << 20;
+
+struct Frame {
+  std::uint32_t width = 0, height = 0;
+  Color background{1.f, 1.f, 1.f, 1.f};
+  View view{};
+};
+
+struct RendererOptions {
+  // Largest GPU target side; bigger frames are drawn in tiles of at most this size (clamped
+  // to the device's limits). Small values are for tests of tiling.
+  std::uint32_t max_tile_size = 2048;
+};
+
+struct FrameStats {
+  std::uint32_t segments = 0, triangles = 0, draw_calls = 0, tiles = 0, strokes = 0;
+};
+
+class StrokeRenderer {
+ public:
+  explicit StrokeRenderer(Device& device, RendererOptions options = {});
+  ~StrokeRenderer();
+  StrokeRenderer(const StrokeRenderer&) = delete;
+  StrokeRenderer& operator=(const StrokeRenderer&) = delete;
+
+  // Draws the strokes (array order, later on top) over the background and reads the result
+  // back. Throws Error for a size of 0, over kMaxTargetSize, or over kMaxImageBytes, or a
+  // Vulkan failure. Cost: tessellation O(points) + one GPU pass per tile + readback.
+  Image render(const Frame& frame, std::span<const Stroke> strokes);
+
+  // The same drawing without readback: waits until the GPU has finished. The target is kept
+  // and reused while frames keep their size (the benchmark's frame).
+  void draw(const Frame& frame, std::span<const Stroke> strokes);
+
+  // The benchmark's ceiling: the very triangles `strokes` tessellate to, drawn through a
+  // pass-through vertex shader and a constant-colour fragment shader (no blending, no depth
+  // test) into the same target and pass. set_raw_triangles uploads them once; draw_raw_triangles
+  // draws them (frame must have the size given to set_raw_triangles) and waits.
+  void set_raw_triangles(const Frame& frame, std::span<const Stroke> strokes);
+  void draw_raw_triangles();
+
+  const FrameStats& last_stats() const { return stats_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  FrameStats stats_;
+};
+
+}  // namespace toonamp::render

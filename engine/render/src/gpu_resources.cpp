@@ -1,0 +1,121 @@
+#include "gpu_resources.h"
+
+namespace toonamp::render {
+
+GpuBuffer::GpuBuffer(Device::Impl& dev, VkDeviceSize size, VkBufferUsageFlags usage, bool host, bool host_cached)
+    : dev_(&dev), size_(size) {
+  VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  info.size = size;
+  info.usage = usage;
+  info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  check_vk(vkCreateBuffer(dev.device, &info, nullptr, &buffer_), "vkCreateBuffer");
+  try {
+    VkMemoryRequirements req;
+    vkGetBufferMemoryRequirements(dev.device, buffer_, &req);
+    const VkMemoryPropertyFlags required =
+        host ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
+    const VkMemoryPropertyFlags preferred =
+        host ? (host_cached ? VK_MEMORY_PROPERTY_HOST_CACHED_BIT : VK_MEMORY_PROPERTY_HOST_COHERENT_BIT) : 0;
+    VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    alloc.allocationSize = req.size;
+    alloc.memoryTypeIndex = dev.memory_type(req.memoryTypeBits, required, preferred);
+    coherent_ = (dev.memory.memoryTypes[alloc.memoryTypeIndex].propertyFlags & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT) != 0;
+    check_vk(vkAllocateMemory(dev.device, &alloc, nullptr, &memory_), "vkAllocateMemory (buffer)");
+    check_vk(vkBindBufferMemory(dev.device, buffer_, memory_, 0), "vkBindBufferMemory");
+    if (host) check_vk(vkMapMemory(dev.device, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_), "vkMapMemory");
+  } catch (...) {
+    reset();
+    throw;
+  }
+}
+
+GpuBuffer& GpuBuffer::operator=(GpuBuffer&& o) noexcept {
+  if (this != &o) {
+    reset();
+    std::swap(dev_, o.dev_);
+    std::swap(buffer_, o.buffer_);
+    std::swap(memory_, o.memory_);
+    std::swap(size_, o.size_);
+    std::swap(mapped_, o.mapped_);
+    std::swap(coherent_, o.coherent_);
+  }
+  return *this;
+}
+
+void GpuBuffer::reset() {
+  if (!dev_) return;
+  if (buffer_) vkDestroyBuffer(dev_->device, buffer_, nullptr);
+  if (memory_) vkFreeMemory(dev_->device, memory_, nullptr);  // unmaps too
+  buffer_ = VK_NULL_HANDLE;
+  memory_ = VK_NULL_HANDLE;
+  mapped_ = nullptr;
+  size_ = 0;
+  dev_ = nullptr;
+}
+
+void GpuBuffer::invalidate() const {
+  if (coherent_ || !memory_) return;
+  VkMappedMemoryRange range{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE};
+  range.memory = memory_;
+  range.size = VK_WHOLE_SIZE;
+  check_vk(vkInvalidateMappedMemoryRanges(dev_->device, 1, &range), "vkInvalidateMappedMemoryRanges");
+}
+
+GpuImage::GpuImage(Device::Impl& dev, std::uint32_t width, std::uint32_t height, VkFormat format,
+                   VkImageUsageFlags usage, VkImageAspectFlags aspect)
+    : dev_(&dev) {
+  VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+  info.imageType = VK_IMAGE_TYPE_2D;
+  info.format = format;
+  info.extent = {width, height, 1};
+  info.mipLevels = 1;
+  info.arrayLayers = 1;
+  info.samples = VK_SAMPLE_COUNT_1_BIT;
+  info.tiling = VK_IMAGE_TILING_OPTIMAL;
+  info.usage = usage;
+  info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+  check_vk(vkCreateImage(dev.device, &info, nullptr, &image_), "vkCreateImage");
+  try {
+    VkMemoryRequirements req;
+    vkGetImageMemoryRequirements(dev.device, image_, &req);
+    VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    alloc.allocationSize = req.size;
+    alloc.memoryTypeIndex = dev.memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    check_vk(vkAllocateMemory(dev.device, &alloc, nullptr, &memory_), "vkAllocateMemory (image)");
+    check_vk(vkBindImageMemory(dev.device, image_, memory_, 0), "vkBindImageMemory");
+    VkImageViewCreateInfo vinfo{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    vinfo.image = image_;
+    vinfo.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    vinfo.format = format;
+    vinfo.subresourceRange = {aspect, 0, 1, 0, 1};
+    check_vk(vkCreateImageView(dev.device, &vinfo, nullptr, &view_), "vkCreateImageView");
+  } catch (...) {
+    reset();
+    throw;
+  }
+}
+
+GpuImage& GpuImage::operator=(GpuImage&& o) noexcept {
+  if (this != &o) {
+    reset();
+    std::swap(dev_, o.dev_);
+    std::swap(image_, o.image_);
+    std::swap(memory_, o.memory_);
+    std::swap(view_, o.view_);
+  }
+  return *this;
+}
+
+void GpuImage::reset() {
+  if (!dev_) return;
+  if (view_) vkDestroyImageView(dev_->device, view_, nullptr);
+  if (image_) vkDestroyImage(dev_->device, image_, nullptr);
+  if (memory_) vkFreeMemory(dev_->device, memory_, nullptr);
+  view_ = VK_NULL_HANDLE;
+  image_ = VK_NULL_HANDLE;
+  memory_ = VK_NULL_HANDLE;
+  dev_ = nullptr;
+}
+
+}  // namespace toonamp::render

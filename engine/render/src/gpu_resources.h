@@ -1,0 +1,61 @@
+#pragma once
+// Small owning wrappers for the few buffers and images the renderer needs; each frees what it
+// holds on destruction (the validation layer reports leaks when the device is destroyed).
+
+#include <cstdint>
+#include <utility>
+
+#include "vk_device.h"
+
+namespace toonamp::render {
+
+class GpuBuffer {
+ public:
+  GpuBuffer() = default;
+  // Host-visible (and mapped) when `host` is true, else device-local.
+  GpuBuffer(Device::Impl& dev, VkDeviceSize size, VkBufferUsageFlags usage, bool host, bool host_cached = false);
+  ~GpuBuffer() { reset(); }
+  GpuBuffer(GpuBuffer&& o) noexcept { *this = std::move(o); }
+  GpuBuffer& operator=(GpuBuffer&& o) noexcept;
+  GpuBuffer(const GpuBuffer&) = delete;
+  GpuBuffer& operator=(const GpuBuffer&) = delete;
+
+  void reset();
+  VkBuffer buffer() const { return buffer_; }
+  VkDeviceSize size() const { return size_; }
+  void* mapped() const { return mapped_; }
+  // Makes device writes visible to the host (no-op for coherent memory).
+  void invalidate() const;
+
+ private:
+  Device::Impl* dev_ = nullptr;
+  VkBuffer buffer_ = VK_NULL_HANDLE;
+  VkDeviceMemory memory_ = VK_NULL_HANDLE;
+  VkDeviceSize size_ = 0;
+  void* mapped_ = nullptr;
+  bool coherent_ = true;
+};
+
+class GpuImage {
+ public:
+  GpuImage() = default;
+  GpuImage(Device::Impl& dev, std::uint32_t width, std::uint32_t height, VkFormat format, VkImageUsageFlags usage,
+           VkImageAspectFlags aspect);
+  ~GpuImage() { reset(); }
+  GpuImage(GpuImage&& o) noexcept { *this = std::move(o); }
+  GpuImage& operator=(GpuImage&& o) noexcept;
+  GpuImage(const GpuImage&) = delete;
+  GpuImage& operator=(const GpuImage&) = delete;
+
+  void reset();
+  VkImage image() const { return image_; }
+  VkImageView view() const { return view_; }
+
+ private:
+  Device::Impl* dev_ = nullptr;
+  VkImage image_ = VK_NULL_HANDLE;
+  VkDeviceMemory memory_ = VK_NULL_HANDLE;
+  VkImageView view_ = VK_NULL_HANDLE;
+};
+
+}  // namespace toonamp::render

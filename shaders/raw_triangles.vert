@@ -1,0 +1,4 @@
+#version 450
+// The benchmark's ceiling: positions already in clip space, nothing else.
+layout(location = 0) in vec2 position;
+void main() { gl_Position = vec4(position, 0.0, 1.0); }

@@ -1,0 +1,312 @@
+// tessellate_strokes: the CPU half of the stroke pipeline (stroke_geometry.h).
+
+#include "toonamp/render/stroke_geometry.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+namespace toonamp::render {
+namespace {
+
+Stroke make_stroke(std::initializer_list<StrokePoint> points, Color color = {0.f, 0.f, 0.f, 1.f}) {
+  Stroke s;
+  s.points = points;
+  s.color = color;
+  return s;
+}
+
+bool all_finite(const StrokeSegment& s) {
+  const float values[] = {s.a.x, s.a.y, s.dir.x, s.dir.y, s.length, s.sin_taper, s.cos_taper, s.ra, s.rb, s.depth};
+  for (float v : values)
+    if (!std::isfinite(v)) return false;
+  for (const auto& c : s.corners)
+    if (!std::isfinite(c.x) || !std::isfinite(c.y)) return false;
+  return true;
+}
+
+// The quad is a rectangle with corners 0-1 along the axis, 0-2 across it.
+bool quad_contains(const StrokeSegment& s, glm::vec2 p) {
+  const glm::vec2 o = s.corners[0], u = s.corners[1] - o, v = s.corners[2] - o;
+  const glm::vec2 q = p - o;
+  const float tu = (q.x * u.x + q.y * u.y) / (u.x * u.x + u.y * u.y);
+  const float tv = (q.x * v.x + q.y * v.y) / (v.x * v.x + v.y * v.y);
+  return tu >= -1e-5f && tu <= 1.f + 1e-5f && tv >= -1e-5f && tv <= 1.f + 1e-5f;
+}
+
+bool covered(const StrokeGeometry& g, glm::vec2 p) {
+  for (const auto& s : g.segments)
+    if (quad_contains(s, p)) return true;
+  return false;
+}
+
+// Every point within (radius + 0.5 px anti-aliasing) of each stroke point lies in some quad,
+// and the capsule distance there is at most 0.5 (the pixel would get coverage).
+void expect_bounds_contain(const StrokeGeometry& g, const Stroke& stroke, const View& view = {}) {
+  for (const auto& sp : stroke.points) {
+    const glm::vec2 c = (sp.position - view.origin) * view.scale;
+    const float r = std::max(sp.width * 0.5f * view.scale, 0.5f) + 0.5f;
+    for (int k = 0; k < 32; ++k) {
+      const float t = float(k) * 6.2831853f / 32.f;
+      const glm::vec2 p = c + glm::vec2(std::cos(t), std::sin(t)) * (r * 0.999f);
+      ASSERT_TRUE(covered(g, p)) << "point (" << p.x << ", " << p.y << ") of the disc at (" << c.x << ", " << c.y
+                                 << ") r " << r << " is outside every quad";
+    }
+  }
+}
+
+TEST(StrokeGeometry, OnePointIsARoundDot) {
+  const Stroke s = make_stroke({{{50.f, 40.f}, 10.f}});
+  const StrokeGeometry g = tessellate_strokes(std::span(&s, 1));
+  ASSERT_EQ(g.segments.size(), 1u);
+  EXPECT_EQ(g.vertices(), 4u);
+  EXPECT_EQ(g.triangles(), 2u);
+  EXPECT_EQ(g.strokes_drawn, 1u);
+  const StrokeSegment& d = g.segments[0];
+  EXPECT_EQ(d.length, 0.f);
+  EXPECT_FLOAT_EQ(d.ra, 5.f);
+  EXPECT_FLOAT_EQ(d.rb, 5.f);
+  EXPECT_NEAR(capsule_distance(d, {50.f, 40.f}), -5.f, 1e-5f);
+  // A disc: the distance is the same in every direction.
+  for (int k = 0; k < 8; ++k) {
+    const float t = float(k) * 0.785398f;
+    EXPECT_NEAR(capsule_distance(d, glm::vec2(50.f, 40.f) + 7.f * glm::vec2(std::cos(t), std::sin(t))), 2.f, 1e-4f);
+  }
+  expect_bounds_contain(g, s);
+  // The quad is the disc's square plus the margin, no larger.
+  for (const auto& c : d.corners) {
+    EXPECT_NEAR(std::fabs(c.x - 50.f), 5.f + kQuadMargin, 1e-4f);
+    EXPECT_NEAR(std::fabs(c.y - 40.f), 5.f + kQuadMargin, 1e-4f);
+  }
+}
+
+TEST(StrokeGeometry, RepeatedPointsMergeKeepingTheWidest) {
+  const Stroke dot = make_stroke({{{10.f, 10.f}, 4.f}, {{10.f, 10.f}, 8.f}, {{10.f, 10.f}, 2.f}});
+  StrokeGeometry g = tessellate_strokes(std::span(&dot, 1));
+  ASSERT_EQ(g.segments.size(), 1u);
+  EXPECT_EQ(g.segments[0].length, 0.f);
+  EXPECT_FLOAT_EQ(g.segments[0].ra, 4.f);
+
+  const Stroke line = make_stroke({{{0.f, 0.f}, 2.f}, {{0.f, 0.f}, 2.f}, {{20.f, 0.f}, 2.f}, {{20.f, 0.f}, 2.f}});
+  g = tessellate_strokes(std::span(&line, 1));
+  ASSERT_EQ(g.segments.size(), 1u);
+  EXPECT_FLOAT_EQ(g.segments[0].length, 20.f);
+  EXPECT_EQ(g.segments[0].before, 0u);
+  EXPECT_EQ(g.segments[0].after, 0u);
+  expect_bounds_contain(g, line);
+}
+
+TEST(StrokeGeometry, ZeroWidthDrawsNothing) {
+  const Stroke zero = make_stroke({{{0.f, 0.f}, 0.f}, {{30.f, 0.f}, 0.f}, {{30.f, 30.f}, 0.f}});
+  StrokeGeometry g = tessellate_strokes(std::span(&zero, 1));
+  EXPECT_TRUE(g.segments.empty());
+  EXPECT_EQ(g.strokes_drawn, 0u);
+  EXPECT_TRUE(g.epochs.empty());
+
+  const Stroke dot = make_stroke({{{5.f, 5.f}, 0.f}});
+  EXPECT_TRUE(tessellate_strokes(std::span(&dot, 1)).segments.empty());
+
+  const Stroke negative = make_stroke({{{0.f, 0.f}, -3.f}, {{30.f, 0.f}, -1.f}});
+  EXPECT_TRUE(tessellate_strokes(std::span(&negative, 1)).segments.empty());
+
+  const Stroke invisible = make_stroke({{{0.f, 0.f}, 5.f}, {{30.f, 0.f}, 5.f}}, {1.f, 0.f, 0.f, 0.f});
+  EXPECT_TRUE(tessellate_strokes(std::span(&invisible, 1)).segments.empty());
+
+  // Only segments with a non-zero end are drawn: 0-0 is skipped, 0-6 and 6-0 taper to a point.
+  const Stroke mixed = make_stroke({{{0.f, 0.f}, 0.f}, {{10.f, 0.f}, 0.f}, {{20.f, 0.f}, 6.f}, {{30.f, 0.f}, 0.f}});
+  g = tessellate_strokes(std::span(&mixed, 1));
+  ASSERT_EQ(g.segments.size(), 2u);
+  EXPECT_EQ(g.segments[0].after, 1u);
+  EXPECT_EQ(g.segments[1].before, 1u);
+  // The zero-width end is drawn 1 px wide (anti-aliased tip), not as a spike to nothing.
+  EXPECT_FLOAT_EQ(g.segments[0].ra, 0.5f);
+  EXPECT_FLOAT_EQ(g.segments[0].rb, 3.f);
+}
+
+TEST(StrokeGeometry, HugeWidthStaysFiniteAndCovered) {
+  const Stroke wide = make_stroke({{{100.f, 100.f}, 4000.f}, {{140.f, 120.f}, 3000.f}, {{300.f, 90.f}, 5000.f}});
+  StrokeGeometry g = tessellate_strokes(std::span(&wide, 1));
+  ASSERT_EQ(g.segments.size(), 2u);
+  for (const auto& s : g.segments) EXPECT_TRUE(all_finite(s));
+  expect_bounds_contain(g, wide);
+
+  // One disc swallows the other: the segment is the larger disc.
+  EXPECT_EQ(g.segments[0].length, 0.f);
+  EXPECT_FLOAT_EQ(g.segments[0].ra, 2000.f);
+
+  const Stroke absurd = make_stroke({{{0.f, 0.f}, 1e30f}, {{10.f, 0.f}, std::numeric_limits<float>::max()}});
+  g = tessellate_strokes(std::span(&absurd, 1));
+  ASSERT_EQ(g.segments.size(), 1u);
+  EXPECT_TRUE(all_finite(g.segments[0]));
+  EXPECT_LE(g.segments[0].ra, kMaxRadius);
+}
+
+TEST(StrokeGeometry, HundredEightyDegreeTurn) {
+  const Stroke back = make_stroke({{{10.f, 50.f}, 8.f}, {{110.f, 50.f}, 8.f}, {{10.f, 50.f}, 8.f}});
+  const StrokeGeometry g = tessellate_strokes(std::span(&back, 1));
+  ASSERT_EQ(g.segments.size(), 2u);
+  EXPECT_EQ(g.segments[0].before, 0u);
+  EXPECT_EQ(g.segments[0].after, 1u);
+  EXPECT_EQ(g.segments[1].before, 1u);
+  EXPECT_EQ(g.segments[1].after, 0u);
+  for (const auto& s : g.segments) {
+    EXPECT_TRUE(all_finite(s));
+    EXPECT_FLOAT_EQ(s.length, 100.f);
+  }
+  EXPECT_FLOAT_EQ(g.segments[1].dir.x, -1.f);
+  // Both segments describe the same capsule: the same distance anywhere.
+  for (glm::vec2 p : {glm::vec2(0.f, 50.f), glm::vec2(60.f, 53.f), glm::vec2(120.f, 47.f), glm::vec2(60.f, 70.f)})
+    EXPECT_NEAR(capsule_distance(g.segments[0], p), capsule_distance(g.segments[1], p), 1e-4f);
+  expect_bounds_contain(g, back);
+}
+
+TEST(StrokeGeometry, VeryShortSegments) {
+  Stroke tiny;
+  tiny.color = {0.f, 0.f, 0.f, 1.f};
+  for (int i = 0; i < 100; ++i) tiny.points.push_back({{20.f + 0.01f * float(i), 20.f}, 6.f});
+  StrokeGeometry g = tessellate_strokes(std::span(&tiny, 1));
+  ASSERT_EQ(g.segments.size(), 99u);
+  // All overlap (0.99 px of segments, 6 px wide): each compares with up to kOwnershipWindow
+  // neighbours on each side.
+  for (std::size_t i = 0; i < g.segments.size(); ++i) {
+    EXPECT_TRUE(all_finite(g.segments[i]));
+    EXPECT_EQ(g.segments[i].before, std::min<std::size_t>(i, kOwnershipWindow));
+    EXPECT_EQ(g.segments[i].after, std::min<std::size_t>(g.segments.size() - 1 - i, kOwnershipWindow));
+  }
+  expect_bounds_contain(g, tiny);
+
+  // Closer than kMergeDistance: one dot.
+  Stroke merged = tiny;
+  for (int i = 0; i < 100; ++i) merged.points[std::size_t(i)].position.x = 20.f + 1e-6f * float(i);
+  g = tessellate_strokes(std::span(&merged, 1));
+  ASSERT_EQ(g.segments.size(), 1u);
+  EXPECT_EQ(g.segments[0].length, 0.f);
+}
+
+TEST(StrokeGeometry, NonFiniteInputIsSkipped) {
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  const Stroke s = make_stroke({{{0.f, 0.f}, 4.f}, {{nan, 3.f}, 4.f}, {{10.f, inf}, 4.f}, {{10.f, 0.f}, nan},
+                                {{20.f, 0.f}, 4.f}, {{1e20f, 0.f}, 4.f}});
+  const StrokeGeometry g = tessellate_strokes(std::span(&s, 1));
+  ASSERT_EQ(g.segments.size(), 1u);
+  EXPECT_TRUE(all_finite(g.segments[0]));
+  EXPECT_FLOAT_EQ(g.segments[0].length, 20.f);
+  Stroke bad_color = s;
+  bad_color.color = {nan, 0.f, 0.f, nan};
+  EXPECT_TRUE(tessellate_strokes(std::span(&bad_color, 1)).segments.empty());
+  EXPECT_TRUE(tessellate_strokes(std::span(&s, 1), View{{0.f, 0.f}, nan}).segments.empty());
+  EXPECT_TRUE(tessellate_strokes(std::span(&s, 1), View{{0.f, 0.f}, 0.f}).segments.empty());
+}
+
+TEST(StrokeGeometry, ViewMapsCanvasToPixels) {
+  const Stroke s = make_stroke({{{15.f, 15.f}, 4.f}, {{25.f, 15.f}, 2.f}});
+  const View view{{10.f, 10.f}, 2.f};
+  const StrokeGeometry g = tessellate_strokes(std::span(&s, 1), view);
+  ASSERT_EQ(g.segments.size(), 1u);
+  EXPECT_FLOAT_EQ(g.segments[0].a.x, 10.f);
+  EXPECT_FLOAT_EQ(g.segments[0].a.y, 10.f);
+  EXPECT_FLOAT_EQ(g.segments[0].length, 20.f);
+  EXPECT_FLOAT_EQ(g.segments[0].ra, 4.f);
+  EXPECT_FLOAT_EQ(g.segments[0].rb, 2.f);
+  expect_bounds_contain(g, s, view);
+}
+
+TEST(StrokeGeometry, ThinStrokesAreOnePixelWideAndFaded) {
+  const Stroke s = make_stroke({{{0.f, 0.f}, 0.5f}, {{10.f, 0.f}, 0.5f}}, {1.f, 0.f, 0.f, 1.f});
+  const StrokeGeometry g = tessellate_strokes(std::span(&s, 1));
+  ASSERT_EQ(g.segments.size(), 1u);
+  EXPECT_FLOAT_EQ(g.segments[0].ra, 0.5f);
+  EXPECT_EQ(g.segments[0].color >> 24, 128u);  // alpha 1 * width 0.5
+  EXPECT_EQ(g.segments[0].color & 0xffu, 255u);
+}
+
+TEST(StrokeGeometry, DistanceIsExactOutsideTheCapsule) {
+  // Outside the hull of the two discs its distance is min over t of |p - c(t)| - r(t).
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> pos(0.f, 100.f), rad(0.5f, 20.f);
+  int outside = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Stroke s = make_stroke({{{pos(rng), pos(rng)}, 2.f * rad(rng)}, {{pos(rng), pos(rng)}, 2.f * rad(rng)}});
+    const StrokeGeometry g = tessellate_strokes(std::span(&s, 1));
+    ASSERT_EQ(g.segments.size(), 1u);
+    const glm::vec2 a = s.points[0].position, b = s.points[1].position;
+    const float ra = s.points[0].width / 2, rb = s.points[1].width / 2;
+    for (int k = 0; k < 20; ++k) {
+      const glm::vec2 p{pos(rng) * 1.4f - 20.f, pos(rng) * 1.4f - 20.f};
+      float brute = std::numeric_limits<float>::max();
+      for (int i = 0; i <= 4000; ++i) {
+        const float t = float(i) / 4000.f;
+        const glm::vec2 c = a + (b - a) * t;
+        brute = std::min(brute, std::hypot(p.x - c.x, p.y - c.y) - (ra + (rb - ra) * t));
+      }
+      const float d = capsule_distance(g.segments[0], p);
+      if (brute > 0.f) {
+        ++outside;
+        EXPECT_NEAR(d, brute, 2e-2f) << "trial " << trial;
+      } else {
+        EXPECT_LE(d, 1e-2f) << "trial " << trial;
+      }
+    }
+  }
+  EXPECT_GT(outside, 1000);
+}
+
+TEST(StrokeGeometry, RandomStrokesAreCoveredAndOrdered) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> step(-15.f, 15.f), width(0.f, 30.f), unit(0.f, 1.f);
+  std::vector<Stroke> strokes(40);
+  for (auto& s : strokes) {
+    glm::vec2 p{unit(rng) * 400.f, unit(rng) * 300.f};
+    const int n = 1 + int(unit(rng) * 30.f);
+    for (int i = 0; i < n; ++i) {
+      s.points.push_back({p, width(rng)});
+      p += glm::vec2(step(rng), step(rng));
+    }
+    s.color = {unit(rng), unit(rng), unit(rng), 0.2f + 0.8f * unit(rng)};
+  }
+  const StrokeGeometry g = tessellate_strokes(strokes);
+  EXPECT_EQ(g.strokes_drawn, strokes.size());
+  ASSERT_EQ(g.epochs.size(), 1u);
+  EXPECT_EQ(g.epochs[0], 0u);
+  // Later strokes are nearer (smaller depth); one level per stroke.
+  float last_depth = 2.f;
+  std::uint32_t levels = 0;
+  for (const auto& s : g.segments) {
+    ASSERT_TRUE(all_finite(s));
+    ASSERT_LE(s.depth, last_depth);
+    if (s.depth < last_depth) ++levels;
+    last_depth = s.depth;
+  }
+  EXPECT_EQ(levels, strokes.size());
+  for (const auto& s : strokes) expect_bounds_contain(g, s);
+}
+
+TEST(StrokeGeometry, OwnershipWindowsStopAtTheFirstSegmentThatDoesNotOverlap) {
+  // A long thin zigzag: each segment overlaps only its direct neighbours; windows never cross
+  // into the next stroke.
+  Stroke zig = make_stroke({});
+  for (int i = 0; i < 6; ++i) zig.points.push_back({{40.f * float(i), (i % 2) ? 30.f : 0.f}, 2.f});
+  const Stroke strokes[] = {zig, zig};
+  const StrokeGeometry g = tessellate_strokes(strokes);
+  ASSERT_EQ(g.segments.size(), 10u);
+  for (std::size_t i = 0; i < 10; ++i) {
+    EXPECT_EQ(g.segments[i].before, i % 5 == 0 ? 0u : 1u) << i;
+    EXPECT_EQ(g.segments[i].after, i % 5 == 4 ? 0u : 1u) << i;
+  }
+}
+
+TEST(StrokeGeometry, DepthEpochsRestartAfterTheirStrokeCount) {
+  std::vector<Stroke> strokes(kStrokesPerDepthEpoch + 10, make_stroke({{{1.f, 1.f}, 2.f}}));
+  const StrokeGeometry g = tessellate_strokes(strokes);
+  ASSERT_EQ(g.segments.size(), strokes.size());
+  ASSERT_EQ(g.epochs.size(), 2u);
+  EXPECT_EQ(g.epochs[1], kStrokesPerDepthEpoch);
+  EXPECT_EQ(g.segments[0].depth, g.segments[kStrokesPerDepthEpoch].depth);
+  EXPECT_GT(g.segments[kStrokesPerDepthEpoch - 1].depth, 0.f);
+  EXPECT_LT(g.segments[kStrokesPerDepthEpoch - 1].depth, g.segments[kStrokesPerDepthEpoch - 2].depth);
+}
+
+}  // namespace
+}  // namespace toonamp::render
