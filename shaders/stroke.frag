@@ -10,9 +10,13 @@ struct Segment {        // as in stroke.vert
   uint color;
   float depth;
   uint window;
+  uint far_first;
+  uint far_count;
+  uvec2 padding;
 };
 
 layout(std430, set = 0, binding = 0) readonly buffer Segments { Segment segments[]; };
+layout(std430, set = 0, binding = 1) readonly buffer FarOverlaps { uint far[]; };
 
 layout(location = 0) flat in vec4 a_dir;
 layout(location = 1) flat in vec4 shape;
@@ -21,6 +25,7 @@ layout(location = 3) flat in vec4 color;
 layout(location = 4) flat in float depth;
 layout(location = 5) flat in uint index;
 layout(location = 6) flat in uint window;
+layout(location = 7) flat in uvec2 far_range;
 
 layout(push_constant) uniform Tile {
   vec2 origin;
@@ -57,10 +62,15 @@ void main() {
   if (d > -0.5) {
     // Anti-aliased edge: only the nearest of the overlapping segments of this stroke shades
     // it, with the union's coverage. (The 1e-3 px slack lets near-ties both shade rather than
-    // neither; depth then keeps one.)
+    // neither; depth then keeps one.) Inside (d <= -0.5) coverage is 1 whoever shades it.
     const uint last = index + (window >> 16);
     for (uint j = index - (window & 0xffffu); j <= last; ++j) {
       if (j == index) continue;
+      precise float dj = capsule_distance(p, segments[j].a_dir, segments[j].shape, segments[j].rb);
+      if (dj + 1e-3 < d) discard;
+    }
+    for (uint k = far_range.x; k < far_range.x + far_range.y; ++k) {
+      const uint j = far[k];
       precise float dj = capsule_distance(p, segments[j].a_dir, segments[j].shape, segments[j].rb);
       if (dj + 1e-3 < d) discard;
     }

@@ -2,7 +2,7 @@
 // Stroke capsule quads (see toonamp/render/stroke_renderer.h). Vertex pulling: vertex 4*i+k
 // is corner k of segment i.
 
-struct Segment {        // toonamp::render::StrokeSegment, 80 bytes
+struct Segment {        // toonamp::render::StrokeSegment, 96 bytes
   vec4 corners01;       // corner 0 xy, corner 1 xy (pixels)
   vec4 corners23;
   vec4 a_dir;           // a.xy, dir.xy
@@ -11,6 +11,9 @@ struct Segment {        // toonamp::render::StrokeSegment, 80 bytes
   uint color;           // straight RGBA8, red in the low byte
   float depth;
   uint window;          // neighbours to compare with: before (low 16 bits), after (high 16)
+  uint far_first;       // further overlapping segments: far[far_first .. far_first + far_count)
+  uint far_count;
+  uvec2 padding;
 };
 
 layout(std430, set = 0, binding = 0) readonly buffer Segments { Segment segments[]; };
@@ -27,6 +30,7 @@ layout(location = 3) flat out vec4 color;     // straight rgb, alpha
 layout(location = 4) flat out float depth;
 layout(location = 5) flat out uint index;
 layout(location = 6) flat out uint window;
+layout(location = 7) flat out uvec2 far_range;  // first, count
 
 void main() {
   index = uint(gl_VertexIndex) >> 2;
@@ -40,4 +44,5 @@ void main() {
   rb = segments[index].rb;
   color = unpackUnorm4x8(segments[index].color);
   window = segments[index].window;
+  far_range = uvec2(segments[index].far_first, segments[index].far_count);
 }

@@ -26,7 +26,7 @@ namespace toonamp::render::golden {
 namespace {
 
 constexpr int kChannelTolerance = 3;
-constexpr double kMaxDifferingFraction = 0.002;
+constexpr double kMaxDifferingFraction = 0.0005;
 constexpr double kMinIoU = 0.97;
 
 std::filesystem::path golden_path(const std::string& name) {

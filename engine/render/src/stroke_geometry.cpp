@@ -67,12 +67,21 @@ bool overlap(const Box& a, const Box& b) {
   return a.lo.x <= b.hi.x && b.lo.x <= a.hi.x && a.lo.y <= b.hi.y && b.lo.y <= a.hi.y;
 }
 
-// For each segment of one stroke, the run of neighbours (by index, stopping at the first that
-// does not overlap) it must compare distances with. Neighbours in a stroke overlap at the
-// joins, and many more do where short segments are wide; parts of the stroke that come back
-// later are not in the run, depth handles those.
-void set_ownership_windows(std::span<StrokeSegment> run, std::vector<Box>& boxes) {
+struct Scratch {
+  std::vector<Point> points;
+  std::vector<Box> boxes;
+  std::vector<std::uint32_t> order;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;  // (segment, far segment), run-relative
+};
+
+// For the segments of one stroke (`run`, starting at record `first`): which others each must
+// compare distances with. Neighbours overlap at the joins, and many more do where short
+// segments are wide: those are the contiguous window. A part of the stroke that comes back
+// over an earlier one goes in the far lists, found by a sweep over the boxes sorted by x.
+void set_overlaps(std::span<StrokeSegment> run, std::uint32_t first, Scratch& scratch,
+                  std::vector<std::uint32_t>& far_overlaps) {
   const std::size_t n = run.size();
+  auto& boxes = scratch.boxes;
   boxes.resize(n);
   for (std::size_t i = 0; i < n; ++i) boxes[i] = coverage_box(run[i]);
   for (std::size_t i = 0; i < n; ++i) {
@@ -81,6 +90,36 @@ void set_ownership_windows(std::span<StrokeSegment> run, std::vector<Box>& boxes
     while (after < kOwnershipWindow && i + after + 1 < n && overlap(boxes[i], boxes[i + after + 1])) ++after;
     run[i].before = before;
     run[i].after = after;
+    run[i].far_first = run[i].far_count = 0;
+  }
+  if (n < 3) return;
+  auto& order = scratch.order;
+  order.resize(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = std::uint32_t(i);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) { return boxes[x].lo.x < boxes[y].lo.x; });
+  auto& pairs = scratch.pairs;
+  pairs.clear();
+  auto in_window = [&](std::uint32_t i, std::uint32_t j) {
+    return j < i ? i - j <= run[i].before : j - i <= run[i].after;
+  };
+  for (std::size_t a = 0; a < n; ++a) {
+    const std::uint32_t i = order[a];
+    for (std::size_t b = a + 1; b < n && boxes[order[b]].lo.x <= boxes[i].hi.x; ++b) {
+      const std::uint32_t j = order[b];
+      if (!overlap(boxes[i], boxes[j])) continue;
+      if (!in_window(i, j)) pairs.emplace_back(i, j);
+      if (!in_window(j, i)) pairs.emplace_back(j, i);
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  for (std::size_t k = 0; k < pairs.size();) {
+    const std::uint32_t i = pairs[k].first;
+    run[i].far_first = std::uint32_t(far_overlaps.size());
+    for (; k < pairs.size() && pairs[k].first == i; ++k)
+      if (run[i].far_count < kMaxFarOverlaps) {
+        far_overlaps.push_back(first + pairs[k].second);
+        ++run[i].far_count;
+      }
   }
 }
 
@@ -98,14 +137,15 @@ float capsule_distance(const StrokeSegment& s, glm::vec2 p) {
 
 void tessellate_strokes(std::span<const Stroke> strokes, const View& view, StrokeGeometry& out) {
   out.segments.clear();
+  out.far_overlaps.clear();
   out.epochs.clear();
   out.strokes_drawn = 0;
   const float scale = view.scale;
   if (!(std::isfinite(scale) && scale > 0.f) || !std::isfinite(view.origin.x) || !std::isfinite(view.origin.y))
     return;
 
-  std::vector<Point> points;
-  std::vector<Box> boxes;
+  Scratch scratch;
+  std::vector<Point>& points = scratch.points;
   std::uint32_t in_epoch = kStrokesPerDepthEpoch;  // forces an epoch start at the first stroke drawn
   for (const Stroke& stroke : strokes) {
     const Color& c = stroke.color;
@@ -147,7 +187,7 @@ void tessellate_strokes(std::span<const Stroke> strokes, const View& view, Strok
         if (points[i].r > 0.f || points[i + 1].r > 0.f) emit(points[i], points[i + 1]);
     }
     if (out.segments.size() == first) continue;
-    set_ownership_windows(std::span(out.segments).subspan(first), boxes);
+    set_overlaps(std::span(out.segments).subspan(first), std::uint32_t(first), scratch, out.far_overlaps);
     if (new_epoch) {
       out.epochs.push_back(std::uint32_t(first));
       in_epoch = 0;

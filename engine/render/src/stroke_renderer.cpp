@@ -89,6 +89,7 @@ struct StrokeRenderer::Impl {
   GpuBuffer readback;
 
   GpuBuffer segments;      // StrokeSegment records (storage buffer)
+  GpuBuffer far_overlaps;  // StrokeGeometry::far_overlaps (storage buffer)
   GpuBuffer indices;       // 0,1,2, 2,1,3 per quad
   std::size_t index_quads = 0;
   StrokeGeometry geometry;  // scratch, reused across frames
@@ -102,6 +103,9 @@ struct StrokeRenderer::Impl {
   VkPipeline make_pipeline(bool stroke);
   void ensure_target(std::uint32_t w, std::uint32_t h);
   void upload(const StrokeGeometry& g);
+  // Grows `buffer` to hold `bytes` (doubling); returns true when it was replaced.
+  bool reserve(GpuBuffer& buffer, VkDeviceSize bytes);
+  void write_descriptors();
   void ensure_indices(std::size_t quads);
   // Draws the tile at (x, y) of size w x h; reads it back into `out` when given. Returns draw calls.
   std::uint32_t draw_tile(const Frame& frame, std::uint32_t x, std::uint32_t y, std::uint32_t w, std::uint32_t h,
@@ -178,14 +182,18 @@ void StrokeRenderer::Impl::create_objects() {
   rp.pDependencies = deps;
   check_vk(vkCreateRenderPass(d, &rp, nullptr, &render_pass), "vkCreateRenderPass");
 
-  VkDescriptorSetLayoutBinding binding{};
-  binding.binding = 0;
-  binding.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-  binding.descriptorCount = 1;
-  binding.stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+  // 0: the segments (both stages), 1: the far-overlap lists (fragment).
+  VkDescriptorSetLayoutBinding bindings[2]{};
+  bindings[0].binding = 0;
+  bindings[0].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+  bindings[0].descriptorCount = 1;
+  bindings[0].stageFlags = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+  bindings[1] = bindings[0];
+  bindings[1].binding = 1;
+  bindings[1].stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT;
   VkDescriptorSetLayoutCreateInfo sl{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  sl.bindingCount = 1;
-  sl.pBindings = &binding;
+  sl.bindingCount = 2;
+  sl.pBindings = bindings;
   check_vk(vkCreateDescriptorSetLayout(d, &sl, nullptr, &set_layout), "vkCreateDescriptorSetLayout");
 
   VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(TilePush)};
@@ -201,7 +209,7 @@ void StrokeRenderer::Impl::create_objects() {
   stroke_pipeline = make_pipeline(true);
   raw_pipeline = make_pipeline(false);
 
-  VkDescriptorPoolSize pool_size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1};
+  VkDescriptorPoolSize pool_size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2};
   VkDescriptorPoolCreateInfo dp{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   dp.maxSets = 1;
   dp.poolSizeCount = 1;
@@ -357,27 +365,44 @@ void StrokeRenderer::Impl::ensure_indices(std::size_t quads) {
   index_quads = capacity;
 }
 
+bool StrokeRenderer::Impl::reserve(GpuBuffer& buffer, VkDeviceSize bytes) {
+  if (bytes <= buffer.size()) return false;
+  const VkDeviceSize limit = dev.properties.limits.maxStorageBufferRange;
+  VkDeviceSize capacity = std::max<VkDeviceSize>(buffer.size() * 2, 64 * 1024);
+  while (capacity < bytes) capacity *= 2;
+  capacity = std::max(bytes, std::min(capacity, limit));
+  buffer = GpuBuffer(dev, capacity, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
+  return true;
+}
+
+void StrokeRenderer::Impl::write_descriptors() {
+  VkDescriptorBufferInfo infos[2] = {{segments.buffer(), 0, VK_WHOLE_SIZE}, {far_overlaps.buffer(), 0, VK_WHOLE_SIZE}};
+  VkWriteDescriptorSet w[2]{};
+  for (std::uint32_t i = 0; i < 2; ++i) {
+    w[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+    w[i].dstSet = descriptor_set;
+    w[i].dstBinding = i;
+    w[i].descriptorCount = 1;
+    w[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    w[i].pBufferInfo = &infos[i];
+  }
+  vkUpdateDescriptorSets(dev.device, 2, w, 0, nullptr);
+}
+
 void StrokeRenderer::Impl::upload(const StrokeGeometry& g) {
   if (g.segments.empty()) return;
   const VkDeviceSize bytes = g.segments.size() * sizeof(StrokeSegment);
-  if (bytes > dev.properties.limits.maxStorageBufferRange)
-    throw Error("render: " + std::to_string(g.segments.size()) + " stroke segments in one frame are more than this device's " +
-                std::to_string(dev.properties.limits.maxStorageBufferRange / sizeof(StrokeSegment)));
-  if (bytes > segments.size()) {
-    VkDeviceSize capacity = std::max<VkDeviceSize>(segments.size() * 2, 64 * 1024);
-    while (capacity < bytes) capacity *= 2;
-    capacity = std::min<VkDeviceSize>(capacity, std::max<VkDeviceSize>(bytes, dev.properties.limits.maxStorageBufferRange));
-    segments = GpuBuffer(dev, capacity, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, true);
-    VkDescriptorBufferInfo bi{segments.buffer(), 0, VK_WHOLE_SIZE};
-    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    w.dstSet = descriptor_set;
-    w.dstBinding = 0;
-    w.descriptorCount = 1;
-    w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    w.pBufferInfo = &bi;
-    vkUpdateDescriptorSets(dev.device, 1, &w, 0, nullptr);
-  }
+  const VkDeviceSize far_bytes = std::max<std::size_t>(g.far_overlaps.size(), 1) * sizeof(std::uint32_t);
+  const VkDeviceSize limit = dev.properties.limits.maxStorageBufferRange;
+  if (bytes > limit || far_bytes > limit)
+    throw Error("render: " + std::to_string(g.segments.size()) + " stroke segments in one frame are more than this device takes (" +
+                std::to_string(limit / sizeof(StrokeSegment)) + ")");
+  const bool replaced_segments = reserve(segments, bytes);
+  const bool replaced_far = reserve(far_overlaps, far_bytes);
+  if (replaced_segments || replaced_far) write_descriptors();
   std::memcpy(segments.mapped(), g.segments.data(), bytes);
+  if (!g.far_overlaps.empty())
+    std::memcpy(far_overlaps.mapped(), g.far_overlaps.data(), g.far_overlaps.size() * sizeof(std::uint32_t));
   ensure_indices(g.segments.size());
 }
 

@@ -297,6 +297,45 @@ TEST(StrokeGeometry, OwnershipWindowsStopAtTheFirstSegmentThatDoesNotOverlap) {
   }
 }
 
+// Any two overlapping segments of a stroke know of each other, in the window or the far list.
+TEST(StrokeGeometry, OverlappingSegmentsListEachOther) {
+  Stroke loop = make_stroke({{{10.f, 50.f}, 6.f}, {{100.f, 50.f}, 6.f}, {{100.f, 90.f}, 6.f}, {{55.f, 90.f}, 6.f},
+                             {{55.f, 10.f}, 6.f}});
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(0.f, 1.f);
+  Stroke scribble = make_stroke({});
+  for (int i = 0; i < 80; ++i) scribble.points.push_back({{100.f * u(rng), 100.f * u(rng)}, 1.f + 10.f * u(rng)});
+  for (const Stroke& s : {loop, scribble}) {
+    const StrokeGeometry g = tessellate_strokes(std::span(&s, 1));
+    const std::size_t n = g.segments.size();
+    auto knows = [&](std::size_t i, std::size_t j) {
+      const StrokeSegment& a = g.segments[i];
+      if (j < i && i - j <= a.before) return true;
+      if (j > i && j - i <= a.after) return true;
+      for (std::uint32_t k = 0; k < a.far_count; ++k)
+        if (g.far_overlaps[a.far_first + k] == j) return true;
+      return false;
+    };
+    int far_pairs = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      EXPECT_LE(g.segments[i].far_count, kMaxFarOverlaps);
+      for (std::size_t j = 0; j < n; ++j) {
+        if (i == j) continue;
+        // Overlap of the capsules grown by 0.5 px, tested on a grid of sample points.
+        bool overlapping = false;
+        for (float y = 0.f; y <= 100.f && !overlapping; y += 0.5f)
+          for (float x = 0.f; x <= 110.f && !overlapping; x += 0.5f)
+            overlapping = capsule_distance(g.segments[i], {x, y}) < 0.5f && capsule_distance(g.segments[j], {x, y}) < 0.5f;
+        if (overlapping && g.segments[i].far_count < kMaxFarOverlaps) {
+          EXPECT_TRUE(knows(i, j)) << i << " " << j;
+        }
+        if (knows(i, j) && (j + 1 < i || j > i + 1)) ++far_pairs;
+      }
+    }
+    EXPECT_GT(far_pairs, 0);
+  }
+}
+
 TEST(StrokeGeometry, DepthEpochsRestartAfterTheirStrokeCount) {
   std::vector<Stroke> strokes(kStrokesPerDepthEpoch + 10, make_stroke({{{1.f, 1.f}, 2.f}}));
   const StrokeGeometry g = tessellate_strokes(strokes);

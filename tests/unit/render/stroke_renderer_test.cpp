@@ -138,9 +138,8 @@ TEST_F(StrokeRendererTest, TranslucentStrokeIsBlendedOnceWhereItsSegmentsOverlap
   EXPECT_GT(l.one_layer, 3000);
 }
 
-// Where a translucent stroke comes back over itself (a part far along the stroke), the
-// interior is still one layer; only the 1 px anti-aliased edge of the crossing may be darker
-// (stroke_renderer.h), and never darker than two full layers.
+// A translucent stroke that comes back over itself (parts far apart along the stroke) is
+// blended once too, its anti-aliased edges included.
 TEST_F(StrokeRendererTest, TranslucentStrokeComingBackOverItself) {
   StrokeRenderer r(test_device());
   Frame f;
@@ -151,14 +150,15 @@ TEST_F(StrokeRendererTest, TranslucentStrokeComingBackOverItself) {
   for (int i = 0; i <= 12; ++i) s.points.push_back({{20.f + 10.f * float(i), 40.f}, 20.f});
   s.points.push_back({{140.f, 80.f}, 20.f});
   s.points.push_back({{30.f, 50.f}, 24.f});  // back across the first part
+  for (int i = 0; i <= 40; ++i) {            // and a loop of short segments
+    const float a = float(i) * 0.2f;
+    s.points.push_back({{60.f + 25.f * std::cos(a) + float(i), 50.f + 25.f * std::sin(a)}, 12.f});
+  }
   const Image img = r.render(f, std::span(&s, 1));
   const Layers l = count_layers(img);
   EXPECT_GT(l.one_layer, 4000);
-  EXPECT_GE(l.darkest, 62);  // two layers: 255 / 4
-  // The darker pixels are edge pixels only: a small fraction of the stroke.
-  EXPECT_LT(l.darker, l.one_layer / 20) << l.darker;
-  // Deep inside both parts: one layer.
-  EXPECT_NEAR(pixel(img, 60, 43)[0], 128, 1);
+  EXPECT_EQ(l.darker, 0) << "darkest red " << l.darkest;
+  EXPECT_NEAR(pixel(img, 60, 43)[0], 128, 1);  // deep inside both parts: one layer
 }
 
 // Opaque stroke crossing itself: the crossing has no light seam (the later part's interior

@@ -40,15 +40,20 @@ struct StrokeSegment {
   float rb = 0.f;                    // radius at b (pixels)
   std::uint32_t color = 0;           // straight RGBA8, red in the low byte; alpha includes thin-line fade
   float depth = 1.f;                 // the stroke's depth level (see stroke_renderer.h)
-  // How many records before and after this one are segments of the same stroke whose capsules
-  // (grown by the anti-aliasing band) overlap this one's: stroke.frag compares distances with
-  // them to decide which segment shades an edge pixel. At most kOwnershipWindow each.
+  // The other segments of the same stroke whose capsules (grown by the anti-aliasing band)
+  // may overlap this one's; stroke.frag compares distances with them to decide which segment
+  // shades an edge pixel. `before`/`after`: the run of records just before/after this one (at
+  // most kOwnershipWindow each); far_first/far_count: further ones, as indices in
+  // StrokeGeometry::far_overlaps (a stroke crossing itself; at most kMaxFarOverlaps).
   std::uint16_t before = 0, after = 0;
+  std::uint32_t far_first = 0, far_count = 0;
+  std::uint32_t padding[2] = {0, 0};
 };
-static_assert(sizeof(StrokeSegment) == 80, "must match struct Segment in shaders/stroke.vert");
+static_assert(sizeof(StrokeSegment) == 96, "must match struct Segment in shaders/stroke.vert");
 
 struct StrokeGeometry {
   std::vector<StrokeSegment> segments;  // strokes in array order, each stroke's segments in order
+  std::vector<std::uint32_t> far_overlaps;  // segment indices, see StrokeSegment::far_first
   // Segment index where each depth epoch starts (see kStrokesPerDepthEpoch); epochs[0] == 0
   // when there are segments. The renderer clears depth between epochs.
   std::vector<std::uint32_t> epochs;
@@ -62,6 +67,9 @@ struct StrokeGeometry {
 constexpr std::uint32_t kStrokesPerDepthEpoch = 16383;
 // Largest number of neighbours on each side a segment compares itself with (see `before`).
 constexpr std::uint16_t kOwnershipWindow = 24;
+// Largest number of far overlapping segments a segment compares itself with; beyond that
+// (a scribble over one spot) the depth test alone resolves the overlap, see stroke_renderer.h.
+constexpr std::uint32_t kMaxFarOverlaps = 32;
 // Pixels of margin around each capsule in its quad: the 1 px anti-aliasing ramp plus slack.
 constexpr float kQuadMargin = 1.0f;
 // Consecutive points closer than this (pixels) are merged, keeping the larger width.
@@ -78,8 +86,11 @@ constexpr float kMaxCoordinate = 1.0e7f;
 //   nothing; a one-point stroke (or all points merged) is one dot segment;
 // - strokes thinner than 1 px are drawn 1 px wide with their alpha scaled by the width
 //   (keeps them anti-aliased instead of vanishing between pixel centres);
-// - every quad covers its capsule grown by kQuadMargin; no output value is NaN or infinite.
-// Cost: O(points), one allocation per output vector (reuses `out`'s capacity).
+// - every quad covers its capsule grown by kQuadMargin; no output value is NaN or infinite;
+// - any two segments of a stroke whose grown capsules overlap list each other (window or far
+//   list), up to the limits above.
+// Cost: O(points log points) (a sweep over each stroke's segment boxes) plus the overlapping
+// pairs; reuses `out`'s capacity.
 void tessellate_strokes(std::span<const Stroke> strokes, const View& view, StrokeGeometry& out);
 StrokeGeometry tessellate_strokes(std::span<const Stroke> strokes, const View& view = {});
 

@@ -2,18 +2,19 @@
 // Offscreen stroke rendering on the GPU, with readback to an Image.
 //
 // How a semi-transparent stroke is blended once even where its own segments overlap (joins,
-// 180° turns, loops): every segment is a quad whose fragment shader computes the exact signed
-// distance to its capsule and, in the anti-aliasing band, to the capsules of the stroke's
-// neighbouring segments that overlap it (StrokeSegment::before/after, up to kOwnershipWindow).
-//  1. Ownership: an edge pixel is shaded only by the nearest of those segments (ties allowed),
-//     so exactly one segment shades it, with the union's coverage (the least distance) --
-//     joins and runs of short wide segments get no seam and no double blend.
+// 180° turns, runs of short wide segments, loops): every segment is a quad whose fragment
+// shader computes the exact signed distance to its capsule and, in the 1 px anti-aliasing
+// band, to the capsules of the other segments of the stroke that overlap it (found on the
+// CPU: StrokeSegment::before/after for neighbours, far_overlaps for parts that come back).
+//  1. Ownership: an edge pixel is shaded only by the nearest of those segments (near-ties
+//     may both shade), with the union's coverage (the least distance): no seam at a join or
+//     crossing, no double blend on an edge.
 //  2. Depth: each stroke has its own depth level (later strokes nearer) and a fragment writes
-//     level + (1 - coverage) * step, with the test LESS. A stroke's interior (coverage 1) is
-//     blended at most once however many of its segments cover it; a part of the stroke that
-//     comes back over itself (a loop) replaces a lower coverage by a higher one, so an opaque
-//     stroke is exact everywhere, and a translucent one can only be slightly too dark on the
-//     1-pixel anti-aliased edge where it crosses itself.
+//     level + (1 - coverage) * step, with the test LESS. So a stroke's interior (coverage 1)
+//     is blended at most once however many of its segments cover it, near-ties on an edge
+//     keep one, and in the rare case the overlap lists are full (over kMaxFarOverlaps: a
+//     scribble over one spot) a lower coverage is replaced by a higher one -- exact for an
+//     opaque stroke, at worst a slightly darker 1 px edge for a translucent one.
 // Colours blend premultiplied in sRGB-encoded space (R8G8B8A8_UNORM), as Cairo does.
 // All strokes of a frame go in one indexed draw (one per kStrokesPerDepthEpoch strokes).
 
