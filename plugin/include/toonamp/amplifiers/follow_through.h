@@ -1,0 +1,58 @@
+#pragma once
+// Follow-through (DESIGN.md §3.3; paper "Follow through", Fig. 12, 16b): rigid nodes follow the
+// motion exactly, stationary nodes stay where they rest, passive nodes are pulled toward their
+// shape-matching goals with stiffness = strength, so they lag when motion starts, overshoot when
+// it stops (overlapping action), then settle.
+
+#include <span>
+#include <vector>
+
+#include "toonamp/lattice.h"
+#include "toonamp/solver.h"
+
+namespace toonamp {
+
+struct FollowThroughSettings {
+  bool enabled = false;
+  float strength = 0.4f;  // stiffness: fraction of the way to the goal per internal step, (0, 1]
+  friend bool operator==(const FollowThroughSettings&, const FollowThroughSettings&) = default;
+};
+
+// The node arrays the dynamics stage reads and writes (all nx·ny long).
+struct LatticeNodes {
+  std::span<float> x, y;                  // positions, in/out
+  std::span<float> vx, vy;                // velocities (px/s), in/out
+  std::span<const float> tx, ty;          // goal shape of this step (targets), world space
+  std::span<const float> rest_x, rest_y;  // rest positions (where stationary nodes stay)
+  std::span<const NodeRole> roles;        // effective roles of this step
+};
+
+// Scratch sized at creation: the solver's buffers, goals, per-node stiffness.
+struct FollowThroughContext {
+  ShapeMatcher matcher;
+  std::vector<float> gx, gy, alpha, kind, area, cell_valid;
+  std::vector<float> last_tx, last_ty;  // the targets of the previous step (the frame's velocity)
+  bool primed = false;                  // false: last_tx/ty are stale (first step, or just enabled)
+  // Sizes everything for `grid`. Allocates; call at creation.
+  void resize(const LatticeGrid& grid);
+};
+
+namespace follow_through {
+
+// Makes sure the lattice has an anchor: if no node is rigid, the centre node and its 8
+// neighbours become rigid (otherwise nothing would carry the motion into the passive region).
+// O(nodes), no allocation.
+void ensure_anchor(const LatticeGrid& grid, std::span<NodeRole> roles);
+
+// One internal step of length h (seconds): shape-matching goals against the targets, passive
+// nodes integrated (Müller 2005: v += α(g − x)/h, x += h·v; damping acts on the velocity relative
+// to the targets' own motion, so it calms the wobble without dragging the object) with α raised toward 1 in
+// cells near inversion (inversion guard), rigid nodes placed on their targets, stationary nodes
+// on their rest positions. Speeds are clamped to solver.max_speed · object_size; a non-finite
+// result is replaced by the target. O(nodes · w), no allocation.
+void step(const FollowThroughSettings& settings, const SolverSettings& solver,
+          const LatticeGrid& grid, float object_size, float h, LatticeNodes nodes,
+          FollowThroughContext& context);
+
+}  // namespace follow_through
+}  // namespace toonamp

@@ -1,0 +1,83 @@
+#pragma once
+// Staging (DESIGN.md §3.7; paper "Staging", Fig. 14, 18): motion trails from solid boundary
+// nodes facing away from the motion, recorded over the last `length` internal steps, shown while
+// the object moves faster than `threshold`; `density` trails with thickness, position and length
+// jittered by a seeded generator (deterministic).
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+#include "toonamp/lattice.h"
+#include "toonamp/motion.h"
+
+namespace toonamp {
+
+inline constexpr int kMaxTrails = 64;
+inline constexpr int kMaxTrailLength = 240;
+
+struct StagingSettings {
+  bool enabled = false;
+  float threshold = 150.f;  // centre speed (px/s) above which trails show
+  int density = 6;          // number of trails, [1, kMaxTrails]
+  int length = 24;          // internal steps a trail spans, [2, kMaxTrailLength]
+  float width = 3.f;        // mean trail thickness, px
+  float jitter = 0.35f;     // relative randomisation of thickness, position and length, [0,1]
+  std::uint32_t seed = 1;
+  friend bool operator==(const StagingSettings&, const StagingSettings&) = default;
+};
+
+// One trail: newest point first; `width` in px.
+struct Trail {
+  std::span<const glm::vec2> points;
+  float width = 0.f;
+};
+
+// Per-object state: candidate source nodes (solid boundary) and the ring buffers.
+struct StagingContext {
+  std::vector<int> boundary;          // solid boundary nodes
+  std::vector<glm::vec2> normal;      // their outward normals at rest
+  std::vector<int> scratch;           // candidate list while choosing (sized at prepare)
+  std::vector<float> key;             // candidates' positions across the motion
+  std::vector<int> source;            // per trail slot: node, −1 unused
+  std::vector<float> slot_width, slot_offset, slot_length;  // jitter per slot
+  std::vector<glm::vec2> history;     // kMaxTrails × capacity positions, ring per slot
+  std::vector<int> count;             // per slot: points recorded
+  int capacity = 0, head = 0;
+  glm::vec2 chosen_for{0.f};          // motion direction the sources were chosen for
+  std::uint32_t rng = 1, selections = 0, chosen_seed = 0;
+  int chosen_density = 0;
+  bool visible = false;
+};
+
+namespace staging {
+
+// Finds the solid boundary nodes of the lattice. Allocates; call at creation.
+void prepare(const LatticeGrid& grid, std::span<const std::uint8_t> solid, StagingContext& context);
+
+// Makes room for `settings` (ring buffers of length capacity). Allocates only when it grows;
+// call when settings change.
+void reserve(const StagingSettings& settings, StagingContext& context);
+
+// Records one internal step: (re)chooses sources if the motion direction `tangent` turned more
+// than 30° since the last choice, appends the sources' positions (x, y) to their rings, and
+// remembers whether `speed` is above the threshold. `frame` rotates the rest normals.
+// O(boundary + density), no allocation.
+void record(const StagingSettings& settings, const LatticeGrid& grid, std::span<const float> x,
+            std::span<const float> y, const Rigid2& frame, glm::vec2 tangent, float speed,
+            StagingContext& context);
+
+// Moves every recorded point by `delta` (used when a loop jumps back to its start). O(points).
+void shift(StagingContext& context, const Rigid2& delta);
+
+// Writes the visible trails: none below the threshold, `density` above it (or fewer if the
+// object has fewer boundary nodes). Points go to `points` (capacity ≥ kMaxTrails ·
+// (kMaxTrailLength + 1)); returns the number of trails written to `trails`. O(points),
+// no allocation.
+int collect(const StagingSettings& settings, const StagingContext& context, glm::vec2 tangent,
+            std::span<glm::vec2> points, std::span<Trail> trails);
+
+}  // namespace staging
+}  // namespace toonamp

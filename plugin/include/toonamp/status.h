@@ -1,0 +1,35 @@
+#pragma once
+// Status: how a toonamp call that can fail says what went wrong (DESIGN.md §6: a clear error
+// naming what and where, never a crash). Calls that cannot fail return nothing.
+
+#include <string>
+#include <utility>
+
+namespace toonamp {
+
+enum class StatusCode {
+  kOk = 0,
+  kInvalidArgument,  // an argument is out of range, empty where it may not be, NaN, ...
+  kNotFound,         // a handle that does not name a live object (destroyed or never made)
+  kCycle,            // a parent link that would make an object its own ancestor
+};
+
+// The result of a fallible call: ok(), or a code and a message naming the argument at fault.
+// Costs a std::string only on failure.
+class [[nodiscard]] Status {
+ public:
+  Status() = default;
+  Status(StatusCode code, std::string message) : code_(code), message_(std::move(message)) {}
+  static Status ok_status() { return {}; }
+
+  bool ok() const { return code_ == StatusCode::kOk; }
+  explicit operator bool() const { return ok(); }
+  StatusCode code() const { return code_; }
+  const std::string& message() const { return message_; }
+
+ private:
+  StatusCode code_ = StatusCode::kOk;
+  std::string message_;
+};
+
+}  // namespace toonamp

@@ -1,0 +1,20 @@
+#pragma once
+// The whole public API of libtoonamp in one include.
+
+#include "toonamp/amplifiers/anticipation.h"
+#include "toonamp/amplifiers/arcs.h"
+#include "toonamp/amplifiers/follow_through.h"
+#include "toonamp/amplifiers/secondary_motion.h"
+#include "toonamp/amplifiers/slow_in_out.h"
+#include "toonamp/amplifiers/squash_stretch.h"
+#include "toonamp/amplifiers/staging.h"
+#include "toonamp/amplifiers/time_warp.h"
+#include "toonamp/embedding.h"
+#include "toonamp/lattice.h"
+#include "toonamp/motion.h"
+#include "toonamp/path.h"
+#include "toonamp/profile.h"
+#include "toonamp/solver.h"
+#include "toonamp/status.h"
+#include "toonamp/stroke.h"
+#include "toonamp/world.h"

@@ -1,0 +1,138 @@
+// Follow-through: the dynamics stage (DESIGN.md §3.3). Passive nodes are pulled toward their
+// shape-matching goals (Müller et al. 2005, eq. 3: v += α(g − x)/h, x += h·v), rigid nodes are
+// kinematic, stationary nodes stay at rest. The inversion guard ("making the grid stiffer when it
+// is close to being inverted", paper "IMPLEMENTATION") raises α toward 1 in thin cells.
+#include "toonamp/amplifiers/follow_through.h"
+
+#include <algorithm>
+#include <cmath>
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC optimize("O3")
+#endif
+
+namespace toonamp {
+
+void FollowThroughContext::resize(const LatticeGrid& grid) {
+  const std::size_t n = std::size_t(grid.node_count());
+  matcher.resize(grid.nx, grid.ny);
+  gx.assign(n, 0.f);
+  gy.assign(n, 0.f);
+  alpha.assign(n, 0.f);
+  kind.assign(n, 0.f);
+  area.assign(n, 0.f);
+  cell_valid.assign(n, 0.f);
+  last_tx.assign(n, 0.f);
+  last_ty.assign(n, 0.f);
+  primed = false;
+  for (int j = 0; j + 1 < grid.ny; ++j)
+    for (int i = 0; i + 1 < grid.nx; ++i) cell_valid[std::size_t(grid.index(i, j))] = 1.f;
+}
+
+namespace follow_through {
+
+void ensure_anchor(const LatticeGrid& grid, std::span<NodeRole> roles) {
+  for (NodeRole r : roles)
+    if (r == NodeRole::kRigid) return;
+  const int ci = grid.nx / 2, cj = grid.ny / 2;
+  for (int j = std::max(0, cj - 1); j <= std::min(grid.ny - 1, cj + 1); ++j)
+    for (int i = std::max(0, ci - 1); i <= std::min(grid.nx - 1, ci + 1); ++i)
+      if (roles[std::size_t(grid.index(i, j))] == NodeRole::kPassive)
+        roles[std::size_t(grid.index(i, j))] = NodeRole::kRigid;
+}
+
+void step(const FollowThroughSettings& settings, const SolverSettings& solver,
+          const LatticeGrid& grid, float object_size, float h, LatticeNodes nodes,
+          FollowThroughContext& ctx) {
+  const std::size_t n = std::size_t(grid.node_count());
+  const std::size_t nx = std::size_t(grid.nx);
+  ctx.matcher.goals(solver.region_half_width, nodes.x, nodes.y, nodes.tx, nodes.ty, ctx.gx, ctx.gy);
+
+  const float base = std::isfinite(settings.strength) ? std::clamp(settings.strength, 1e-3f, 1.f) : 0.3f;
+  const float guard =
+      std::isfinite(solver.inversion_guard) ? std::clamp(solver.inversion_guard, 0.f, 0.95f) : 0.3f;
+
+  // Inversion guard: cell areas now (one flat loop; the cells of the last column are not cells and
+  // are masked to "fine"), then, only if some cell is thin, spread stiffness to its nodes.
+  float* __restrict area = ctx.area.data();
+  const float* __restrict valid = ctx.cell_valid.data();
+  const float* __restrict x = nodes.x.data();
+  const float* __restrict y = nodes.y.data();
+  const float rest_area = grid.cell_size * grid.cell_size;
+  const float thin = guard * rest_area;
+  int any_thin = 0;
+  const std::size_t cells = n - nx - 1;
+  for (std::size_t i = 0; i < cells; ++i) {
+    const float a = 0.5f * ((x[i + nx + 1] - x[i]) * (y[i + nx] - y[i + 1]) -
+                            (y[i + nx + 1] - y[i]) * (x[i + nx] - x[i + 1]));
+    const float v = valid[i] > 0.f ? a : rest_area;
+    area[i] = v;
+    any_thin |= v < thin ? 1 : 0;
+  }
+  float* __restrict alpha = ctx.alpha.data();
+  std::fill(alpha, alpha + n, base);
+  if (any_thin && guard > 0.f) {
+    for (int j = 0; j + 1 < grid.ny; ++j)
+      for (int i = 0; i + 1 < grid.nx; ++i) {
+        const std::size_t c = std::size_t(grid.index(i, j));
+        if (!(area[c] < thin)) continue;
+        const float t = std::isfinite(area[c]) ? std::clamp(area[c] / thin, 0.f, 1.f) : 0.f;
+        const float a = base + (1.f - base) * (1.f - t);
+        for (std::size_t k : {c, c + 1, c + nx, c + nx + 1}) alpha[k] = std::max(alpha[k], a);
+      }
+  }
+
+  float* __restrict kind = ctx.kind.data();
+  const NodeRole* __restrict roles = nodes.roles.data();
+  for (std::size_t i = 0; i < n; ++i) kind[i] = float(std::uint8_t(roles[i]));
+
+  const float keep = 1.f - (std::isfinite(solver.damping) ? std::clamp(solver.damping, 0.f, 1.f) : 0.1f);
+  const float vmax = std::max(1.f, (std::isfinite(solver.max_speed) ? std::max(solver.max_speed, 0.f) : 60.f) *
+                                       std::max(object_size, 1.f));
+  const float inv_h = 1.f / h;
+  if (!ctx.primed) {
+    std::copy(nodes.tx.begin(), nodes.tx.end(), ctx.last_tx.begin());
+    std::copy(nodes.ty.begin(), nodes.ty.end(), ctx.last_ty.begin());
+    ctx.primed = true;
+  }
+  float* __restrict ltx = ctx.last_tx.data();
+  float* __restrict lty = ctx.last_ty.data();
+  float* __restrict px = nodes.x.data();
+  float* __restrict py = nodes.y.data();
+  float* __restrict vx = nodes.vx.data();
+  float* __restrict vy = nodes.vy.data();
+  const float* __restrict gx = ctx.gx.data();
+  const float* __restrict gy = ctx.gy.data();
+  const float* __restrict tx = nodes.tx.data();
+  const float* __restrict ty = nodes.ty.data();
+  const float* __restrict rx = nodes.rest_x.data();
+  const float* __restrict ry = nodes.rest_y.data();
+  for (std::size_t i = 0; i < n; ++i) {
+    const float xi = px[i], yi = py[i];
+    // Passive: pulled toward the goal; the velocity relative to the target's is damped.
+    const float rvx = (tx[i] - ltx[i]) * inv_h, rvy = (ty[i] - lty[i]) * inv_h;
+    float pvx = rvx + (vx[i] + alpha[i] * (gx[i] - xi) * inv_h - rvx) * keep;
+    float pvy = rvy + (vy[i] + alpha[i] * (gy[i] - yi) * inv_h - rvy) * keep;
+    pvx = std::min(std::max(pvx, -vmax), vmax);
+    pvy = std::min(std::max(pvy, -vmax), vmax);
+    const float pxn = xi + h * pvx, pyn = yi + h * pvy;
+    // Rigid: on the target. Stationary: at rest.
+    const bool rigid = kind[i] == 1.f, still = kind[i] == 2.f;
+    const float kx = rigid ? tx[i] : rx[i], ky = rigid ? ty[i] : ry[i];
+    const bool kin = rigid || still;
+    float nxp = kin ? kx : pxn, nyp = kin ? ky : pyn;
+    float nvx = kin ? (kx - xi) * inv_h : pvx, nvy = kin ? (ky - yi) * inv_h : pvy;
+    // Never NaN: a non-finite result snaps to the target, at rest.
+    const bool ok = std::fabs(nxp) < 1e30f && std::fabs(nyp) < 1e30f && std::fabs(nvx) < 1e30f &&
+                    std::fabs(nvy) < 1e30f;
+    px[i] = ok ? nxp : tx[i];
+    py[i] = ok ? nyp : ty[i];
+    vx[i] = ok ? nvx : 0.f;
+    vy[i] = ok ? nvy : 0.f;
+    ltx[i] = tx[i];
+    lty[i] = ty[i];
+  }
+}
+
+}  // namespace follow_through
+}  // namespace toonamp

@@ -1,0 +1,44 @@
+// Squash & stretch: area-preserving scale along the true motion tangent (DESIGN.md §3.2).
+#include "toonamp/amplifiers/squash_stretch.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace toonamp::squash_stretch {
+namespace {
+float clamp_v(float v) { return std::isfinite(v) ? std::clamp(v, -0.5f, 0.5f) : 0.f; }
+float finite_or(float v, float d) { return std::isfinite(v) ? v : d; }
+}  // namespace
+
+void prepare(const SquashStretchSettings& settings, SquashStretchContext& context) {
+  context.table = bake(settings.profile);
+}
+
+float amount(const SquashStretchSettings& settings, const SquashStretchContext& context, float u) {
+  return clamp_v(finite_or(settings.strength, 0.f) * context.table.at(u));
+}
+
+float amount_driven(const SquashStretchSettings& settings, float speed) {
+  const float full = std::max(finite_or(settings.driven_full_speed, 900.f), 1e-3f);
+  return clamp_v(finite_or(settings.strength, 0.f) * std::clamp(finite_or(speed, 0.f) / full, 0.f, 1.f));
+}
+
+void apply(float v, glm::vec2 centre, glm::vec2 tangent, std::span<float> x, std::span<float> y) {
+  v = clamp_v(v);
+  const float len2 = tangent.x * tangent.x + tangent.y * tangent.y;
+  if (v == 0.f || !(std::fabs(len2 - 1.f) < 1e-3f)) return;
+  // M = s·t·tᵀ + (1/s)·n·nᵀ with n ⟂ t: det M = 1.
+  const float s = 1.f + v, inv_s = 1.f / s;
+  const float tx = tangent.x, ty = tangent.y;
+  const float m00 = s * tx * tx + inv_s * ty * ty;
+  const float m01 = (s - inv_s) * tx * ty;
+  const float m11 = s * ty * ty + inv_s * tx * tx;
+  const std::size_t n = x.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const float dx = x[i] - centre.x, dy = y[i] - centre.y;
+    x[i] = centre.x + m00 * dx + m01 * dy;
+    y[i] = centre.y + m01 * dx + m11 * dy;
+  }
+}
+
+}  // namespace toonamp::squash_stretch

@@ -1,0 +1,170 @@
+// Staging: motion trails from the solid boundary facing away from the motion (DESIGN.md §3.7;
+// paper "IMPLEMENTATION", Fig. 18: solid cells, boundary grid points as sources, positions stored
+// over time-frames; thickness, position and length randomised).
+#include "toonamp/amplifiers/staging.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "../numeric.h"
+
+namespace toonamp::staging {
+namespace {
+
+// xorshift32: small, seeded, the same on every platform.
+float next(std::uint32_t& s) {
+  s ^= s << 13;
+  s ^= s >> 17;
+  s ^= s << 5;
+  return float(s >> 8) / float(1u << 24);
+}
+
+int clamp_density(const StagingSettings& s) { return std::clamp(s.density, 1, kMaxTrails); }
+int clamp_length(const StagingSettings& s) { return std::clamp(s.length, 2, kMaxTrailLength); }
+
+}  // namespace
+
+void prepare(const LatticeGrid& g, std::span<const std::uint8_t> solid, StagingContext& ctx) {
+  ctx.boundary.clear();
+  ctx.normal.clear();
+  const auto is_solid = [&](int ci, int cj) {
+    return ci >= 0 && cj >= 0 && ci < g.nx - 1 && cj < g.ny - 1 &&
+           solid[std::size_t(cj * (g.nx - 1) + ci)] != 0;
+  };
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      bool touches_solid = false;
+      glm::vec2 out{0.f};
+      for (int dj = -1; dj <= 0; ++dj)
+        for (int di = -1; di <= 0; ++di) {
+          const int ci = i + di, cj = j + dj;
+          // Direction from the cell's centre to the node.
+          const glm::vec2 d{di == 0 ? -1.f : 1.f, dj == 0 ? -1.f : 1.f};
+          if (is_solid(ci, cj)) touches_solid = true;
+          else out += d;
+        }
+      if (touches_solid && out != glm::vec2(0.f)) {
+        ctx.boundary.push_back(g.index(i, j));
+        ctx.normal.push_back(detail::safe_normalize(out, glm::vec2(1.f, 0.f)));
+      }
+    }
+  ctx.scratch.assign(ctx.boundary.size(), 0);
+  ctx.key.assign(ctx.boundary.size(), 0.f);
+  ctx.source.assign(kMaxTrails, -1);
+  ctx.slot_width.assign(kMaxTrails, 0.f);
+  ctx.slot_offset.assign(kMaxTrails, 0.f);
+  ctx.slot_length.assign(kMaxTrails, 1.f);
+  ctx.count.assign(kMaxTrails, 0);
+  ctx.selections = 0;
+}
+
+void reserve(const StagingSettings& settings, StagingContext& ctx) {
+  const int cap = clamp_length(settings) + 1;
+  if (cap > ctx.capacity) {
+    ctx.history.assign(std::size_t(kMaxTrails) * std::size_t(cap), glm::vec2(0.f));
+    ctx.capacity = cap;
+    ctx.head = 0;
+    std::fill(ctx.count.begin(), ctx.count.end(), 0);
+  }
+}
+
+void record(const StagingSettings& settings, const LatticeGrid& g, std::span<const float> x,
+            std::span<const float> y, const Rigid2& frame, glm::vec2 tangent, float speed,
+            StagingContext& ctx) {
+  if (!settings.enabled || ctx.capacity == 0 || ctx.boundary.empty()) {
+    ctx.visible = false;
+    return;
+  }
+  const int density = clamp_density(settings);
+  const float jitter = std::isfinite(settings.jitter) ? std::clamp(settings.jitter, 0.f, 1.f) : 0.f;
+  const glm::vec2 dir = detail::safe_normalize(tangent, glm::vec2(1.f, 0.f));
+  const bool turned = dir.x * ctx.chosen_for.x + dir.y * ctx.chosen_for.y < 0.866f;
+  if (ctx.selections == 0 || turned || ctx.chosen_density != density || ctx.chosen_seed != settings.seed) {
+    // Candidates: boundary nodes whose outward normal faces away from the motion, ordered across
+    // the motion so the trails spread over the object's back.
+    std::size_t m = 0;
+    const glm::vec2 across{-dir.y, dir.x};
+    for (std::size_t k = 0; k < ctx.boundary.size(); ++k) {
+      const glm::vec2 nrm = rotate(frame, ctx.normal[k]);
+      if (nrm.x * dir.x + nrm.y * dir.y < -0.2f) {
+        const std::size_t node = std::size_t(ctx.boundary[k]);
+        ctx.key[m] = x[node] * across.x + y[node] * across.y;
+        ctx.scratch[m++] = int(k);
+      }
+    }
+    if (m == 0)  // nothing faces away (a one-cell object): use every boundary node
+      for (std::size_t k = 0; k < ctx.boundary.size(); ++k) {
+        const std::size_t node = std::size_t(ctx.boundary[k]);
+        ctx.key[m] = x[node] * across.x + y[node] * across.y;
+        ctx.scratch[m++] = int(k);
+      }
+    // Insertion sort by key (m is a lattice perimeter: small; no allocation).
+    for (std::size_t a = 1; a < m; ++a)
+      for (std::size_t b = a; b > 0 && ctx.key[b] < ctx.key[b - 1]; --b) {
+        std::swap(ctx.key[b], ctx.key[b - 1]);
+        std::swap(ctx.scratch[b], ctx.scratch[b - 1]);
+      }
+    ctx.rng = settings.seed * 2654435761u + ctx.selections * 40503u + 1u;
+    if (ctx.rng == 0) ctx.rng = 1;
+    for (int s = 0; s < kMaxTrails; ++s) {
+      int src = -1;
+      if (s < density) {
+        const float pos = (float(s) + 0.5f + jitter * (next(ctx.rng) - 0.5f)) / float(density);
+        const std::size_t idx = std::min(m - 1, std::size_t(std::clamp(pos, 0.f, 1.f) * float(m)));
+        src = ctx.boundary[std::size_t(ctx.scratch[idx])];
+        ctx.slot_width[std::size_t(s)] = 1.f + jitter * (next(ctx.rng) - 0.5f) * 2.f;
+        ctx.slot_offset[std::size_t(s)] = jitter * (next(ctx.rng) - 0.5f) * g.cell_size;
+        ctx.slot_length[std::size_t(s)] = 1.f - 0.5f * jitter * next(ctx.rng);
+      }
+      if (src != ctx.source[std::size_t(s)]) ctx.count[std::size_t(s)] = 0;
+      ctx.source[std::size_t(s)] = src;
+    }
+    ctx.chosen_for = dir;
+    ctx.chosen_density = density;
+    ctx.chosen_seed = settings.seed;
+    ++ctx.selections;
+  }
+  ctx.head = (ctx.head + 1) % ctx.capacity;
+  for (int s = 0; s < density; ++s) {
+    const int src = ctx.source[std::size_t(s)];
+    if (src < 0) continue;
+    ctx.history[std::size_t(s) * std::size_t(ctx.capacity) + std::size_t(ctx.head)] =
+        glm::vec2(x[std::size_t(src)], y[std::size_t(src)]);
+    ctx.count[std::size_t(s)] = std::min(ctx.count[std::size_t(s)] + 1, ctx.capacity);
+  }
+  const float threshold = std::isfinite(settings.threshold) ? settings.threshold : 0.f;
+  ctx.visible = std::isfinite(speed) && speed > threshold;
+}
+
+void shift(StagingContext& ctx, const Rigid2& delta) {
+  for (glm::vec2& p : ctx.history) p = apply(delta, p);
+}
+
+int collect(const StagingSettings& settings, const StagingContext& ctx, glm::vec2 tangent,
+            std::span<glm::vec2> points, std::span<Trail> trails) {
+  if (!settings.enabled || !ctx.visible || ctx.capacity == 0) return 0;
+  const int density = clamp_density(settings);
+  const int length = clamp_length(settings);
+  const float width = std::isfinite(settings.width) ? std::max(settings.width, 0.f) : 3.f;
+  const glm::vec2 dir = detail::safe_normalize(tangent, glm::vec2(1.f, 0.f));
+  const glm::vec2 across{-dir.y, dir.x};
+  std::size_t used = 0;
+  int written = 0;
+  for (int s = 0; s < density && written < int(trails.size()); ++s) {
+    const int src = ctx.source[std::size_t(s)];
+    const int have = ctx.count[std::size_t(s)];
+    if (src < 0 || have < 2) continue;
+    const int len = std::clamp(int(std::lround(float(length + 1) * ctx.slot_length[std::size_t(s)])), 2, have);
+    if (used + std::size_t(len) > points.size()) break;
+    const glm::vec2 off = ctx.slot_offset[std::size_t(s)] * across;
+    for (int k = 0; k < len; ++k) {
+      const int at = (ctx.head - k + ctx.capacity) % ctx.capacity;
+      points[used + std::size_t(k)] = ctx.history[std::size_t(s) * std::size_t(ctx.capacity) + std::size_t(at)] + off;
+    }
+    trails[std::size_t(written++)] = Trail{points.subspan(used, std::size_t(len)), width * ctx.slot_width[std::size_t(s)]};
+    used += std::size_t(len);
+  }
+  return written;
+}
+
+}  // namespace toonamp::staging

@@ -1,0 +1,46 @@
+#pragma once
+// Internal: a Motion built into arc-length tables (the runtime form the step reads).
+
+#include <array>
+
+#include <glm/vec2.hpp>
+
+#include "toonamp/motion.h"
+#include "toonamp/status.h"
+
+namespace toonamp::detail {
+
+struct BakedMotion {
+  static constexpr int kSamples = 257;
+  MotionKind kind = MotionKind::kNone;
+  float period = 1.f;
+  glm::vec2 pivot{0.f};
+  glm::vec2 centre0{0.f};                   // the lattice centre at rest
+  std::array<glm::vec2, kSamples> offset{};  // translation vs u (uniform in arc length)
+  std::array<float, kSamples> angle{};       // rotation vs u (uniform in |Δangle|)
+  float length = 0.f;                        // centre path length, px
+  float turn = 0.f;                          // rotation: total |Δangle|
+  bool closed = true;                        // end meets start: the loop wraps smoothly
+  TimingTable recorded = uniform_timing();   // the performer's timing
+  glm::vec2 start_direction{1.f, 0.f};       // centre motion direction at u = 0
+  float start_turn = 0.f;                    // rotation: sign of the first turn (+1/−1), 0 none
+};
+
+// Builds `motion` for an object whose lattice centre rests at `centre0`. Fails with
+// kInvalidArgument naming the sample on a non-finite value.
+Status bake_motion(const Motion& motion, glm::vec2 centre0, BakedMotion& out);
+
+// The rigid frame at parameter u ∈ [0,1] (clamped). O(1).
+Rigid2 frame_at(const BakedMotion& m, float u);
+// The centre at parameter u; outside [0,1] a closed path wraps, an open one continues along its
+// end tangent. O(1).
+glm::vec2 centre_at(const BakedMotion& m, float u);
+// Unit direction of the centre's motion at u, or `fallback` where it does not move. O(1).
+glm::vec2 tangent_at(const BakedMotion& m, float u, glm::vec2 fallback);
+
+// Monotone inverse of a table f sampled evenly over x ∈ [0,1] with f(0) = 0, f(1) = 1:
+// inv sampled evenly over y. O(N).
+template <std::size_t N>
+void invert_monotone(const std::array<float, N>& f, std::array<float, N>& inv);
+
+}  // namespace toonamp::detail

@@ -1,0 +1,161 @@
+// The lattice: sizing the grid, painting roles, cell areas.
+#include "toonamp/lattice.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <glm/common.hpp>
+
+namespace toonamp {
+namespace {
+
+int even_cells(float extent, float h) {
+  int c = int(std::ceil(extent / h - 1e-4f));
+  c = std::max(c, 2);
+  if (c % 2) ++c;
+  return c;
+}
+
+glm::vec2 finite_or_zero(glm::vec2 p) {
+  return {std::isfinite(p.x) ? p.x : 0.f, std::isfinite(p.y) ? p.y : 0.f};
+}
+
+}  // namespace
+
+LatticeGrid make_lattice_grid(glm::vec2 lo, glm::vec2 hi, const LatticeSettings& settings) {
+  lo = finite_or_zero(lo);
+  hi = finite_or_zero(hi);
+  const glm::vec2 a = glm::min(lo, hi), b = glm::max(lo, hi);
+  const glm::vec2 size = b - a;
+  const float longer = std::max({size.x, size.y, 1.f});
+  float h = settings.cell_size > 0.f && std::isfinite(settings.cell_size)
+                ? settings.cell_size
+                : longer / float(std::clamp(settings.resolution, 2, kMaxLatticeSide - 1));
+  h = std::max(h, 1e-3f * longer);
+  const float margin_cells =
+      std::isfinite(settings.margin) ? std::clamp(settings.margin, 0.f, 8.f) : 0.5f;
+  LatticeGrid g;
+  for (int attempt = 0; attempt < 64; ++attempt) {
+    const float m = margin_cells * h;
+    const int cx = even_cells(size.x + 2.f * m, h), cy = even_cells(size.y + 2.f * m, h);
+    if (std::max(cx, cy) + 1 <= kMaxLatticeSide) {
+      g.nx = cx + 1;
+      g.ny = cy + 1;
+      break;
+    }
+    h *= float(std::max(cx, cy) + 2) / float(kMaxLatticeSide - 1);
+  }
+  if (g.nx == 0) g.nx = g.ny = kMaxLatticeSide;  // unreachable: the loop always converges
+  g.cell_size = h;
+  const glm::vec2 centre = 0.5f * (a + b);
+  g.origin = centre - h * glm::vec2(float(g.nx / 2), float(g.ny / 2));
+  return g;
+}
+
+Status paint_roles(const LatticeGrid& grid, std::span<const glm::vec2> polygon, NodeRole role,
+                   std::span<NodeRole> roles) {
+  if (polygon.size() < 3)
+    return {StatusCode::kInvalidArgument, "paint_roles: the polygon needs at least 3 points, got " +
+                                              std::to_string(polygon.size())};
+  for (std::size_t i = 0; i < polygon.size(); ++i)
+    if (!std::isfinite(polygon[i].x) || !std::isfinite(polygon[i].y))
+      return {StatusCode::kInvalidArgument, "paint_roles: polygon point " + std::to_string(i) + " is not finite"};
+  if (roles.size() != std::size_t(grid.node_count()))
+    return {StatusCode::kInvalidArgument, "paint_roles: roles span does not match the lattice"};
+  for (int j = 0; j < grid.ny; ++j)
+    for (int i = 0; i < grid.nx; ++i) {
+      const glm::vec2 p = grid.rest(i, j);
+      bool inside = false;
+      for (std::size_t a = 0, b = polygon.size() - 1; a < polygon.size(); b = a++) {
+        const glm::vec2 pa = polygon[a], pb = polygon[b];
+        if ((pa.y > p.y) != (pb.y > p.y) &&
+            p.x < (pb.x - pa.x) * (p.y - pa.y) / (pb.y - pa.y) + pa.x)
+          inside = !inside;
+      }
+      if (inside) roles[std::size_t(grid.index(i, j))] = role;
+    }
+  return {};
+}
+
+Status paint_roles(const LatticeGrid& grid, const RoleMask& mask, NodeRole role,
+                   std::span<NodeRole> roles) {
+  if (mask.width < 0 || mask.height < 0 ||
+      mask.pixels.size() != std::size_t(mask.width) * std::size_t(mask.height))
+    return {StatusCode::kInvalidArgument, "paint_roles: mask is " + std::to_string(mask.width) + "x" +
+                                              std::to_string(mask.height) + " but has " +
+                                              std::to_string(mask.pixels.size()) + " pixels"};
+  if (!(mask.pixel_size > 0.f) || !std::isfinite(mask.pixel_size) || !std::isfinite(mask.origin.x) ||
+      !std::isfinite(mask.origin.y))
+    return {StatusCode::kInvalidArgument, "paint_roles: mask pixel_size must be > 0 and origin finite"};
+  if (roles.size() != std::size_t(grid.node_count()))
+    return {StatusCode::kInvalidArgument, "paint_roles: roles span does not match the lattice"};
+  for (int j = 0; j < grid.ny; ++j)
+    for (int i = 0; i < grid.nx; ++i) {
+      const glm::vec2 q = (grid.rest(i, j) - mask.origin) / mask.pixel_size;
+      const float fx = std::floor(q.x), fy = std::floor(q.y);
+      if (fx < 0.f || fy < 0.f || fx >= float(mask.width) || fy >= float(mask.height)) continue;
+      if (mask.pixels[std::size_t(fy) * std::size_t(mask.width) + std::size_t(fx)])
+        roles[std::size_t(grid.index(i, j))] = role;
+    }
+  return {};
+}
+
+float cell_area(const LatticeGrid& g, std::span<const float> x, std::span<const float> y, int i,
+                int j) {
+  const std::size_t a = std::size_t(g.index(i, j)), b = a + 1, c = a + std::size_t(g.nx), d = c + 1;
+  // Half the cross product of the diagonals (a→d) × (b→c) = the quad's signed area.
+  return 0.5f * ((x[d] - x[a]) * (y[c] - y[b]) - (y[d] - y[a]) * (x[c] - x[b]));
+}
+
+float min_cell_area_ratio(const LatticeGrid& g, std::span<const float> x, std::span<const float> y) {
+  const float rest = g.cell_size * g.cell_size;
+  float m = 1e30f;
+  for (int j = 0; j + 1 < g.ny; ++j)
+    for (int i = 0; i + 1 < g.nx; ++i) {
+      const float a = cell_area(g, x, y, i, j) / rest;
+      if (!std::isfinite(a)) return -1.f;
+      m = std::min(m, a);
+    }
+  return m;
+}
+
+float lattice_area(const LatticeGrid& g, std::span<const float> x, std::span<const float> y) {
+  double s = 0.0;
+  for (int j = 0; j + 1 < g.ny; ++j)
+    for (int i = 0; i + 1 < g.nx; ++i) s += double(cell_area(g, x, y, i, j));
+  return float(s);
+}
+
+}  // namespace toonamp
+
+// ---------------------------------------------------------------------------------------------
+// Internal fast path for the per-step inversion checks (see lattice_kernels.h).
+#include "lattice_kernels.h"
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC push_options
+#pragma GCC optimize("O3")
+#endif
+
+namespace toonamp::detail {
+
+int count_thin_cells(const LatticeGrid& g, const float* __restrict x, const float* __restrict y,
+                     const float* __restrict valid, float min_ratio) {
+  const std::size_t n = std::size_t(g.node_count()), nx = std::size_t(g.nx);
+  const float limit = min_ratio * g.cell_size * g.cell_size;
+  int thin = 0;
+  for (std::size_t i = 0; i + nx + 1 < n; ++i) {
+    const float a = 0.5f * ((x[i + nx + 1] - x[i]) * (y[i + nx] - y[i + 1]) -
+                            (y[i + nx + 1] - y[i]) * (x[i + nx] - x[i + 1]));
+    // NaN compares false: counted as thin.
+    thin += (valid[i] > 0.f && !(a > limit)) ? 1 : 0;
+  }
+  return thin;
+}
+
+}  // namespace toonamp::detail
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC pop_options
+#endif

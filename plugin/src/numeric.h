@@ -1,0 +1,37 @@
+#pragma once
+// Internal numeric helpers: guarded normalisation and table lookups (never NaN).
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
+
+namespace toonamp::detail {
+
+// v / |v|, or `fallback` when |v| is too small or not finite.
+inline glm::vec2 safe_normalize(glm::vec2 v, glm::vec2 fallback) {
+  const float l2 = v.x * v.x + v.y * v.y;
+  if (!(l2 > 1e-20f) || !std::isfinite(l2)) return fallback;
+  return v / std::sqrt(l2);
+}
+
+inline bool finite(glm::vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
+
+inline float clamp01(float x) { return std::isfinite(x) ? std::clamp(x, 0.f, 1.f) : 0.f; }
+
+// Linear lookup in a table sampled evenly over [0,1]; x is clamped.
+template <typename T, std::size_t N>
+T lerp_table(const std::array<T, N>& t, float x) {
+  x = clamp01(x);
+  const float f = x * float(N - 1);
+  const std::size_t i = std::min(std::size_t(f), N - 2);
+  const float w = f - float(i);
+  return t[i] + w * (t[i + 1] - t[i]);
+}
+
+inline glm::vec2 perp(glm::vec2 t) { return {-t.y, t.x}; }
+
+}  // namespace toonamp::detail

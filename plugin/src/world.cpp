@@ -1,0 +1,859 @@
+// The world and THE per-frame flow (DESIGN.md §1): for every object, each internal step runs
+//
+//   inputs → timing → rigid frame → goal shape → dynamics → (bookkeeping)
+//
+// top to bottom in step_object() below, each stage calling the amplifiers that act in it; the
+// outputs (deformed strokes, sprite mesh, line of action, trails) are written once per step()
+// call by write_outputs().
+#include "toonamp/world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "baked_motion.h"
+#include "lattice_kernels.h"
+#include "numeric.h"
+#include "toonamp/embedding.h"
+
+namespace toonamp {
+namespace {
+
+using detail::BakedMotion;
+
+constexpr float kMinCellRatio = 0.02f;   // the dynamics never leave a cell thinner than this
+constexpr float kMinTargetRatio = 0.05f; // the goal shape never asks for a cell thinner than this
+constexpr int kHistory = 64;             // driven objects: centre positions remembered
+
+struct Object {
+  std::uint32_t generation = 0;
+  bool alive = false;
+
+  // As given (authoring data).
+  std::vector<Stroke> strokes;
+  std::optional<SpriteDesc> sprite;
+  Motion motion;
+  AmplifierSettings amps;
+  SolverSettings solver;
+
+  // Built once (runtime data).
+  LatticeGrid grid;
+  float size = 1.f;  // longer side of the object's box, px
+  std::vector<float> rest_x, rest_y, cell_valid;
+  std::vector<NodeRole> roles, roles_eff;
+  std::vector<std::uint8_t> solid;
+  Embedding stroke_embedding, sprite_embedding;
+  std::vector<std::size_t> stroke_offset;
+  std::vector<glm::vec2> sprite_uv;
+  BakedMotion baked;
+  TimingTable slow_table = uniform_timing();
+  SquashStretchContext squash;
+  FollowThroughContext follow;
+  AnticipationContext anticipation;
+  StagingContext staging;
+
+  // State.
+  std::vector<float> x, y, vx, vy, prev_x, prev_y, tx, ty, ax, ay;
+  double phase = 0.0;  // loop phase τ ∈ [0,1)
+  float u = 0.f;       // arc-length parameter of the last step
+  Rigid2 lock{};       // secondary motion: the parent node's frame
+  glm::vec2 tangent{1.f, 0.f};  // own motion direction (before the lock)
+  glm::vec2 centre{0.f}, centre_prev{0.f};
+  float speed = 0.f;
+  bool stepped = false;
+
+  // Driven mode.
+  Rigid2 driven_from{}, driven_to{}, driven_now{};
+  glm::vec2 driven_velocity{0.f};
+  std::vector<glm::vec2> history;  // ring of centre positions, one per internal step
+  std::vector<float> history_arc;  // scratch: arc length back from now
+  int history_head = 0, history_count = 0;
+
+  // Secondary motion.
+  ObjectId parent{};
+  int parent_node = -1;
+
+  // Scratch.
+  std::vector<float> arcs_scratch, coeffs;
+
+  // Outputs.
+  std::vector<float> out_x, out_y;
+  std::vector<glm::vec2> stroke_out, sprite_out, line_out, path_out, trail_points;
+  std::vector<Trail> trails_out;
+  int trail_count = 0;
+
+  bool recorded() const {
+    return baked.kind == MotionKind::kTranslation || baked.kind == MotionKind::kRotation;
+  }
+  bool driven() const { return baked.kind == MotionKind::kDriven; }
+  std::size_t n() const { return std::size_t(grid.node_count()); }
+  std::size_t mid() const { return std::size_t(grid.index(grid.nx / 2, grid.ny / 2)); }
+  const TimingTable& timing() const { return amps.slow_in_out.enabled ? slow_table : baked.recorded; }
+};
+
+// Timing stage for a recorded motion: phase τ → (anticipation) → (slow-in/out or the recording's
+// own timing) → u.
+struct Timing {
+  float u = 0.f, pull = 0.f;
+};
+Timing timing_at(const Object& o, float tau) {
+  const anticipation::Phase p = anticipation::timing(o.amps.anticipation, tau);
+  return {o.timing().u_at(p.tau_action), o.amps.anticipation.enabled ? p.pull : 0.f};
+}
+
+// The inverse, for switching settings without a jump: the phase at which the path is at u.
+double phase_for(const Object& o, float u) {
+  const float tau_action = o.timing().tau_at(u);
+  const AnticipationSettings& a = o.amps.anticipation;
+  const float lead = a.enabled && std::isfinite(a.lead) ? std::clamp(a.lead, 0.f, 0.9f) : 0.f;
+  return std::min(double(lead) + double(tau_action) * (1.0 - double(lead)), 1.0 - 1e-9);
+}
+
+// The centre's path for arcs and the time warp, from the recording.
+class RecordedPath final : public CentrePath {
+ public:
+  RecordedPath(const Object& o, float u, const Rigid2& pre) : o_(o), u_(u), pre_(pre) {}
+  glm::vec2 at_arc(float sigma) const override {
+    const float l = o_.baked.length;
+    return apply(pre_, detail::centre_at(o_.baked, l > 1e-4f ? u_ + sigma / l : u_));
+  }
+  glm::vec2 at_time(float dt) const override {
+    double tau = o_.phase + double(dt) / double(o_.baked.period);
+    tau = o_.baked.closed ? tau - std::floor(tau) : std::clamp(tau, 0.0, 1.0);
+    return apply(pre_, detail::centre_at(o_.baked, timing_at(o_, float(tau)).u));
+  }
+
+ private:
+  const Object& o_;
+  float u_;
+  Rigid2 pre_;
+};
+
+// The centre's path for a driven object: ahead along the current velocity, behind from history.
+class DrivenPath final : public CentrePath {
+ public:
+  DrivenPath(const Object& o, glm::vec2 now, float h) : o_(o), now_(now), h_(h) {}
+  glm::vec2 at_arc(float sigma) const override {
+    if (sigma >= 0.f || o_.history_count < 2) return now_ + sigma * o_.tangent;
+    // history_arc[k]: arc length from now back to the k-th newest sample (filled per step).
+    const float want = -sigma;
+    const int count = o_.history_count;
+    int lo = 0, hi = count - 1;
+    if (want >= o_.history_arc[std::size_t(hi)]) {
+      const glm::vec2 last = sample(hi), before = sample(std::max(hi - 1, 0));
+      const glm::vec2 dir = detail::safe_normalize(last - before, -o_.tangent);
+      return last + (want - o_.history_arc[std::size_t(hi)]) * dir;
+    }
+    while (hi - lo > 1) {
+      const int m = (lo + hi) / 2;
+      (o_.history_arc[std::size_t(m)] <= want ? lo : hi) = m;
+    }
+    const float a = o_.history_arc[std::size_t(lo)], b = o_.history_arc[std::size_t(hi)];
+    const float f = b - a > 1e-9f ? (want - a) / (b - a) : 0.f;
+    return sample(lo) + f * (sample(hi) - sample(lo));
+  }
+  glm::vec2 at_time(float dt) const override {
+    if (dt >= 0.f || o_.history_count < 2) return now_ + dt * o_.driven_velocity;
+    const float back = std::min(-dt / h_, float(o_.history_count - 1));
+    const int k = std::min(int(back), o_.history_count - 2);
+    const float f = back - float(k);
+    return sample(k) + f * (sample(k + 1) - sample(k));
+  }
+
+ private:
+  glm::vec2 sample(int k) const {  // k-th newest (0 = now)
+    return o_.history[std::size_t((o_.history_head - k + kHistory) % kHistory)];
+  }
+  const Object& o_;
+  glm::vec2 now_;
+  float h_;
+};
+
+Rigid2 lerp_frame(const Rigid2& a, const Rigid2& b, float t) {
+  return {a.angle + t * (b.angle - a.angle), a.translation + t * (b.translation - a.translation)};
+}
+
+bool finite_frame(const Rigid2& f) {
+  return std::isfinite(f.angle) && std::isfinite(f.translation.x) && std::isfinite(f.translation.y);
+}
+
+// Moves the dynamic state rigidly by `d` (a loop that jumps back to its start).
+void shift_state(Object& o, const Rigid2& d) {
+  const float c = std::cos(d.angle), s = std::sin(d.angle);
+  for (std::size_t i = 0; i < o.n(); ++i) {
+    const glm::vec2 p = apply(d, {o.x[i], o.y[i]}), q = apply(d, {o.prev_x[i], o.prev_y[i]});
+    o.x[i] = p.x, o.y[i] = p.y, o.prev_x[i] = q.x, o.prev_y[i] = q.y;
+    const float vx = o.vx[i], vy = o.vy[i];
+    o.vx[i] = c * vx - s * vy, o.vy[i] = s * vx + c * vy;
+  }
+  o.centre_prev = apply(d, o.centre_prev);
+  staging::shift(o.staging, d);
+}
+
+}  // namespace
+
+struct World::Impl {
+  WorldSettings settings;
+  std::vector<std::unique_ptr<Object>> slots;
+  std::vector<std::uint32_t> free_slots;
+  std::vector<ObjectId> order;  // parents before children
+  double clock = 0.0;
+  StepStats stats;
+
+  Object* get(ObjectId id) {
+    if (!id || id.index >= slots.size()) return nullptr;
+    Object* o = slots[id.index].get();
+    return o && o->alive && o->generation == id.generation ? o : nullptr;
+  }
+  const Object* get(ObjectId id) const { return const_cast<Impl*>(this)->get(id); }
+  float h() const { return settings.fixed_dt; }
+
+  void rebuild_order();
+  void step_object(Object& o, float h, float driven_t);
+  void guard_targets(Object& o, const Rigid2& frame);
+  void guard_lattice(Object& o, const Rigid2& frame);
+  void write_outputs(Object& o, float alpha);
+  void apply_amplifiers(Object& o, const AmplifierSettings& a);
+};
+
+// ---------------------------------------------------------------------------------------------
+// The per-step flow of one object.
+
+void World::Impl::step_object(Object& o, float h, float driven_t) {
+  const std::size_t n = o.n();
+  const AmplifierSettings& amps = o.amps;
+  std::copy(o.x.begin(), o.x.end(), o.prev_x.begin());
+  std::copy(o.y.begin(), o.y.end(), o.prev_y.begin());
+
+  // 1. Inputs: the game's transform for this sub-step (driven), the parent's lock.
+  if (o.driven()) o.driven_now = lerp_frame(o.driven_from, o.driven_to, driven_t);
+  Rigid2 lock{};
+  if (amps.secondary_motion.enabled && o.parent_node >= 0) {
+    if (const Object* p = get(o.parent)) lock = secondary_motion::node_frame(p->grid, p->x, p->y, o.parent_node);
+  }
+
+  // 2. Timing: loop phase → anticipation → slow-in/out → u.
+  float pull = 0.f;
+  bool wrapped = false;
+  if (o.recorded()) {
+    o.phase += double(h) / double(o.baked.period);
+    if (o.phase >= 1.0) {
+      o.phase -= std::floor(o.phase);
+      wrapped = true;
+    }
+    const Timing t = timing_at(o, float(o.phase));
+    o.u = t.u;
+    pull = t.pull;
+  } else if (amps.anticipation.enabled) {
+    pull = anticipation::advance(o.anticipation, h);
+  }
+
+  // 3. Rigid frame: the recorded or driven transform, preceded by the anticipation pull-back.
+  Rigid2 own{};
+  glm::vec2 turn_pivot = o.baked.pivot;
+  if (o.recorded()) {
+    own = detail::frame_at(o.baked, o.u);
+    o.tangent = detail::tangent_at(o.baked, o.u, o.tangent);
+    if (wrapped && !o.baked.closed) {
+      // An open loop jumps back to its start: carry the lattice along so nothing springs.
+      const Rigid2 jump = compose(own, inverse(detail::frame_at(o.baked, 1.f)));
+      shift_state(o, compose(lock, compose(jump, inverse(o.lock))));
+    }
+  } else if (o.driven()) {
+    own = o.driven_now;
+    const glm::vec2 c = apply(own, o.grid.centre());
+    if (o.stepped) {
+      const glm::vec2 v = (c - o.history[std::size_t(o.history_head)]) / h;
+      o.driven_velocity += 0.35f * (v - o.driven_velocity);  // light smoothing of the game's input
+    }
+    o.tangent = detail::safe_normalize(o.driven_velocity, o.tangent);
+    o.history_head = (o.history_head + 1) % kHistory;
+    o.history[std::size_t(o.history_head)] = c;
+    o.history_count = std::min(o.history_count + 1, kHistory);
+    turn_pivot = c;
+  }
+  Rigid2 pre{};
+  if (amps.anticipation.enabled && pull > 0.f) {
+    const bool turning = o.recorded() ? o.baked.kind == MotionKind::kRotation : o.anticipation.trigger_turn != 0.f;
+    const glm::vec2 dir = o.recorded() ? o.baked.start_direction : o.anticipation.trigger_direction;
+    const float turn = o.recorded() ? o.baked.start_turn : o.anticipation.trigger_turn;
+    pre = anticipation::pullback(amps.anticipation, pull, o.size, dir, turning ? turn : 0.f, turn_pivot);
+  }
+  const Rigid2 frame = compose(pre, own);
+  const glm::vec2 centre = apply(frame, o.grid.centre());
+
+  // 4. Goal shape: the rest shape in the frame, bent and scaled by the amplifiers.
+  for (std::size_t i = 0; i < n; ++i) {
+    const glm::vec2 p = apply(frame, {o.rest_x[i], o.rest_y[i]});
+    o.tx[i] = p.x;
+    o.ty[i] = p.y;
+  }
+  if (amps.anticipation.enabled)
+    anticipation::shape(amps.anticipation, o.anticipation, o.grid, frame, pull, o.tx, o.ty);
+  if (o.driven()) {
+    for (int k = 0; k < o.history_count; ++k) {  // arc lengths back from now, for DrivenPath
+      const auto at = [&](int j) { return o.history[std::size_t((o.history_head - j + kHistory) % kHistory)]; };
+      o.history_arc[std::size_t(k)] = k == 0 ? 0.f : o.history_arc[std::size_t(k - 1)] + glm::length(at(k) - at(k - 1));
+    }
+  }
+  const RecordedPath recorded_path(o, o.u, pre);
+  const DrivenPath driven_path(o, centre, h);
+  const CentrePath& path = o.driven() ? static_cast<const CentrePath&>(driven_path) : recorded_path;
+  const bool moving = o.recorded() || o.driven();
+  if (amps.arcs.enabled && moving)
+    arcs::apply(amps.arcs, o.grid, frame, o.tangent, path, o.tx, o.ty, o.arcs_scratch);
+  if (moving && time_warp::active(amps.time_warp, amps.arcs.enabled, amps.slow_in_out.enabled,
+                                  amps.squash_stretch.enabled))
+    time_warp::apply(amps.time_warp, o.tangent, path, o.tx, o.ty);
+  if (amps.squash_stretch.enabled && moving) {
+    const float v = o.recorded() ? squash_stretch::amount(amps.squash_stretch, o.squash, o.u)
+                                 : squash_stretch::amount_driven(amps.squash_stretch, glm::length(o.driven_velocity));
+    squash_stretch::apply(v, centre, o.tangent, o.tx, o.ty);
+  }
+  if (amps.secondary_motion.enabled && o.parent_node >= 0) secondary_motion::apply(lock, o.tx, o.ty);
+  o.lock = lock;
+  guard_targets(o, compose(lock, frame));
+
+  // 5. Dynamics: follow-through over the goal shape, or the goal shape itself.
+  std::copy(o.roles.begin(), o.roles.end(), o.roles_eff.begin());
+  if (amps.arcs.enabled && moving) arcs::mark_line_of_action(o.grid, o.roles_eff);
+  if (amps.follow_through.enabled) {
+    follow_through::ensure_anchor(o.grid, o.roles_eff);
+    follow_through::step(amps.follow_through, o.solver, o.grid, o.size, h,
+                         LatticeNodes{o.x, o.y, o.vx, o.vy, o.tx, o.ty, o.rest_x, o.rest_y, o.roles_eff},
+                         o.follow);
+  } else {
+    o.follow.primed = false;
+    const float inv_h = 1.f / h;
+    for (std::size_t i = 0; i < n; ++i) {
+      o.vx[i] = (o.tx[i] - o.x[i]) * inv_h;
+      o.vy[i] = (o.ty[i] - o.y[i]) * inv_h;
+      o.x[i] = o.tx[i];
+      o.y[i] = o.ty[i];
+    }
+  }
+  guard_lattice(o, compose(lock, frame));
+
+  // 6. Bookkeeping: the centre's speed (staging threshold) and the trails' history.
+  const glm::vec2 c{o.tx[o.mid()], o.ty[o.mid()]};
+  if (o.stepped && !wrapped) o.speed = glm::length(c - o.centre_prev) / h;
+  if (!std::isfinite(o.speed)) o.speed = 0.f;
+  o.centre_prev = o.centre = c;
+  o.stepped = true;
+  if (amps.staging.enabled)
+    staging::record(amps.staging, o.grid, o.x, o.y, compose(lock, frame), rotate(lock, o.tangent), o.speed,
+                    o.staging);
+}
+
+// The goal shape must itself be a valid lattice; where an amplifier folds it (arcs on a hairpin
+// path, a pose drawn back on itself), its bending is reduced until no cell is thinner than
+// kMinTargetRatio. The rigid frame of the rest shape is always valid.
+void World::Impl::guard_targets(Object& o, const Rigid2& frame) {
+  if (detail::count_thin_cells(o.grid, o.tx.data(), o.ty.data(), o.cell_valid.data(), kMinTargetRatio) == 0)
+    return;
+  ++stats.guard_events;
+  const std::size_t n = o.n();
+  std::copy(o.tx.begin(), o.tx.end(), o.ax.begin());
+  std::copy(o.ty.begin(), o.ty.end(), o.ay.begin());
+  float lambda = 1.f;
+  for (int attempt = 0; attempt < 12; ++attempt) {
+    lambda = attempt == 11 ? 0.f : lambda * 0.5f;
+    for (std::size_t i = 0; i < n; ++i) {
+      const glm::vec2 b = apply(frame, {o.rest_x[i], o.rest_y[i]});
+      o.tx[i] = b.x + lambda * (o.ax[i] - b.x);
+      o.ty[i] = b.y + lambda * (o.ay[i] - b.y);
+    }
+    if (detail::count_thin_cells(o.grid, o.tx.data(), o.ty.data(), o.cell_valid.data(), kMinTargetRatio) == 0)
+      return;
+  }
+}
+
+// The hard inversion guarantee (DESIGN.md §2: "must never produce NaN", no inverted cell): if the
+// dynamics left a cell thinner than kMinCellRatio, its free nodes go to their targets; if that is
+// not enough, the whole lattice takes the goal shape; as a last resort the rigid frame of the
+// rest shape (stationary nodes give way for that step).
+void World::Impl::guard_lattice(Object& o, const Rigid2& frame) {
+  const auto thin = [&] {
+    return detail::count_thin_cells(o.grid, o.x.data(), o.y.data(), o.cell_valid.data(), kMinCellRatio);
+  };
+  if (thin() == 0) return;
+  ++stats.guard_events;
+  const std::size_t n = o.n(), nx = std::size_t(o.grid.nx);
+  const float limit = kMinCellRatio * o.grid.cell_size * o.grid.cell_size;
+  for (int j = 0; j + 1 < o.grid.ny; ++j)
+    for (int i = 0; i + 1 < o.grid.nx; ++i) {
+      const float a = cell_area(o.grid, o.x, o.y, i, j);
+      if (a > limit) continue;
+      const std::size_t c = std::size_t(o.grid.index(i, j));
+      for (std::size_t k : {c, c + 1, c + nx, c + nx + 1})
+        if (o.roles_eff[k] == NodeRole::kPassive) o.x[k] = o.tx[k], o.y[k] = o.ty[k], o.vx[k] = o.vy[k] = 0.f;
+    }
+  if (thin() == 0) return;
+  for (std::size_t i = 0; i < n; ++i) o.x[i] = o.tx[i], o.y[i] = o.ty[i], o.vx[i] = o.vy[i] = 0.f;
+  if (thin() == 0) return;
+  for (std::size_t i = 0; i < n; ++i) {
+    const glm::vec2 b = apply(frame, {o.rest_x[i], o.rest_y[i]});
+    o.x[i] = b.x, o.y[i] = b.y;
+  }
+  if (thin() == 0) return;
+  std::copy(o.rest_x.begin(), o.rest_x.end(), o.x.begin());
+  std::copy(o.rest_y.begin(), o.rest_y.end(), o.y.begin());
+}
+
+// Output stage: the lattice between the last two internal steps, strokes and sprite through the
+// embedding, the line of action, the trails.
+void World::Impl::write_outputs(Object& o, float alpha) {
+  const std::size_t n = o.n();
+  for (std::size_t i = 0; i < n; ++i) {
+    o.out_x[i] = o.prev_x[i] + alpha * (o.x[i] - o.prev_x[i]);
+    o.out_y[i] = o.prev_y[i] + alpha * (o.y[i] - o.prev_y[i]);
+  }
+  bilinear_coefficients(o.grid, o.out_x, o.out_y, o.coeffs);
+  deform_points(o.stroke_embedding, o.coeffs, o.stroke_out);
+  deform_points(o.sprite_embedding, o.coeffs, o.sprite_out);
+  const int row = o.grid.line_of_action_row();
+  for (int c = 0; c < o.grid.nx; ++c) {
+    const std::size_t k = std::size_t(o.grid.index(c, row));
+    o.line_out[std::size_t(c)] = {o.out_x[k], o.out_y[k]};
+  }
+  o.trail_count = o.amps.staging.enabled
+                      ? staging::collect(o.amps.staging, o.staging, rotate(o.lock, o.tangent), o.trail_points,
+                                         o.trails_out)
+                      : 0;
+}
+
+void World::Impl::rebuild_order() {
+  order.clear();
+  std::vector<std::pair<int, std::uint32_t>> depth;
+  for (std::uint32_t i = 0; i < slots.size(); ++i) {
+    const Object* o = slots[i].get();
+    if (!o || !o->alive) continue;
+    int d = 0;
+    for (const Object* p = get(o->parent); p && d <= int(slots.size()); p = get(p->parent)) ++d;
+    depth.push_back({d, i});
+  }
+  std::sort(depth.begin(), depth.end());
+  for (const auto& [d, i] : depth) order.push_back({i, slots[i]->generation});
+}
+
+void World::Impl::apply_amplifiers(Object& o, const AmplifierSettings& a) {
+  const float u = o.u;
+  const bool in_anticipation = o.recorded() && timing_at(o, float(o.phase)).pull > 0.f;
+  o.amps = a;
+  o.slow_table = slow_in_out::bake(a.slow_in_out);
+  squash_stretch::prepare(a.squash_stretch, o.squash);
+  anticipation::prepare(a.anticipation, o.grid, o.anticipation);
+  staging::reserve(a.staging, o.staging);
+  o.trail_points.resize(std::size_t(kMaxTrails) * std::size_t(kMaxTrailLength + 1));
+  // Keep the object where it is on its path: only the speed from here on changes.
+  if (o.recorded() && !in_anticipation && o.stepped) o.phase = phase_for(o, u);
+}
+
+// ---------------------------------------------------------------------------------------------
+// World API.
+
+World::World(WorldSettings settings) : impl_(new Impl) {
+  if (!std::isfinite(settings.fixed_dt)) settings.fixed_dt = 1.f / 120.f;
+  settings.fixed_dt = std::clamp(settings.fixed_dt, 1.f / 1000.f, 1.f / 15.f);
+  settings.max_substeps = std::clamp(settings.max_substeps, 1, 1000);
+  impl_->settings = settings;
+}
+World::~World() { delete impl_; }
+World::World(World&& other) noexcept : impl_(other.impl_) { other.impl_ = new Impl; }
+World& World::operator=(World&& other) noexcept {
+  std::swap(impl_, other.impl_);
+  return *this;
+}
+
+Status World::create_object(const ObjectDesc& desc, ObjectId& out) {
+  // Validate and find the box.
+  glm::vec2 lo{1e30f}, hi{-1e30f};
+  bool any = false;
+  for (std::size_t s = 0; s < desc.strokes.size(); ++s)
+    for (std::size_t i = 0; i < desc.strokes[s].points.size(); ++i) {
+      const StrokePoint& p = desc.strokes[s].points[i];
+      if (!detail::finite(p.position) || !std::isfinite(p.width))
+        return {StatusCode::kInvalidArgument, "ObjectDesc.strokes[" + std::to_string(s) + "].points[" +
+                                                  std::to_string(i) + "] is not finite"};
+      const float r = std::clamp(p.width, 0.f, 1e4f) * 0.5f;
+      lo = glm::min(lo, p.position - r);
+      hi = glm::max(hi, p.position + r);
+      any = true;
+    }
+  if (desc.sprite) {
+    if (!detail::finite(desc.sprite->min) || !detail::finite(desc.sprite->max))
+      return {StatusCode::kInvalidArgument, "ObjectDesc.sprite rectangle is not finite"};
+    lo = glm::min(lo, glm::min(desc.sprite->min, desc.sprite->max));
+    hi = glm::max(hi, glm::max(desc.sprite->min, desc.sprite->max));
+    any = true;
+  }
+  if (!any) lo = hi = glm::vec2(0.f);
+  if (!detail::finite(lo) || !detail::finite(hi) || glm::length(hi - lo) > 1e7f)
+    return {StatusCode::kInvalidArgument, "ObjectDesc: the strokes' box is too large (over 1e7 px)"};
+
+  auto o = std::make_unique<Object>();
+  o->strokes = desc.strokes;
+  o->sprite = desc.sprite;
+  o->motion = desc.motion;
+  o->solver = desc.solver;
+  o->grid = make_lattice_grid(lo, hi, desc.lattice);
+  o->size = std::max({hi.x - lo.x, hi.y - lo.y, 1.f});
+  const LatticeGrid& g = o->grid;
+  const std::size_t n = std::size_t(g.node_count());
+  if (Status s = detail::bake_motion(desc.motion, g.centre(), o->baked); !s) return s;
+
+  o->rest_x.resize(n);
+  o->rest_y.resize(n);
+  o->cell_valid.assign(n, 0.f);
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      const glm::vec2 p = g.rest(i, j);
+      o->rest_x[std::size_t(g.index(i, j))] = p.x;
+      o->rest_y[std::size_t(g.index(i, j))] = p.y;
+      if (i + 1 < g.nx && j + 1 < g.ny) o->cell_valid[std::size_t(g.index(i, j))] = 1.f;
+    }
+  o->roles.assign(n, NodeRole::kPassive);
+  o->roles_eff.assign(n, NodeRole::kPassive);
+  for (auto* v : {&o->x, &o->prev_x, &o->out_x}) *v = o->rest_x;
+  for (auto* v : {&o->y, &o->prev_y, &o->out_y}) *v = o->rest_y;
+  for (auto* v : {&o->vx, &o->vy, &o->tx, &o->ty, &o->ax, &o->ay}) v->assign(n, 0.f);
+  o->follow.resize(g);
+  o->arcs_scratch.assign(std::size_t(2 * g.nx), 0.f);
+  o->coeffs.assign(std::size_t(g.cell_count()) * 8, 0.f);
+  o->line_out.resize(std::size_t(g.nx));
+  o->history.assign(kHistory, g.centre());
+  o->history_arc.assign(kHistory, 0.f);
+  o->trails_out.resize(kMaxTrails);
+  o->centre = o->centre_prev = g.centre();
+  o->driven_velocity = glm::vec2(0.f);
+
+  // Solid cells: every cell a stroke (with its width) or the sprite touches.
+  o->solid.assign(std::size_t(g.cell_count()), 0);
+  const auto mark = [&](glm::vec2 p) {
+    const glm::vec2 q = (p - g.origin) / g.cell_size;
+    const int i = std::clamp(int(std::floor(q.x)), 0, g.nx - 2), j = std::clamp(int(std::floor(q.y)), 0, g.ny - 2);
+    o->solid[std::size_t(j * (g.nx - 1) + i)] = 1;
+  };
+  std::vector<glm::vec2> points;
+  o->stroke_offset.push_back(0);
+  for (const Stroke& s : desc.strokes) {
+    for (std::size_t i = 0; i < s.points.size(); ++i) {
+      const glm::vec2 a = s.points[i].position;
+      const glm::vec2 b = i + 1 < s.points.size() ? s.points[i + 1].position : a;
+      const float r = std::clamp(s.points[i].width, 0.f, 1e4f) * 0.5f;
+      const int steps = std::clamp(int(glm::length(b - a) / (0.3f * g.cell_size)) + 1, 1, 100000);
+      for (int k = 0; k <= steps; ++k) {
+        const glm::vec2 p = a + (float(k) / float(steps)) * (b - a);
+        mark(p);
+        if (r > 0.f) mark(p + glm::vec2(r, 0.f)), mark(p - glm::vec2(r, 0.f)), mark(p + glm::vec2(0.f, r)), mark(p - glm::vec2(0.f, r));
+      }
+      points.push_back(a);
+    }
+    o->stroke_offset.push_back(points.size());
+  }
+  embed_points(g, points, o->stroke_embedding);
+  o->stroke_out.resize(points.size());
+  points.clear();
+  if (desc.sprite) {
+    const int cols = std::clamp(desc.sprite->columns, 1, 64), rows = std::clamp(desc.sprite->rows, 1, 64);
+    o->sprite->columns = cols;
+    o->sprite->rows = rows;
+    const glm::vec2 a = glm::min(desc.sprite->min, desc.sprite->max), b = glm::max(desc.sprite->min, desc.sprite->max);
+    for (int j = 0; j <= rows; ++j)
+      for (int i = 0; i <= cols; ++i) {
+        const glm::vec2 uv{float(i) / float(cols), float(j) / float(rows)};
+        points.push_back(a + uv * (b - a));
+        o->sprite_uv.push_back(uv);
+      }
+    for (int j = 0; j + 1 < g.ny; ++j)
+      for (int i = 0; i + 1 < g.nx; ++i) {
+        const glm::vec2 c0 = g.rest(i, j), c1 = g.rest(i + 1, j + 1);
+        if (c1.x > a.x && c0.x < b.x && c1.y > a.y && c0.y < b.y) o->solid[std::size_t(j * (g.nx - 1) + i)] = 1;
+      }
+  }
+  embed_points(g, points, o->sprite_embedding);
+  o->sprite_out.resize(points.size());
+  staging::prepare(g, o->solid, o->staging);
+  o->path_out.clear();
+  if (o->recorded())
+    for (int k = 0; k < BakedMotion::kSamples; ++k)
+      o->path_out.push_back(detail::centre_at(o->baked, float(k) / float(BakedMotion::kSamples - 1)));
+  if (o->driven()) o->driven_from = o->driven_to = o->driven_now = Rigid2{};
+  impl_->apply_amplifiers(*o, desc.amplifiers);
+
+  // Place it.
+  std::uint32_t index;
+  if (!impl_->free_slots.empty()) {
+    index = impl_->free_slots.back();
+    impl_->free_slots.pop_back();
+    o->generation = impl_->slots[index]->generation + 1;
+    if (o->generation == 0) o->generation = 1;
+    impl_->slots[index] = std::move(o);
+  } else {
+    index = std::uint32_t(impl_->slots.size());
+    o->generation = 1;
+    impl_->slots.push_back(std::move(o));
+  }
+  Object& placed = *impl_->slots[index];
+  placed.alive = true;
+  impl_->write_outputs(placed, 1.f);
+  out = ObjectId{index, placed.generation};
+  impl_->rebuild_order();
+  return {};
+}
+
+Status World::destroy_object(ObjectId id) {
+  Object* o = impl_->get(id);
+  if (!o) return {StatusCode::kNotFound, "destroy_object: the handle names no live object"};
+  o->alive = false;
+  // Free its memory now; keep the slot's generation.
+  const std::uint32_t gen = o->generation;
+  impl_->slots[id.index] = std::make_unique<Object>();
+  impl_->slots[id.index]->generation = gen;
+  impl_->free_slots.push_back(id.index);
+  for (auto& s : impl_->slots)
+    if (s && s->alive && s->parent == id) s->parent = {}, s->parent_node = -1;
+  impl_->rebuild_order();
+  return {};
+}
+
+bool World::valid(ObjectId id) const { return impl_->get(id) != nullptr; }
+std::span<const ObjectId> World::objects() const { return impl_->order; }
+
+namespace {
+Status not_found(const char* what) {
+  return {StatusCode::kNotFound, std::string(what) + ": the handle names no live object"};
+}
+}  // namespace
+
+Status World::set_motion(ObjectId id, const Motion& motion) {
+  Object* o = impl_->get(id);
+  if (!o) return not_found("set_motion");
+  BakedMotion baked;
+  if (Status s = detail::bake_motion(motion, o->grid.centre(), baked); !s) return s;
+  const bool was_driven = o->driven();
+  o->motion = motion;
+  o->baked = baked;
+  o->path_out.clear();
+  if (o->recorded())
+    for (int k = 0; k < BakedMotion::kSamples; ++k)
+      o->path_out.push_back(detail::centre_at(o->baked, float(k) / float(BakedMotion::kSamples - 1)));
+  if (o->driven() && !was_driven) o->driven_from = o->driven_to = o->driven_now = Rigid2{};
+  return {};
+}
+
+Status World::set_amplifiers(ObjectId id, const AmplifierSettings& settings) {
+  Object* o = impl_->get(id);
+  if (!o) return not_found("set_amplifiers");
+  impl_->apply_amplifiers(*o, settings);
+  return {};
+}
+
+Status World::set_solver(ObjectId id, const SolverSettings& settings) {
+  Object* o = impl_->get(id);
+  if (!o) return not_found("set_solver");
+  o->solver = settings;
+  return {};
+}
+
+Status World::paint_roles(ObjectId id, std::span<const glm::vec2> polygon, NodeRole role) {
+  Object* o = impl_->get(id);
+  if (!o) return not_found("paint_roles");
+  return toonamp::paint_roles(o->grid, polygon, role, o->roles);
+}
+
+Status World::paint_roles(ObjectId id, const RoleMask& mask, NodeRole role) {
+  Object* o = impl_->get(id);
+  if (!o) return not_found("paint_roles");
+  return toonamp::paint_roles(o->grid, mask, role, o->roles);
+}
+
+Status World::set_roles(ObjectId id, std::span<const NodeRole> roles) {
+  Object* o = impl_->get(id);
+  if (!o) return not_found("set_roles");
+  if (roles.size() != o->roles.size())
+    return {StatusCode::kInvalidArgument, "set_roles: got " + std::to_string(roles.size()) + " roles for " +
+                                              std::to_string(o->roles.size()) + " nodes"};
+  for (std::size_t i = 0; i < roles.size(); ++i)
+    if (std::uint8_t(roles[i]) > 2)
+      return {StatusCode::kInvalidArgument, "set_roles: role " + std::to_string(i) + " is not a NodeRole"};
+  std::copy(roles.begin(), roles.end(), o->roles.begin());
+  return {};
+}
+
+Status World::set_transform(ObjectId id, const Rigid2& transform) {
+  Object* o = impl_->get(id);
+  if (!o) return not_found("set_transform");
+  if (!finite_frame(transform)) return {StatusCode::kInvalidArgument, "set_transform: the transform is not finite"};
+  if (!o->driven()) {
+    Motion m;
+    m.kind = MotionKind::kDriven;
+    if (Status s = set_motion(id, m); !s) return s;
+  }
+  // The transform rotates about the rest centre: as a Rigid2 on canvas points.
+  o->driven_to = about_pivot(transform.angle, o->grid.centre(), transform.translation);
+  if (!o->stepped) o->driven_from = o->driven_now = o->driven_to;
+  return {};
+}
+
+Status World::anticipate(ObjectId id, glm::vec2 direction, float duration, float turn) {
+  Object* o = impl_->get(id);
+  if (!o) return not_found("anticipate");
+  if (!detail::finite(direction) || !std::isfinite(duration) || !std::isfinite(turn))
+    return {StatusCode::kInvalidArgument, "anticipate: direction, duration and turn must be finite"};
+  anticipation::trigger(o->anticipation, direction, turn, duration);
+  return {};
+}
+
+Status World::set_parent(ObjectId child, ObjectId parent) {
+  Object* c = impl_->get(child);
+  Object* p = impl_->get(parent);
+  if (!c) return not_found("set_parent (child)");
+  if (!p) return not_found("set_parent (parent)");
+  if (child == parent) return {StatusCode::kCycle, "set_parent: an object cannot be its own parent"};
+  for (const Object* a = p; a; a = impl_->get(a->parent))
+    if (a == c)
+      return {StatusCode::kCycle, "set_parent: object " + std::to_string(parent.index) + " is a descendant of " +
+                                      std::to_string(child.index) + "; linking would make a cycle"};
+  c->parent = parent;
+  c->parent_node = secondary_motion::nearest_node(p->grid, c->grid.centre());
+  impl_->rebuild_order();
+  return {};
+}
+
+Status World::clear_parent(ObjectId child) {
+  Object* c = impl_->get(child);
+  if (!c) return not_found("clear_parent");
+  c->parent = {};
+  c->parent_node = -1;
+  impl_->rebuild_order();
+  return {};
+}
+
+void World::step(float dt) {
+  Impl& w = *impl_;
+  if (!std::isfinite(dt) || dt < 0.f) dt = 0.f;
+  const double h = w.h();
+  // The clock is the time the caller asked for; the simulation runs ahead of it to the first
+  // internal step at or after it, and the outputs interpolate back to the clock exactly.
+  w.clock += double(dt);
+  const double ahead = double(w.stats.internal_steps) * h;
+  long long due = (long long)std::ceil((w.clock - ahead) / h - 1e-6);
+  due = std::max(due, 0LL);
+  const int steps = int(std::min<long long>(due, w.settings.max_substeps));
+  if (due > steps) w.stats.dropped_steps += std::uint64_t(due - steps);
+  for (int s = 0; s < steps; ++s) {
+    const float driven_t = float(s + 1) / float(steps);
+    for (const ObjectId id : w.order)
+      if (Object* o = w.get(id)) w.step_object(*o, float(h), driven_t);
+    ++w.stats.internal_steps;
+  }
+  const double sim = double(w.stats.internal_steps) * h;
+  if (due > steps) w.clock = sim;  // the excess time is dropped
+  if (steps > 0)
+    for (const ObjectId id : w.order)
+      if (Object* o = w.get(id)) o->driven_from = o->driven_to;
+  const float alpha = float(std::clamp(1.0 - (sim - w.clock) / h, 0.0, 1.0));
+  for (const ObjectId id : w.order)
+    if (Object* o = w.get(id)) w.write_outputs(*o, o->stepped ? alpha : 1.f);
+}
+
+std::size_t World::stroke_count(ObjectId id) const {
+  const Object* o = impl_->get(id);
+  return o ? o->strokes.size() : 0;
+}
+
+std::span<const glm::vec2> World::deformed_stroke(ObjectId id, std::size_t k) const {
+  const Object* o = impl_->get(id);
+  if (!o || k >= o->strokes.size()) return {};
+  return std::span<const glm::vec2>(o->stroke_out).subspan(o->stroke_offset[k], o->stroke_offset[k + 1] - o->stroke_offset[k]);
+}
+
+Status World::read_deformed_stroke(ObjectId id, std::size_t k, std::span<glm::vec2> out) const {
+  const Object* o = impl_->get(id);
+  if (!o) return not_found("read_deformed_stroke");
+  if (k >= o->strokes.size())
+    return {StatusCode::kInvalidArgument, "read_deformed_stroke: stroke " + std::to_string(k) + " of " +
+                                              std::to_string(o->strokes.size())};
+  const auto s = deformed_stroke(id, k);
+  if (out.size() != s.size())
+    return {StatusCode::kInvalidArgument, "read_deformed_stroke: buffer holds " + std::to_string(out.size()) +
+                                              " points, stroke has " + std::to_string(s.size())};
+  std::copy(s.begin(), s.end(), out.begin());
+  return {};
+}
+
+std::span<const Stroke> World::strokes(ObjectId id) const {
+  const Object* o = impl_->get(id);
+  return o ? std::span<const Stroke>(o->strokes) : std::span<const Stroke>{};
+}
+std::span<const glm::vec2> World::sprite_vertices(ObjectId id) const {
+  const Object* o = impl_->get(id);
+  return o ? std::span<const glm::vec2>(o->sprite_out) : std::span<const glm::vec2>{};
+}
+std::span<const glm::vec2> World::sprite_uvs(ObjectId id) const {
+  const Object* o = impl_->get(id);
+  return o ? std::span<const glm::vec2>(o->sprite_uv) : std::span<const glm::vec2>{};
+}
+LatticeView World::lattice(ObjectId id) const {
+  const Object* o = impl_->get(id);
+  if (!o) return {};
+  return {o->grid, o->out_x, o->out_y, o->rest_x, o->rest_y, o->roles, o->solid};
+}
+std::span<const Trail> World::trails(ObjectId id) const {
+  const Object* o = impl_->get(id);
+  return o ? std::span<const Trail>(o->trails_out.data(), std::size_t(o->trail_count)) : std::span<const Trail>{};
+}
+std::span<const glm::vec2> World::line_of_action(ObjectId id) const {
+  const Object* o = impl_->get(id);
+  return o ? std::span<const glm::vec2>(o->line_out) : std::span<const glm::vec2>{};
+}
+std::span<const glm::vec2> World::path(ObjectId id) const {
+  const Object* o = impl_->get(id);
+  return o ? std::span<const glm::vec2>(o->path_out) : std::span<const glm::vec2>{};
+}
+ControlPoint World::control_point(ObjectId id) const {
+  const Object* o = impl_->get(id);
+  if (!o) return {};
+  const float u = detail::clamp01(o->amps.slow_in_out.control_point);
+  return {u, apply(o->lock, detail::centre_at(o->baked, u))};
+}
+float World::phase(ObjectId id) const {
+  const Object* o = impl_->get(id);
+  return o ? float(o->phase) : 0.f;
+}
+float World::path_parameter(ObjectId id) const {
+  const Object* o = impl_->get(id);
+  return o ? o->u : 0.f;
+}
+const AmplifierSettings* World::amplifiers(ObjectId id) const {
+  const Object* o = impl_->get(id);
+  return o ? &o->amps : nullptr;
+}
+const SolverSettings* World::solver(ObjectId id) const {
+  const Object* o = impl_->get(id);
+  return o ? &o->solver : nullptr;
+}
+const Motion* World::motion(ObjectId id) const {
+  const Object* o = impl_->get(id);
+  return o ? &o->motion : nullptr;
+}
+
+void World::debug_draw(DebugDraw& draw) const {
+  for (const ObjectId id : impl_->order) {
+    const Object* o = impl_->get(id);
+    if (!o) continue;
+    draw.lattice(id, lattice(id));
+    if (!o->path_out.empty()) draw.path(id, o->path_out);
+    draw.line_of_action(id, o->line_out);
+    for (const Trail& t : trails(id)) draw.trail(id, t);
+    if (o->recorded()) draw.control_point(id, control_point(id));
+  }
+}
+
+const WorldSettings& World::settings() const { return impl_->settings; }
+const StepStats& World::stats() const { return impl_->stats; }
+double World::time() const { return impl_->clock; }
+
+}  // namespace toonamp

@@ -1,0 +1,132 @@
+// Follow-through (DESIGN.md §3.3): the passive region lags when motion starts, overshoots when
+// it stops, settles; rigid nodes follow exactly; stationary nodes stay; no inverted cell.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "../scene_helpers.h"
+
+namespace toonamp {
+namespace {
+
+// A 120×40 bar: moves 150 px right in 0.5 s, holds still for 1.5 s (2 s loop).
+ObjectDesc bar() {
+  ObjectDesc d;
+  for (int k = 0; k <= 4; ++k) {
+    Stroke s;
+    for (int i = 0; i <= 12; ++i) s.points.push_back({{-60.f + 10.f * float(i), -20.f + 10.f * float(k)}, 2.f});
+    d.strokes.push_back(s);
+  }
+  d.motion.kind = MotionKind::kTranslation;
+  for (int i = 0; i <= 10; ++i) d.motion.translation.push_back({0.05f * float(i), {15.f * float(i), 0.f}});
+  d.motion.translation.push_back({2.f, {150.f, 0.f}});
+  d.amplifiers.follow_through.enabled = true;
+  return d;
+}
+
+// Nodes of the left-most two columns.
+std::vector<glm::vec2> left_edge(const LatticeGrid& g) {
+  const float x = g.origin.x + 1.5f * g.cell_size;
+  return {{g.origin.x - 1.f, g.origin.y - 1.f}, {x, g.origin.y - 1.f}, {x, 1e4f}, {g.origin.x - 1.f, 1e4f}};
+}
+
+TEST(FollowThrough, PassiveRegionLagsOvershootsAndSettles) {
+  World w;
+  ObjectId id;
+  ASSERT_TRUE(w.create_object(bar(), id).ok());
+  const LatticeGrid g = w.lattice(id).grid;
+  ASSERT_TRUE(w.paint_roles(id, left_edge(g), NodeRole::kRigid).ok());
+  const int row = g.line_of_action_row();
+  const glm::vec2 tip0 = test::node(w.lattice(id), g.nx - 1, row);
+  const glm::vec2 root0 = test::node(w.lattice(id), 0, row);
+  float max_lag = 0.f, max_over = 0.f, worst_ratio = 1.f;
+  const float h = w.settings().fixed_dt;
+  for (int k = 1; k <= 228; ++k) {  // 1.9 s
+    w.step(h);
+    const LatticeView v = w.lattice(id);
+    const float root = test::node(v, 0, row).x - root0.x;
+    const float tip = test::node(v, g.nx - 1, row).x - tip0.x;
+    if (k <= 60) max_lag = std::max(max_lag, root - tip);
+    else max_over = std::max(max_over, tip - root);
+    worst_ratio = std::min(worst_ratio, test::min_ratio(v));
+  }
+  EXPECT_GT(max_lag, 10.f) << "the passive tip should trail the rigid root while moving";
+  EXPECT_GT(max_over, 8.f) << "the tip should overshoot when the motion stops";
+  const LatticeView v = w.lattice(id);
+  EXPECT_NEAR(test::node(v, g.nx - 1, row).x - tip0.x, 150.f, 0.5f) << "settled by 1.9 s";
+  EXPECT_GT(worst_ratio, 0.f);
+}
+
+TEST(FollowThrough, RigidNodesFollowExactly) {
+  World w;
+  ObjectId id;
+  ASSERT_TRUE(w.create_object(bar(), id).ok());
+  const LatticeGrid g = w.lattice(id).grid;
+  ASSERT_TRUE(w.paint_roles(id, left_edge(g), NodeRole::kRigid).ok());
+  const float h = w.settings().fixed_dt;
+  for (int k = 1; k <= 120; ++k) {
+    w.step(h);
+    const LatticeView v = w.lattice(id);
+    // The recorded path: 300 px/s for 0.5 s, then still.
+    const float t = std::min(float(k) * h, 0.5f);
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < 2; ++i) {
+        const std::size_t n = std::size_t(g.index(i, j));
+        ASSERT_EQ(v.roles[n], NodeRole::kRigid);
+        EXPECT_NEAR(v.x[n], v.rest_x[n] + 300.f * t, 2e-3f) << "step " << k;
+        EXPECT_NEAR(v.y[n], v.rest_y[n], 2e-3f);
+      }
+  }
+}
+
+TEST(FollowThrough, StationaryNodesStayAndNothingInverts) {
+  // A pendulum-like strip: the top row stationary, a rigid band in the middle rotates; the rest is
+  // passive (paper Fig. 12f-g).
+  World w;
+  ObjectDesc d;
+  d.strokes = test::square({0.f, 0.f}, 80.f);
+  d.motion = test::rotation({0.f, 0.5f, 0.f, -0.5f, 0.f}, {0.f, 0.f}, 2.f);
+  d.amplifiers.follow_through.enabled = true;
+  ObjectId id;
+  ASSERT_TRUE(w.create_object(d, id).ok());
+  const LatticeGrid g = w.lattice(id).grid;
+  const float top = g.origin.y + 0.5f * g.cell_size;
+  ASSERT_TRUE(w.paint_roles(id, std::vector<glm::vec2>{{-1e4f, -1e4f}, {1e4f, -1e4f}, {1e4f, top}, {-1e4f, top}},
+                            NodeRole::kStationary).ok());
+  const float band = 0.6f * g.cell_size;
+  ASSERT_TRUE(w.paint_roles(id, std::vector<glm::vec2>{{-1e4f, -band}, {1e4f, -band}, {1e4f, band}, {-1e4f, band}},
+                            NodeRole::kRigid).ok());
+  float worst = 1.f, moved = 0.f;
+  for (int k = 0; k < 480; ++k) {
+    w.step(1.f / 60.f);
+    const LatticeView v = w.lattice(id);
+    for (int i = 0; i < g.nx; ++i) {
+      const std::size_t n = std::size_t(g.index(i, 0));
+      ASSERT_EQ(v.roles[n], NodeRole::kStationary);
+      EXPECT_EQ(v.x[n], v.rest_x[n]);
+      EXPECT_EQ(v.y[n], v.rest_y[n]);
+    }
+    const glm::vec2 bottom = test::node(v, g.nx / 2, g.ny - 1);
+    moved = std::max(moved, glm::length(bottom - glm::vec2(v.rest_x[std::size_t(g.index(g.nx / 2, g.ny - 1))],
+                                                           v.rest_y[std::size_t(g.index(g.nx / 2, g.ny - 1))])));
+    worst = std::min(worst, test::min_ratio(v));
+    ASSERT_TRUE(test::all_finite(v));
+  }
+  EXPECT_GT(moved, 5.f) << "the passive bottom swings";
+  EXPECT_GT(worst, 0.f) << "no inverted cell";
+}
+
+TEST(FollowThrough, WithoutRigidPaintTheCentreAnchors) {
+  LatticeGrid g = make_lattice_grid({0.f, 0.f}, {10.f, 10.f}, {});
+  std::vector<NodeRole> roles(std::size_t(g.node_count()), NodeRole::kPassive);
+  follow_through::ensure_anchor(g, roles);
+  EXPECT_EQ(std::count(roles.begin(), roles.end(), NodeRole::kRigid), 9);
+  EXPECT_EQ(roles[std::size_t(g.index(g.nx / 2, g.ny / 2))], NodeRole::kRigid);
+  roles.assign(roles.size(), NodeRole::kPassive);
+  roles[0] = NodeRole::kRigid;
+  follow_through::ensure_anchor(g, roles);
+  EXPECT_EQ(std::count(roles.begin(), roles.end(), NodeRole::kRigid), 1);
+}
+
+}  // namespace
+}  // namespace toonamp
