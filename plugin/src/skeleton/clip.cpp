@@ -45,6 +45,27 @@ void sample(const Clip& clip, double time, Pose& out, Wrap wrap) {
   }
 }
 
+int moving_root(const Skeleton& skeleton, const Clip& clip) {
+  int best = -1;
+  double best_spread = 1e-12;
+  for (int j = 0; j < clip.joint_count && j < skeleton.size(); ++j) {
+    if (skeleton.joints[j].end_site) continue;
+    glm::dvec3 mean(0.0);
+    for (int f = 0; f < clip.frame_count; ++f) mean += glm::dvec3(clip.translation(f, j));
+    mean /= std::max(1, clip.frame_count);
+    double spread = 0.0;
+    for (int f = 0; f < clip.frame_count; ++f) {
+      const glm::dvec3 d = glm::dvec3(clip.translation(f, j)) - mean;
+      spread += glm::dot(d, d);
+    }
+    if (spread > best_spread * 1.0001) {
+      best = j;
+      best_spread = spread;
+    }
+  }
+  return best;
+}
+
 std::string validate(const Skeleton& skeleton, const Clip& clip) {
   if (clip.joint_count != skeleton.size())
     return "clip has " + std::to_string(clip.joint_count) + " joints, skeleton has " +

@@ -175,8 +175,7 @@ ExaggeratedClip prepare_exaggeration(const Skeleton& skeleton, const Clip& clip,
   e.translation_base = clip.translations;
   if (settings.root_translation) {
     e.translation_offset.assign(e.translation_base.size(), glm::vec3(0.f));
-    for (int j = 0; j < nj; ++j) {
-      if (skeleton.joints[j].parent >= 0) continue;
+    for (int j = moving_root(skeleton, clip); j >= 0;) {
       const float weight = j < static_cast<int>(settings.joint_weights.size())
                                ? settings.joint_weights[j]
                                : 1.f;
@@ -188,6 +187,7 @@ ExaggeratedClip prepare_exaggeration(const Skeleton& skeleton, const Clip& clip,
           e.translation_offset[static_cast<size_t>(f) * nj + j][c] = offset[f] * weight;
         }
       }
+      break;
     }
   }
   return e;

@@ -55,6 +55,11 @@ struct KeyPosition {
 };
 KeyPosition key_position(double frame_time, int frame_count, double time, Wrap wrap);
 
+// Takes a skeleton and clip; returns the joint whose local translation moves the most over the
+// clip (the hips of a BVH whose ROOT is a fixed reference joint, as in the Bandai Namco set),
+// or -1 when nothing moves. Costs O(keys).
+int moving_root(const Skeleton& skeleton, const Clip& clip);
+
 // Takes a skeleton and a clip for it; returns an empty string when the sizes agree and every
 // value is finite, otherwise a sentence naming the first bad frame and joint. Costs O(keys).
 std::string validate(const Skeleton& skeleton, const Clip& clip);

@@ -37,7 +37,8 @@ struct ExaggerateSettings {
   ExaggerateMode mode = ExaggerateMode::detail_preserving;
   RotationSpace space = RotationSpace::rotation_vectors;
   ExtremaSettings extrema{};
-  // Also exaggerate the position channels of root joints (file units; C then means units).
+  // Also exaggerate the translation of the joint that carries the motion (moving_root(); file
+  // units, so C then means file units there).
   bool root_translation = false;
   // Per-joint multiplier of C (empty = 1 for every joint); 0 leaves a joint alone.
   std::vector<float> joint_weights;
