@@ -3,13 +3,18 @@
 // Exit codes: 0 done; 2 bad input (usage, unreadable or malformed file, bad size);
 // 1 anything else (no Vulkan device, a failed write).
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <optional>
 #include <string>
 
 #include "cli_args.h"
+#include "toonamp/render/gif.h"
+#include "toonamp/scene/player.h"
 #include "toonamp/io/scene.h"
 #include "toonamp/render/device.h"
 #include "toonamp/render/image.h"
@@ -22,9 +27,14 @@ namespace {
 constexpr const char* kUsage = R"(usage: toonamp <command> [options]
 
 commands:
-  render SCENE.json --out FILE.png [--size WxH]
-      Render a scene offscreen to a PNG. --size fits the scene's canvas into WxH
-      (default: the canvas size).
+  render SCENE.json --out FILE.png [--size WxH] [--phase P] [--overlay LIST]
+  render SCENE.json --gif FILE.gif [--frames N] [--size WxH] [--overlay LIST]
+      Render a scene offscreen: a PNG of one moment (phase P in [0,1) of its loop, default 0)
+      or a looping GIF of one whole loop (N frames; default: the scene's fps times its loop
+      length). --size fits the canvas into WxH (default: the canvas size). LIST is any of
+      lattice,path,line_of_action,control_point or all.
+  sheet OUT.png SCENE.json... [--columns N] [--cell WxH] [--overlay LIST]
+      A contact sheet: one row per scene, N moments of its loop side by side.
   version
       Print the version.
 
@@ -57,15 +67,93 @@ render::View fit_view(const io::Canvas& canvas, Size size) {
   return view;
 }
 
+scene::Overlays overlays_of(const std::string& list) {
+  try {
+    return scene::parse_overlays(list);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--overlay: ") + e.what());
+  }
+}
+
+float phase_of(const std::string& text) {
+  char* end = nullptr;
+  const float p = std::strtof(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0' || !(p >= 0.f && p < 1.f))
+    throw UsageError("--phase " + text + ": expected a number in [0, 1)");
+  return p;
+}
+
+int frames_of(const std::string& text) {
+  char* end = nullptr;
+  const long n = std::strtol(text.c_str(), &end, 10);
+  if (end == text.c_str() || *end != '\0' || n < 1 || n > 1000)
+    throw UsageError("--frames " + text + ": expected a whole number from 1 to 1000");
+  return static_cast<int>(n);
+}
+
+std::string folder_of(const std::string& path) {
+  const auto parent = std::filesystem::path(path).parent_path();
+  return parent.empty() ? "." : parent.string();
+}
+
+// How long follow-through and trails get to reach their steady loop before recording.
+constexpr int kPrerollLoops = 2;
+
+// One loop of a scene, frame by frame: frame i shows time i·T/n after the preroll, so frame n
+// would be frame 0 again and the GIF's seam is seamless.
+class LoopRecorder {
+ public:
+  LoopRecorder(const io::Scene& scene, const std::string& scene_path, int frames)
+      : player_(scene, folder_of(scene_path)),
+        seconds_(io::loop_seconds(scene)),
+        frames_(frames > 0 ? frames : scene::loop_frame_count(seconds_, scene.playback.fps)) {
+    for (int k = 0; k < kPrerollLoops; ++k) player_.preroll(seconds_, static_cast<float>(frames_) / seconds_);
+  }
+  int frames() const { return frames_; }
+  float frame_seconds() const { return seconds_ / static_cast<float>(frames_); }
+  scene::Player& player() { return player_; }
+  void advance() { player_.step(frame_seconds()); }
+
+ private:
+  scene::Player player_;
+  float seconds_;
+  int frames_;
+};
+
+render::Image draw(render::StrokeRenderer& renderer, const render::Frame& frame,
+                   scene::Player& player, const scene::Overlays& overlays) {
+  return renderer.render(frame, player.strokes(overlays));
+}
+
+render::Frame frame_for(const io::Scene& scene, Size target) {
+  render::Frame frame;
+  frame.width = target.width;
+  frame.height = target.height;
+  frame.background = scene.canvas.background;
+  frame.view = fit_view(scene.canvas, target);
+  return frame;
+}
+
 int render_command(Args& args) {
-  std::string scene_path, out_path;
+  std::string scene_path, out_path, gif_path;
   std::optional<Size> size;
+  std::optional<float> phase;
+  int frames = 0;
+  scene::Overlays overlays;
   while (!args.done()) {
     const std::string a = args.next();
     if (a == "--out" || a == "-o") {
       out_path = args.value_of(a);
+    } else if (a == "--gif") {
+      gif_path = args.value_of(a);
     } else if (a == "--size") {
       size = parse_size(args.value_of(a), a);
+    } else if (a == "--phase") {
+      phase = phase_of(args.value_of(a));
+    } else if (a == "--frames") {
+      frames = frames_of(args.value_of(a));
+    } else if (a == "--overlay" || a == "--overlays") {
+      overlays = overlays_of(args.value_of(a));
     } else if (a.rfind("-", 0) == 0 && a.size() > 1) {
       throw UsageError("render: unknown option " + a);
     } else if (scene_path.empty()) {
@@ -75,8 +163,12 @@ int render_command(Args& args) {
     }
   }
   if (scene_path.empty()) throw UsageError("render: no scene given");
-  if (out_path.empty()) throw UsageError("render: --out FILE.png is required");
-  check_output_path(out_path, ".png");
+  if (out_path.empty() && gif_path.empty())
+    throw UsageError("render: --out FILE.png is required (or --gif FILE.gif)");
+  if (!out_path.empty()) check_output_path(out_path, ".png");
+  if (!gif_path.empty()) check_output_path(gif_path, ".gif");
+  if (frames > 0 && gif_path.empty()) throw UsageError("render: --frames needs --gif");
+  if (phase && out_path.empty()) throw UsageError("render: --phase needs --out FILE.png");
 
   const io::Scene scene = io::load_scene(scene_path);
   const Size target = size.value_or(Size{scene.canvas.width, scene.canvas.height});
@@ -86,13 +178,86 @@ int render_command(Args& args) {
 
   auto device = render::Device::create();
   render::StrokeRenderer renderer(*device);
-  render::Frame frame;
-  frame.width = target.width;
-  frame.height = target.height;
-  frame.background = scene.canvas.background;
-  frame.view = fit_view(scene.canvas, target);
-  const render::Image image = renderer.render(frame, scene.strokes);
-  render::write_png(out_path, image);
+  const render::Frame frame = frame_for(scene, target);
+
+  if (!out_path.empty()) {
+    LoopRecorder loop(scene, scene_path, 0);
+    const int at = static_cast<int>(std::lround(phase.value_or(0.f) * loop.frames())) % loop.frames();
+    for (int i = 0; i < at; ++i) loop.advance();
+    render::write_png(out_path, draw(renderer, frame, loop.player(), overlays));
+    std::printf("%s\n", out_path.c_str());
+  }
+  if (!gif_path.empty()) {
+    LoopRecorder loop(scene, scene_path, frames);
+    std::vector<render::Image> images;
+    images.reserve(static_cast<std::size_t>(loop.frames()));
+    for (int i = 0; i < loop.frames(); ++i) {
+      images.push_back(draw(renderer, frame, loop.player(), overlays));
+      loop.advance();
+    }
+    render::write_gif(gif_path, images, {.frame_seconds = loop.frame_seconds()});
+    std::printf("%s\n", gif_path.c_str());
+  }
+  return device->validation_messages() == 0 ? 0 : 1;
+}
+
+// Copies `src` into `dst` with its top-left corner at (x, y).
+void blit(render::Image& dst, const render::Image& src, std::uint32_t x, std::uint32_t y) {
+  for (std::uint32_t row = 0; row < src.height && y + row < dst.height; ++row) {
+    const std::size_t n = std::min<std::size_t>(src.width, dst.width - x) * 4;
+    std::copy_n(&src.rgba[std::size_t(row) * src.width * 4], n,
+                &dst.rgba[(std::size_t(y + row) * dst.width + x) * 4]);
+  }
+}
+
+int sheet_command(Args& args) {
+  std::string out_path;
+  std::vector<std::string> scenes;
+  int columns = 5;
+  Size cell{240, 180};
+  scene::Overlays overlays;
+  while (!args.done()) {
+    const std::string a = args.next();
+    if (a == "--columns") {
+      columns = frames_of(args.value_of(a));
+      if (columns > 32) throw UsageError("--columns: at most 32");
+    } else if (a == "--cell") {
+      cell = parse_size(args.value_of(a), a);
+    } else if (a == "--overlay" || a == "--overlays") {
+      overlays = overlays_of(args.value_of(a));
+    } else if (a.rfind("-", 0) == 0 && a.size() > 1) {
+      throw UsageError("sheet: unknown option " + a);
+    } else if (out_path.empty()) {
+      out_path = a;
+    } else {
+      scenes.push_back(a);
+    }
+  }
+  if (out_path.empty() || scenes.empty()) throw UsageError("sheet: usage: sheet OUT.png SCENE.json...");
+  check_output_path(out_path, ".png");
+  const std::uint64_t w = std::uint64_t(cell.width) * columns, h = std::uint64_t(cell.height) * scenes.size();
+  if (w > kMaxSide || h > kMaxSide || w * h > kMaxPixels) throw UsageError("sheet: the sheet would be too large");
+  std::vector<io::Scene> loaded;
+  for (const std::string& path : scenes) loaded.push_back(io::load_scene(path));  // all parse first
+
+  auto device = render::Device::create();
+  render::StrokeRenderer renderer(*device);
+  render::Image sheet{static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h),
+                      std::vector<std::uint8_t>(w * h * 4, 255)};
+  for (std::size_t row = 0; row < loaded.size(); ++row) {
+    LoopRecorder loop(loaded[row], scenes[row], 0);
+    const render::Frame frame = frame_for(loaded[row], cell);
+    int shown = 0;
+    for (int i = 0; i < loop.frames() && shown < columns; ++i) {
+      // Evenly spread moments of the loop.
+      if (i * columns >= shown * loop.frames()) {
+        blit(sheet, draw(renderer, frame, loop.player(), overlays), cell.width * shown, cell.height * row);
+        ++shown;
+      }
+      loop.advance();
+    }
+  }
+  render::write_png(out_path, sheet);
   std::printf("%s\n", out_path.c_str());
   return device->validation_messages() == 0 ? 0 : 1;
 }
@@ -105,6 +270,7 @@ int run(int argc, char** argv) {
   const std::string command = argv[1];
   Args args(argc, argv, 2);
   if (command == "render") return render_command(args);
+  if (command == "sheet") return sheet_command(args);
   if (command == "version" || command == "--version") {
     std::printf("toonamp %s\n", toonamp::version());
     return 0;

@@ -4,11 +4,25 @@
 //   {
 //     "toonamp": 1,
 //     "canvas": { "width": 640, "height": 480, "background": "#ffffff" },
-//     "strokes": [ { "color": "#1a1a1a", "points": [[x, y, width], ...] } ]
+//     "playback": { "fps": 25, "seconds": 2 },
+//     "strokes": [ { "color": "#1a1a1a", "points": [[x, y, width], ...] } ],   // still drawing
+//     "objects": [ {
+//       "name": "ball",
+//       "strokes": [ ... ],
+//       "sprite": { "image": "ball.png", "min": [x, y], "max": [x, y] },     // path relative to the scene
+//       "lattice": { "resolution": 12 },  "solver": { "damping": 0.06 },
+//       "roles": [ { "role": "rigid", "polygon": [[x, y], ...] } ],
+//       "motion": { "kind": "translation", "period": 2, "samples": [[t, x, y], ...] },
+//       "amplifiers": { "squash_stretch": { "enabled": true, "strength": 0.4 }, ... },
+//       "parent": "cart"
+//     } ]
 //   }
 //
 // Points are [x, y] (taking the stroke's "width") or [x, y, width]; coordinates are canvas
-// pixels with y down. Colours are "#rrggbb", "#rrggbbaa" or [r, g, b(, a)] in 0..1.
+// pixels with y down. Colours are "#rrggbb", "#rrggbbaa" or [r, g, b(, a)] in 0..1. Rotation
+// samples are [t, angle in radians]. Profiles are "bell", "flat", "ramp", {"knots": [[u, v]]}
+// or {"sketch": [[u, v], ...]} (fitted on load). Every settings struct of the runtime is written
+// field by field with the runtime's names; fields left out keep the runtime's defaults.
 
 #include <cstdint>
 #include <string>
@@ -16,6 +30,7 @@
 
 #include "toonamp/io/error.h"
 #include "toonamp/stroke.h"
+#include "toonamp/world.h"
 
 namespace toonamp::io {
 
@@ -27,16 +42,53 @@ struct Canvas {
   friend bool operator==(const Canvas&, const Canvas&) = default;
 };
 
+// How the scene plays when exported (GIF): frames per second and the loop's length.
+struct Playback {
+  float fps = 25.f;
+  float seconds = 0.f;  // 0: the longest motion period among the objects (1 s if none)
+  friend bool operator==(const Playback&, const Playback&) = default;
+};
+
+// Roles painted onto an object's lattice at rest, in order (later paint wins).
+struct RolePaint {
+  NodeRole role = NodeRole::kRigid;
+  std::vector<glm::vec2> polygon;
+  friend bool operator==(const RolePaint&, const RolePaint&) = default;
+};
+
+// An animated object as the file holds it: the runtime's ObjectDesc plus what only a file
+// needs (a name for parent links, the sprite's image path, painted roles).
+struct SceneObject {
+  std::string name;
+  ObjectDesc desc;
+  std::string sprite_image;  // as written in the file (relative to the scene file's folder)
+  std::vector<RolePaint> roles;
+  std::string parent;  // name of the parent object, empty for none
+};
+bool operator==(const SceneObject& a, const SceneObject& b);
+
 struct Scene {
   Canvas canvas;
-  std::vector<Stroke> strokes;
+  Playback playback;
+  std::vector<Stroke> strokes;       // drawn still, behind the objects
+  std::vector<SceneObject> objects;  // parents may come after children in the file
   friend bool operator==(const Scene&, const Scene&) = default;
 };
+
+// The loop length export uses: playback.seconds, else the longest motion period, else 1 s.
+float loop_seconds(const Scene& scene);
+
+// Builds the scene's objects into `world` (in file order; ids[i] is objects[i]), paints their
+// roles and links parents. Throws std::runtime_error naming the object if the runtime refuses
+// one (parse_scene already refuses unknown parents and cycles, so a parsed scene builds).
+void build_world(const Scene& scene, World& world, std::vector<ObjectId>& ids);
 
 // Bounds a scene may not exceed, so a small file cannot ask for a huge allocation.
 struct SceneLimits {
   std::size_t max_file_bytes = 256u << 20;
   std::size_t max_strokes = 100'000;
+  std::size_t max_objects = 10'000;
+  std::size_t max_samples = 100'000;  // per motion, per polygon, per profile
   std::size_t max_points_per_stroke = 100'000;
   std::size_t max_points_total = 4'000'000;
   std::uint32_t max_canvas_side = 16384;
