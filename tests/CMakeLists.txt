@@ -46,7 +46,21 @@ endif()
 
 if(TOONAMP_BUILD_ENGINE)
   file(GLOB_RECURSE RENDER_TEST_SOURCES CONFIGURE_DEPENDS unit/render/*.cpp golden/*.cpp)
-  toonamp_gtest(toonamp-render-tests "${RENDER_TEST_SOURCES}" "toonamp::render;toonamp::io;tp::cairo" render)
+  toonamp_gtest(toonamp-render-tests "${RENDER_TEST_SOURCES}" "toonamp::render;toonamp::scene;toonamp::io;tp::cairo;tp::gif" render)
+
+  if(TARGET toonamp::editor)
+    file(GLOB_RECURSE EDITOR_TEST_SOURCES CONFIGURE_DEPENDS unit/editor/*.cpp)
+    toonamp_gtest(toonamp-editor-tests "${EDITOR_TEST_SOURCES}" "toonamp::editor" editor)
+  endif()
+  # End-to-end tests of the editor under Xvfb (tests/e2e/*.sh): ARGS editor binary, source dir.
+  if(TARGET toonamp-editor)
+    file(GLOB E2E_TESTS CONFIGURE_DEPENDS e2e/*.sh)
+    foreach(t IN LISTS E2E_TESTS)
+      get_filename_component(n ${t} NAME_WE)
+      add_test(NAME e2e.${n} COMMAND bash ${t} $<TARGET_FILE:toonamp-editor> ${PROJECT_SOURCE_DIR})
+      set_tests_properties(e2e.${n} PROPERTIES LABELS e2e RUN_SERIAL TRUE TIMEOUT 600 ENVIRONMENT "TOONAMP_VALIDATION=1")
+    endforeach()
+  endif()
 
   # CLI behaviour: exit codes, messages, no partial output (tests/cli/*.sh).
   file(GLOB CLI_TESTS CONFIGURE_DEPENDS cli/*.sh)
