@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -17,6 +18,7 @@
 #include "toonamp/scene/player.h"
 #include "toonamp/io/scene.h"
 #include "toonamp/render/device.h"
+#include "toonamp/render/error.h"
 #include "toonamp/render/image.h"
 #include "toonamp/render/stroke_renderer.h"
 #include "toonamp/version.h"
@@ -120,9 +122,39 @@ class LoopRecorder {
   int frames_;
 };
 
+// The sprite PNGs of the scenes being drawn, each read once (a GIF draws every frame with them).
+class SpriteTextures {
+ public:
+  // Reads every sprite image `scene` names, before any output is written: a missing or bad PNG
+  // is bad input (UsageError naming the file).
+  void load(const io::Scene& scene, const std::string& scene_path) {
+    for (const io::SceneObject& o : scene.objects) {
+      if (!o.desc.sprite) continue;
+      const std::filesystem::path p(o.sprite_image);
+      get(p.is_absolute() ? p.string() : (std::filesystem::path(folder_of(scene_path)) / p).string());
+    }
+  }
+  const render::Image& get(const std::string& path) {
+    auto it = images_.find(path);
+    if (it != images_.end()) return it->second;
+    try {
+      return images_.emplace(path, render::read_png(path)).first->second;
+    } catch (const render::Error& e) {
+      throw UsageError(e.what());
+    }
+  }
+
+ private:
+  std::map<std::string, render::Image> images_;
+};
+
+// Sprites first (under everything), then the strokes and overlays, in one frame.
 render::Image draw(render::StrokeRenderer& renderer, const render::Frame& frame,
-                   scene::Player& player, const scene::Overlays& overlays) {
-  return renderer.render(frame, player.strokes(overlays));
+                   scene::Player& player, const scene::Overlays& overlays, SpriteTextures& textures) {
+  std::vector<render::SpriteMesh> sprites;
+  for (const scene::SpriteDraw& d : player.sprites())
+    sprites.push_back({d.vertices, d.uvs, d.columns, d.rows, &textures.get(d.image)});
+  return renderer.render(frame, sprites, player.strokes(overlays));
 }
 
 render::Frame frame_for(const io::Scene& scene, Size target) {
@@ -175,6 +207,8 @@ int render_command(Args& args) {
   if (std::uint64_t(target.width) * target.height > kMaxPixels)
     throw UsageError(scene_path + ": the canvas is larger than " + std::to_string(kMaxPixels) +
                      " pixels; pass --size to render it smaller");
+  SpriteTextures textures;
+  textures.load(scene, scene_path);
 
   auto device = render::Device::create();
   render::StrokeRenderer renderer(*device);
@@ -184,7 +218,7 @@ int render_command(Args& args) {
     LoopRecorder loop(scene, scene_path, 0);
     const int at = static_cast<int>(std::lround(phase.value_or(0.f) * loop.frames())) % loop.frames();
     for (int i = 0; i < at; ++i) loop.advance();
-    render::write_png(out_path, draw(renderer, frame, loop.player(), overlays));
+    render::write_png(out_path, draw(renderer, frame, loop.player(), overlays, textures));
     std::printf("%s\n", out_path.c_str());
   }
   if (!gif_path.empty()) {
@@ -192,7 +226,7 @@ int render_command(Args& args) {
     std::vector<render::Image> images;
     images.reserve(static_cast<std::size_t>(loop.frames()));
     for (int i = 0; i < loop.frames(); ++i) {
-      images.push_back(draw(renderer, frame, loop.player(), overlays));
+      images.push_back(draw(renderer, frame, loop.player(), overlays, textures));
       loop.advance();
     }
     render::write_gif(gif_path, images, {.frame_seconds = loop.frame_seconds()});
@@ -238,7 +272,11 @@ int sheet_command(Args& args) {
   const std::uint64_t w = std::uint64_t(cell.width) * columns, h = std::uint64_t(cell.height) * scenes.size();
   if (w > kMaxSide || h > kMaxSide || w * h > kMaxPixels) throw UsageError("sheet: the sheet would be too large");
   std::vector<io::Scene> loaded;
-  for (const std::string& path : scenes) loaded.push_back(io::load_scene(path));  // all parse first
+  SpriteTextures textures;
+  for (const std::string& path : scenes) {  // all parse (and their sprites load) first
+    loaded.push_back(io::load_scene(path));
+    textures.load(loaded.back(), path);
+  }
 
   auto device = render::Device::create();
   render::StrokeRenderer renderer(*device);
@@ -251,7 +289,7 @@ int sheet_command(Args& args) {
     for (int i = 0; i < loop.frames() && shown < columns; ++i) {
       // Evenly spread moments of the loop.
       if (i * columns >= shown * loop.frames()) {
-        blit(sheet, draw(renderer, frame, loop.player(), overlays), cell.width * shown, cell.height * row);
+        blit(sheet, draw(renderer, frame, loop.player(), overlays, textures), cell.width * shown, cell.height * row);
         ++shown;
       }
       loop.advance();

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "gpu_resources.h"
+#include "render_layer.h"
+#include "sprite_pass.h"
 #include "toonamp/shaders/raw_triangles.frag.h"
 #include "toonamp/shaders/raw_triangles.vert.h"
 #include "toonamp/shaders/stroke.frag.h"
@@ -96,6 +98,11 @@ struct StrokeRenderer::Impl {
 
   GpuBuffer raw_vertices;
   std::uint32_t raw_quads = 0, raw_w = 0, raw_h = 0;
+
+  // Drawn before the strokes of a frame, in order (render/sprite.h); empty but for the calls
+  // that pass them.
+  std::vector<RenderLayer*> layers;
+  std::unique_ptr<SpritePass> sprite_pass;  // made on first use
 
   explicit Impl(Device::Impl& d, RendererOptions o) : dev(d), options(o) {}
   ~Impl();
@@ -429,6 +436,17 @@ std::uint32_t StrokeRenderer::Impl::draw_tile(const Frame& frame, std::uint32_t 
   vkCmdSetScissor(cmd, 0, 1, &scissor);
 
   std::uint32_t draws = 0;
+  bool depth_written = false;
+  for (RenderLayer* layer : layers) {
+    draws += layer->record(cmd, {x, y, w, h});
+    depth_written = depth_written || layer->writes_depth();
+  }
+  if (depth_written) {
+    // The strokes' depth levels start from a cleared depth buffer.
+    VkClearAttachment clear{VK_IMAGE_ASPECT_DEPTH_BIT, 0, clears[1]};
+    VkClearRect rect{scissor, 0, 1};
+    vkCmdClearAttachments(cmd, 1, &clear, 1, &rect);
+  }
   if (raw && raw_quads > 0) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, raw_pipeline);
     const VkDeviceSize offset = 0;
@@ -564,6 +582,43 @@ Image StrokeRenderer::render(const Frame& frame, std::span<const Stroke> strokes
   stats_.triangles = std::uint32_t(m.geometry.triangles());
   stats_.strokes = m.geometry.strokes_drawn;
   return image;
+}
+
+namespace {
+// Layers are set for one call; cleared however it ends.
+struct LayerScope {
+  std::vector<RenderLayer*>& layers;
+  ~LayerScope() { layers.clear(); }
+};
+}  // namespace
+
+Image StrokeRenderer::render(const Frame& frame, std::span<const SpriteMesh> sprites, std::span<const Stroke> strokes) {
+  check_frame(frame);
+  Impl& m = *impl_;
+  if (!m.sprite_pass) m.sprite_pass = std::make_unique<SpritePass>(m.dev, m.render_pass);
+  const std::uint64_t uploads = m.sprite_pass->textures().uploads();
+  m.sprite_pass->prepare(sprites, frame.view);
+  LayerScope scope{m.layers};
+  m.layers.push_back(m.sprite_pass.get());
+  Image image = render(frame, strokes);
+  stats_.sprites = m.sprite_pass->sprites_drawn();
+  stats_.texture_uploads = std::uint32_t(m.sprite_pass->textures().uploads() - uploads);
+  m.sprite_pass->end_frame();
+  return image;
+}
+
+void StrokeRenderer::draw(const Frame& frame, std::span<const SpriteMesh> sprites, std::span<const Stroke> strokes) {
+  check_frame(frame);
+  Impl& m = *impl_;
+  if (!m.sprite_pass) m.sprite_pass = std::make_unique<SpritePass>(m.dev, m.render_pass);
+  const std::uint64_t uploads = m.sprite_pass->textures().uploads();
+  m.sprite_pass->prepare(sprites, frame.view);
+  LayerScope scope{m.layers};
+  m.layers.push_back(m.sprite_pass.get());
+  draw(frame, strokes);
+  stats_.sprites = m.sprite_pass->sprites_drawn();
+  stats_.texture_uploads = std::uint32_t(m.sprite_pass->textures().uploads() - uploads);
+  m.sprite_pass->end_frame();
 }
 
 void StrokeRenderer::set_raw_triangles(const Frame& frame, std::span<const Stroke> strokes) {

@@ -24,6 +24,7 @@
 
 #include "toonamp/render/device.h"
 #include "toonamp/render/image.h"
+#include "toonamp/render/sprite.h"
 #include "toonamp/render/stroke_geometry.h"
 #include "toonamp/stroke.h"
 
@@ -49,6 +50,7 @@ struct RendererOptions {
 
 struct FrameStats {
   std::uint32_t segments = 0, triangles = 0, draw_calls = 0, tiles = 0, strokes = 0;
+  std::uint32_t sprites = 0, texture_uploads = 0;  // sprites drawn; textures uploaded this frame
 };
 
 class StrokeRenderer {
@@ -66,6 +68,14 @@ class StrokeRenderer {
   // The same drawing without readback: waits until the GPU has finished. The target is kept
   // and reused while frames keep their size (the benchmark's frame).
   void draw(const Frame& frame, std::span<const Stroke> strokes);
+
+  // The same with sprites (render/sprite.h) under the strokes: sprites first, in array order,
+  // then the strokes, in one target. Textures are uploaded once and kept while they are drawn
+  // (keyed by the Image's address and pixels). Throws Error as render() does, and for a sprite
+  // whose mesh sizes disagree or which has no texture. Cost: render()'s plus the sprites'
+  // vertices, and an upload per new texture.
+  Image render(const Frame& frame, std::span<const SpriteMesh> sprites, std::span<const Stroke> strokes);
+  void draw(const Frame& frame, std::span<const SpriteMesh> sprites, std::span<const Stroke> strokes);
 
   // The benchmark's ceiling: the very triangles `strokes` tessellate to, drawn through a
   // pass-through vertex shader and a constant-colour fragment shader (no blending, no depth
