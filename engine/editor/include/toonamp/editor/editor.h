@@ -5,12 +5,25 @@
 //
 // The shell (engine/app/toonamp_editor.cpp) each frame: feeds input, calls ImGui::NewFrame,
 // update(dt), draw_ui(), ImGui::Render, then draws canvas_strokes()/canvas_sprites() under
-// the ImGui draw data.
+// the ImGui draw data. After the frame it fulfils take_export_request() (renders the GIF with
+// scene::Player over scene(), sprites resolved against scene_dir()) and closes the window when
+// wants_quit().
+//
+// Keys: draw_ui reads io.KeysDown[] indexed by GLFW key codes (what imgui_impl_glfw 1.86 writes:
+// letters are their upper-case ASCII code, space 32, Escape 256, Delete 261, F1 290) and
+// io.KeyCtrl / io.KeyShift. Shortcuts are ignored while ImGui has a text field active.
+//
+// The document is an io::Scene; every document action below is one undo step (a snapshot of the
+// Scene). Everything the panels do is also a public method here, so tests and scripts can drive
+// the editor without pixels.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 #include <glm/vec2.hpp>
 
@@ -35,6 +48,47 @@ struct CanvasView {
   float scale = 1.f;
 };
 
+// The canvas tools (Tools tab). Left-button drags go to the current tool; middle or right drag,
+// or a left drag with space held, pans whatever the tool.
+enum class Tool {
+  pen,                // draw still strokes
+  eraser,             // remove the strokes the drag touches
+  lasso,              // encircle still strokes: they become a new object
+  select,             // click an object; its radial menu records translate / rotate, moves the pivot
+  rigid_brush,        // paint the selected object's rigid region (follow-through)
+  stationary_brush,   // paint the selected object's stationary region
+  parent_link,        // a stroke from a child object to its parent (secondary motion)
+  anticipation_pose,  // a stroke that becomes the selected object's anticipation pose
+  break_point,        // click the selected object's path: an extra slow-in/out point there
+};
+const char* tool_name(Tool tool);
+
+// The seven amplifier icons along the top of the canvas, in the paper's order.
+enum class Amplifier {
+  squash_stretch,
+  arcs,
+  anticipation,
+  follow_through,
+  secondary_motion,
+  slow_in_out,
+  staging,
+};
+inline constexpr int kAmplifierCount = 7;
+const char* amplifier_name(Amplifier amplifier);
+
+// Which motion-profile widget (bottom of the canvas).
+enum class ProfileKind { velocity, squash_stretch };
+
+// The radial menu's parts around the selected object: drag translate or rotate to record that
+// motion, drag the pivot to move it; with follow-through on, two more icons pick the brushes.
+enum class RadialHandle { translate, rotate, pivot, rigid_brush, stationary_brush };
+
+// One keyboard shortcut as the help panel lists it.
+struct Shortcut {
+  const char* keys;    // as shown, e.g. "Ctrl+Shift+Z"
+  const char* action;  // what it does
+};
+
 class Editor {
  public:
   Editor();
@@ -56,6 +110,7 @@ class Editor {
   void resize(glm::vec2 window_size, float content_scale);
 
   // Steps the looping animation by dt seconds (recorded motion plays at once after recording).
+  // Also runs the autosave clock.
   void update(double dt);
   // All panels and shortcuts (toolbar with Tools / Motion Controls tabs, the seven amplifier
   // icons, profile widgets, help, prompts). Call between ImGui::NewFrame and ImGui::Render.
@@ -78,6 +133,112 @@ class Editor {
 
   // The document as it is now (for tests and export).
   const io::Scene& scene() const;
+
+  // --- additions to the first contract --------------------------------------------------------
+
+  // File.
+  void new_document();                  // an empty document (undo history starts afresh)
+  std::string scene_dir() const;        // folder sprite paths resolve against (the file's, or cwd)
+  bool quit_prompt_open() const;        // the unsaved-changes prompt is showing
+  // Answers the unsaved-changes prompt: save (to path(); fails without one), discard, or cancel.
+  enum class QuitAnswer { save, discard, cancel };
+  bool answer_quit_prompt(QuitAnswer answer, std::string& error);
+
+  // Export: the editor cannot draw GPU frames; it asks the shell to. request_export queues a GIF
+  // path (the Export panel and Ctrl+E do this); the shell takes it after the frame, renders
+  // scene() looping with scene::Player and reports back with export_finished.
+  void request_export(const std::string& gif_path);
+  std::optional<std::string> take_export_request();
+  void export_finished(bool ok, const std::string& message);
+
+  // Autosave: after `interval_s` seconds of unsaved changes (default 30) the document is written
+  // atomically to autosave_path(): <path>.autosave, or $XDG_CACHE_HOME/toonamp/autosave.json
+  // (~/.cache/toonamp/autosave.json) for a never-saved document. autosave_now writes it at once.
+  std::string autosave_path() const;
+  void set_autosave_interval(double interval_s);
+  bool autosave_now(std::string& error);
+
+  // Tools and view.
+  void set_tool(Tool tool);
+  Tool tool() const;
+  void set_pen(float width, Color color);  // the pen's full width (px) and colour
+  void set_brush_radius(float radius_px);  // rigid / stationary brushes
+  void set_overlays(const scene::Overlays& overlays);
+  const scene::Overlays& overlays() const;
+  // Canvas <-> window pixels through view().
+  glm::vec2 to_canvas(glm::vec2 window) const;
+  glm::vec2 to_window(glm::vec2 canvas) const;
+
+  // Selection (indices into scene().objects).
+  void select(std::optional<std::size_t> object);
+  std::optional<std::size_t> selected() const;
+  // Where a radial-menu handle of the selected object is, in window pixels (nullopt: nothing
+  // selected). A left-button down there with the select tool starts that handle's drag.
+  std::optional<glm::vec2> radial_handle(RadialHandle handle) const;
+  // The pivot rotation recording turns the selected object about (canvas pixels).
+  std::optional<glm::vec2> pivot() const;
+  // True while a translate or rotate recording is in progress.
+  bool recording() const;
+
+  // Document actions (each one undo step; false with a message in status_message() if refused).
+  bool add_stroke(const Stroke& stroke);  // a still stroke
+  // Removes every stroke (still, or an object's at rest) within `radius` of the polyline; an
+  // object left with nothing to show goes too (its children lose the link).
+  bool erase(std::span<const glm::vec2> polyline, float radius);
+  // The still strokes mostly (≥ 60 % of their points) inside `polygon` become a new object,
+  // which is selected.
+  bool make_object(std::span<const glm::vec2> polygon);
+  bool delete_object(std::size_t object);
+  bool set_motion(std::size_t object, const Motion& motion);  // a recording done
+  // Taps an amplifier icon: toggles it on the selected object at once, animation not restarted.
+  bool toggle_amplifier(Amplifier amplifier);
+  bool amplifier_enabled(Amplifier amplifier) const;  // on the selected object
+  // Replaces an object's settings (what a slider release commits).
+  bool set_amplifiers(std::size_t object, const AmplifierSettings& settings);
+  bool set_solver(std::size_t object, const SolverSettings& settings);
+  // Fits a sketch in the widget's space (x = u in [0,1], y = value) and sets that profile.
+  bool sketch_profile(std::size_t object, ProfileKind kind, std::span<const glm::vec2> sketch);
+  bool set_control_point(std::size_t object, float u);
+  bool add_break_point(std::size_t object, float u);  // an extra slow point at path parameter u
+  // Paints a role on an object: `polygon` (canvas pixels at rest), or the outline of a brush
+  // stroke of `radius` along `polyline` (paint_brush).
+  bool paint_role(std::size_t object, NodeRole role, std::span<const glm::vec2> polygon);
+  bool paint_brush(std::size_t object, NodeRole role, std::span<const glm::vec2> polyline,
+                   float radius);
+  // Links child to parent and turns on the child's secondary motion; refuses a cycle.
+  bool link_parent(std::size_t child, std::size_t parent);
+  bool set_anticipation_pose(std::size_t object, std::span<const glm::vec2> pose);
+  bool set_pivot(std::size_t object, glm::vec2 pivot);  // also moves a recorded rotation's pivot
+  // Imports a PNG as a sprite object centred at `centre` (canvas pixels), at its pixel size
+  // (scaled down to fit the canvas). Reads the size from the PNG header unless the shell set
+  // image_size.
+  bool import_png(const std::string& png_path, glm::vec2 centre);
+  std::function<bool(const std::string& path, int& width, int& height)> image_size;
+
+  // The path parameter u of the selected object's path point nearest `canvas` if within
+  // `tolerance` px (what the break-point tool uses).
+  std::optional<float> path_parameter_at(std::size_t object, glm::vec2 canvas, float tolerance) const;
+
+  // Feedback for the user (refusals, errors, saves), shown in the status bar.
+  const std::string& status_message() const;
+  // Undo depth, for tests.
+  std::size_t undo_steps() const;
+  std::size_t redo_steps() const;
+
+  // Panels.
+  void show_help(bool show);
+  bool help_shown() const;
+  // Every shortcut draw_ui handles, as the help panel lists them.
+  static std::span<const Shortcut> shortcuts();
+  // Where an amplifier icon was drawn by the last draw_ui (screen pixels; nullopt if hidden).
+  struct Rect {
+    glm::vec2 min{0.f}, max{0.f};
+  };
+  std::optional<Rect> amplifier_icon_rect(Amplifier amplifier) const;
+  std::optional<Rect> profile_widget_rect(ProfileKind kind) const;
+
+  // The live playback (for tests: the phase must survive toggles).
+  scene::Player* player();
 
   struct State;  // defined in the sources; tests of panels may reach in through editor_state.h
 

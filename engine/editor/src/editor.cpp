@@ -1,0 +1,60 @@
+// Editor: construction, the per-frame update (playback and the autosave clock), small accessors.
+
+#include "toonamp/editor/editor.h"
+
+#include "editor_state.h"
+
+namespace toonamp::editor {
+
+Editor::Editor() : state_(std::make_unique<State>()) {
+  std::string ignored;
+  (void)detail::sync_player(*state_, state_->doc, ignored);
+  detail::reset_history(*state_);
+  resize(state_->window_size, 1.f);
+}
+
+Editor::~Editor() = default;
+
+void Editor::update(double dt) {
+  State& s = *state_;
+  if (!(dt > 0.0)) return;
+  if (s.player) s.player->step(static_cast<float>(dt));
+  // Autosave counts dirty time only: a document left untouched is not rewritten.
+  if (!dirty()) {
+    s.dirty_time = 0.0;
+    return;
+  }
+  s.dirty_time += dt;
+  if (s.dirty_time >= s.autosave_interval) {
+    std::string error;
+    if (!autosave_now(error)) s.dirty_time = 0.0;  // try again after another interval
+  }
+}
+
+const char* amplifier_name(Amplifier amplifier) {
+  switch (amplifier) {
+    case Amplifier::squash_stretch: return "Squash & stretch";
+    case Amplifier::arcs: return "Arcs";
+    case Amplifier::anticipation: return "Anticipation";
+    case Amplifier::follow_through: return "Follow-through";
+    case Amplifier::secondary_motion: return "Secondary motion";
+    case Amplifier::slow_in_out: return "Slow-in / slow-out";
+    case Amplifier::staging: return "Staging";
+  }
+  return "?";
+}
+
+const std::string& Editor::status_message() const { return state_->status; }
+
+void Editor::show_help(bool show) { state_->help = show; }
+bool Editor::help_shown() const { return state_->help; }
+
+std::optional<Editor::Rect> Editor::amplifier_icon_rect(Amplifier amplifier) const {
+  return state_->icon_rects[static_cast<int>(amplifier)];
+}
+
+std::optional<Editor::Rect> Editor::profile_widget_rect(ProfileKind kind) const {
+  return state_->profile_rects[static_cast<int>(kind)];
+}
+
+}  // namespace toonamp::editor

@@ -1,0 +1,116 @@
+#pragma once
+// The editor's state behind Editor (editor.h). Internal: the sources and panel tests only.
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "toonamp/editor/editor.h"
+
+namespace toonamp::editor {
+
+// One undo step: the whole document (exact, simple) and a serial naming that version.
+struct Snapshot {
+  io::Scene scene;
+  std::uint64_t serial = 0;
+};
+
+// What a left-button drag on the canvas is doing.
+enum class Gesture { none, pan, sketch, translate, rotate, pivot };
+
+struct Editor::State {
+  // --- the document and its history -----------------------------------------------------------
+  io::Scene doc;
+  std::string path;
+  std::vector<Snapshot> history;  // history[cursor] is the last committed version of doc
+  std::size_t cursor = 0;
+  std::uint64_t next_serial = 1;
+  std::uint64_t saved_serial = 0;
+  bool live_edit = false;  // doc differs from history[cursor] (a slider or the control point being dragged)
+
+  // --- playback -------------------------------------------------------------------------------
+  std::unique_ptr<scene::Player> player;
+  std::vector<io::SceneObject> played;  // the objects as the player's world has them now
+  std::string played_dir;
+  std::vector<Stroke> draw;
+
+  // --- canvas ---------------------------------------------------------------------------------
+  CanvasView view;
+  bool view_set_by_user = false;
+  glm::vec2 window_size{1280.f, 800.f};
+  float content_scale = 1.f;
+  Tool tool = Tool::pen;
+  float pen_width = 4.f;
+  Color pen_color{0.1f, 0.1f, 0.1f, 1.f};
+  float brush_radius = 14.f;
+  scene::Overlays overlays;
+  std::optional<std::size_t> selected;
+  std::map<std::string, glm::vec2> pivots;  // per object name, until a rotation records one
+  bool space_held = false;
+
+  // The gesture in progress.
+  Gesture gesture = Gesture::none;
+  int gesture_button = 0;
+  glm::vec2 last_window{0.f};
+  double last_time = 0.0;
+  float smoothed_width = 4.f;
+  std::vector<StrokePoint> sketch;  // pen, eraser, lasso, brush, link, pose: canvas points
+  std::vector<TranslationSample> rec_translation;
+  std::vector<RotationSample> rec_rotation;
+  double rec_t0 = 0.0;
+  glm::vec2 rec_start{0.f};
+  float rec_last_raw_angle = 0.f, rec_angle = 0.f;
+
+  // --- panels ---------------------------------------------------------------------------------
+  std::string status;
+  bool help = false;
+  bool quit_prompt = false;
+  bool quit = false;
+  std::optional<std::string> export_request;
+  double autosave_interval = 30.0;
+  double dirty_time = 0.0;
+  enum class FilePopup { none, open, save_as, export_gif, import_png } file_popup = FilePopup::none;
+  bool file_popup_pending = false;  // OpenPopup on the next draw_ui
+  char path_buffer[1024] = {};
+  std::optional<Editor::Rect> icon_rects[kAmplifierCount];
+  std::optional<Editor::Rect> profile_rects[2];
+  // Profile widget interaction.
+  std::vector<glm::vec2> profile_sketch;
+  bool dragging_control_point = false;
+};
+
+}  // namespace toonamp::editor
+
+#include "geometry.h"
+
+namespace toonamp::editor::detail {
+
+using State = Editor::State;
+
+// Makes `candidate` the document (one undo step named `what`): the playback follows — live
+// (World::set_amplifiers / set_solver / set_motion / paint_roles, the animation keeps its phase)
+// when only settings, motions or added paint changed, else rebuilt. Refused (document unchanged,
+// status says why) if the runtime refuses the scene.
+bool commit(State& s, io::Scene candidate, const std::string& what);
+// Pushes the live-edited document (slider drag, control point drag) as one undo step.
+void commit_live(State& s);
+// Brings the playback to `target` (see commit). False with `error` if it cannot be built.
+bool sync_player(State& s, const io::Scene& target, std::string& error);
+// Sends object i's settings to the live world now (a slider moving).
+void apply_live(State& s, std::size_t object);
+// Starts a fresh history at the current document (open, new).
+void reset_history(State& s);
+
+// The object's box at rest (strokes and sprite), canvas pixels.
+Box rest_box(const io::SceneObject& object);
+// Where the object's lattice is now (falls back to the rest box).
+Box current_box(const State& s, std::size_t object);
+// The topmost object under a canvas point.
+std::optional<std::size_t> object_at(const State& s, glm::vec2 canvas);
+// A fresh object name ("object 1", "ball 2" ...) no object has.
+std::string unique_name(const io::Scene& scene, const std::string& stem);
+
+}  // namespace toonamp::editor::detail

@@ -1,0 +1,532 @@
+// The Dear ImGui panels (paper "SYSTEM UI AND INTERACTION", Fig. 7): the seven amplifier icons
+// along the top of the canvas, the toolbar on the right with its Tools and Motion Controls tabs,
+// the motion-profile widgets at the bottom, the radial menu, help, file prompts and shortcuts.
+// Plain ImGui calls over the editor's state: tests run them with no window.
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+#include <imgui.h>
+
+#include "editor_state.h"
+
+namespace toonamp::editor {
+
+namespace {
+
+// GLFW key codes, the indices imgui_impl_glfw (1.86) writes into io.KeysDown.
+constexpr int kKeySpace = 32;
+constexpr int kKeyEscape = 256;
+constexpr int kKeyDelete = 261;
+constexpr int kKeyF1 = 290;
+constexpr int key(char c) { return static_cast<unsigned char>(c); }
+
+enum class Command {
+  none, undo, redo, save, save_as, open, new_document, quit, export_gif, import_png, help,
+  delete_object, deselect, tool, amplifier,
+};
+
+struct Binding {
+  int key;  // < 0: a mouse gesture, listed in the help only
+  bool ctrl, shift;
+  Command command;
+  int argument;  // the Tool or Amplifier
+  Shortcut text;
+};
+
+// The one table: draw_ui handles these and the help panel lists them.
+const std::vector<Binding>& bindings() {
+  static const std::vector<Binding> table = {
+      {key('Z'), true, false, Command::undo, 0, {"Ctrl+Z", "Undo"}},
+      {key('Z'), true, true, Command::redo, 0, {"Ctrl+Shift+Z", "Redo"}},
+      {key('Y'), true, false, Command::redo, 0, {"Ctrl+Y", "Redo"}},
+      {key('S'), true, false, Command::save, 0, {"Ctrl+S", "Save (asks for a file the first time)"}},
+      {key('S'), true, true, Command::save_as, 0, {"Ctrl+Shift+S", "Save as"}},
+      {key('O'), true, false, Command::open, 0, {"Ctrl+O", "Open a scene"}},
+      {key('N'), true, false, Command::new_document, 0, {"Ctrl+N", "New document"}},
+      {key('I'), true, false, Command::import_png, 0, {"Ctrl+I", "Import a PNG as a sprite object"}},
+      {key('E'), true, false, Command::export_gif, 0, {"Ctrl+E", "Export a looping GIF"}},
+      {key('Q'), true, false, Command::quit, 0, {"Ctrl+Q", "Quit (asks to save unsaved changes)"}},
+      {kKeyF1, false, false, Command::help, 0, {"F1 or H", "Show / hide this help"}},
+      {key('H'), false, false, Command::help, 0, {"", ""}},
+      {key('P'), false, false, Command::tool, int(Tool::pen), {"P", "Pen (pressure, else speed sets the width)"}},
+      {key('E'), false, false, Command::tool, int(Tool::eraser), {"E", "Eraser"}},
+      {key('L'), false, false, Command::tool, int(Tool::lasso), {"L", "Lasso: encircle strokes to make an object"}},
+      {key('V'), false, false, Command::tool, int(Tool::select), {"V", "Select (radial menu: translate, rotate, pivot)"}},
+      {key('R'), false, false, Command::tool, int(Tool::rigid_brush), {"R", "Rigid brush"}},
+      {key('S'), false, false, Command::tool, int(Tool::stationary_brush), {"S", "Stationary brush"}},
+      {key('K'), false, false, Command::tool, int(Tool::parent_link), {"K", "Parent-link stroke (child to parent)"}},
+      {key('A'), false, false, Command::tool, int(Tool::anticipation_pose), {"A", "Anticipation-pose stroke"}},
+      {key('B'), false, false, Command::tool, int(Tool::break_point), {"B", "Break-point: click the motion path"}},
+      {key('1'), false, false, Command::amplifier, int(Amplifier::squash_stretch), {"1", "Toggle squash & stretch"}},
+      {key('2'), false, false, Command::amplifier, int(Amplifier::arcs), {"2", "Toggle arcs"}},
+      {key('3'), false, false, Command::amplifier, int(Amplifier::anticipation), {"3", "Toggle anticipation"}},
+      {key('4'), false, false, Command::amplifier, int(Amplifier::follow_through), {"4", "Toggle follow-through"}},
+      {key('5'), false, false, Command::amplifier, int(Amplifier::secondary_motion), {"5", "Toggle secondary motion"}},
+      {key('6'), false, false, Command::amplifier, int(Amplifier::slow_in_out), {"6", "Toggle slow-in / slow-out"}},
+      {key('7'), false, false, Command::amplifier, int(Amplifier::staging), {"7", "Toggle staging"}},
+      {kKeyDelete, false, false, Command::delete_object, 0, {"Delete", "Delete the selected object"}},
+      {kKeyEscape, false, false, Command::deselect, 0, {"Esc", "Deselect"}},
+      {-1, false, false, Command::none, 0, {"Middle / right drag, Space+drag", "Pan the canvas"}},
+      {-1, false, false, Command::none, 0, {"Scroll", "Zoom about the cursor"}},
+  };
+  return table;
+}
+
+ImU32 color_u32(float r, float g, float b, float a = 1.f) {
+  return ImGui::ColorConvertFloat4ToU32(ImVec4(r, g, b, a));
+}
+
+ImVec2 iv(glm::vec2 v) { return {v.x, v.y}; }
+
+}  // namespace
+
+std::span<const Shortcut> Editor::shortcuts() {
+  static const std::vector<Shortcut> list = [] {
+    std::vector<Shortcut> out;
+    for (const Binding& b : bindings())
+      if (b.text.keys[0] != '\0') out.push_back(b.text);
+    return out;
+  }();
+  return list;
+}
+
+namespace {
+
+// --- file prompts ---------------------------------------------------------------------------------
+
+void open_file_popup(Editor::State& s, Editor::State::FilePopup which, const std::string& initial) {
+  s.file_popup = which;
+  s.file_popup_pending = true;
+  std::snprintf(s.path_buffer, sizeof s.path_buffer, "%s", initial.c_str());
+}
+
+}  // namespace
+
+// One frame of every panel.
+void Editor::draw_ui() {
+  State& s = *state_;
+  ImGuiIO& io = ImGui::GetIO();
+  s.space_held = !io.WantTextInput && ImGui::IsKeyDown(kKeySpace);
+  for (auto& r : s.icon_rects) r.reset();
+  for (auto& r : s.profile_rects) r.reset();
+
+  // --- shortcuts ----------------------------------------------------------------------------------
+  const bool modal = s.quit_prompt || s.file_popup != State::FilePopup::none;
+  if (!io.WantTextInput && !modal) {
+    for (const Binding& b : bindings()) {
+      if (b.key < 0 || b.ctrl != io.KeyCtrl || b.shift != io.KeyShift) continue;
+      if (!ImGui::IsKeyPressed(b.key, false)) continue;
+      std::string error;
+      switch (b.command) {
+        case Command::none: break;
+        case Command::undo: undo(); break;
+        case Command::redo: redo(); break;
+        case Command::save:
+          if (s.path.empty()) open_file_popup(s, State::FilePopup::save_as, "scene.json");
+          else save(s.path, error);
+          break;
+        case Command::save_as: open_file_popup(s, State::FilePopup::save_as, s.path.empty() ? "scene.json" : s.path); break;
+        case Command::open: open_file_popup(s, State::FilePopup::open, s.path); break;
+        case Command::new_document:
+          if (dirty()) s.status = "unsaved changes: save first, or undo them (new document refused)";
+          else new_document();
+          break;
+        case Command::import_png: open_file_popup(s, State::FilePopup::import_png, ""); break;
+        case Command::export_gif: open_file_popup(s, State::FilePopup::export_gif, s.path.empty() ? "scene.gif" : s.path + ".gif"); break;
+        case Command::quit: request_quit(); break;
+        case Command::help: s.help = !s.help; break;
+        case Command::delete_object:
+          if (s.selected) delete_object(*s.selected);
+          break;
+        case Command::deselect: select(std::nullopt); break;
+        case Command::tool: set_tool(static_cast<Tool>(b.argument)); break;
+        case Command::amplifier: toggle_amplifier(static_cast<Amplifier>(b.argument)); break;
+      }
+      break;  // one shortcut per frame
+    }
+  }
+
+  const glm::vec2 win = s.window_size;
+  constexpr float kToolbarWidth = 320.f;
+
+  // --- the radial menu and selection (drawn on the canvas, under every window) --------------------
+  ImDrawList* bg = ImGui::GetBackgroundDrawList();
+  if (s.selected) {
+    const Box b = detail::current_box(s, *s.selected);
+    if (!b.empty)
+      bg->AddRect(iv(to_window(b.min)), iv(to_window(b.max)), color_u32(0.2f, 0.5f, 0.95f, 0.6f), 4.f);
+    auto handle = [&](RadialHandle h, const char* label, ImU32 colour) {
+      const auto p = radial_handle(h);
+      if (!p) return;
+      bg->AddCircleFilled(iv(*p), 13.f, colour, 20);
+      const ImVec2 ts = ImGui::CalcTextSize(label);
+      bg->AddText(ImVec2(p->x - ts.x * 0.5f, p->y - ts.y * 0.5f), color_u32(1, 1, 1), label);
+    };
+    handle(RadialHandle::translate, "T", color_u32(0.2f, 0.5f, 0.95f, 0.9f));
+    handle(RadialHandle::rotate, "R", color_u32(0.2f, 0.7f, 0.4f, 0.9f));
+    handle(RadialHandle::rigid_brush, "Rg", color_u32(0.85f, 0.2f, 0.2f, 0.9f));
+    handle(RadialHandle::stationary_brush, "St", color_u32(0.15f, 0.35f, 0.9f, 0.9f));
+    if (const auto p = radial_handle(RadialHandle::pivot)) {
+      const ImU32 c = color_u32(0.95f, 0.4f, 0.1f, 1.f);
+      bg->AddCircle(iv(*p), 7.f, c, 16, 2.f);
+      bg->AddLine(ImVec2(p->x - 11, p->y), ImVec2(p->x + 11, p->y), c, 1.5f);
+      bg->AddLine(ImVec2(p->x, p->y - 11), ImVec2(p->x, p->y + 11), c, 1.5f);
+    }
+  }
+
+  // --- the seven amplifier icons along the top of the canvas -----------------------------------
+  if (s.selected) {
+    ImGui::SetNextWindowPos(ImVec2(8.f, 8.f));
+    ImGui::Begin("##amplifiers", nullptr,
+                 ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                     ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                     ImGuiWindowFlags_NoMove);
+    static constexpr const char* kShort[kAmplifierCount] = {"Squash", "Arcs", "Anticip.", "Follow", "Second.", "Slow", "Staging"};
+    for (int i = 0; i < kAmplifierCount; ++i) {
+      const auto a = static_cast<Amplifier>(i);
+      const bool on = amplifier_enabled(a);
+      if (i) ImGui::SameLine();
+      ImGui::PushStyleColor(ImGuiCol_Button, on ? ImVec4(0.95f, 0.7f, 0.1f, 1.f) : ImVec4(0.3f, 0.3f, 0.33f, 1.f));
+      ImGui::PushStyleColor(ImGuiCol_Text, on ? ImVec4(0.1f, 0.1f, 0.1f, 1.f) : ImVec4(0.9f, 0.9f, 0.9f, 1.f));
+      ImGui::PushID(i);
+      if (ImGui::Button(kShort[i], ImVec2(70.f, 40.f))) toggle_amplifier(a);
+      ImGui::PopID();
+      ImGui::PopStyleColor(2);
+      const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+      s.icon_rects[i] = Rect{{lo.x, lo.y}, {hi.x, hi.y}};
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (%s) — tap to toggle", amplifier_name(a), on ? "on" : "off");
+    }
+    ImGui::End();
+  }
+
+  // --- the toolbar: Tools and Motion Controls ---------------------------------------------------
+  ImGui::SetNextWindowPos(ImVec2(win.x - kToolbarWidth, 0.f));
+  ImGui::SetNextWindowSize(ImVec2(kToolbarWidth, win.y));
+  ImGui::Begin("toonamp", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                   ImGuiWindowFlags_NoSavedSettings);
+  ImGui::TextWrapped("%s%s", s.path.empty() ? "(new document)" : s.path.c_str(), dirty() ? " *" : "");
+  if (!s.status.empty()) ImGui::TextWrapped("%s", s.status.c_str());
+  ImGui::Separator();
+  if (ImGui::BeginTabBar("tabs")) {
+    if (ImGui::BeginTabItem("Tools")) {
+      for (Tool t : {Tool::pen, Tool::eraser, Tool::lasso, Tool::select, Tool::rigid_brush,
+                     Tool::stationary_brush, Tool::parent_link, Tool::anticipation_pose, Tool::break_point})
+        if (ImGui::RadioButton(tool_name(t), s.tool == t)) set_tool(t);
+      ImGui::Separator();
+      ImGui::SliderFloat("pen width", &s.pen_width, 0.5f, 40.f, "%.1f px");
+      float col[4] = {s.pen_color.r, s.pen_color.g, s.pen_color.b, s.pen_color.a};
+      if (ImGui::ColorEdit4("pen colour", col, ImGuiColorEditFlags_NoInputs)) s.pen_color = {col[0], col[1], col[2], col[3]};
+      ImGui::SliderFloat("brush radius", &s.brush_radius, 1.f, 120.f, "%.0f px");
+      ImGui::Separator();
+      ImGui::TextUnformatted("Overlays");
+      ImGui::Checkbox("lattice", &s.overlays.lattice);
+      ImGui::SameLine();
+      ImGui::Checkbox("path", &s.overlays.path);
+      ImGui::Checkbox("line of action", &s.overlays.line_of_action);
+      ImGui::SameLine();
+      ImGui::Checkbox("control point", &s.overlays.control_point);
+      ImGui::Separator();
+      if (ImGui::Button("Undo")) undo();
+      ImGui::SameLine();
+      if (ImGui::Button("Redo")) redo();
+      ImGui::SameLine();
+      if (ImGui::Button("Help")) s.help = !s.help;
+      if (ImGui::Button("Open...")) open_file_popup(s, State::FilePopup::open, s.path);
+      ImGui::SameLine();
+      if (ImGui::Button("Save")) {
+        std::string error;
+        if (s.path.empty()) open_file_popup(s, State::FilePopup::save_as, "scene.json");
+        else save(s.path, error);
+      }
+      ImGui::SameLine();
+      if (ImGui::Button("Save as...")) open_file_popup(s, State::FilePopup::save_as, s.path.empty() ? "scene.json" : s.path);
+      if (ImGui::Button("Import PNG...")) open_file_popup(s, State::FilePopup::import_png, "");
+      ImGui::SameLine();
+      if (ImGui::Button("Export GIF...")) open_file_popup(s, State::FilePopup::export_gif, s.path.empty() ? "scene.gif" : s.path + ".gif");
+      ImGui::Separator();
+      ImGui::TextUnformatted("Objects");
+      for (std::size_t i = 0; i < s.doc.objects.size(); ++i) {
+        ImGui::PushID(int(i));
+        if (ImGui::Selectable(s.doc.objects[i].name.c_str(), s.selected == i)) select(i);
+        ImGui::PopID();
+      }
+      if (s.selected && ImGui::Button("Delete object")) delete_object(*s.selected);
+      ImGui::EndTabItem();
+    }
+    if (ImGui::BeginTabItem("Motion Controls")) {
+      if (!s.selected) {
+        ImGui::TextWrapped("Select an object (Select tool, or the Objects list) to set its motion.");
+      } else {
+        const std::size_t i = *s.selected;
+        io::SceneObject& o = s.doc.objects[i];
+        ImGui::Text("%s", o.name.c_str());
+        AmplifierSettings a = o.desc.amplifiers;
+        SolverSettings solver = o.desc.solver;
+        float period = o.desc.motion.period;
+        bool changed = false, released = false;
+        // Every control: the world follows while it moves; its release is one undo step.
+        auto track = [&](bool c) {
+          changed |= c;
+          released |= ImGui::IsItemDeactivatedAfterEdit();
+        };
+        const MotionKind kind = o.desc.motion.kind;
+        ImGui::Text("motion: %s", kind == MotionKind::kTranslation ? "translation"
+                                  : kind == MotionKind::kRotation  ? "rotation"
+                                  : kind == MotionKind::kDriven    ? "driven"
+                                                                   : "none (record one with the radial menu)");
+        if (kind == MotionKind::kTranslation || kind == MotionKind::kRotation)
+          track(ImGui::SliderFloat("loop period (0 = as recorded)", &period, 0.f, 10.f, "%.2f s"));
+        if (ImGui::CollapsingHeader("Squash & stretch", ImGuiTreeNodeFlags_DefaultOpen)) {
+          track(ImGui::Checkbox("on##ss", &a.squash_stretch.enabled));
+          track(ImGui::SliderFloat("strength##ss", &a.squash_stretch.strength, 0.f, 1.f));
+        }
+        if (ImGui::CollapsingHeader("Slow-in / slow-out", ImGuiTreeNodeFlags_DefaultOpen)) {
+          track(ImGui::Checkbox("on##sio", &a.slow_in_out.enabled));
+          track(ImGui::SliderFloat("min speed##sio", &a.slow_in_out.min_speed, 0.01f, 1.f));
+          track(ImGui::SliderFloat("control point##sio", &a.slow_in_out.control_point, 0.f, 1.f));
+          ImGui::Text("%zu break-point(s)", a.slow_in_out.slow_points.size());
+          if (!a.slow_in_out.slow_points.empty()) {
+            ImGui::SameLine();
+            if (ImGui::SmallButton("clear")) {
+              a.slow_in_out.slow_points.clear();
+              changed = released = true;
+            }
+          }
+        }
+        if (ImGui::CollapsingHeader("Follow-through")) {
+          track(ImGui::Checkbox("on##ft", &a.follow_through.enabled));
+          track(ImGui::SliderFloat("strength (stiffness)##ft", &a.follow_through.strength, 0.01f, 1.f));
+          track(ImGui::SliderFloat("damping##ft", &solver.damping, 0.f, 0.9f));
+          track(ImGui::SliderInt("region width##ft", &solver.region_half_width, 1, kMaxRegionHalfWidth));
+          ImGui::TextWrapped("%zu painted region(s)", o.roles.size());
+        }
+        if (ImGui::CollapsingHeader("Arcs")) {
+          track(ImGui::Checkbox("on##arcs", &a.arcs.enabled));
+          track(ImGui::SliderFloat("strength##arcs", &a.arcs.strength, 0.f, 1.f));
+        }
+        if (ImGui::CollapsingHeader("Secondary motion")) {
+          track(ImGui::Checkbox("on##sec", &a.secondary_motion.enabled));
+          ImGui::TextWrapped("parent: %s", o.parent.empty() ? "(none: draw a parent-link stroke)" : o.parent.c_str());
+        }
+        if (ImGui::CollapsingHeader("Anticipation")) {
+          track(ImGui::Checkbox("on##ant", &a.anticipation.enabled));
+          track(ImGui::SliderFloat("strength##ant", &a.anticipation.strength, 0.f, 1.f));
+          track(ImGui::SliderFloat("distance##ant", &a.anticipation.distance, 0.f, 0.6f));
+          track(ImGui::SliderFloat("angle##ant", &a.anticipation.angle, 0.f, 1.2f, "%.2f rad"));
+          track(ImGui::SliderFloat("lead##ant", &a.anticipation.lead, 0.02f, 0.6f));
+          ImGui::TextWrapped("pose: %s", a.anticipation.pose.empty() ? "default (sketch one with the pose tool)" : "sketched");
+        }
+        if (ImGui::CollapsingHeader("Staging")) {
+          track(ImGui::Checkbox("on##stg", &a.staging.enabled));
+          track(ImGui::SliderFloat("threshold##stg", &a.staging.threshold, 0.f, 2000.f, "%.0f px/s"));
+          track(ImGui::SliderInt("density##stg", &a.staging.density, 1, kMaxTrails));
+          track(ImGui::SliderInt("length##stg", &a.staging.length, 2, kMaxTrailLength));
+          track(ImGui::SliderFloat("width##stg", &a.staging.width, 0.5f, 20.f, "%.1f px"));
+          track(ImGui::SliderFloat("jitter##stg", &a.staging.jitter, 0.f, 1.f));
+        }
+        if (ImGui::CollapsingHeader("Time warp")) {
+          track(ImGui::Checkbox("on##tw", &a.time_warp.enabled));
+          track(ImGui::SliderFloat("lag##tw", &a.time_warp.lag, 0.f, 1.f, "%.2f s"));
+          ImGui::TextWrapped("acts when arcs, slow-in/out and squash & stretch are all on");
+        }
+        if (changed) {
+          o.desc.amplifiers = a;
+          o.desc.solver = solver;
+          o.desc.motion.period = period;
+          s.live_edit = true;
+          detail::apply_live(s, i);
+        }
+        if (released) {
+          detail::commit_live(s);
+          s.status = "settings changed";
+        }
+      }
+      ImGui::EndTabItem();
+    }
+    ImGui::EndTabBar();
+  }
+  ImGui::End();
+
+  // --- motion-profile widgets at the bottom of the canvas --------------------------------------
+  if (s.selected) {
+    const std::size_t i = *s.selected;
+    const AmplifierSettings& a = s.doc.objects[i].desc.amplifiers;
+    const bool show[2] = {a.slow_in_out.enabled, a.squash_stretch.enabled};
+    if (show[0] || show[1]) {
+      ImGui::SetNextWindowPos(ImVec2(8.f, win.y - 8.f), ImGuiCond_Always, ImVec2(0.f, 1.f));
+      ImGui::Begin("##profiles", nullptr,
+                   ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                       ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoMove);
+      bool first = true;
+      for (int k = 0; k < 2; ++k) {
+        if (!show[k]) continue;
+        const auto kind = static_cast<ProfileKind>(k);
+        if (!first) ImGui::SameLine();
+        first = false;
+        ImGui::BeginGroup();
+        ImGui::TextUnformatted(kind == ProfileKind::velocity ? "Velocity (slow-in / slow-out)" : "Squash & stretch");
+        const ImVec2 size(260.f, 110.f);
+        ImGui::PushID(k);
+        ImGui::InvisibleButton("profile", size);
+        ImGui::PopID();
+        const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+        s.profile_rects[k] = Rect{{lo.x, lo.y}, {hi.x, hi.y}};
+        const float vmin = kind == ProfileKind::velocity ? 0.f : -1.f;
+        auto to_screen = [&](float u, float v) {
+          return ImVec2(lo.x + u * (hi.x - lo.x), hi.y - (v - vmin) / (1.f - vmin) * (hi.y - lo.y));
+        };
+        auto to_widget = [&](ImVec2 p) {
+          return glm::vec2(std::clamp((p.x - lo.x) / (hi.x - lo.x), 0.f, 1.f),
+                           vmin + (hi.y - p.y) / (hi.y - lo.y) * (1.f - vmin));
+        };
+        const Profile& profile = kind == ProfileKind::velocity ? a.slow_in_out.profile : a.squash_stretch.profile;
+        ImDrawList* dl = ImGui::GetWindowDrawList();
+        dl->AddRectFilled(lo, hi, color_u32(0.12f, 0.12f, 0.14f));
+        // The grey neutral line: above it stretches, below squashes (velocity: zero speed).
+        dl->AddLine(to_screen(0.f, 0.f), to_screen(1.f, 0.f), color_u32(0.55f, 0.55f, 0.55f), 1.f);
+        std::vector<ImVec2> curve;
+        for (int n = 0; n <= 64; ++n) {
+          const float u = float(n) / 64.f;
+          curve.push_back(to_screen(u, std::clamp(profile.evaluate(u), vmin, 1.f)));
+        }
+        dl->AddPolyline(curve.data(), int(curve.size()), color_u32(0.3f, 0.8f, 1.f), 0, 2.f);
+        for (const SlowPoint& sp : kind == ProfileKind::velocity ? a.slow_in_out.slow_points : std::vector<SlowPoint>{})
+          dl->AddLine(to_screen(sp.u, vmin), to_screen(sp.u, 1.f), color_u32(0.9f, 0.4f, 0.3f, 0.7f));
+        // The yellow control point, linked with the one on the path.
+        const float cu = a.slow_in_out.control_point;
+        const ImVec2 cp = to_screen(cu, std::clamp(profile.evaluate(cu), vmin, 1.f));
+        dl->AddCircleFilled(cp, 6.f, color_u32(1.f, 0.82f, 0.f));
+        if (s.profile_sketch.size() > 1) {
+          std::vector<ImVec2> pts;
+          for (const glm::vec2 p : s.profile_sketch) pts.push_back(to_screen(p.x, p.y));
+          dl->AddPolyline(pts.data(), int(pts.size()), color_u32(1.f, 1.f, 1.f, 0.8f), 0, 1.5f);
+        }
+        const ImVec2 mouse = io.MousePos;
+        if (ImGui::IsItemActivated()) {
+          const float dx = mouse.x - cp.x, dy = mouse.y - cp.y;
+          s.dragging_control_point = dx * dx + dy * dy <= 10.f * 10.f;
+          s.profile_sketch.clear();
+        }
+        if (ImGui::IsItemActive()) {
+          const glm::vec2 w = to_widget(mouse);
+          if (s.dragging_control_point) {
+            io::SceneObject& o = s.doc.objects[i];
+            if (o.desc.amplifiers.slow_in_out.control_point != w.x) {
+              o.desc.amplifiers.slow_in_out.control_point = w.x;
+              s.live_edit = true;
+              detail::apply_live(s, i);
+            }
+          } else if (s.profile_sketch.empty() || s.profile_sketch.back() != w) {
+            s.profile_sketch.push_back(w);
+          }
+        }
+        if (ImGui::IsItemDeactivated()) {
+          if (s.dragging_control_point) {
+            detail::commit_live(s);
+            s.status = "control point moved";
+          } else if (s.profile_sketch.size() >= 2) {
+            const std::vector<glm::vec2> sketch = std::move(s.profile_sketch);
+            sketch_profile(i, kind, sketch);
+          }
+          s.profile_sketch.clear();
+          s.dragging_control_point = false;
+        }
+        ImGui::EndGroup();
+      }
+      ImGui::End();
+    }
+  }
+
+  // --- help -----------------------------------------------------------------------------------------
+  if (s.help) {
+    ImGui::SetNextWindowPos(ImVec2(win.x * 0.5f - kToolbarWidth * 0.5f, win.y * 0.5f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    ImGui::Begin("Help", &s.help, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings);
+    ImGui::TextUnformatted("Sketch with the pen, lasso strokes into an object, select it and drag the");
+    ImGui::TextUnformatted("radial menu's T (translate) or R (rotate) handle to record a looping motion.");
+    ImGui::TextUnformatted("Tap the amplifier icons along the top to add the principles of animation.");
+    ImGui::Separator();
+    if (ImGui::BeginTable("shortcuts", 2, ImGuiTableFlags_RowBg)) {
+      for (const Shortcut& sc : shortcuts()) {
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(sc.keys);
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(sc.action);
+      }
+      ImGui::EndTable();
+    }
+    ImGui::End();
+  }
+
+  // --- file prompts (Open, Save as, Import PNG, Export GIF) -----------------------------------------
+  if (s.file_popup_pending) {
+    ImGui::OpenPopup("File");
+    s.file_popup_pending = false;
+  }
+  if (ImGui::BeginPopupModal("File", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    using P = State::FilePopup;
+    const char* title = s.file_popup == P::open         ? "Open scene"
+                        : s.file_popup == P::save_as    ? "Save scene as"
+                        : s.file_popup == P::import_png ? "Import PNG as a sprite object"
+                                                        : "Export looping GIF";
+    ImGui::TextUnformatted(title);
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+    const bool enter = ImGui::InputText("path", s.path_buffer, sizeof s.path_buffer, ImGuiInputTextFlags_EnterReturnsTrue);
+    bool close = false;
+    if (ImGui::Button("OK") || enter) {
+      const std::string p = s.path_buffer;
+      std::string error;
+      bool ok = !p.empty();
+      if (ok) switch (s.file_popup) {
+          case P::open: ok = open(p, error); break;
+          case P::save_as: ok = save(p, error); break;
+          case P::import_png: {
+            const glm::vec2 centre{0.5f * float(s.doc.canvas.width), 0.5f * float(s.doc.canvas.height)};
+            ok = import_png(p, centre);
+            break;
+          }
+          case P::export_gif: request_export(p); break;
+          case P::none: break;
+        }
+      close = ok;  // on failure the prompt stays, showing why
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) close = true;
+    if (!s.status.empty()) ImGui::TextWrapped("%s", s.status.c_str());
+    if (close) {
+      s.file_popup = P::none;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  } else if (s.file_popup != State::FilePopup::none && !s.file_popup_pending) {
+    s.file_popup = State::FilePopup::none;  // closed by ImGui (e.g. Escape)
+  }
+
+  // --- the unsaved-changes prompt on quit -------------------------------------------------------
+  if (s.quit_prompt && !ImGui::IsPopupOpen("Unsaved changes")) ImGui::OpenPopup("Unsaved changes");
+  if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::TextUnformatted("The document has unsaved changes.");
+    std::string error;
+    if (ImGui::Button(s.path.empty() ? "Save as..." : "Save and quit")) {
+      if (s.path.empty()) {
+        s.quit_prompt = false;
+        open_file_popup(s, State::FilePopup::save_as, "scene.json");
+      } else {
+        answer_quit_prompt(QuitAnswer::save, error);
+      }
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Discard and quit")) answer_quit_prompt(QuitAnswer::discard, error);
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) answer_quit_prompt(QuitAnswer::cancel, error);
+    if (!error.empty()) ImGui::TextWrapped("%s", error.c_str());
+    if (!s.quit_prompt) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+}
+
+}  // namespace toonamp::editor
