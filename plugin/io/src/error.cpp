@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -35,6 +36,9 @@ ParseError::ParseError(std::string file, std::uint32_t line, std::uint32_t colum
       message_(std::move(message)) {}
 
 std::string read_file(const std::string& path, std::size_t max_bytes) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw ParseError(path, 0, 0, "cannot read file: it is a folder");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ParseError(path, 0, 0, std::string("cannot open file: ") + std::strerror(errno));
   in.seekg(0, std::ios::end);
