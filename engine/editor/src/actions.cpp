@@ -234,17 +234,37 @@ bool Editor::set_control_point(std::size_t object, float u) {
   return commit(s, std::move(next), "control point moved");
 }
 
-bool Editor::add_break_point(std::size_t object, float u) {
+bool Editor::add_break_point(std::size_t object, float u, ProfileKind kind) {
   State& s = *state_;
   if (!valid_object(s, object, "break-point") || !std::isfinite(u)) return false;
+  u = std::clamp(u, 0.f, 1.f);
   io::Scene next = s.doc;
-  SlowInOutSettings& sio = next.objects[object].desc.amplifiers.slow_in_out;
-  SlowPoint p;
-  p.u = std::clamp(u, 0.f, 1.f);
-  sio.slow_points.push_back(p);
-  // Tapping the path injects slow-in/out there (paper Fig. 8): the amplifier comes on with it.
-  sio.enabled = true;
-  return commit(s, std::move(next), "slow-in/out break-point added");
+  AmplifierSettings& a = next.objects[object].desc.amplifiers;
+  if (kind == ProfileKind::velocity) {
+    SlowPoint p;
+    p.u = u;
+    a.slow_in_out.slow_points.push_back(p);
+    // Tapping the path injects slow-in/out there (paper Fig. 8): the amplifier comes on with it.
+    a.slow_in_out.enabled = true;
+    return commit(s, std::move(next), "slow-in/out break-point added");
+  }
+  // Squash & stretch: the profile dips to a squash at u and returns to its curve either side.
+  constexpr float kHalfWidth = 0.06f, kSquash = -0.6f;
+  Profile& profile = a.squash_stretch.profile;
+  const float lo = std::max(0.f, u - kHalfWidth), hi = std::min(1.f, u + kHalfWidth);
+  const float at_lo = profile.evaluate(lo), at_hi = profile.evaluate(hi);
+  std::erase_if(profile.knots, [&](const ProfileKnot& k) { return k.u >= lo && k.u <= hi; });
+  // The squash knot goes in first so that, at the ends (u = 0 or 1), it wins over its neighbour.
+  profile.knots.push_back({u, kSquash});
+  profile.knots.push_back({lo, at_lo});
+  profile.knots.push_back({hi, at_hi});
+  std::stable_sort(profile.knots.begin(), profile.knots.end(),
+                   [](const ProfileKnot& x, const ProfileKnot& y) { return x.u < y.u; });
+  profile.knots.erase(std::unique(profile.knots.begin(), profile.knots.end(),
+                                  [](const ProfileKnot& x, const ProfileKnot& y) { return x.u == y.u; }),
+                      profile.knots.end());
+  a.squash_stretch.enabled = true;
+  return commit(s, std::move(next), "squash & stretch break-point added");
 }
 
 bool Editor::paint_role(std::size_t object, NodeRole role, std::span<const glm::vec2> polygon) {

@@ -188,7 +188,8 @@ void Editor::pointer(const PointerEvent& e) {
           return;
         }
         const float tolerance = 10.f / s.view.scale;
-        if (const auto u = path_parameter_at(*s.selected, c, tolerance)) add_break_point(*s.selected, *u);
+        if (const auto u = path_parameter_at(*s.selected, c, tolerance))
+          add_break_point(*s.selected, *u, s.break_point_kind);
         else s.status = "break-point: click on the motion path";
         return;
       }
@@ -205,6 +206,12 @@ void Editor::pointer(const PointerEvent& e) {
 
   if (s.gesture == Gesture::none) return;
   if (e.button != s.gesture_button && e.kind == Kind::up) return;
+  const bool needs_object = s.gesture == Gesture::translate || s.gesture == Gesture::rotate ||
+                            s.gesture == Gesture::pivot;
+  if (needs_object && (!s.selected || *s.selected >= s.doc.objects.size())) {
+    s.gesture = Gesture::none;  // the object went away mid-drag (undo): drop the gesture
+    return;
+  }
 
   switch (s.gesture) {
     case Gesture::none: return;

@@ -57,4 +57,14 @@ std::optional<Editor::Rect> Editor::profile_widget_rect(ProfileKind kind) const 
   return state_->profile_rects[static_cast<int>(kind)];
 }
 
+std::optional<Editor::Rect> Editor::control_rect(const std::string& label) const {
+  const auto it = state_->control_rects.find(label);
+  if (it == state_->control_rects.end()) return std::nullopt;
+  return it->second;
+}
+
+void Editor::show_tab(Tab tab) { state_->show_tab = tab; }
+
+void Editor::set_break_point_kind(ProfileKind kind) { state_->break_point_kind = kind; }
+
 }  // namespace toonamp::editor

@@ -77,6 +77,10 @@ struct Editor::State {
   char path_buffer[1024] = {};
   std::optional<Editor::Rect> icon_rects[kAmplifierCount];
   std::optional<Editor::Rect> profile_rects[2];
+  std::map<std::string, Editor::Rect> control_rects;
+  std::optional<Editor::Tab> show_tab;
+  bool quit_after_save = false;  // the quit prompt's Save as: quit once saved
+  ProfileKind break_point_kind = ProfileKind::velocity;
   // Profile widget interaction.
   std::vector<glm::vec2> profile_sketch;
   bool dragging_control_point = false;

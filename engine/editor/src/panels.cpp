@@ -112,6 +112,14 @@ void Editor::draw_ui() {
   s.space_held = !io.WantTextInput && ImGui::IsKeyDown(kKeySpace);
   for (auto& r : s.icon_rects) r.reset();
   for (auto& r : s.profile_rects) r.reset();
+  s.control_rects.clear();
+  // Remembers where a control was drawn (tests and scripted e2e runs find it there).
+  auto remember = [&](const char* label) {
+    const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+    s.control_rects[label] = Rect{{lo.x, lo.y}, {hi.x, hi.y}};
+  };
+  std::optional<Tab> front = s.show_tab;
+  s.show_tab.reset();
 
   // --- shortcuts ----------------------------------------------------------------------------------
   const bool modal = s.quit_prompt || s.file_popup != State::FilePopup::none;
@@ -149,7 +157,10 @@ void Editor::draw_ui() {
     }
   }
 
-  const glm::vec2 win = s.window_size;
+  // Panels lay out in ImGui's coordinates, which are the window pixels pointer events use.
+  const glm::vec2 win = io.DisplaySize.x > 0.f && io.DisplaySize.y > 0.f
+                            ? glm::vec2(io.DisplaySize.x, io.DisplaySize.y)
+                            : s.window_size;
   constexpr float kToolbarWidth = 320.f;
 
   // --- the radial menu and selection (drawn on the canvas, under every window) --------------------
@@ -212,10 +223,17 @@ void Editor::draw_ui() {
   if (!s.status.empty()) ImGui::TextWrapped("%s", s.status.c_str());
   ImGui::Separator();
   if (ImGui::BeginTabBar("tabs")) {
-    if (ImGui::BeginTabItem("Tools")) {
+    if (ImGui::BeginTabItem("Tools", nullptr, front == Tab::tools ? ImGuiTabItemFlags_SetSelected : 0)) {
       for (Tool t : {Tool::pen, Tool::eraser, Tool::lasso, Tool::select, Tool::rigid_brush,
-                     Tool::stationary_brush, Tool::parent_link, Tool::anticipation_pose, Tool::break_point})
+                     Tool::stationary_brush, Tool::parent_link, Tool::anticipation_pose, Tool::break_point}) {
         if (ImGui::RadioButton(tool_name(t), s.tool == t)) set_tool(t);
+        remember(tool_name(t));
+      }
+      ImGui::TextUnformatted("break-points add:");
+      ImGui::SameLine();
+      if (ImGui::RadioButton("slow point", s.break_point_kind == ProfileKind::velocity)) s.break_point_kind = ProfileKind::velocity;
+      ImGui::SameLine();
+      if (ImGui::RadioButton("squash", s.break_point_kind == ProfileKind::squash_stretch)) s.break_point_kind = ProfileKind::squash_stretch;
       ImGui::Separator();
       ImGui::SliderFloat("pen width", &s.pen_width, 0.5f, 40.f, "%.1f px");
       float col[4] = {s.pen_color.r, s.pen_color.g, s.pen_color.b, s.pen_color.a};
@@ -257,7 +275,8 @@ void Editor::draw_ui() {
       if (s.selected && ImGui::Button("Delete object")) delete_object(*s.selected);
       ImGui::EndTabItem();
     }
-    if (ImGui::BeginTabItem("Motion Controls")) {
+    if (ImGui::BeginTabItem("Motion Controls", nullptr,
+                            front == Tab::motion_controls ? ImGuiTabItemFlags_SetSelected : 0)) {
       if (!s.selected) {
         ImGui::TextWrapped("Select an object (Select tool, or the Objects list) to set its motion.");
       } else {
@@ -269,25 +288,34 @@ void Editor::draw_ui() {
         float period = o.desc.motion.period;
         bool changed = false, released = false;
         // Every control: the world follows while it moves; its release is one undo step.
-        auto track = [&](bool c) {
+        auto track = [&](const char* label, bool c) {
           changed |= c;
           released |= ImGui::IsItemDeactivatedAfterEdit();
+          remember(label);
         };
+        auto slider = [&](const char* label, float* v, float lo, float hi, const char* format = "%.3f") {
+          track(label, ImGui::SliderFloat(label, v, lo, hi, format));
+        };
+        auto slider_int = [&](const char* label, int* v, int lo, int hi) {
+          track(label, ImGui::SliderInt(label, v, lo, hi));
+        };
+        auto open_if = [](bool on) { return on ? ImGuiTreeNodeFlags_DefaultOpen : 0; };
+        auto checkbox = [&](const char* label, bool* v) { track(label, ImGui::Checkbox(label, v)); };
         const MotionKind kind = o.desc.motion.kind;
         ImGui::Text("motion: %s", kind == MotionKind::kTranslation ? "translation"
                                   : kind == MotionKind::kRotation  ? "rotation"
                                   : kind == MotionKind::kDriven    ? "driven"
                                                                    : "none (record one with the radial menu)");
         if (kind == MotionKind::kTranslation || kind == MotionKind::kRotation)
-          track(ImGui::SliderFloat("loop period (0 = as recorded)", &period, 0.f, 10.f, "%.2f s"));
+          slider("loop period (0 = as recorded)", &period, 0.f, 10.f, "%.2f s");
         if (ImGui::CollapsingHeader("Squash & stretch", ImGuiTreeNodeFlags_DefaultOpen)) {
-          track(ImGui::Checkbox("on##ss", &a.squash_stretch.enabled));
-          track(ImGui::SliderFloat("strength##ss", &a.squash_stretch.strength, 0.f, 1.f));
+          checkbox("on##ss", &a.squash_stretch.enabled);
+          slider("strength##ss", &a.squash_stretch.strength, 0.f, 1.f);
         }
         if (ImGui::CollapsingHeader("Slow-in / slow-out", ImGuiTreeNodeFlags_DefaultOpen)) {
-          track(ImGui::Checkbox("on##sio", &a.slow_in_out.enabled));
-          track(ImGui::SliderFloat("min speed##sio", &a.slow_in_out.min_speed, 0.01f, 1.f));
-          track(ImGui::SliderFloat("control point##sio", &a.slow_in_out.control_point, 0.f, 1.f));
+          checkbox("on##sio", &a.slow_in_out.enabled);
+          slider("min speed##sio", &a.slow_in_out.min_speed, 0.01f, 1.f);
+          slider("control point##sio", &a.slow_in_out.control_point, 0.f, 1.f);
           ImGui::Text("%zu break-point(s)", a.slow_in_out.slow_points.size());
           if (!a.slow_in_out.slow_points.empty()) {
             ImGui::SameLine();
@@ -297,40 +325,40 @@ void Editor::draw_ui() {
             }
           }
         }
-        if (ImGui::CollapsingHeader("Follow-through")) {
-          track(ImGui::Checkbox("on##ft", &a.follow_through.enabled));
-          track(ImGui::SliderFloat("strength (stiffness)##ft", &a.follow_through.strength, 0.01f, 1.f));
-          track(ImGui::SliderFloat("damping##ft", &solver.damping, 0.f, 0.9f));
-          track(ImGui::SliderInt("region width##ft", &solver.region_half_width, 1, kMaxRegionHalfWidth));
+        if (ImGui::CollapsingHeader("Follow-through", open_if(a.follow_through.enabled))) {
+          checkbox("on##ft", &a.follow_through.enabled);
+          slider("strength (stiffness)##ft", &a.follow_through.strength, 0.01f, 1.f);
+          slider("damping##ft", &solver.damping, 0.f, 0.9f);
+          slider_int("region width##ft", &solver.region_half_width, 1, kMaxRegionHalfWidth);
           ImGui::TextWrapped("%zu painted region(s)", o.roles.size());
         }
-        if (ImGui::CollapsingHeader("Arcs")) {
-          track(ImGui::Checkbox("on##arcs", &a.arcs.enabled));
-          track(ImGui::SliderFloat("strength##arcs", &a.arcs.strength, 0.f, 1.f));
+        if (ImGui::CollapsingHeader("Arcs", open_if(a.arcs.enabled))) {
+          checkbox("on##arcs", &a.arcs.enabled);
+          slider("strength##arcs", &a.arcs.strength, 0.f, 1.f);
         }
-        if (ImGui::CollapsingHeader("Secondary motion")) {
-          track(ImGui::Checkbox("on##sec", &a.secondary_motion.enabled));
+        if (ImGui::CollapsingHeader("Secondary motion", open_if(a.secondary_motion.enabled))) {
+          checkbox("on##sec", &a.secondary_motion.enabled);
           ImGui::TextWrapped("parent: %s", o.parent.empty() ? "(none: draw a parent-link stroke)" : o.parent.c_str());
         }
-        if (ImGui::CollapsingHeader("Anticipation")) {
-          track(ImGui::Checkbox("on##ant", &a.anticipation.enabled));
-          track(ImGui::SliderFloat("strength##ant", &a.anticipation.strength, 0.f, 1.f));
-          track(ImGui::SliderFloat("distance##ant", &a.anticipation.distance, 0.f, 0.6f));
-          track(ImGui::SliderFloat("angle##ant", &a.anticipation.angle, 0.f, 1.2f, "%.2f rad"));
-          track(ImGui::SliderFloat("lead##ant", &a.anticipation.lead, 0.02f, 0.6f));
+        if (ImGui::CollapsingHeader("Anticipation", open_if(a.anticipation.enabled))) {
+          checkbox("on##ant", &a.anticipation.enabled);
+          slider("strength##ant", &a.anticipation.strength, 0.f, 1.f);
+          slider("distance##ant", &a.anticipation.distance, 0.f, 0.6f);
+          slider("angle##ant", &a.anticipation.angle, 0.f, 1.2f, "%.2f rad");
+          slider("lead##ant", &a.anticipation.lead, 0.02f, 0.6f);
           ImGui::TextWrapped("pose: %s", a.anticipation.pose.empty() ? "default (sketch one with the pose tool)" : "sketched");
         }
-        if (ImGui::CollapsingHeader("Staging")) {
-          track(ImGui::Checkbox("on##stg", &a.staging.enabled));
-          track(ImGui::SliderFloat("threshold##stg", &a.staging.threshold, 0.f, 2000.f, "%.0f px/s"));
-          track(ImGui::SliderInt("density##stg", &a.staging.density, 1, kMaxTrails));
-          track(ImGui::SliderInt("length##stg", &a.staging.length, 2, kMaxTrailLength));
-          track(ImGui::SliderFloat("width##stg", &a.staging.width, 0.5f, 20.f, "%.1f px"));
-          track(ImGui::SliderFloat("jitter##stg", &a.staging.jitter, 0.f, 1.f));
+        if (ImGui::CollapsingHeader("Staging", open_if(a.staging.enabled))) {
+          checkbox("on##stg", &a.staging.enabled);
+          slider("threshold##stg", &a.staging.threshold, 0.f, 2000.f, "%.0f px/s");
+          slider_int("density##stg", &a.staging.density, 1, kMaxTrails);
+          slider_int("length##stg", &a.staging.length, 2, kMaxTrailLength);
+          slider("width##stg", &a.staging.width, 0.5f, 20.f, "%.1f px");
+          slider("jitter##stg", &a.staging.jitter, 0.f, 1.f);
         }
         if (ImGui::CollapsingHeader("Time warp")) {
-          track(ImGui::Checkbox("on##tw", &a.time_warp.enabled));
-          track(ImGui::SliderFloat("lag##tw", &a.time_warp.lag, 0.f, 1.f, "%.2f s"));
+          checkbox("on##tw", &a.time_warp.enabled);
+          slider("lag##tw", &a.time_warp.lag, 0.f, 1.f, "%.2f s");
           ImGui::TextWrapped("acts when arcs, slow-in/out and squash & stretch are all on");
         }
         if (changed) {
@@ -483,7 +511,10 @@ void Editor::draw_ui() {
       bool ok = !p.empty();
       if (ok) switch (s.file_popup) {
           case P::open: ok = open(p, error); break;
-          case P::save_as: ok = save(p, error); break;
+          case P::save_as:
+            ok = save(p, error);
+            if (ok && s.quit_after_save) s.quit = true;
+            break;
           case P::import_png: {
             const glm::vec2 centre{0.5f * float(s.doc.canvas.width), 0.5f * float(s.doc.canvas.height)};
             ok = import_png(p, centre);
@@ -496,6 +527,7 @@ void Editor::draw_ui() {
     }
     ImGui::SameLine();
     if (ImGui::Button("Cancel")) close = true;
+    if (close) s.quit_after_save = false;
     if (!s.status.empty()) ImGui::TextWrapped("%s", s.status.c_str());
     if (close) {
       s.file_popup = P::none;
@@ -514,6 +546,7 @@ void Editor::draw_ui() {
     if (ImGui::Button(s.path.empty() ? "Save as..." : "Save and quit")) {
       if (s.path.empty()) {
         s.quit_prompt = false;
+        s.quit_after_save = true;
         open_file_popup(s, State::FilePopup::save_as, "scene.json");
       } else {
         answer_quit_prompt(QuitAnswer::save, error);

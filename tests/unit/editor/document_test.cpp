@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -138,7 +139,9 @@ TEST(EditorFile, OpenOfAMalformedFileSaysWhereAndKeepsTheDocument) {
   const io::Scene before = e.scene();
   std::string error;
   EXPECT_FALSE(e.open(bad, error));
-  EXPECT_NE(error.find(bad + ":3:"), std::string::npos) << error;
+  // file:line:column: message
+  ASSERT_EQ(error.rfind(bad + ":3:", 0), 0u) << error;
+  EXPECT_TRUE(std::regex_search(error.substr(bad.size()), std::regex(R"(^:3:[0-9]+: .+)"))) << error;
   EXPECT_EQ(e.scene(), before);
   EXPECT_TRUE(e.path().empty());
   EXPECT_EQ(e.undo_steps(), 1u);

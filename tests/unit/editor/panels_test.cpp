@@ -199,6 +199,45 @@ TEST(EditorProfiles, DraggingTheYellowControlPointIsOneUndoStep) {
   EXPECT_FLOAT_EQ(e.scene().objects[0].desc.amplifiers.slow_in_out.control_point, 0.5f);
 }
 
+TEST(EditorMotionControls, ASliderDragIsLiveAndOneUndoStep) {
+  test::NullImGui gui;
+  Editor e;
+  playing_ball(e);
+  scene::Player* player = e.player();
+  const ObjectId id = player->ids()[0];
+  e.show_tab(Editor::Tab::motion_controls);
+  for (int i = 0; i < 3; ++i) gui.frame(e);
+  const auto rect = e.control_rect("strength##ss");
+  ASSERT_TRUE(rect);
+  const float y = 0.5f * (rect->min.y + rect->max.y);
+  // ImGui's label sits right of the slider; the slider's frame takes most of the item's width.
+  const float x0 = rect->min.x + 4.f, x1 = rect->min.x + 0.55f * (rect->max.x - rect->min.x);
+  const std::size_t steps = e.undo_steps();
+  ImGuiIO& io = ImGui::GetIO();
+  io.MousePos = ImVec2(x0, y);
+  gui.frame(e);
+  io.MouseDown[0] = true;
+  float last = -1.f;
+  for (int i = 0; i <= 8; ++i) {
+    io.MousePos = ImVec2(x0 + (x1 - x0) * float(i) / 8.f, y);
+    gui.frame(e);
+    // While dragging, the world follows at once.
+    const float now = player->world().amplifiers(id)->squash_stretch.strength;
+    EXPECT_EQ(now, e.scene().objects[0].desc.amplifiers.squash_stretch.strength);
+    EXPECT_GE(now, last);
+    last = now;
+  }
+  io.MouseDown[0] = false;
+  gui.frame(e);
+  const float strength = e.scene().objects[0].desc.amplifiers.squash_stretch.strength;
+  EXPECT_GT(strength, 0.36f);  // moved off the default 0.35
+  EXPECT_EQ(e.undo_steps(), steps + 1);  // the whole drag is one step
+  EXPECT_EQ(e.player(), player);         // and the animation was never rebuilt
+  ASSERT_TRUE(e.undo());
+  EXPECT_FLOAT_EQ(e.scene().objects[0].desc.amplifiers.squash_stretch.strength, 0.35f);
+  EXPECT_FLOAT_EQ(player->world().amplifiers(id)->squash_stretch.strength, 0.35f);
+}
+
 TEST(EditorCanvas, StrokesShowStillDrawingObjectsAndTheSketchInProgress) {
   Editor e;
   playing_ball(e);

@@ -271,6 +271,18 @@ TEST(EditorBreakPoint, ClickingThePathAddsASlowPointThere) {
   EXPECT_EQ(e.scene().objects[0].desc.amplifiers.slow_in_out.slow_points.size(), 1u);
 }
 
+TEST(EditorBreakPoint, ASquashBreakPointDipsTheSquashProfileThere) {
+  Editor e;
+  make_ball(e);
+  ASSERT_TRUE(e.add_break_point(0, 0.3f, ProfileKind::squash_stretch));
+  const auto& ss = e.scene().objects[0].desc.amplifiers.squash_stretch;
+  EXPECT_TRUE(ss.enabled);
+  EXPECT_LT(ss.profile.evaluate(0.3f), -0.5f);                              // squash at the point
+  EXPECT_NEAR(ss.profile.evaluate(0.5f), Profile::bell().evaluate(0.5f), 1e-3f);  // bell elsewhere
+  EXPECT_NEAR(ss.profile.evaluate(0.1f), Profile::bell().evaluate(0.1f), 0.02f);
+  EXPECT_GT(ss.profile.evaluate(0.2f), 0.f);  // back above the neutral line beside it
+}
+
 TEST(EditorImport, APngBecomesASpriteObjectAtItsPixelSize) {
   test::TempDir dir("import");
   const std::string png = dir.file("ball.png");

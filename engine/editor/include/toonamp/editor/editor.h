@@ -199,7 +199,11 @@ class Editor {
   // Fits a sketch in the widget's space (x = u in [0,1], y = value) and sets that profile.
   bool sketch_profile(std::size_t object, ProfileKind kind, std::span<const glm::vec2> sketch);
   bool set_control_point(std::size_t object, float u);
-  bool add_break_point(std::size_t object, float u);  // an extra slow point at path parameter u
+  // A path break-point at path parameter u: an extra slow point (velocity), or an extra squash
+  // there (squash_stretch: the profile dips below the neutral line around u).
+  bool add_break_point(std::size_t object, float u, ProfileKind kind = ProfileKind::velocity);
+  // What the break-point tool adds (Tools tab).
+  void set_break_point_kind(ProfileKind kind);
   // Paints a role on an object: `polygon` (canvas pixels at rest), or the outline of a brush
   // stroke of `radius` along `polyline` (paint_brush).
   bool paint_role(std::size_t object, NodeRole role, std::span<const glm::vec2> polygon);
@@ -236,6 +240,11 @@ class Editor {
   };
   std::optional<Rect> amplifier_icon_rect(Amplifier amplifier) const;
   std::optional<Rect> profile_widget_rect(ProfileKind kind) const;
+  // Where a toolbar control (its ImGui label, e.g. "strength##ss") was drawn by the last draw_ui.
+  std::optional<Rect> control_rect(const std::string& label) const;
+  // Brings a toolbar tab to the front on the next draw_ui.
+  enum class Tab { tools, motion_controls };
+  void show_tab(Tab tab);
 
   // The live playback (for tests: the phase must survive toggles).
   scene::Player* player();
