@@ -3,3 +3,24 @@
 add_executable(toonamp-cli toonamp_cli.cpp cli_args.cpp)
 set_target_properties(toonamp-cli PROPERTIES OUTPUT_NAME toonamp)
 target_link_libraries(toonamp-cli PRIVATE toonamp::render toonamp::scene toonamp::io toonamp::toonamp toonamp_warnings)
+
+# toonamp-editor: the editor in a window (editor_shell.cpp: GLFW + Vulkan swapchain + Dear ImGui).
+# With TOONAMP_EDITOR_CORE (default: on when the toonamp::editor target exists) it runs the
+# editor core; without, a scene viewer, so the window and canvas path build on their own.
+if(TARGET toonamp::editor AND TARGET toonamp::platform)
+  set(toonamp_editor_core_default ON)
+else()
+  set(toonamp_editor_core_default OFF)
+endif()
+option(TOONAMP_EDITOR_CORE "Build toonamp-editor with the editor core (toonamp::editor)" ${toonamp_editor_core_default})
+if(TARGET toonamp::platform)
+  add_executable(toonamp-editor toonamp_editor.cpp editor_shell.cpp editor_content.cpp editor_viewer.cpp)
+  target_link_libraries(toonamp-editor PRIVATE toonamp::platform toonamp::render toonamp::scene toonamp::io
+                        toonamp::toonamp tp::imgui tp::glfw toonamp_warnings)
+  # editor_shell.h uses the plain structs of the editor's contract header in both builds.
+  target_include_directories(toonamp-editor PRIVATE ${PROJECT_SOURCE_DIR}/engine/editor/include)
+  if(TOONAMP_EDITOR_CORE)
+    target_link_libraries(toonamp-editor PRIVATE toonamp::editor)
+    target_compile_definitions(toonamp-editor PRIVATE TOONAMP_EDITOR_CORE=1)
+  endif()
+endif()

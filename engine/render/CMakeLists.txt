@@ -9,6 +9,8 @@ target_include_directories(toonamp_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inc
 target_link_libraries(toonamp_render
   PUBLIC toonamp::toonamp tp::glm
   PRIVATE tp::vulkan tp::png tp::gif toonamp::shaders toonamp_warnings)
+# swapchain.cpp draws Dear ImGui's draw data with ImGui's own Vulkan backend (libimgui-dev).
+target_link_libraries(toonamp_render PRIVATE tp::imgui)
 if(TARGET toonamp::io)
   # gif.cpp shares io's error helpers.
   target_link_libraries(toonamp_render PRIVATE toonamp::io)

@@ -92,6 +92,16 @@ struct Candidate {
   std::string unusable;  // why it cannot draw for us; empty when it can
 };
 
+bool has_device_extension(VkPhysicalDevice physical, const char* name) {
+  std::uint32_t n = 0;
+  vkEnumerateDeviceExtensionProperties(physical, nullptr, &n, nullptr);
+  std::vector<VkExtensionProperties> exts(n);
+  vkEnumerateDeviceExtensionProperties(physical, nullptr, &n, exts.data());
+  for (const auto& e : exts)
+    if (std::strcmp(e.extensionName, name) == 0) return true;
+  return false;
+}
+
 Candidate inspect(VkPhysicalDevice physical) {
   Candidate c;
   c.physical = physical;
@@ -213,6 +223,11 @@ std::unique_ptr<Device> Device::create(const DeviceOptions& options) {
       throw Error("validation was asked for but the Vulkan loader offers no VK_EXT_debug_utils");
     extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
   }
+  for (const std::string& e : options.instance_extensions) {
+    if (!has_instance_extension(e.c_str()))
+      throw Error("the window system needs the Vulkan instance extension " + e + ", which the Vulkan loader does not offer");
+    extensions.push_back(e.c_str());
+  }
   const bool portability = has_instance_extension(VK_KHR_PORTABILITY_ENUMERATION_EXTENSION_NAME);
   if (portability) extensions.push_back(VK_KHR_PORTABILITY_ENUMERATION_EXTENSION_NAME);
 
@@ -255,7 +270,11 @@ std::unique_ptr<Device> Device::create(const DeviceOptions& options) {
                 "Debian package 'mesa-vulkan-drivers' (lavapipe)");
 
   std::vector<Candidate> candidates;
-  for (VkPhysicalDevice p : physicals) candidates.push_back(inspect(p));
+  for (VkPhysicalDevice p : physicals) {
+    candidates.push_back(inspect(p));
+    if (options.swapchain && candidates.back().unusable.empty() && !has_device_extension(p, VK_KHR_SWAPCHAIN_EXTENSION_NAME))
+      candidates.back().unusable = "has no VK_KHR_swapchain (cannot present to a window)";
+  }
   std::string listing;
   for (const auto& c : candidates) {
     listing += "\n  ";
@@ -291,6 +310,11 @@ std::unique_ptr<Device> Device::create(const DeviceOptions& options) {
   VkDeviceCreateInfo dinfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
   dinfo.queueCreateInfoCount = 1;
   dinfo.pQueueCreateInfos = &queue;
+  const char* swapchain_extension = VK_KHR_SWAPCHAIN_EXTENSION_NAME;
+  if (options.swapchain) {
+    dinfo.enabledExtensionCount = 1;
+    dinfo.ppEnabledExtensionNames = &swapchain_extension;
+  }
   check_vk(vkCreateDevice(impl->physical, &dinfo, nullptr, &impl->device), "vkCreateDevice");
   vkGetDeviceQueue(impl->device, impl->queue_family, 0, &impl->queue);
   return std::unique_ptr<Device>(new Device(std::move(impl)));

@@ -657,4 +657,8 @@ void StrokeRenderer::draw_raw_triangles() {
   stats_.triangles = m.raw_quads * 2;
 }
 
+StrokeRenderer::Target StrokeRenderer::target() const {
+  return {reinterpret_cast<std::uint64_t>(impl_->color.image()), impl_->target_w, impl_->target_h};
+}
+
 }  // namespace toonamp::render

@@ -12,7 +12,8 @@ Pose rest_pose(const Skeleton& skeleton) {
     pose.rotations.push_back(j.rest_rotation);
     pose.translations.push_back(j.rest_offset);
   }
-  pose.scales.assign(skeleton.joints.size(), glm::vec3(1.f));
+  pose.scales.reserve(skeleton.joints.size());
+  for (const Joint& j : skeleton.joints) pose.scales.push_back(j.rest_scale);
   return pose;
 }
 

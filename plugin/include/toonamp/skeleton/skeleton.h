@@ -17,6 +17,7 @@ struct Joint {
   glm::vec3 rest_offset{0.f};           // translation from the parent in the parent's frame
   glm::quat rest_rotation{1.f, 0.f, 0.f, 0.f};  // glTF rest orientation; identity for BVH
   bool end_site = false;
+  glm::vec3 rest_scale{1.f};            // glTF rest scale; 1 for BVH
 };
 
 // Joints in parent-before-child order (every parent index is smaller than its child's), so a

@@ -9,12 +9,18 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace toonamp::render {
 
 struct DeviceOptions {
   std::string device_filter;  // case-insensitive substring of the device name; "" = best device
   bool validation = false;    // VK_LAYER_KHRONOS_validation + a VK_EXT_debug_utils messenger
+  // For a window (render/swapchain.h): the instance extensions its surface needs (e.g.
+  // glfwGetRequiredInstanceExtensions), and swapchain = true to require and enable
+  // VK_KHR_swapchain on the device. Empty/false: offscreen only, as before.
+  std::vector<std::string> instance_extensions;
+  bool swapchain = false;
   // TOONAMP_DEVICE -> device_filter, TOONAMP_VALIDATION=1 -> validation.
   static DeviceOptions from_environment();
 };

@@ -86,6 +86,15 @@ class StrokeRenderer {
 
   const FrameStats& last_stats() const { return stats_; }
 
+  // For the editor's swapchain (render/swapchain.h): the GPU image (a VkImage handle) the last
+  // draw() or render() left its last tile in -- R8G8B8A8_UNORM, premultiplied, in layout
+  // TRANSFER_SRC_OPTIMAL, finished -- and that tile's size. Valid until the next call that draws.
+  struct Target {
+    std::uint64_t image = 0;
+    std::uint32_t width = 0, height = 0;
+  };
+  Target target() const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

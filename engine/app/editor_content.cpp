@@ -1,0 +1,59 @@
+// The shell's content when the editor core (toonamp::editor) is built in: every call goes
+// straight to editor::Editor (engine/editor/include/toonamp/editor/editor.h).
+
+#include "editor_shell.h"
+
+namespace toonamp::app {
+
+#ifdef TOONAMP_EDITOR_CORE
+
+namespace {
+
+class EditorContent final : public ShellContent {
+ public:
+  explicit EditorContent(const ShellOptions& options) {
+    if (!options.scene.empty()) {
+      std::string error;
+      if (!editor_.open(options.scene, error)) throw OpenError(error);
+    }
+  }
+  void pointer(const editor::PointerEvent& e) override { editor_.pointer(e); }
+  void scroll(glm::vec2 p, float d) override { editor_.scroll(p, d); }
+  void resize(glm::vec2 w, float s) override { editor_.resize(w, s); }
+  void update(double dt) override { editor_.update(dt); }
+  void draw_ui() override { editor_.draw_ui(); }
+  std::span<const Stroke> strokes() override { return editor_.canvas_strokes(); }
+  editor::CanvasView view() const override { return editor_.view(); }
+  Color background() const override { return editor_.background(); }
+  bool wants_quit() const override { return editor_.wants_quit(); }
+  void request_quit() override { editor_.request_quit(); }
+  void set_overlays(const scene::Overlays& o) override { editor_.set_overlays(o); }
+  std::string title() const override {
+    const std::string& p = editor_.path();
+    return std::string(editor_.dirty() ? "* " : "") + "toonamp - " + (p.empty() ? std::string("untitled") : p);
+  }
+  std::optional<std::string> take_export_request() override { return editor_.take_export_request(); }
+  void export_finished(bool ok, const std::string& message) override { editor_.export_finished(ok, message); }
+  const io::Scene* document() const override { return &editor_.scene(); }
+  std::string document_dir() const override { return editor_.scene_dir(); }
+  bool is_editor() const override { return true; }
+
+ private:
+  editor::Editor editor_;
+};
+
+}  // namespace
+
+bool editor_core_built() { return true; }
+std::unique_ptr<ShellContent> make_editor_content(const ShellOptions& options) {
+  return std::make_unique<EditorContent>(options);
+}
+
+#else
+
+bool editor_core_built() { return false; }
+std::unique_ptr<ShellContent> make_editor_content(const ShellOptions&) { return nullptr; }
+
+#endif
+
+}  // namespace toonamp::app

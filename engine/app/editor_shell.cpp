@@ -1,0 +1,308 @@
+// The editor's per-frame loop, top to bottom (DESIGN.md §5; the order editor.h asks for):
+//   poll GLFW (every event queued with its time) -> ImGui's GLFW backend -> ImGui::NewFrame ->
+//   canvas input (the events not aimed at a panel) -> update(dt) -> draw_ui() -> ImGui::Render ->
+//   strokes into the stroke renderer's target -> copy into the swapchain image -> ImGui on top
+//   (a second pass, LOAD) -> present.
+// A minimised window waits for events; a resize or an out-of-date swapchain recreates it.
+
+#include "editor_shell.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_internal.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "toonamp/platform/window.h"
+#include "toonamp/render/device.h"
+#include "toonamp/render/error.h"
+#include "toonamp/render/gif.h"
+#include "toonamp/render/image.h"
+#include "toonamp/render/stroke_renderer.h"
+#include "toonamp/render/swapchain.h"
+
+namespace toonamp::app {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+// Whether a pointer at p (window coordinates) is over one of last frame's ImGui windows, or
+// ImGui holds the mouse (an open popup, a widget being dragged). Decided per event, not once
+// per frame, so a press and a move that arrive in the same frame each go to the right place.
+bool over_ui(glm::vec2 p) {
+  ImGuiContext& g = *ImGui::GetCurrentContext();
+  if (g.OpenPopupStack.Size > 0 || g.ActiveId != 0) return true;
+  const ImVec2 q(p.x, p.y);
+  for (ImGuiWindow* w : g.Windows) {
+    if (!w->WasActive || w->Hidden || (w->Flags & ImGuiWindowFlags_NoMouseInputs)) continue;
+    if (w->OuterRectClipped.Contains(q)) return true;
+  }
+  return false;
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t rank = std::size_t(std::ceil(p / 100.0 * double(v.size())));
+  return v[std::min(v.size() - 1, rank == 0 ? 0 : rank - 1)];
+}
+
+struct BenchTimes {
+  std::vector<double> frame, ui, acquire, canvas, present;
+};
+
+void print_bench(const BenchTimes& t, const render::Swapchain& swapchain, const render::Device& device,
+                 const render::FrameStats& stats) {
+  auto line = [](const char* what, const std::vector<double>& v) {
+    std::printf("  %-8s p50 %6.2f ms  p95 %6.2f ms  p99 %6.2f ms  max %6.2f ms\n", what, percentile(v, 50),
+                percentile(v, 95), percentile(v, 99), v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()));
+  };
+  std::printf("bench: %zu frames at %ux%u, present %s, device %s, %u strokes, %u segments\n", t.frame.size(),
+              swapchain.width(), swapchain.height(), swapchain.present_mode().c_str(), device.name().c_str(),
+              stats.strokes, stats.segments);
+  line("frame", t.frame);
+  line("ui", t.ui);
+  line("acquire", t.acquire);
+  line("canvas", t.canvas);
+  line("present", t.present);
+  std::fflush(stdout);
+}
+
+// One loop of the document, rendered offscreen as the CLI's `render --gif` does.
+void export_gif(render::StrokeRenderer& renderer, const io::Scene& doc, const std::string& dir, const std::string& path) {
+  scene::Player player(doc, dir);
+  const float seconds = io::loop_seconds(doc);
+  const int frames = scene::loop_frame_count(seconds, doc.playback.fps);
+  const float dt = seconds / float(frames);
+  for (int k = 0; k < 2; ++k) player.preroll(seconds, float(frames) / seconds);
+  render::Frame frame;
+  frame.width = doc.canvas.width;
+  frame.height = doc.canvas.height;
+  frame.background = doc.canvas.background;
+  std::vector<render::Image> images;
+  images.reserve(std::size_t(frames));
+  for (int i = 0; i < frames; ++i) {
+    images.push_back(renderer.render(frame, player.strokes()));
+    player.step(dt);
+  }
+  render::write_gif(path, images, {.frame_seconds = dt});
+}
+
+}  // namespace
+
+int run_shell(const ShellOptions& options, ShellContent& content_ref) {
+  platform::WindowOptions wo;
+  wo.title = "toonamp";
+  wo.width = options.width;
+  wo.height = options.height;
+  platform::Window window(wo);
+
+  render::DeviceOptions dopt = render::DeviceOptions::from_environment();
+  dopt.instance_extensions = window.vulkan_instance_extensions();
+  dopt.swapchain = true;
+  std::unique_ptr<render::Device> device = render::Device::create(dopt);
+  // One tile for any window the device can hold, so the canvas copies in one blit.
+  auto renderer = std::make_unique<render::StrokeRenderer>(*device, render::RendererOptions{.max_tile_size = render::kMaxTargetSize});
+  glm::ivec2 fb = window.framebuffer_size();
+  auto swapchain = std::make_unique<render::Swapchain>(
+      *device, [&](void* instance) { return window.create_surface(instance); }, std::uint32_t(std::max(fb.x, 0)),
+      std::uint32_t(std::max(fb.y, 0)), render::SwapchainOptions{.vsync = options.vsync, .present_mode = options.present_mode});
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // the same layout every start (the e2e tests click fixed places)
+  io.LogFilename = nullptr;
+  ImGui::StyleColorsDark();
+  // ProggyClean (ImGui's built-in bitmap font) at a whole multiple of its 13 px for HiDPI.
+  float font_scale = std::max(1.f, std::round(window.content_scale()));
+  ImFontConfig font;
+  font.SizePixels = 13.f * font_scale;
+  io.Fonts->AddFontDefault(&font);
+  ImGui::GetStyle().ScaleAllSizes(font_scale);
+  window.init_imgui();
+  swapchain->init_imgui();
+
+  ShellContent* content = &content_ref;
+  if (!options.overlays.empty()) content->set_overlays(scene::parse_overlays(options.overlays));
+
+  std::vector<platform::InputEvent> pending, batch;
+  auto collect = [&] {
+    window.poll();
+    window.take_events(batch);
+    pending.insert(pending.end(), batch.begin(), batch.end());
+  };
+  unsigned canvas_buttons = 0;  // buttons pressed on the canvas and not yet released
+  std::uint64_t delivered = 0;
+  std::string title;
+  BenchTimes bench;
+  std::vector<render::Image> gif_frames;
+  int frame_index = 0;
+  int failures = 0;
+  double last = window.time();
+  bool screenshot_now = false;
+
+  while (true) {
+    const Clock::time_point t0 = Clock::now();
+    collect();
+    if (window.take_close_request()) content->request_quit();
+    if (content->wants_quit()) break;
+
+    fb = window.framebuffer_size();
+    if (fb.x <= 0 || fb.y <= 0 || window.minimised()) {
+      window.wait(0.1);  // minimised: nothing to draw until it comes back
+      last = window.time();
+      continue;
+    }
+    const glm::vec2 wsize = window.window_size();
+    const float scale = window.content_scale();
+    io.FontGlobalScale = std::max(scale, 0.25f) / font_scale;  // a new monitor's scale without a font rebuild
+    content->resize(wsize, scale);
+
+    window.imgui_new_frame();
+    ImGui::NewFrame();
+
+    for (const platform::InputEvent& e : pending) {
+      using K = platform::InputEvent::Kind;
+      if (e.kind == K::key_down) {
+        if (e.key == GLFW_KEY_F12) screenshot_now = true;
+        continue;
+      }
+      if (e.kind == K::key_up) continue;
+      if (e.kind == K::scroll) {
+        if (!over_ui(e.position)) content->scroll(e.position, e.scroll);
+        continue;
+      }
+      editor::PointerEvent p;
+      p.position = e.position;
+      p.time = e.time;
+      p.button = e.button;
+      if (e.kind == K::button_down) {
+        if (canvas_buttons == 0 && over_ui(e.position)) continue;
+        canvas_buttons |= 1u << std::min(e.button, 31);
+        p.kind = editor::PointerEvent::Kind::down;
+      } else if (e.kind == K::button_up) {
+        const unsigned bit = 1u << std::min(e.button, 31);
+        if (!(canvas_buttons & bit)) continue;
+        canvas_buttons &= ~bit;
+        p.kind = editor::PointerEvent::Kind::up;
+      } else {
+        if (canvas_buttons == 0 && over_ui(e.position)) continue;
+        p.kind = editor::PointerEvent::Kind::move;
+      }
+      content->pointer(p);
+      ++delivered;
+    }
+    pending.clear();
+
+    const double now = window.time();
+    const double dt = options.fixed_dt >= 0.0 ? options.fixed_dt : std::min(now - last, 0.25);
+    last = now;
+    content->update(dt);
+    content->draw_ui();
+    ImGui::Render();
+    const double ui_ms = ms_since(t0);
+
+    if (const std::string t = content->title(); t != title) {
+      title = t;
+      window.set_title(title);
+    }
+
+    const bool last_frame = options.frames > 0 && frame_index + 1 >= options.frames;
+    const bool want_gif = !options.gif.empty() && int(gif_frames.size()) < options.gif_frames;
+    const bool capture = want_gif || (!options.screenshot.empty() && (screenshot_now || last_frame));
+    double canvas_ms = 0, present_ms = 0, acquire_ms = 0;
+    try {
+      const Clock::time_point ta = Clock::now();
+      const bool began = swapchain->begin_frame(std::uint32_t(fb.x), std::uint32_t(fb.y));
+      acquire_ms = ms_since(ta);
+      if (began) {
+        const Clock::time_point tc = Clock::now();
+        const editor::CanvasView v = content->view();
+        const float fb_scale = float(swapchain->width()) / std::max(wsize.x, 1.f);
+        render::Frame frame;
+        frame.width = swapchain->width();
+        frame.height = swapchain->height();
+        frame.background = content->background();
+        frame.view.origin = v.origin;
+        frame.view.scale = v.scale * fb_scale;
+        renderer->draw(frame, content->strokes());
+        collect();  // finer input timestamps: the canvas pass is most of a frame
+        swapchain->copy_canvas(*renderer, frame);
+        canvas_ms = ms_since(tc);
+        const Clock::time_point tp = Clock::now();
+        render::Image shot;
+        swapchain->end_frame(ImGui::GetDrawData(), capture ? &shot : nullptr);
+        present_ms = ms_since(tp);
+        if (capture) {
+          if (want_gif) gif_frames.push_back(shot);
+          if (!options.screenshot.empty() && (screenshot_now || last_frame)) {
+            render::write_png(options.screenshot, shot);
+            std::printf("screenshot: %s (%ux%u)\n", options.screenshot.c_str(), shot.width, shot.height);
+            std::fflush(stdout);
+            screenshot_now = false;
+          }
+        }
+      }
+    } catch (const render::Error& e) {
+      std::fprintf(stderr, "toonamp-editor: frame %d: %s\n", frame_index, e.what());
+      if (++failures > 3) throw;
+    }
+
+    if (auto request = content->take_export_request()) {
+      try {
+        export_gif(*renderer, *content->document(), content->document_dir(), *request);
+        content->export_finished(true, "exported " + *request);
+      } catch (const std::exception& e) {
+        content->export_finished(false, e.what());
+      }
+    }
+    if (!options.gif.empty() && int(gif_frames.size()) == options.gif_frames) {
+      render::write_gif(options.gif, gif_frames, {.frame_seconds = options.fixed_dt > 0 ? options.fixed_dt : 1.0 / 25.0});
+      std::printf("gif: %s (%zu frames)\n", options.gif.c_str(), gif_frames.size());
+      gif_frames.push_back({});  // written once
+    }
+
+    ++frame_index;
+    if (options.bench_frames > 0) {
+      // The first frames build pipelines and upload fonts: not counted.
+      if (frame_index > 5) {
+        bench.frame.push_back(ms_since(t0));
+        bench.ui.push_back(ui_ms);
+        bench.acquire.push_back(acquire_ms);
+        bench.canvas.push_back(canvas_ms);
+        bench.present.push_back(present_ms);
+      }
+      if (int(bench.frame.size()) >= options.bench_frames) break;
+    }
+    if (options.frames > 0 && frame_index >= options.frames) break;
+  }
+
+  if (options.bench_frames > 0) print_bench(bench, *swapchain, *device, renderer->last_stats());
+  if (options.log_input)
+    std::printf("input: %llu events received, %llu pointer events to the canvas\n",
+                static_cast<unsigned long long>(window.events_received()), static_cast<unsigned long long>(delivered));
+
+  swapchain.reset();  // shuts ImGui's Vulkan backend down
+  window.shutdown_imgui();
+  ImGui::DestroyContext();
+  renderer.reset();
+  const bool validation = device->validation_enabled();
+  device.reset();
+  const std::uint32_t messages = render::validation_messages_in_process();
+  if (validation) {
+    std::fprintf(stderr, "toonamp-editor: %u Vulkan validation message%s\n", messages, messages == 1 ? "" : "s");
+    if (messages > 0) return 1;
+  }
+  return failures > 0 ? 1 : 0;
+}
+
+}  // namespace toonamp::app

@@ -1,0 +1,75 @@
+#pragma once
+// A window's swapchain: the editor's frames (DESIGN.md §5: "swapchain under GLFW for the
+// editor"). Each frame is the stroke canvas (drawn by a StrokeRenderer into its own target and
+// blitted here) with Dear ImGui's draw data on top (its Vulkan backend, unmodified), presented
+// with FIFO (vsync) or, for benchmarks, without waiting for vsync.
+//
+// No window-system header here: the caller creates the surface through SurfaceFactory (e.g.
+// glfwCreateWindowSurface) and passes the framebuffer size each frame. The Device must have
+// been created with the window's instance extensions and DeviceOptions::swapchain = true.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "toonamp/render/device.h"
+#include "toonamp/render/image.h"
+#include "toonamp/render/stroke_renderer.h"
+
+struct ImDrawData;
+
+namespace toonamp::render {
+
+// Creates a VkSurfaceKHR for `instance` (a VkInstance) and returns it (a VkSurfaceKHR handle),
+// or 0 on failure. The Swapchain destroys the surface.
+using SurfaceFactory = std::function<std::uint64_t(void* instance)>;
+
+struct SwapchainOptions {
+  bool vsync = true;  // FIFO; false: IMMEDIATE, else MAILBOX, else FIFO (what the surface has)
+  // Overrides vsync: "fifo", "mailbox" or "immediate" (FIFO when the surface lacks it).
+  std::string present_mode;
+};
+
+class Swapchain {
+ public:
+  // Creates the surface and the swapchain for a framebuffer of width x height (0 x 0 is fine:
+  // the swapchain is made on the first frame with a size). Throws Error when the device cannot
+  // present to the surface or the surface has no 8-bit UNORM format.
+  Swapchain(Device& device, const SurfaceFactory& make_surface, std::uint32_t width, std::uint32_t height,
+            SwapchainOptions options = {});
+  ~Swapchain();
+  Swapchain(const Swapchain&) = delete;
+  Swapchain& operator=(const Swapchain&) = delete;
+
+  // Sets up Dear ImGui's Vulkan backend for this swapchain and uploads the font atlas: call after
+  // ImGui::CreateContext and after fonts are added. Shut down by the destructor (before the
+  // ImGui context is destroyed).
+  void init_imgui();
+
+  // Starts a frame for a framebuffer of width x height. Returns false when there is nothing
+  // to draw into this time: a zero size (a minimised window: the caller waits for events) or
+  // a swapchain out of date (it has been recreated; call again). Waits for the previous frame.
+  bool begin_frame(std::uint32_t width, std::uint32_t height);
+  // Copies what `renderer`'s last draw() left in its target (StrokeRenderer::target(),
+  // finished) into the frame. Call renderer.draw(frame, ...) first, with frame.width/height the
+  // swapchain's size; a frame larger than the renderer's largest tile shows its last tile at
+  // the top left, and the rest of the window is frame.background.
+  void copy_canvas(const StrokeRenderer& renderer, const Frame& frame);
+  // Draws `ui` (may be null) over the frame, submits and presents. With `capture`, waits for
+  // the frame and reads it back (straight RGBA8, the pixels as presented).
+  void end_frame(ImDrawData* ui, Image* capture = nullptr);
+
+  std::uint32_t width() const;
+  std::uint32_t height() const;
+  std::uint32_t image_count() const;
+  std::string present_mode() const;  // "FIFO", "MAILBOX", "IMMEDIATE", ...
+  std::uint32_t recreations() const;  // swapchains made so far (1 + resizes)
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace toonamp::render

@@ -1,0 +1,46 @@
+#pragma once
+// Linear blend skinning, the CPU reference (the GPU path in engine/ must match it): each vertex
+// is moved by the weighted sum of up to four joint matrices (DESIGN.md §4).
+
+#include <array>
+#include <cstdint>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+#include <span>
+#include <vector>
+
+namespace toonamp {
+
+// A mesh bound to a skin. Joint indices index the skin's palette (SkinBinding::joints), as in
+// glTF; weights sum to 1 (normalise_weights makes them so).
+struct SkinnedMesh {
+  std::vector<glm::vec3> positions;  // bind pose, mesh space
+  std::vector<glm::vec3> normals;    // may be empty
+  std::vector<std::array<std::uint16_t, 4>> joints;
+  std::vector<glm::vec4> weights;
+  std::vector<std::uint32_t> indices;  // triangles
+};
+
+// Which skeleton joints a skin uses and the inverse bind matrix of each.
+struct SkinBinding {
+  std::vector<int> joints;
+  std::vector<glm::mat4> inverse_bind;
+};
+
+// Takes world matrices of the skeleton (forward_kinematics) and a binding; writes one skinning
+// matrix per palette entry: world[joint] * inverse_bind. Costs one 4x4 product per entry.
+void skin_matrices(std::span<const glm::mat4> world, const SkinBinding& binding,
+                   std::span<glm::mat4> out);
+
+// Takes a mesh and its skinning matrices; writes skinned positions and (if the mesh has them)
+// unit normals. Normals use the blended matrix's 3x3 part, exact for rotations and uniform
+// scale. Costs four matrix reads, a blend and two transforms per vertex; no allocation.
+void skin(const SkinnedMesh& mesh, std::span<const glm::mat4> matrices,
+          std::span<glm::vec3> positions, std::span<glm::vec3> normals);
+
+// Takes a mesh; scales each vertex's weights to sum to 1 (all-zero weights become joint 0 with
+// weight 1) and returns how many vertices needed more than a rounding fix.
+int normalise_weights(SkinnedMesh& mesh);
+
+}  // namespace toonamp

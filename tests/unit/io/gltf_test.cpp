@@ -1,0 +1,218 @@
+// glTF reader on the shared characters and on every malformed file; skinning on real skins.
+
+#include "toonamp/io/gltf.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "toonamp/skeleton/pose.h"
+#include "toonamp/skeleton/skinning.h"
+
+namespace toonamp::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path gltf_dir() { return fs::path(TOONAMP_SHARED_DIR) / "data" / "gltf"; }
+
+#define SKIP_WITHOUT_GLTF()                                            \
+  if (!fs::is_directory(gltf_dir()))                                   \
+  GTEST_SKIP() << "shared glTF folder absent (" << gltf_dir().string() \
+               << "); set TOONAMP_SHARED_DIR to run the glTF data tests"
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Expected {
+  const char* file;
+  size_t skins;
+  size_t joints;  // of the first skin
+  size_t animations;
+};
+
+TEST(GltfRead, EveryCharacterParsesWithItsSkinsAndClips) {
+  SKIP_WITHOUT_GLTF();
+  const Expected expected[] = {
+      {"Fox.glb", 1, 24, 3},           {"CesiumMan.glb", 1, 19, 1},
+      {"RiggedFigure.glb", 1, 19, 1},  {"RiggedSimple.glb", 1, 2, 1},
+      {"RiggedSimple_embedded.gltf", 1, 2, 1}, {"SimpleSkin.gltf", 1, 2, 1},
+      {"RobotExpressive.glb", 4, 43, 14},
+  };
+  for (const Expected& e : expected) {
+    SCOPED_TRACE(e.file);
+    const Gltf g = read_gltf((gltf_dir() / e.file).string());
+    ASSERT_EQ(g.skins.size(), e.skins);
+    EXPECT_EQ(g.skins[0].binding.joints.size(), e.joints);
+    EXPECT_EQ(g.animations.size(), e.animations);
+    EXPECT_TRUE(validate(g.skeleton).empty());
+    ASSERT_FALSE(g.meshes.empty());
+    bool skinned = false;
+    for (const GltfMesh& m : g.meshes) {
+      skinned = skinned || m.skin >= 0;
+      for (std::uint32_t i : m.mesh.indices) ASSERT_LT(i, m.mesh.positions.size());
+    }
+    EXPECT_TRUE(skinned);
+    for (const GltfAnimation& a : g.animations) {
+      EXPECT_GT(a.duration, 0.0) << a.name;
+      EXPECT_TRUE(validate(g.skeleton, a.clip).empty()) << a.name;
+      EXPECT_NEAR(a.clip.duration(), a.duration, 1e-9);
+    }
+  }
+}
+
+TEST(GltfRead, FoxClipsHaveTheirNamesAndLengths) {
+  SKIP_WITHOUT_GLTF();
+  const Gltf g = read_gltf((gltf_dir() / "Fox.glb").string());
+  ASSERT_EQ(g.animations.size(), 3u);
+  EXPECT_EQ(g.animations[0].name, "Survey");
+  EXPECT_EQ(g.animations[1].name, "Walk");
+  EXPECT_EQ(g.animations[2].name, "Run");
+  EXPECT_NEAR(g.animations[0].duration, 3.42, 0.01);
+  EXPECT_NEAR(g.animations[1].duration, 0.71, 0.01);
+  EXPECT_NEAR(g.animations[2].duration, 1.16, 0.01);
+}
+
+TEST(GltfRead, EmbeddedAndBinaryRiggedSimpleAgree) {
+  SKIP_WITHOUT_GLTF();
+  // Two revisions of one model (base64 .gltf and .glb): different tessellation, same cylinder
+  // (bounding boxes), and a two-joint skin in both.
+  const Gltf a = read_gltf((gltf_dir() / "RiggedSimple.glb").string());
+  const Gltf b = read_gltf((gltf_dir() / "RiggedSimple_embedded.gltf").string());
+  ASSERT_EQ(a.meshes.size(), b.meshes.size());
+  auto box = [](const SkinnedMesh& m) {
+    glm::vec3 lo(1e30f), hi(-1e30f);
+    for (const glm::vec3& p : m.positions) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+    return std::make_pair(lo, hi);
+  };
+  const auto [alo, ahi] = box(a.meshes[0].mesh);
+  const auto [blo, bhi] = box(b.meshes[0].mesh);
+  EXPECT_LT(glm::length(alo - blo), 1e-3f * glm::length(ahi - alo));
+  EXPECT_LT(glm::length(ahi - bhi), 1e-3f * glm::length(ahi - alo));
+  EXPECT_EQ(a.skins[0].binding.joints.size(), b.skins[0].binding.joints.size());
+}
+
+// Linear blend skinning on every skinned mesh and every frame of every clip: finite, unit
+// normals; and in the bind pose (world = inverse of the inverse bind) vertices stay put.
+TEST(GltfSkinning, EveryFrameFiniteAndBindPoseIsIdentity) {
+  SKIP_WITHOUT_GLTF();
+  for (const char* file : {"Fox.glb", "CesiumMan.glb", "RiggedFigure.glb", "RiggedSimple.glb",
+                           "SimpleSkin.gltf", "RobotExpressive.glb"}) {
+    SCOPED_TRACE(file);
+    const Gltf g = read_gltf((gltf_dir() / file).string());
+    std::vector<glm::mat4> world(g.skeleton.joints.size());
+    Pose pose = rest_pose(g.skeleton);
+    for (const GltfMesh& m : g.meshes) {
+      if (m.skin < 0) continue;
+      const SkinBinding& binding = g.skins[m.skin].binding;
+      std::vector<glm::mat4> matrices(binding.joints.size());
+      std::vector<glm::vec3> p(m.mesh.positions.size()), n(m.mesh.positions.size());
+      // Bind pose: world matrices equal the inverses of the inverse bind matrices.
+      for (size_t i = 0; i < binding.joints.size(); ++i) world[binding.joints[i]] = glm::inverse(binding.inverse_bind[i]);
+      skin_matrices(world, binding, matrices);
+      skin(m.mesh, matrices, p, n);
+      for (size_t v = 0; v < p.size(); ++v)
+        ASSERT_LT(glm::length(p[v] - m.mesh.positions[v]), 1e-3f * (1.f + glm::length(m.mesh.positions[v])));
+      for (const GltfAnimation& a : g.animations) {
+        for (int f = 0; f < a.clip.frame_count; f += 3) {
+          sample(a.clip, f * a.clip.frame_time, pose);
+          forward_kinematics(g.skeleton, pose, world);
+          skin_matrices(world, binding, matrices);
+          skin(m.mesh, matrices, p, n);
+          for (size_t v = 0; v < p.size(); ++v) {
+            ASSERT_TRUE(std::isfinite(p[v].x + p[v].y + p[v].z)) << a.name << " frame " << f;
+            if (!m.mesh.normals.empty()) {
+              ASSERT_NEAR(glm::length(n[v]), 1.f, 1e-3f);
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+// Every file in malformed/ (the .bin and .png too, read as if they were glTF) gives a
+// ParseError naming the file, never a crash; the JSON ones name a line and column.
+TEST(GltfMalformed, EveryFileGetsAClearError) {
+  SKIP_WITHOUT_GLTF();
+  int files = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(gltf_dir() / "malformed")) {
+    if (!entry.is_regular_file()) continue;
+    ++files;
+    const std::string path = entry.path().string();
+    SCOPED_TRACE(path);
+    try {
+      read_gltf(path);
+      ADD_FAILURE() << "no error";
+    } catch (const ParseError& e) {
+      std::printf("  %s\n", e.what());
+      EXPECT_EQ(std::string(e.what()).rfind(path, 0), 0u);
+      EXPECT_FALSE(e.message().empty());
+      if (entry.path().extension() == ".gltf") {
+        EXPECT_GT(e.line(), 0u) << e.what();
+      }
+    }
+  }
+  EXPECT_EQ(files, 14);
+}
+
+TEST(GltfMalformed, SpecificProblemsAreNamed) {
+  SKIP_WITHOUT_GLTF();
+  const fs::path m = gltf_dir() / "malformed";
+  auto message = [&](const char* f) {
+    try {
+      read_gltf((m / f).string());
+    } catch (const ParseError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message("json_types/badArray.gltf").find("must be an array"), std::string::npos);
+  EXPECT_NE(message("json_types/badExtension.gltf").find("KHR_texture_transform"), std::string::npos);
+  EXPECT_NE(message("json_types/badNumber.gltf").find("scale must be a number"), std::string::npos);
+  EXPECT_NE(message("json_types/badObject.gltf").find("pbrMetallicRoughness must be an object"), std::string::npos);
+  EXPECT_NE(message("json_types/badString.gltf").find("'name' must be a string"), std::string::npos);
+  EXPECT_NE(message("json_types/badUint.gltf").find("index"), std::string::npos);
+  EXPECT_NE(message("json_types/sceneWrongType.gltf").find("'scene' must be an index"), std::string::npos);
+  EXPECT_NE(message("index_out_of_range/IndexOutOfRange.gltf").find("past its"), std::string::npos);
+  EXPECT_NE(message("index_out_of_range/AllIndicesOutOfRange.gltf").find("past its"), std::string::npos);
+  EXPECT_NE(message("missing_bin/BoxTextured.gltf").find("cannot be read"), std::string::npos);
+}
+
+// Truncated or byte-flipped .glb and .gltf: a ParseError or a valid result, never a crash.
+TEST(GltfMalformed, TruncatedOrMutatedNeverCrashes) {
+  SKIP_WITHOUT_GLTF();
+  std::mt19937 rng(5);
+  for (const char* f : {"RiggedSimple.glb", "SimpleSkin.gltf", "RiggedSimple_embedded.gltf"}) {
+    const std::string bytes = slurp(gltf_dir() / f);
+    std::uniform_int_distribution<size_t> pos(0, bytes.size() - 1);
+    for (int i = 0; i < 150; ++i) {
+      std::string t = i < 75 ? bytes.substr(0, pos(rng)) : bytes;
+      if (i >= 75) {
+        for (int k = 0; k < 4; ++k) {
+          t[pos(rng)] = static_cast<char>(rng() & 0xFF);
+        }
+      }
+      try {
+        const Gltf g = parse_gltf(t, f, gltf_dir().string());
+        for (const GltfMesh& m : g.meshes)
+          for (std::uint32_t idx : m.mesh.indices) ASSERT_LT(idx, m.mesh.positions.size());
+      } catch (const ParseError&) {
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace toonamp::io
