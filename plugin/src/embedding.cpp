@@ -1,4 +1,9 @@
 // Embedding stroke points and sprite vertices in the lattice (bilinear, DESIGN.md §2).
+// Before any #include (see simd.h): hot loops vectorised at any build type.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC optimize("O3", "no-trapping-math")
+#endif
+
 #include "toonamp/embedding.h"
 
 #include <algorithm>

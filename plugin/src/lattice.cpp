@@ -33,6 +33,9 @@ LatticeGrid make_lattice_grid(glm::vec2 lo, glm::vec2 hi, const LatticeSettings&
                 ? settings.cell_size
                 : longer / float(std::clamp(settings.resolution, 2, kMaxLatticeSide - 1));
   h = std::max(h, 1e-3f * longer);
+  // Far from the origin a float resolves less: keep cells thousands of ulps wide.
+  const glm::vec2 mid = 0.5f * (a + b);
+  h = std::max(h, 1e-4f * std::max(std::fabs(mid.x), std::fabs(mid.y)));
   const float margin_cells =
       std::isfinite(settings.margin) ? std::clamp(settings.margin, 0.f, 8.f) : 0.5f;
   LatticeGrid g;
@@ -132,15 +135,16 @@ float lattice_area(const LatticeGrid& g, std::span<const float> x, std::span<con
 // ---------------------------------------------------------------------------------------------
 // Internal fast path for the per-step inversion checks (see lattice_kernels.h).
 #include "lattice_kernels.h"
+#include "simd.h"
 
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC push_options
-#pragma GCC optimize("O3")
+#pragma GCC optimize("O3", "no-trapping-math")
 #endif
 
 namespace toonamp::detail {
 
-int count_thin_cells(const LatticeGrid& g, const float* __restrict x, const float* __restrict y,
+TOONAMP_CLONES int count_thin_cells(const LatticeGrid& g, const float* __restrict x, const float* __restrict y,
                      const float* __restrict valid, float min_ratio) {
   const std::size_t n = std::size_t(g.node_count()), nx = std::size_t(g.nx);
   const float limit = min_ratio * g.cell_size * g.cell_size;

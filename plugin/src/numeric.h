@@ -9,6 +9,8 @@
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
+#include "toonamp/motion.h"
+
 namespace toonamp::detail {
 
 // v / |v|, or `fallback` when |v| is too small or not finite.
@@ -33,5 +35,14 @@ T lerp_table(const std::array<T, N>& t, float x) {
 }
 
 inline glm::vec2 perp(glm::vec2 t) { return {-t.y, t.x}; }
+
+// A Rigid2 with its cosine and sine evaluated once, for loops over nodes.
+struct Transform {
+  float c = 1.f, s = 0.f;
+  glm::vec2 t{0.f};
+  explicit Transform(const Rigid2& r) : c(std::cos(r.angle)), s(std::sin(r.angle)), t(r.translation) {}
+  glm::vec2 rotate(glm::vec2 d) const { return {c * d.x - s * d.y, s * d.x + c * d.y}; }
+  glm::vec2 operator()(glm::vec2 p) const { return rotate(p) + t; }
+};
 
 }  // namespace toonamp::detail

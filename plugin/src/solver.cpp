@@ -9,26 +9,21 @@
 //
 // Hot loop: structure-of-arrays floats with zero guard bands (so the y pass needs no bounds) and
 // 0/1 column masks (so the x pass needs none); each pass is one flat loop the compiler vectorises.
+// Before any #include, so inline helpers from headers get the same options (else GCC will not
+// inline them into the hot loops). See simd.h.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC optimize("O3", "no-trapping-math")
+#endif
+
 #include "toonamp/solver.h"
+
+#include "simd.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
-#if defined(__GNUC__) && !defined(__clang__)
-// -O2's "very cheap" vectoriser refuses loops with a runtime trip count, and sqrtf only
-// vectorises without errno. Neither changes a single result bit.
-#pragma GCC optimize("O3", "no-math-errno")
-#endif
-
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__) && \
-    !defined(TOONAMP_NO_TARGET_CLONES)
-// AVX2 where the CPU has it, SSE2 otherwise; element-wise IEEE operations (no FMA: the plugin is
-// built with -ffp-contract=off), so every clone gives the same bits.
-#define TOONAMP_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define TOONAMP_CLONES
-#endif
 
 namespace toonamp {
 
@@ -57,6 +52,22 @@ enum Slot : int {
 struct Buffers {
   float* s[kSlotCount];
 };
+
+// 1/√x for x in [1e-30, 1e30] by three Newton steps from the classic bit-level guess (relative
+// error ~2e-7). std::sqrt would not vectorise here: it may set errno, which -fno-math-errno
+// cannot be enabled for one function. The same operations in every clone: the same bits.
+inline __attribute__((always_inline)) float inverse_sqrt(float x) {
+  std::uint32_t i;
+  std::memcpy(&i, &x, sizeof i);
+  i = 0x5f3759dfu - (i >> 1);
+  float y;
+  std::memcpy(&y, &i, sizeof y);
+  const float half = 0.5f * x;
+  y = y * (1.5f - half * y * y);
+  y = y * (1.5f - half * y * y);
+  y = y * (1.5f - half * y * y);
+  return y;
+}
 
 // x pass of one array: out[i] = Σ_{|k|≤W} in[i+k] over the same row.
 template <int W>
@@ -90,7 +101,7 @@ inline __attribute__((always_inline)) void kernel(const Buffers& b, std::size_t 
   float* __restrict qy = b.s[kQy];
   float* __restrict dot = b.s[kDot];
   float* __restrict crs = b.s[kCross];
-  for (std::size_t i = 0; i < n; ++i) {
+  TOONAMP_IVDEP for (std::size_t i = 0; i < n; ++i) {
     dot[i] = px[i] * qx[i] + py[i] * qy[i];
     crs[i] = py[i] * qx[i] - px[i] * qy[i];
   }
@@ -100,7 +111,7 @@ inline __attribute__((always_inline)) void kernel(const Buffers& b, std::size_t 
   float* __restrict xqy = b.s[kXQy];
   float* __restrict xdot = b.s[kXDot];
   float* __restrict xcrs = b.s[kXCross];
-  for (std::size_t i = 0; i < n; ++i) {
+  TOONAMP_IVDEP for (std::size_t i = 0; i < n; ++i) {
     xpx[i] = xsum<W>(px, b, i);
     xpy[i] = xsum<W>(py, b, i);
     xqx[i] = xsum<W>(qx, b, i);
@@ -113,7 +124,7 @@ inline __attribute__((always_inline)) void kernel(const Buffers& b, std::size_t 
   float* __restrict rtx = b.s[kTx];
   float* __restrict rty = b.s[kTy];
   const float* __restrict inv_count = b.s[kInvCount];
-  for (std::size_t i = 0; i < n; ++i) {
+  TOONAMP_IVDEP for (std::size_t i = 0; i < n; ++i) {
     const float spx = ysum<W>(xpx, i, nx), spy = ysum<W>(xpy, i, nx);
     const float sqx = ysum<W>(xqx, i, nx), sqy = ysum<W>(xqy, i, nx);
     const float sd = ysum<W>(xdot, i, nx), sc = ysum<W>(xcrs, i, nx);
@@ -122,8 +133,8 @@ inline __attribute__((always_inline)) void kernel(const Buffers& b, std::size_t 
     const float a = sd - (spx * sqx + spy * sqy) * inv;
     const float bb = sc - (spy * sqx - spx * sqy) * inv;
     const float r2 = a * a + bb * bb;
-    const bool ok = r2 > 1e-30f;
-    const float ir = 1.f / std::sqrt(ok ? r2 : 1.f);
+    const bool ok = (r2 > 1e-30f) & (r2 < 1e30f);  // no short-circuit: no branch
+    const float ir = inverse_sqrt(ok ? r2 : 1.f);
     const float c = ok ? a * ir : 1.f;
     const float s = ok ? bb * ir : 0.f;
     const float pcx = spx * inv, pcy = spy * inv, qcx = sqx * inv, qcy = sqy * inv;
@@ -136,13 +147,13 @@ inline __attribute__((always_inline)) void kernel(const Buffers& b, std::size_t 
   float* __restrict xs = b.s[kXS];
   float* __restrict xtx = b.s[kXTx];
   float* __restrict xty = b.s[kXTy];
-  for (std::size_t i = 0; i < n; ++i) {
+  TOONAMP_IVDEP for (std::size_t i = 0; i < n; ++i) {
     xc[i] = xsum<W>(rc, b, i);
     xs[i] = xsum<W>(rs, b, i);
     xtx[i] = xsum<W>(rtx, b, i);
     xty[i] = xsum<W>(rty, b, i);
   }
-  for (std::size_t i = 0; i < n; ++i) {
+  TOONAMP_IVDEP for (std::size_t i = 0; i < n; ++i) {
     const float sc = ysum<W>(xc, i, nx), ss = ysum<W>(xs, i, nx);
     const float stx = ysum<W>(xtx, i, nx), sty = ysum<W>(xty, i, nx);
     const float inv = inv_count[i];
@@ -209,7 +220,7 @@ void ShapeMatcher::goals(int w, std::span<const float> x, std::span<const float>
   float* py = buf(kPy);
   float* pqx = buf(kQx);
   float* pqy = buf(kQy);
-  for (std::size_t i = 0; i < n; ++i) {
+  TOONAMP_IVDEP for (std::size_t i = 0; i < n; ++i) {
     px[i] = x[i] - ox;
     py[i] = y[i] - oy;
     pqx[i] = qx[i] - rx;

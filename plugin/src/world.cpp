@@ -5,6 +5,12 @@
 // top to bottom in step_object() below, each stage calling the amplifiers that act in it; the
 // outputs (deformed strokes, sprite mesh, line of action, trails) are written once per step()
 // call by write_outputs().
+// Before any #include, so inline helpers from headers get the same options (else GCC will not
+// inline them into the hot loops). See simd.h.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC optimize("O3", "no-trapping-math")
+#endif
+
 #include "toonamp/world.h"
 
 #include <algorithm>
@@ -16,6 +22,7 @@
 #include "lattice_kernels.h"
 #include "numeric.h"
 #include "toonamp/embedding.h"
+
 
 namespace toonamp {
 namespace {
@@ -181,8 +188,9 @@ bool finite_frame(const Rigid2& f) {
 // Moves the dynamic state rigidly by `d` (a loop that jumps back to its start).
 void shift_state(Object& o, const Rigid2& d) {
   const float c = std::cos(d.angle), s = std::sin(d.angle);
+  const detail::Transform move(d);
   for (std::size_t i = 0; i < o.n(); ++i) {
-    const glm::vec2 p = apply(d, {o.x[i], o.y[i]}), q = apply(d, {o.prev_x[i], o.prev_y[i]});
+    const glm::vec2 p = move({o.x[i], o.y[i]}), q = move({o.prev_x[i], o.prev_y[i]});
     o.x[i] = p.x, o.y[i] = p.y, o.prev_x[i] = q.x, o.prev_y[i] = q.y;
     const float vx = o.vx[i], vy = o.vy[i];
     o.vx[i] = c * vx - s * vy, o.vy[i] = s * vx + c * vy;
@@ -284,8 +292,9 @@ void World::Impl::step_object(Object& o, float h, float driven_t) {
   const glm::vec2 centre = apply(frame, o.grid.centre());
 
   // 4. Goal shape: the rest shape in the frame, bent and scaled by the amplifiers.
+  const detail::Transform place(frame);
   for (std::size_t i = 0; i < n; ++i) {
-    const glm::vec2 p = apply(frame, {o.rest_x[i], o.rest_y[i]});
+    const glm::vec2 p = place({o.rest_x[i], o.rest_y[i]});
     o.tx[i] = p.x;
     o.ty[i] = p.y;
   }
@@ -305,7 +314,7 @@ void World::Impl::step_object(Object& o, float h, float driven_t) {
     arcs::apply(amps.arcs, o.grid, frame, o.tangent, path, o.tx, o.ty, o.arcs_scratch);
   if (moving && time_warp::active(amps.time_warp, amps.arcs.enabled, amps.slow_in_out.enabled,
                                   amps.squash_stretch.enabled))
-    time_warp::apply(amps.time_warp, o.tangent, path, o.tx, o.ty);
+    time_warp::apply(amps.time_warp, o.grid, o.tangent, path, o.tx, o.ty);
   if (amps.squash_stretch.enabled && moving) {
     const float v = o.recorded() ? squash_stretch::amount(amps.squash_stretch, o.squash, o.u)
                                  : squash_stretch::amount_driven(amps.squash_stretch, glm::length(o.driven_velocity));
@@ -357,10 +366,11 @@ void World::Impl::guard_targets(Object& o, const Rigid2& frame) {
   std::copy(o.tx.begin(), o.tx.end(), o.ax.begin());
   std::copy(o.ty.begin(), o.ty.end(), o.ay.begin());
   float lambda = 1.f;
+  const detail::Transform place(frame);
   for (int attempt = 0; attempt < 12; ++attempt) {
     lambda = attempt == 11 ? 0.f : lambda * 0.5f;
     for (std::size_t i = 0; i < n; ++i) {
-      const glm::vec2 b = apply(frame, {o.rest_x[i], o.rest_y[i]});
+      const glm::vec2 b = place({o.rest_x[i], o.rest_y[i]});
       o.tx[i] = b.x + lambda * (o.ax[i] - b.x);
       o.ty[i] = b.y + lambda * (o.ay[i] - b.y);
     }
@@ -392,8 +402,9 @@ void World::Impl::guard_lattice(Object& o, const Rigid2& frame) {
   if (thin() == 0) return;
   for (std::size_t i = 0; i < n; ++i) o.x[i] = o.tx[i], o.y[i] = o.ty[i], o.vx[i] = o.vy[i] = 0.f;
   if (thin() == 0) return;
+  const detail::Transform place(frame);
   for (std::size_t i = 0; i < n; ++i) {
-    const glm::vec2 b = apply(frame, {o.rest_x[i], o.rest_y[i]});
+    const glm::vec2 b = place({o.rest_x[i], o.rest_y[i]});
     o.x[i] = b.x, o.y[i] = b.y;
   }
   if (thin() == 0) return;
@@ -408,6 +419,12 @@ void World::Impl::write_outputs(Object& o, float alpha) {
   for (std::size_t i = 0; i < n; ++i) {
     o.out_x[i] = o.prev_x[i] + alpha * (o.x[i] - o.prev_x[i]);
     o.out_y[i] = o.prev_y[i] + alpha * (o.y[i] - o.prev_y[i]);
+  }
+  // Interpolating two valid lattices can fold a cell that turned fast (a spike, a driven jump):
+  // then show the newest state as it is.
+  if (alpha < 1.f && detail::count_thin_cells(o.grid, o.out_x.data(), o.out_y.data(), o.cell_valid.data(), 0.f)) {
+    std::copy(o.x.begin(), o.x.end(), o.out_x.begin());
+    std::copy(o.y.begin(), o.y.end(), o.out_y.begin());
   }
   bilinear_coefficients(o.grid, o.out_x, o.out_y, o.coeffs);
   deform_points(o.stroke_embedding, o.coeffs, o.stroke_out);
@@ -519,7 +536,7 @@ Status World::create_object(const ObjectDesc& desc, ObjectId& out) {
   for (auto* v : {&o->y, &o->prev_y, &o->out_y}) *v = o->rest_y;
   for (auto* v : {&o->vx, &o->vy, &o->tx, &o->ty, &o->ax, &o->ay}) v->assign(n, 0.f);
   o->follow.resize(g);
-  o->arcs_scratch.assign(std::size_t(2 * g.nx), 0.f);
+  o->arcs_scratch.assign(std::size_t(4 * g.nx), 0.f);
   o->coeffs.assign(std::size_t(g.cell_count()) * 8, 0.f);
   o->line_out.resize(std::size_t(g.nx));
   o->history.assign(kHistory, g.centre());

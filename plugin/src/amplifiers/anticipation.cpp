@@ -1,6 +1,11 @@
 // Anticipation: pull back before the action, bend the line of action toward the anticipation
 // pose, keep the area (DESIGN.md §3.6; paper "IMPLEMENTATION", Fig. 17: p(s) interpolated between
 // the rest row i(s) and the pose resampled at the row's nodes t(s)).
+// Before any #include (see simd.h): hot loops vectorised at any build type.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC optimize("O3", "no-trapping-math")
+#endif
+
 #include "toonamp/amplifiers/anticipation.h"
 
 #include <algorithm>
@@ -109,9 +114,10 @@ void shape(const AnticipationSettings& settings, const AnticipationContext& ctx,
   }
   // Area kept: the columns' heights scale inversely with the line's length.
   const float across = std::clamp(ctx.rest_length / std::max(length, 1e-3f * ctx.rest_length), 0.25f, 4.f);
+  const detail::Transform place(frame);
   detail::tube_map(grid, std::span<const glm::vec2>(line, std::size_t(grid.nx)), across,
                    glm::vec2(1.f, 0.f), [&](int node, glm::vec2 q) {
-                     const glm::vec2 d = rotate(frame, q - grid.rest(node % grid.nx, node / grid.nx));
+                     const glm::vec2 d = place.rotate(q - grid.rest(node % grid.nx, node / grid.nx));
                      tx[std::size_t(node)] += d.x;
                      ty[std::size_t(node)] += d.y;
                    });

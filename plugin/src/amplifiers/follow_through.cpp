@@ -2,14 +2,19 @@
 // shape-matching goals (Müller et al. 2005, eq. 3: v += α(g − x)/h, x += h·v), rigid nodes are
 // kinematic, stationary nodes stay at rest. The inversion guard ("making the grid stiffer when it
 // is close to being inverted", paper "IMPLEMENTATION") raises α toward 1 in thin cells.
+// Before any #include, so inline helpers from headers get the same options (else GCC will not
+// inline them into the hot loops). See simd.h.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC optimize("O3", "no-trapping-math")
+#endif
+
 #include "toonamp/amplifiers/follow_through.h"
+
+#include "../simd.h"
 
 #include <algorithm>
 #include <cmath>
 
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC optimize("O3")
-#endif
 
 namespace toonamp {
 
@@ -41,7 +46,7 @@ void ensure_anchor(const LatticeGrid& grid, std::span<NodeRole> roles) {
         roles[std::size_t(grid.index(i, j))] = NodeRole::kRigid;
 }
 
-void step(const FollowThroughSettings& settings, const SolverSettings& solver,
+TOONAMP_CLONES void step(const FollowThroughSettings& settings, const SolverSettings& solver,
           const LatticeGrid& grid, float object_size, float h, LatticeNodes nodes,
           FollowThroughContext& ctx) {
   const std::size_t n = std::size_t(grid.node_count());
@@ -107,30 +112,40 @@ void step(const FollowThroughSettings& settings, const SolverSettings& solver,
   const float* __restrict ty = nodes.ty.data();
   const float* __restrict rx = nodes.rest_x.data();
   const float* __restrict ry = nodes.rest_y.data();
+TOONAMP_IVDEP
   for (std::size_t i = 0; i < n; ++i) {
-    const float xi = px[i], yi = py[i];
+    // Every load up front (so the selects below are plain blends and the loop vectorises).
+    const float xi = px[i], yi = py[i], txi = tx[i], tyi = ty[i], rxi = rx[i], ryi = ry[i];
+    const float k = kind[i];
     // Passive: pulled toward the goal; the velocity relative to the target's is damped.
-    const float rvx = (tx[i] - ltx[i]) * inv_h, rvy = (ty[i] - lty[i]) * inv_h;
+    const float rvx = (txi - ltx[i]) * inv_h, rvy = (tyi - lty[i]) * inv_h;
     float pvx = rvx + (vx[i] + alpha[i] * (gx[i] - xi) * inv_h - rvx) * keep;
     float pvy = rvy + (vy[i] + alpha[i] * (gy[i] - yi) * inv_h - rvy) * keep;
-    pvx = std::min(std::max(pvx, -vmax), vmax);
-    pvy = std::min(std::max(pvy, -vmax), vmax);
+    pvx = pvx > vmax ? vmax : (pvx < -vmax ? -vmax : pvx);
+    pvy = pvy > vmax ? vmax : (pvy < -vmax ? -vmax : pvy);
     const float pxn = xi + h * pvx, pyn = yi + h * pvy;
     // Rigid: on the target. Stationary: at rest.
-    const bool rigid = kind[i] == 1.f, still = kind[i] == 2.f;
-    const float kx = rigid ? tx[i] : rx[i], ky = rigid ? ty[i] : ry[i];
-    const bool kin = rigid || still;
-    float nxp = kin ? kx : pxn, nyp = kin ? ky : pyn;
-    float nvx = kin ? (kx - xi) * inv_h : pvx, nvy = kin ? (ky - yi) * inv_h : pvy;
-    // Never NaN: a non-finite result snaps to the target, at rest.
-    const bool ok = std::fabs(nxp) < 1e30f && std::fabs(nyp) < 1e30f && std::fabs(nvx) < 1e30f &&
-                    std::fabs(nvy) < 1e30f;
-    px[i] = ok ? nxp : tx[i];
-    py[i] = ok ? nyp : ty[i];
-    vx[i] = ok ? nvx : 0.f;
-    vy[i] = ok ? nvy : 0.f;
-    ltx[i] = tx[i];
-    lty[i] = ty[i];
+    const bool rigid = k == 1.f, kin = k != 0.f;
+    const float kx = rigid ? txi : rxi, ky = rigid ? tyi : ryi;
+    const float nxp = kin ? kx : pxn, nyp = kin ? ky : pyn;
+    const float nvx = kin ? (kx - xi) * inv_h : pvx, nvy = kin ? (ky - yi) * inv_h : pvy;
+    px[i] = nxp;
+    py[i] = nyp;
+    vx[i] = nvx;
+    vy[i] = nvy;
+    ltx[i] = txi;
+    lty[i] = tyi;
+  }
+  // Never NaN: a non-finite result snaps to the target, at rest. (A second pass: one loop with
+  // every select is too much for the vectoriser's if-conversion.)
+TOONAMP_IVDEP
+  for (std::size_t i = 0; i < n; ++i) {
+    const float xi = px[i], yi = py[i], vxi = vx[i], vyi = vy[i], txi = tx[i], tyi = ty[i];
+    const bool ok = std::fabs(xi) + std::fabs(yi) + std::fabs(vxi) + std::fabs(vyi) < 1e30f;
+    px[i] = ok ? xi : txi;
+    py[i] = ok ? yi : tyi;
+    vx[i] = ok ? vxi : 0.f;
+    vy[i] = ok ? vyi : 0.f;
   }
 }
 

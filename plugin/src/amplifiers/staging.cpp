@@ -1,6 +1,11 @@
 // Staging: motion trails from the solid boundary facing away from the motion (DESIGN.md §3.7;
 // paper "IMPLEMENTATION", Fig. 18: solid cells, boundary grid points as sources, positions stored
 // over time-frames; thickness, position and length randomised).
+// Before any #include (see simd.h): hot loops vectorised at any build type.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC optimize("O3", "no-trapping-math")
+#endif
+
 #include "toonamp/amplifiers/staging.h"
 
 #include <algorithm>
@@ -41,7 +46,7 @@ void prepare(const LatticeGrid& g, std::span<const std::uint8_t> solid, StagingC
           // Direction from the cell's centre to the node.
           const glm::vec2 d{di == 0 ? -1.f : 1.f, dj == 0 ? -1.f : 1.f};
           if (is_solid(ci, cj)) touches_solid = true;
-          else out += d;
+          else out -= d;  // toward the empty side
         }
       if (touches_solid && out != glm::vec2(0.f)) {
         ctx.boundary.push_back(g.index(i, j));

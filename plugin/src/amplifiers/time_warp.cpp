@@ -1,10 +1,14 @@
 // Time warp: the back of the object lives a little in the past (DESIGN.md §3.8). This is the one
 // place that looks at other amplifiers' switches, as the paper prescribes: it applies only when
 // arcs, slow-in/out and squash & stretch are all on.
+// Before any #include (see simd.h): hot loops vectorised at any build type.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC optimize("O3", "no-trapping-math")
+#endif
+
 #include "toonamp/amplifiers/time_warp.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 
 namespace toonamp::time_warp {
@@ -13,35 +17,37 @@ bool active(const TimeWarpSettings& settings, bool arcs, bool slow_in_out, bool 
   return settings.enabled && arcs && slow_in_out && squash_stretch;
 }
 
-void apply(const TimeWarpSettings& settings, glm::vec2 tangent, const CentrePath& path,
-           std::span<float> tx, std::span<float> ty) {
+void apply(const TimeWarpSettings& settings, const LatticeGrid& grid, glm::vec2 tangent,
+           const CentrePath& path, std::span<float> tx, std::span<float> ty) {
   const float lag = std::isfinite(settings.lag) ? std::clamp(settings.lag, 0.f, 1.f) : 0.f;
   const std::size_t n = tx.size();
-  if (lag == 0.f || n == 0) return;
+  if (lag == 0.f || n != std::size_t(grid.node_count())) return;
+  // How far back a node sits: its projection on the tangent between the extremes, which a lattice
+  // (a bent, stretched disc) reaches on its boundary.
   float lo = 1e30f, hi = -1e30f;
-  for (std::size_t i = 0; i < n; ++i) {
-    const float a = tx[i] * tangent.x + ty[i] * tangent.y;
+  const auto scan = [&](int i, int j) {
+    const std::size_t k = std::size_t(grid.index(i, j));
+    const float a = tx[k] * tangent.x + ty[k] * tangent.y;
     lo = std::min(lo, a);
     hi = std::max(hi, a);
-  }
+  };
+  for (int i = 0; i < grid.nx; ++i) scan(i, 0), scan(i, grid.ny - 1);
+  for (int j = 0; j < grid.ny; ++j) scan(0, j), scan(grid.nx - 1, j);
   if (!(hi - lo > 1e-6f) || !std::isfinite(hi - lo)) return;
-  // The warp is smooth in b, so sample the centre's past at a few b and interpolate per node.
-  constexpr int kSamples = 17;
-  std::array<glm::vec2, kSamples> shift{};
+  // The shift s(b) = centre(now − lag·b) − centre(now) is smooth: a quadratic through b = 0, ½, 1
+  // keeps its non-linearity (the slow-in/out acceleration) at a few flops per node.
   const glm::vec2 now = path.at_time(0.f);
-  for (int k = 0; k < kSamples; ++k) {
-    const glm::vec2 then = path.at_time(-lag * float(k) / float(kSamples - 1));
-    shift[std::size_t(k)] = std::isfinite(then.x) && std::isfinite(then.y) ? then - now : glm::vec2(0.f);
-  }
-  const float inv = float(kSamples - 1) / (hi - lo);
+  glm::vec2 mid = path.at_time(-0.5f * lag) - now, end = path.at_time(-lag) - now;
+  if (!std::isfinite(mid.x + mid.y + end.x + end.y)) return;
+  const glm::vec2 B = 4.f * mid - end, C = 2.f * end - 4.f * mid;
+  const float inv = 1.f / (hi - lo);
+  float* __restrict x = tx.data();
+  float* __restrict y = ty.data();
   for (std::size_t i = 0; i < n; ++i) {
-    const float b = (hi - (tx[i] * tangent.x + ty[i] * tangent.y)) * inv;  // 0 front .. K−1 back
-    const float f = std::clamp(b, 0.f, float(kSamples - 1));
-    const int k = std::min(int(f), kSamples - 2);
-    const float w = f - float(k);
-    const glm::vec2 d = shift[std::size_t(k)] + w * (shift[std::size_t(k) + 1] - shift[std::size_t(k)]);
-    tx[i] += d.x;
-    ty[i] += d.y;
+    float b = (hi - (x[i] * tangent.x + y[i] * tangent.y)) * inv;  // 0 at the front, 1 at the back
+    b = b < 0.f ? 0.f : (b > 1.f ? 1.f : b);
+    x[i] += b * (B.x + b * C.x);
+    y[i] += b * (B.y + b * C.y);
   }
 }
 

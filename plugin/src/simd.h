@@ -1,0 +1,24 @@
+#pragma once
+// Internal: what the hot loops need from the compiler.
+//
+// TOONAMP_CLONES: build a function twice, for AVX2 and for baseline x86-64, and pick at load time.
+// Every loop is element-wise IEEE arithmetic without FMA (the plugin is built with
+// -ffp-contract=off), so both clones give the same bits.
+// TOONAMP_IVDEP: the loop writes arrays it does not read at other indices; without it GCC's runtime
+// alias checks exceed their limit and it falls back to scalar code.
+//
+// Files with hot loops also say `#pragma GCC optimize("O3", "no-trapping-math")`: -O2's
+// vectoriser refuses runtime trip counts, and if-conversion of selects needs no-trapping-math.
+// Neither changes a result bit.
+
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__) && !defined(TOONAMP_NO_TARGET_CLONES)
+#define TOONAMP_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define TOONAMP_CLONES
+#endif
+
+#if defined(__GNUC__) && !defined(__clang__)
+#define TOONAMP_IVDEP _Pragma("GCC ivdep")
+#else
+#define TOONAMP_IVDEP
+#endif

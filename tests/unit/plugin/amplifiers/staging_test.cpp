@@ -1,0 +1,75 @@
+// Staging (DESIGN.md §3.7): no trails below the speed threshold, `density` trails above it,
+// behind the object, deterministic for a seed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "../scene_helpers.h"
+
+namespace toonamp {
+namespace {
+
+ObjectDesc runner(float speed, int density = 6) {
+  ObjectDesc d;
+  d.strokes = test::square({0.f, 0.f}, 60.f);
+  d.motion = test::translation({{0.f, 0.f}, {speed * 5.f, 0.f}}, 5.f);  // constant speed for 5 s
+  d.amplifiers.staging.enabled = true;
+  d.amplifiers.staging.threshold = 150.f;
+  d.amplifiers.staging.density = density;
+  return d;
+}
+
+TEST(Staging, NoTrailsBelowTheThreshold) {
+  World w;
+  ObjectId id;
+  ASSERT_TRUE(w.create_object(runner(100.f), id).ok());
+  for (int k = 0; k < 240; ++k) {
+    w.step(1.f / 60.f);
+    EXPECT_TRUE(w.trails(id).empty()) << "step " << k;
+  }
+}
+
+TEST(Staging, DensityTrailsAboveTheThresholdBehindTheObject) {
+  World w;
+  ObjectId id;
+  ASSERT_TRUE(w.create_object(runner(400.f), id).ok());
+  for (int k = 0; k < 60; ++k) w.step(1.f / 60.f);
+  const auto trails = w.trails(id);
+  ASSERT_EQ(trails.size(), 6u);
+  const float back = w.lattice(id).grid.centre().x + 400.f * 1.f - 31.f;  // the square's back edge now
+  for (const Trail& t : trails) {
+    EXPECT_GE(t.points.size(), 2u);
+    EXPECT_GT(t.width, 0.f);
+    EXPECT_LE(t.points.front().x, back + 1.f);           // starts at the back
+    EXPECT_LT(t.points.back().x, t.points.front().x - 20.f);  // and reaches back along the path
+  }
+  // Density changes at once, without a reset.
+  AmplifierSettings a = *w.amplifiers(id);
+  a.staging.density = 3;
+  ASSERT_TRUE(w.set_amplifiers(id, a).ok());
+  for (int k = 0; k < 5; ++k) w.step(1.f / 60.f);
+  EXPECT_EQ(w.trails(id).size(), 3u);
+  a.staging.threshold = 1000.f;
+  ASSERT_TRUE(w.set_amplifiers(id, a).ok());
+  w.step(1.f / 60.f);
+  EXPECT_TRUE(w.trails(id).empty());
+}
+
+TEST(Staging, SeededJitterIsDeterministic) {
+  auto widths = [](std::uint32_t seed) {
+    World w;
+    ObjectDesc d = runner(400.f);
+    d.amplifiers.staging.seed = seed;
+    ObjectId id;
+    EXPECT_TRUE(w.create_object(d, id).ok());
+    for (int k = 0; k < 30; ++k) w.step(1.f / 60.f);
+    std::vector<float> out;
+    for (const Trail& t : w.trails(id)) out.push_back(t.width), out.push_back(float(t.points.size()));
+    return out;
+  };
+  EXPECT_EQ(widths(5), widths(5));
+  EXPECT_NE(widths(5), widths(6));
+}
+
+}  // namespace
+}  // namespace toonamp
