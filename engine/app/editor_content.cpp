@@ -1,6 +1,8 @@
 // The shell's content when the editor core (toonamp::editor) is built in: every call goes
 // straight to editor::Editor (engine/editor/include/toonamp/editor/editor.h).
 
+#include <filesystem>
+
 #include "editor_shell.h"
 
 namespace toonamp::app {
@@ -12,10 +14,14 @@ namespace {
 class EditorContent final : public ShellContent {
  public:
   explicit EditorContent(const ShellOptions& options) {
-    if (!options.scene.empty()) {
-      std::string error;
-      if (!editor_.open(options.scene, error)) throw OpenError(error);
+    if (options.scene.empty()) return;
+    std::string error;
+    if (!std::filesystem::exists(options.scene)) {
+      // A new scene there: written empty at once, so Ctrl+S saves to it without asking.
+      if (!editor_.save(options.scene, error)) throw OpenError(options.scene + ": cannot create it: " + error);
+      return;
     }
+    if (!editor_.open(options.scene, error)) throw OpenError(error);
   }
   void pointer(const editor::PointerEvent& e) override { editor_.pointer(e); }
   void scroll(glm::vec2 p, float d) override { editor_.scroll(p, d); }
@@ -37,6 +43,32 @@ class EditorContent final : public ShellContent {
   const io::Scene* document() const override { return &editor_.scene(); }
   std::string document_dir() const override { return editor_.scene_dir(); }
   bool is_editor() const override { return true; }
+  std::string layout_json() const override {
+    std::string j = "{\"tool\": \"" + std::string(editor::tool_name(editor_.tool())) + "\"";
+    j += ", \"objects\": " + std::to_string(editor_.scene().objects.size());
+    j += ", \"selected\": " + (editor_.selected() ? std::to_string(*editor_.selected()) : std::string("null"));
+    auto point = [&](const char* name, std::optional<glm::vec2> p) {
+      if (p) j += ", \"" + std::string(name) + "\": [" + std::to_string(p->x) + ", " + std::to_string(p->y) + "]";
+    };
+    point("translate", editor_.radial_handle(editor::RadialHandle::translate));
+    point("rotate", editor_.radial_handle(editor::RadialHandle::rotate));
+    point("pivot", editor_.radial_handle(editor::RadialHandle::pivot));
+    j += ", \"icons\": {";
+    static constexpr const char* kKeys[editor::kAmplifierCount] = {
+        "squash_stretch", "arcs", "anticipation", "follow_through", "secondary_motion", "slow_in_out", "staging"};
+    for (int i = 0; i < editor::kAmplifierCount; ++i) {
+      const auto a = static_cast<editor::Amplifier>(i);
+      const auto r = editor_.amplifier_icon_rect(a);
+      if (i) j += ", ";
+      j += "\"" + std::string(kKeys[i]) + "\": ";
+      j += r ? "[" + std::to_string(r->min.x) + ", " + std::to_string(r->min.y) + ", " + std::to_string(r->max.x) + ", " +
+                   std::to_string(r->max.y) + "]"
+             : std::string("null");
+    }
+    j += "}, \"undo\": " + std::to_string(editor_.undo_steps()) + ", \"redo\": " + std::to_string(editor_.redo_steps());
+    j += ", \"dirty\": " + std::string(editor_.dirty() ? "true" : "false") + "}";
+    return j;
+  }
 
  private:
   editor::Editor editor_;

@@ -148,7 +148,7 @@ int run_shell(const ShellOptions& options, ShellContent& content_ref) {
   int frame_index = 0;
   int failures = 0;
   double last = window.time();
-  bool screenshot_now = false;
+  bool screenshot_now = false, print_layout = false;
 
   while (true) {
     const Clock::time_point t0 = Clock::now();
@@ -174,6 +174,7 @@ int run_shell(const ShellOptions& options, ShellContent& content_ref) {
       using K = platform::InputEvent::Kind;
       if (e.kind == K::key_down) {
         if (e.key == GLFW_KEY_F12) screenshot_now = true;
+        if (e.key == GLFW_KEY_F11) print_layout = true;
         continue;
       }
       if (e.kind == K::key_up) continue;
@@ -209,6 +210,11 @@ int run_shell(const ShellOptions& options, ShellContent& content_ref) {
     content->update(dt);
     content->draw_ui();
     ImGui::Render();
+    if (print_layout) {
+      std::printf("layout: %s\n", content->layout_json().c_str());
+      std::fflush(stdout);
+      print_layout = false;
+    }
     const double ui_ms = ms_since(t0);
 
     if (const std::string t = content->title(); t != title) {

@@ -47,6 +47,8 @@ class ShellContent {
   virtual const io::Scene* document() const { return nullptr; }  // what an export renders
   virtual std::string document_dir() const { return "."; }
   virtual bool is_editor() const = 0;  // false: the scene viewer (no editor core built)
+  // Where the scripted e2e tests find things (F11 prints it): one line of JSON, window pixels.
+  virtual std::string layout_json() const { return "{}"; }
 };
 
 struct ShellOptions {

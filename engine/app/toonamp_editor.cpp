@@ -15,7 +15,8 @@ namespace {
 
 constexpr const char* kUsage = R"(usage: toonamp-editor [SCENE.json] [options]
 
-Opens SCENE.json, or an empty canvas.
+Opens SCENE.json, or an empty canvas. A SCENE.json that does not exist yet is created empty
+(so Ctrl+S saves there).
 
 options:
   --size WxH            window size (default 1280x720)
