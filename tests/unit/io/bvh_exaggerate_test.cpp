@@ -11,6 +11,7 @@
 #include "toonamp/skeleton/exaggerate.h"
 #include "toonamp/skeleton/extrema.h"
 #include "toonamp/skeleton/foot_lock.h"
+#include "toonamp/skeleton/style.h"
 
 namespace toonamp::io {
 namespace {
@@ -144,6 +145,47 @@ TEST(ExaggerateMocap, FootLockCutsSkateOnEveryClip) {
     EXPECT_LE(with, 0.1 * without) << "original " << original;
   }
   EXPECT_GE(clips_with_contacts, 14);
+}
+
+// Standard deviation of a rotation channel (unwrapped) over the clip: its swing.
+double spread(const ChannelCurves& c, int ch) {
+  std::vector<float> x(c.frame_count);
+  for (int f = 0; f < c.frame_count; ++f) x[f] = c.value(f, ch);
+  unwrap_degrees(x);
+  double m = 0.0, v = 0.0;
+  for (float a : x) m += a;
+  m /= c.frame_count;
+  for (float a : x) v += (a - m) * (a - m);
+  return std::sqrt(v / c.frame_count);
+}
+
+// Style from the Bandai Namco neutral / feminine walks (same skeleton), aligned on the left
+// foot's cycles: applied back to the neutral walk it moves every channel's swing towards the
+// feminine one; applied to another clip (the "giant" walk) it runs and stays finite.
+TEST(StyleMocap, NeutralToFeminineWalk) {
+  SKIP_WITHOUT_MOCAP();
+  const Bvh neutral = read_bvh((mocap_dir() / "bandai_walk_normal_001.bvh").string());
+  const Bvh feminine = read_bvh((mocap_dir() / "bandai_walk_feminine_001.bvh").string());
+  const Bvh giant = read_bvh((mocap_dir() / "bandai_walk_giant_001.bvh").string());
+  const std::vector<Limb> legs = find_legs(neutral.skeleton);
+  ASSERT_EQ(legs.size(), 2u);
+  const std::vector<int> nc = foot_cycles(neutral.skeleton, to_clip(neutral.skeleton, neutral.curves), legs[0]);
+  const std::vector<int> fc = foot_cycles(feminine.skeleton, to_clip(feminine.skeleton, feminine.curves), legs[0]);
+  ASSERT_GE(nc.size(), 3u);
+  ASSERT_GE(fc.size(), 3u);
+  const StyleCoefficients style = learn_style(neutral.curves, nc, feminine.curves, fc);
+  const ChannelCurves styled = apply_style(neutral.curves, style);
+  double before = 0.0, after = 0.0;
+  for (int ch = 0; ch < neutral.curves.channel_count; ++ch) {
+    if (!style.learned[ch]) continue;
+    before += std::fabs(spread(neutral.curves, ch) - spread(feminine.curves, ch));
+    after += std::fabs(spread(styled, ch) - spread(feminine.curves, ch));
+  }
+  std::printf("  swing mismatch to the feminine walk: neutral %.1f, styled %.1f (degrees, summed)\n",
+              before, after);
+  EXPECT_LT(after, 0.6 * before);
+  const Clip on_giant = to_clip(giant.skeleton, apply_style(giant.curves, style));
+  EXPECT_TRUE(validate(giant.skeleton, on_giant).empty());
 }
 
 }  // namespace

@@ -1,0 +1,43 @@
+#pragma once
+// Style: per-joint coefficients learned from a neutral / stylised pair of the same skeleton,
+// aligned on foot cycles, then applied to another clip (paper §3.3.3 "exaggerated feminine
+// walk", DESIGN.md §4). Each rotation channel gets a gain (how much bigger the stylised swing
+// is about its mean over a cycle) and a bias (how far its mean moves).
+
+#include <span>
+#include <vector>
+
+#include "toonamp/skeleton/channels.h"
+#include "toonamp/skeleton/foot_lock.h"
+
+namespace toonamp {
+
+struct StyleCoefficients {
+  std::vector<float> gain;  // per channel of the layout; 1 = unchanged swing
+  std::vector<float> bias;  // per channel, in channel units (degrees)
+  std::vector<char> learned;  // per channel: 1 for rotation channels that were fitted
+};
+
+// Takes a skeleton, its clip and one leg; returns the frames where that foot lands (the first
+// frame of each of its contacts): the boundaries of its walk cycles. Costs a foot-lock
+// preparation.
+std::vector<int> foot_cycles(const Skeleton& skeleton, const Clip& clip, const Limb& leg,
+                             const FootLockSettings& settings = {});
+
+// Takes the neutral and stylised channel curves (same layout) and the cycle boundaries of each
+// (at least two boundaries: one whole cycle); returns the coefficients. Each cycle is resampled
+// to `phase_samples` points of phase, the cycles of a clip averaged, and for every rotation
+// channel gain = swing(s) / swing(n) (standard deviations over the mean cycles, clamped to
+// [0.2, 5]) and bias = mean(s) - mean(n). Throws std::invalid_argument when the layouts differ or a clip has no cycle.
+// Costs O(frames * channels).
+StyleCoefficients learn_style(const ChannelCurves& neutral, std::span<const int> neutral_cycles,
+                              const ChannelCurves& stylised, std::span<const int> stylised_cycles,
+                              int phase_samples = 64);
+
+// Takes channel curves (same layout as the learning pair), the coefficients and an amount
+// (0 = unchanged, 1 = the learned style); returns curves where every learned channel is
+// x + amount * ((gain - 1) * (x - mean(x)) + bias). Costs O(frames * channels).
+ChannelCurves apply_style(const ChannelCurves& curves, const StyleCoefficients& style,
+                          float amount = 1.f);
+
+}  // namespace toonamp

@@ -1,0 +1,119 @@
+// Style transfer by per-channel gain and bias learned on aligned foot cycles (paper §3.3.3).
+
+#include "toonamp/skeleton/style.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "toonamp/skeleton/extrema.h"
+
+namespace toonamp {
+
+namespace {
+// The channel's curve, unwrapped if it is a rotation.
+std::vector<float> channel_curve(const ChannelCurves& c, int channel, bool rotation) {
+  std::vector<float> x(static_cast<size_t>(c.frame_count));
+  for (int f = 0; f < c.frame_count; ++f) x[f] = c.value(f, channel);
+  if (rotation) unwrap_degrees(x);
+  return x;
+}
+
+std::vector<bool> rotation_channels(const ChannelCurves& c) {
+  std::vector<bool> r(static_cast<size_t>(c.channel_count), false);
+  for (size_t j = 0; j < c.layout.size(); ++j)
+    for (int k = 0; k < c.layout[j].count; ++k)
+      r[c.first_channel[j] + k] = is_rotation(c.layout[j].channels[k]);
+  return r;
+}
+
+// Mean cycle: every cycle [b_i, b_{i+1}] resampled to `samples` phases, then averaged.
+std::vector<double> mean_cycle(const std::vector<float>& x, std::span<const int> bounds, int samples) {
+  std::vector<double> out(static_cast<size_t>(samples), 0.0);
+  int cycles = 0;
+  for (size_t i = 0; i + 1 < bounds.size(); ++i) {
+    const int a = bounds[i], b = bounds[i + 1];
+    if (b <= a || a < 0 || b >= static_cast<int>(x.size())) continue;
+    for (int s = 0; s < samples; ++s) {
+      const double t = a + (b - a) * (s / static_cast<double>(samples));
+      const int k = static_cast<int>(t);
+      const double u = t - k;
+      out[s] += x[k] * (1.0 - u) + x[std::min(k + 1, b)] * u;
+    }
+    ++cycles;
+  }
+  if (cycles > 0)
+    for (double& v : out) v /= cycles;
+  return out;
+}
+}  // namespace
+
+std::vector<int> foot_cycles(const Skeleton& skeleton, const Clip& clip, const Limb& leg,
+                             const FootLockSettings& settings) {
+  const Limb legs[1] = {leg};
+  const FootLock lock = prepare_foot_lock(skeleton, clip, legs, settings);
+  std::vector<int> starts;
+  if (!lock.feet.empty())
+    for (const Contact& c : lock.feet[0].contacts) starts.push_back(c.first);
+  return starts;
+}
+
+StyleCoefficients learn_style(const ChannelCurves& neutral, std::span<const int> neutral_cycles,
+                              const ChannelCurves& stylised, std::span<const int> stylised_cycles,
+                              int phase_samples) {
+  if (neutral.layout != stylised.layout)
+    throw std::invalid_argument("learn_style: the neutral and stylised clips have different channel layouts");
+  if (neutral_cycles.size() < 2 || stylised_cycles.size() < 2)
+    throw std::invalid_argument("learn_style: each clip needs at least one whole foot cycle");
+  phase_samples = std::max(phase_samples, 8);
+  StyleCoefficients s;
+  const int n = neutral.channel_count;
+  s.gain.assign(static_cast<size_t>(n), 1.f);
+  s.bias.assign(static_cast<size_t>(n), 0.f);
+  s.learned.assign(static_cast<size_t>(n), 0);
+  const std::vector<bool> rotation = rotation_channels(neutral);
+  for (int ch = 0; ch < n; ++ch) {
+    if (!rotation[ch]) continue;
+    const std::vector<double> a = mean_cycle(channel_curve(neutral, ch, true), neutral_cycles, phase_samples);
+    const std::vector<double> b = mean_cycle(channel_curve(stylised, ch, true), stylised_cycles, phase_samples);
+    double ma = 0.0, mb = 0.0;
+    for (int i = 0; i < phase_samples; ++i) {
+      ma += a[i];
+      mb += b[i];
+    }
+    ma /= phase_samples;
+    mb /= phase_samples;
+    double va = 0.0, vb = 0.0;
+    for (int i = 0; i < phase_samples; ++i) {
+      va += (a[i] - ma) * (a[i] - ma);
+      vb += (b[i] - mb) * (b[i] - mb);
+    }
+    // The gain is the ratio of the swings (the paper's "difference in amplitudes"), which does
+    // not care if a joint peaks a little earlier or later in the stylised cycle. A channel that
+    // does not swing in the neutral walk cannot be scaled: gain 1, bias only.
+    const double gain = va > 1e-6 * phase_samples ? std::clamp(std::sqrt(vb / va), 0.2, 5.0) : 1.0;
+    s.gain[ch] = static_cast<float>(gain);
+    s.bias[ch] = static_cast<float>(mb - ma);
+    s.learned[ch] = 1;
+  }
+  return s;
+}
+
+ChannelCurves apply_style(const ChannelCurves& curves, const StyleCoefficients& style, float amount) {
+  if (style.gain.size() != static_cast<size_t>(curves.channel_count))
+    throw std::invalid_argument("apply_style: coefficients were learned for another channel layout");
+  ChannelCurves out = curves;
+  for (int ch = 0; ch < curves.channel_count; ++ch) {
+    if (!style.learned[ch]) continue;
+    const std::vector<float> x = channel_curve(curves, ch, true);
+    double mean = 0.0;
+    for (float v : x) mean += v;
+    mean /= std::max<size_t>(1, x.size());
+    for (int f = 0; f < curves.frame_count; ++f)
+      out.value(f, ch) = static_cast<float>(
+          x[f] + amount * ((style.gain[ch] - 1.0) * (x[f] - mean) + style.bias[ch]));
+  }
+  return out;
+}
+
+}  // namespace toonamp

@@ -1,0 +1,66 @@
+#include "toonamp/skeleton/style.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace toonamp {
+namespace {
+
+// A walk-like clip: 3 rotation channels + 3 root positions, cycles of `period` frames.
+ChannelCurves walk(int frames, float period, const float gain[3], const float bias[3],
+                   std::vector<int>* cycles) {
+  ChannelCurves c;
+  c.frame_time = 1.0 / 30.0;
+  set_layout(c, {root_channels()}, frames);
+  const float amplitude[3] = {10.f, 4.f, 25.f}, mean[3] = {5.f, -2.f, 0.f};
+  for (int f = 0; f < frames; ++f) {
+    const float phase = 2.f * std::numbers::pi_v<float> * f / period;
+    const float shape[3] = {std::sin(phase), std::sin(2.f * phase) * 0.5f + std::cos(phase),
+                            std::cos(phase)};
+    c.value(f, 0) = 0.5f * f;  // positions: not a style channel
+    for (int r = 0; r < 3; ++r)
+      c.value(f, 3 + r) = mean[r] + bias[r] + gain[r] * amplitude[r] * shape[r];
+  }
+  if (cycles)
+    for (float s = 0.f; s < frames; s += period) cycles->push_back(static_cast<int>(std::lround(s)));
+  return c;
+}
+
+TEST(Style, CoefficientsRecoveredFromASyntheticPair) {
+  const float one[3] = {1.f, 1.f, 1.f}, zero[3] = {0.f, 0.f, 0.f};
+  const float gain[3] = {1.8f, 0.6f, 1.25f}, bias[3] = {4.f, -3.f, 10.f};
+  std::vector<int> nc, sc;
+  // The stylised walk has a different cadence (40 vs 33 frames a cycle): the foot cycles align it.
+  const ChannelCurves neutral = walk(200, 40.f, one, zero, &nc);
+  const ChannelCurves stylised = walk(200, 33.f, gain, bias, &sc);
+  const StyleCoefficients s = learn_style(neutral, nc, stylised, sc);
+  EXPECT_FALSE(s.learned[0]);  // a position channel
+  for (int r = 0; r < 3; ++r) {
+    EXPECT_TRUE(s.learned[3 + r]);
+    EXPECT_NEAR(s.gain[3 + r], gain[r], 0.02f) << r;
+    EXPECT_NEAR(s.bias[3 + r], bias[r], 0.1f) << r;
+  }
+  // Applied to another neutral clip (other length, other phase) it gives the stylised swing.
+  std::vector<int> oc;
+  const ChannelCurves other = walk(150, 40.f, one, zero, &oc);
+  const ChannelCurves styled = apply_style(other, s);
+  const ChannelCurves truth = walk(150, 40.f, gain, bias, nullptr);
+  for (int f = 0; f < 150; ++f)
+    for (int ch = 3; ch < 6; ++ch) EXPECT_NEAR(styled.value(f, ch), truth.value(f, ch), 0.6f) << f;
+  // Amount 0 leaves it alone.
+  EXPECT_EQ(apply_style(other, s, 0.f).values, other.values);
+}
+
+TEST(Style, RefusesMismatchedLayouts) {
+  ChannelCurves a, b;
+  set_layout(a, {root_channels()}, 10);
+  set_layout(b, {joint_channels()}, 10);
+  const std::vector<int> cycles = {0, 9};
+  EXPECT_THROW(learn_style(a, cycles, b, cycles), std::invalid_argument);
+  EXPECT_THROW(learn_style(a, std::vector<int>{0}, a, cycles), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace toonamp
