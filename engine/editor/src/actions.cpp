@@ -148,7 +148,9 @@ bool Editor::set_motion(std::size_t object, const Motion& motion) {
 
 namespace {
 
-bool& enabled_flag(AmplifierSettings& a, Amplifier amplifier) {
+// The amplifier's `enabled` flag (const or not, as `a` is).
+template <class Settings>
+auto& enabled_flag(Settings& a, Amplifier amplifier) {
   switch (amplifier) {
     case Amplifier::squash_stretch: return a.squash_stretch.enabled;
     case Amplifier::arcs: return a.arcs.enabled;
@@ -186,8 +188,7 @@ bool Editor::toggle_amplifier(Amplifier amplifier) {
 bool Editor::amplifier_enabled(Amplifier amplifier) const {
   const State& s = *state_;
   if (!s.selected) return false;
-  AmplifierSettings a = s.doc.objects[*s.selected].desc.amplifiers;
-  return enabled_flag(a, amplifier);
+  return enabled_flag(s.doc.objects[*s.selected].desc.amplifiers, amplifier);
 }
 
 bool Editor::set_amplifiers(std::size_t object, const AmplifierSettings& settings) {

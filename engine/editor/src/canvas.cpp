@@ -339,8 +339,16 @@ void Editor::pointer(const PointerEvent& e) {
 
 std::span<const Stroke> Editor::canvas_strokes() {
   State& s = *state_;
-  s.draw.clear();
-  s.draw.insert(s.draw.end(), s.doc.strokes.begin(), s.doc.strokes.end());
+  // The still strokes change only with a new document version: copy them once per version.
+  // (A live edit never touches them.)
+  const std::uint64_t version = s.history[s.cursor].serial;
+  if (s.draw_still_serial != version || s.draw.size() < s.draw_still_count) {
+    s.draw.assign(s.doc.strokes.begin(), s.doc.strokes.end());
+    s.draw_still_count = s.doc.strokes.size();
+    s.draw_still_serial = version;
+  } else {
+    s.draw.resize(s.draw_still_count);
+  }
   if (s.player) {
     scene::Overlays o = s.overlays;
     // Slow-in/out shows its path and yellow control point (paper Fig. 8-9); the break-point

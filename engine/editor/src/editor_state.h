@@ -35,7 +35,9 @@ struct Editor::State {
   std::unique_ptr<scene::Player> player;
   std::vector<io::SceneObject> played;  // the objects as the player's world has them now
   std::string played_dir;
-  std::vector<Stroke> draw;
+  std::vector<Stroke> draw;           // canvas_strokes(): the still strokes, then the rest
+  std::uint64_t draw_still_serial = 0;  // the version whose still strokes head `draw`
+  std::size_t draw_still_count = 0;
 
   // --- canvas ---------------------------------------------------------------------------------
   CanvasView view;

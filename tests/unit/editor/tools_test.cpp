@@ -176,6 +176,48 @@ TEST(EditorRecording, RotationTurnsAboutThePivot) {
   EXPECT_NEAR(m.rotation.back().t, 0.5f, 1e-6f);
 }
 
+TEST(EditorRecording, DraggingThePivotMovesItAndARotationTurnsAboutIt) {
+  Editor e;
+  make_ball(e);
+  const auto handle = e.radial_handle(RadialHandle::pivot);
+  ASSERT_TRUE(handle);
+  const glm::vec2 target{130.f, 250.f};
+  test::drag(e, {*handle, e.to_window({130.f, 200.f}), e.to_window(target)});
+  ASSERT_TRUE(e.pivot());
+  EXPECT_NEAR(e.pivot()->x, target.x, 1e-3f);
+  EXPECT_NEAR(e.pivot()->y, target.y, 1e-3f);
+  EXPECT_EQ(e.scene().objects[0].desc.motion.kind, MotionKind::kNone);  // nothing recorded
+  const auto rotate = e.radial_handle(RadialHandle::rotate);
+  test::drag(e, {*rotate, *rotate + glm::vec2(40.f, 10.f), *rotate + glm::vec2(80.f, 40.f)}, 3.0, 0.1);
+  const Motion& m = e.scene().objects[0].desc.motion;
+  ASSERT_EQ(m.kind, MotionKind::kRotation);
+  EXPECT_NEAR(m.pivot.x, target.x, 1e-3f);
+  EXPECT_NEAR(m.pivot.y, target.y, 1e-3f);
+  EXPECT_GT(m.rotation.back().angle, 0.1f);  // dragged clockwise on screen
+  // With a rotation recorded, moving the pivot is an undoable document change.
+  const std::size_t steps = e.undo_steps();
+  const auto moved = e.radial_handle(RadialHandle::pivot);
+  test::drag(e, {*moved, *moved + glm::vec2(0.f, -30.f)});
+  EXPECT_EQ(e.undo_steps(), steps + 1);
+  EXPECT_NEAR(e.scene().objects[0].desc.motion.pivot.y, target.y - 30.f / e.view().scale, 1e-3f);
+}
+
+TEST(EditorRecording, FollowThroughAddsTheBrushIconsToTheRadialMenu) {
+  Editor e;
+  make_ball(e);
+  EXPECT_FALSE(e.radial_handle(RadialHandle::rigid_brush));
+  ASSERT_TRUE(e.toggle_amplifier(Amplifier::follow_through));
+  const auto rigid = e.radial_handle(RadialHandle::rigid_brush);
+  const auto stationary = e.radial_handle(RadialHandle::stationary_brush);
+  ASSERT_TRUE(rigid);
+  ASSERT_TRUE(stationary);
+  test::drag(e, {*stationary, *stationary});
+  EXPECT_EQ(e.tool(), Tool::stationary_brush);
+  e.set_tool(Tool::select);
+  test::drag(e, {*rigid, *rigid});
+  EXPECT_EQ(e.tool(), Tool::rigid_brush);
+}
+
 TEST(EditorRecording, ATapOnTheHandleRecordsNothing) {
   Editor e;
   make_ball(e);

@@ -16,6 +16,11 @@
 // The document is an io::Scene; every document action below is one undo step (a snapshot of the
 // Scene). Everything the panels do is also a public method here, so tests and scripts can drive
 // the editor without pixels.
+//
+// Not here yet: skeleton clips (BVH / glTF, DESIGN.md §4) and their three-handle curve panel.
+// When io::Scene gains clips they join the document like objects do — actions on Editor that
+// commit a new Scene (so undo, save and autosave cover them with no extra work) and a third
+// toolbar tab drawn in panels.cpp.
 
 #include <cstdint>
 #include <functional>
