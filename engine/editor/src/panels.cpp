@@ -505,7 +505,10 @@ void Editor::draw_ui() {
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
     const bool enter = ImGui::InputText("path", s.path_buffer, sizeof s.path_buffer, ImGuiInputTextFlags_EnterReturnsTrue);
     bool close = false;
-    if (ImGui::Button("OK") || enter) {
+    // Opening replaces the document and its history: say so when that loses changes.
+    const bool loses = s.file_popup == P::open && dirty();
+    if (loses) ImGui::TextColored(ImVec4(1.f, 0.6f, 0.2f, 1.f), "The document has unsaved changes; opening discards them.");
+    if (ImGui::Button(loses ? "Discard changes and open" : "OK") || enter) {
       const std::string p = s.path_buffer;
       std::string error;
       bool ok = !p.empty();
