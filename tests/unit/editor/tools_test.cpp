@@ -100,6 +100,26 @@ TEST(EditorEraser, RemovesOnlyTheStrokesItTouches) {
   EXPECT_EQ(e.scene().strokes[0], keep);
 }
 
+TEST(EditorEraser, ErasingAnObjectsLastStrokeRemovesItAndUnlinksItsChildren) {
+  Editor e;
+  pen(e, line({100.f, 100.f}, {160.f, 100.f}));
+  e.set_tool(Tool::lasso);
+  drag_canvas(e, test::box_loop({80.f, 80.f}, {180.f, 120.f}));
+  pen(e, line({300.f, 100.f}, {360.f, 100.f}));
+  e.set_tool(Tool::lasso);
+  drag_canvas(e, test::box_loop({280.f, 80.f}, {380.f, 120.f}));
+  ASSERT_TRUE(e.link_parent(1, 0));
+  e.set_tool(Tool::eraser);
+  drag_canvas(e, line({130.f, 80.f}, {130.f, 120.f}));
+  ASSERT_EQ(e.scene().objects.size(), 1u);
+  EXPECT_EQ(e.scene().objects[0].name, "object 2");
+  EXPECT_TRUE(e.scene().objects[0].parent.empty());
+  EXPECT_EQ(e.player()->ids().size(), 1u);
+  ASSERT_TRUE(e.undo());
+  EXPECT_EQ(e.scene().objects.size(), 2u);
+  EXPECT_EQ(e.scene().objects[1].parent, "object 1");
+}
+
 // A scene with one object made by the lasso, selected, with the select tool on.
 void make_ball(Editor& e) {
   pen(e, line({100.f, 100.f}, {160.f, 100.f}));
