@@ -29,6 +29,7 @@ class EditorContent final : public ShellContent {
   void update(double dt) override { editor_.update(dt); }
   void draw_ui() override { editor_.draw_ui(); }
   std::span<const Stroke> strokes() override { return editor_.canvas_strokes(); }
+  std::span<const scene::SpriteDraw> sprites() override { return editor_.canvas_sprites(); }
   editor::CanvasView view() const override { return editor_.view(); }
   Color background() const override { return editor_.background(); }
   bool wants_quit() const override { return editor_.wants_quit(); }

@@ -14,8 +14,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <optional>
 #include <vector>
 
 #include "toonamp/platform/window.h"
@@ -33,6 +36,24 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+// CPU time of the whole process (every thread: lavapipe rasterises on its own), in ms.
+double process_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
+}
+
+std::string load_average() {
+  std::FILE* f = std::fopen("/proc/loadavg", "r");
+  if (!f) return "unknown";
+  char buf[64] = {};
+  const std::size_t n = std::fread(buf, 1, sizeof buf - 1, f);
+  std::fclose(f);
+  std::string s(buf, n);
+  const auto third = s.find(' ', s.find(' ', s.find(' ') + 1) + 1);
+  return s.substr(0, third);
+}
 
 // Whether a pointer at p (window coordinates) is over one of last frame's ImGui windows, or
 // ImGui holds the mouse (an open popup, a widget being dragged). Decided per event, not once
@@ -56,7 +77,8 @@ double percentile(std::vector<double> v, double p) {
 }
 
 struct BenchTimes {
-  std::vector<double> frame, ui, acquire, canvas, present;
+  std::vector<double> frame, cpu, ui, acquire, canvas, present;
+  std::string load_before;
 };
 
 void print_bench(const BenchTimes& t, const render::Swapchain& swapchain, const render::Device& device,
@@ -68,7 +90,9 @@ void print_bench(const BenchTimes& t, const render::Swapchain& swapchain, const 
   std::printf("bench: %zu frames at %ux%u, present %s, device %s, %u strokes, %u segments\n", t.frame.size(),
               swapchain.width(), swapchain.height(), swapchain.present_mode().c_str(), device.name().c_str(),
               stats.strokes, stats.segments);
+  std::printf("  load average before: %s (the machine's other work shares its cores)\n", t.load_before.c_str());
   line("frame", t.frame);
+  line("cpu", t.cpu);
   line("ui", t.ui);
   line("acquire", t.acquire);
   line("canvas", t.canvas);
@@ -89,8 +113,16 @@ void export_gif(render::StrokeRenderer& renderer, const io::Scene& doc, const st
   frame.background = doc.canvas.background;
   std::vector<render::Image> images;
   images.reserve(std::size_t(frames));
+  std::map<std::string, render::Image> textures;
+  std::vector<render::SpriteMesh> meshes;
   for (int i = 0; i < frames; ++i) {
-    images.push_back(renderer.render(frame, player.strokes()));
+    meshes.clear();
+    for (const scene::SpriteDraw& d : player.sprites()) {
+      auto it = textures.find(d.image);
+      if (it == textures.end()) it = textures.emplace(d.image, render::read_png(d.image)).first;
+      meshes.push_back({d.vertices, d.uvs, d.columns, d.rows, &it->second});
+    }
+    images.push_back(renderer.render(frame, meshes, player.strokes()));
     player.step(dt);
   }
   render::write_gif(path, images, {.frame_seconds = dt});
@@ -135,6 +167,9 @@ int run_shell(const ShellOptions& options, ShellContent& content_ref) {
   if (!options.overlays.empty()) content->set_overlays(scene::parse_overlays(options.overlays));
 
   std::vector<platform::InputEvent> pending, batch;
+  std::vector<Stroke> swapped;  // this frame's strokes, red and blue exchanged (see below)
+  std::vector<render::SpriteMesh> meshes;
+  std::map<std::string, std::optional<render::Image>> textures;
   auto collect = [&] {
     window.poll();
     window.take_events(batch);
@@ -144,6 +179,7 @@ int run_shell(const ShellOptions& options, ShellContent& content_ref) {
   std::uint64_t delivered = 0;
   std::string title;
   BenchTimes bench;
+  bench.load_before = load_average();
   std::vector<render::Image> gif_frames;
   int frame_index = 0;
   int failures = 0;
@@ -152,6 +188,7 @@ int run_shell(const ShellOptions& options, ShellContent& content_ref) {
 
   while (true) {
     const Clock::time_point t0 = Clock::now();
+    const double cpu0 = process_cpu_ms();
     collect();
     if (window.take_close_request()) content->request_quit();
     if (content->wants_quit()) break;
@@ -240,9 +277,35 @@ int run_shell(const ShellOptions& options, ShellContent& content_ref) {
         frame.background = content->background();
         frame.view.origin = v.origin;
         frame.view.scale = v.scale * fb_scale;
-        renderer->draw(frame, content->strokes());
+        // Blending treats the channels alike, so a canvas drawn with red and blue exchanged is
+        // the window's blue-first bytes: copied, not blitted (a full-screen pass on lavapipe).
+        // Sprites: PNGs read once per path (a missing one is reported once and not drawn).
+        meshes.clear();
+        for (const scene::SpriteDraw& d : content->sprites()) {
+          auto it = textures.find(d.image);
+          if (it == textures.end()) {
+            std::optional<render::Image> image;
+            try {
+              image = render::read_png(d.image);
+            } catch (const render::Error& e) {
+              std::fprintf(stderr, "toonamp-editor: sprite not drawn: %s\n", e.what());
+            }
+            it = textures.emplace(d.image, std::move(image)).first;
+          }
+          if (it->second) meshes.push_back({d.vertices, d.uvs, d.columns, d.rows, &*it->second});
+        }
+        // (Sprite textures are not swapped: with sprites the canvas is blitted.)
+        const bool swap = swapchain->blue_first() && !options.blit_canvas && meshes.empty();
+        std::span<const Stroke> strokes = content->strokes();
+        if (swap) {
+          swapped.assign(strokes.begin(), strokes.end());
+          for (Stroke& st : swapped) std::swap(st.color.r, st.color.b);
+          std::swap(frame.background.r, frame.background.b);
+          strokes = swapped;
+        }
+        renderer->draw(frame, meshes, strokes);
         collect();  // finer input timestamps: the canvas pass is most of a frame
-        swapchain->copy_canvas(*renderer, frame);
+        swapchain->copy_canvas(*renderer, frame, swap);
         canvas_ms = ms_since(tc);
         const Clock::time_point tp = Clock::now();
         render::Image shot;
@@ -282,6 +345,7 @@ int run_shell(const ShellOptions& options, ShellContent& content_ref) {
       // The first frames build pipelines and upload fonts: not counted.
       if (frame_index > 5) {
         bench.frame.push_back(ms_since(t0));
+        bench.cpu.push_back(process_cpu_ms() - cpu0);
         bench.ui.push_back(ui_ms);
         bench.acquire.push_back(acquire_ms);
         bench.canvas.push_back(canvas_ms);

@@ -32,6 +32,7 @@ class ShellContent {
   virtual void update(double dt) = 0;
   virtual void draw_ui() = 0;  // between ImGui::NewFrame and ImGui::Render
   virtual std::span<const Stroke> strokes() = 0;
+  virtual std::span<const scene::SpriteDraw> sprites() { return {}; }  // drawn under the strokes
   virtual editor::CanvasView view() const = 0;
   virtual Color background() const = 0;
   virtual bool wants_quit() const = 0;
@@ -64,6 +65,7 @@ struct ShellOptions {
   std::string gif;                    // record --gif-frames frames of the window into this GIF
   int gif_frames = 0;
   bool log_input = false;             // print input event counts at exit
+  bool blit_canvas = false;           // convert the canvas with a blit, not the red/blue-swap copy
 };
 
 // Runs the editor until it wants to quit (or the frame count is reached). Returns the exit

@@ -30,6 +30,8 @@ options:
   --screenshot OUT.png  F12 writes the window to OUT.png (and the last frame of --frames)
   --gif OUT.gif         record the window into a looping GIF ...
   --gif-frames N        ... of N frames (default 50), from the first frame
+  --blit-canvas         copy the canvas into the window with a converting blit (the default
+                        draws it red/blue-swapped and copies the bytes; same pixels)
   --log-input           print how many input events arrived and went to the canvas
   --version             print the version and whether the editor core is built in
 
@@ -106,6 +108,8 @@ toonamp::app::ShellOptions parse(int argc, char** argv, bool& version) {
       if (o.gif_frames == 0) o.gif_frames = 50;
     } else if (a == "--gif-frames") {
       o.gif_frames = whole(a, value(), 1, 1000);
+    } else if (a == "--blit-canvas") {
+      o.blit_canvas = true;
     } else if (a == "--log-input") {
       o.log_input = true;
     } else if (!a.empty() && a[0] == '-') {

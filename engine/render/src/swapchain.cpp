@@ -400,9 +400,11 @@ bool Swapchain::begin_frame(std::uint32_t width, std::uint32_t height) {
   return true;
 }
 
-void Swapchain::copy_canvas(const StrokeRenderer& renderer, const Frame& frame) {
+void Swapchain::copy_canvas(const StrokeRenderer& renderer, const Frame& frame, bool red_blue_swapped) {
   Impl& m = *impl_;
   if (!m.in_frame) throw Error("Swapchain::copy_canvas: call begin_frame first");
+  if (red_blue_swapped && !blue_first())
+    throw Error("Swapchain::copy_canvas: a red/blue-swapped canvas needs a blue-first (B8G8R8A8) window format");
   // draw() submitted and finished; it left the target in TRANSFER_SRC_OPTIMAL.
   const StrokeRenderer::Target t = renderer.target();
   const VkImage src = reinterpret_cast<VkImage>(t.image);
@@ -423,7 +425,8 @@ void Swapchain::copy_canvas(const StrokeRenderer& renderer, const Frame& frame) 
                   VK_ACCESS_TRANSFER_WRITE_BIT);
   }
   if (w > 0 && h > 0) {
-    if (m.surface_format.format == kCanvasFormat) {
+    if (m.surface_format.format == kCanvasFormat || red_blue_swapped) {
+      // The same bytes: R8G8B8A8 and B8G8R8A8 are size-compatible, so a raw copy is valid.
       VkImageCopy copy{};
       copy.srcSubresource = copy.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
       copy.extent = {w, h, 1};
@@ -528,6 +531,7 @@ void Swapchain::end_frame(ImDrawData* ui, Image* capture) {
   }
 }
 
+bool Swapchain::blue_first() const { return impl_->surface_format.format == VK_FORMAT_B8G8R8A8_UNORM; }
 std::uint32_t Swapchain::width() const { return impl_->extent.width; }
 std::uint32_t Swapchain::height() const { return impl_->extent.height; }
 std::uint32_t Swapchain::image_count() const { return std::uint32_t(impl_->images.size()); }

@@ -55,7 +55,13 @@ class Swapchain {
   // finished) into the frame. Call renderer.draw(frame, ...) first, with frame.width/height the
   // swapchain's size; a frame larger than the renderer's largest tile shows its last tile at
   // the top left, and the rest of the window is frame.background.
-  void copy_canvas(const StrokeRenderer& renderer, const Frame& frame);
+  // red_blue_swapped: the canvas was drawn with every colour's red and blue exchanged (the
+  // shell does it when blue_first()), so its bytes are already in the window's order and are
+  // copied as they are -- on lavapipe a copy is a memcpy, the converting blit a full-screen
+  // shader pass. Throws Error when the window's format is not blue-first.
+  void copy_canvas(const StrokeRenderer& renderer, const Frame& frame, bool red_blue_swapped = false);
+  // The window's images are B8G8R8A8 (a canvas drawn red/blue-swapped copies without a blit).
+  bool blue_first() const;
   // Draws `ui` (may be null) over the frame, submits and presents. With `capture`, waits for
   // the frame and reads it back (straight RGBA8, the pixels as presented).
   void end_frame(ImDrawData* ui, Image* capture = nullptr);
