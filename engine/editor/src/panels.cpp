@@ -283,6 +283,7 @@ void Editor::draw_ui() {
         const std::size_t i = *s.selected;
         io::SceneObject& o = s.doc.objects[i];
         ImGui::Text("%s", o.name.c_str());
+        ImGui::PushItemWidth(170.f);  // room for the labels beside the sliders
         AmplifierSettings a = o.desc.amplifiers;
         SolverSettings solver = o.desc.solver;
         float period = o.desc.motion.period;
@@ -307,7 +308,7 @@ void Editor::draw_ui() {
                                   : kind == MotionKind::kDriven    ? "driven"
                                                                    : "none (record one with the radial menu)");
         if (kind == MotionKind::kTranslation || kind == MotionKind::kRotation)
-          slider("loop period (0 = as recorded)", &period, 0.f, 10.f, "%.2f s");
+          slider("loop period", &period, 0.f, 10.f, period > 0.f ? "%.2f s" : "as recorded");
         if (ImGui::CollapsingHeader("Squash & stretch", ImGuiTreeNodeFlags_DefaultOpen)) {
           checkbox("on##ss", &a.squash_stretch.enabled);
           slider("strength##ss", &a.squash_stretch.strength, 0.f, 1.f);
@@ -327,7 +328,7 @@ void Editor::draw_ui() {
         }
         if (ImGui::CollapsingHeader("Follow-through", open_if(a.follow_through.enabled))) {
           checkbox("on##ft", &a.follow_through.enabled);
-          slider("strength (stiffness)##ft", &a.follow_through.strength, 0.01f, 1.f);
+          slider("stiffness##ft", &a.follow_through.strength, 0.01f, 1.f);
           slider("damping##ft", &solver.damping, 0.f, 0.9f);
           slider_int("region width##ft", &solver.region_half_width, 1, kMaxRegionHalfWidth);
           ImGui::TextWrapped("%zu painted region(s)", o.roles.size());
@@ -361,6 +362,7 @@ void Editor::draw_ui() {
           slider("lag##tw", &a.time_warp.lag, 0.f, 1.f, "%.2f s");
           ImGui::TextWrapped("acts when arcs, slow-in/out and squash & stretch are all on");
         }
+        ImGui::PopItemWidth();
         if (changed) {
           o.desc.amplifiers = a;
           o.desc.solver = solver;

@@ -211,7 +211,7 @@ TEST(EditorMotionControls, ASliderDragIsLiveAndOneUndoStep) {
   ASSERT_TRUE(rect);
   const float y = 0.5f * (rect->min.y + rect->max.y);
   // ImGui's label sits right of the slider; the slider's frame takes most of the item's width.
-  const float x0 = rect->min.x + 4.f, x1 = rect->min.x + 0.55f * (rect->max.x - rect->min.x);
+  const float x0 = rect->min.x + 4.f, x1 = rect->min.x + 0.4f * (rect->max.x - rect->min.x);
   const std::size_t steps = e.undo_steps();
   ImGuiIO& io = ImGui::GetIO();
   io.MousePos = ImVec2(x0, y);
