@@ -4,6 +4,10 @@ add_executable(toonamp-cli toonamp_cli.cpp cli_args.cpp)
 set_target_properties(toonamp-cli PROPERTIES OUTPUT_NAME toonamp)
 target_link_libraries(toonamp-cli PRIVATE toonamp::render toonamp::scene toonamp::io toonamp::toonamp toonamp_warnings)
 
+# toonamp-makeclip: writes our own clips (assets/clips/*.bvh) procedurally; see make_clip.cpp.
+add_executable(toonamp-makeclip make_clip.cpp)
+target_link_libraries(toonamp-makeclip PRIVATE toonamp::io toonamp::toonamp toonamp_warnings)
+
 # toonamp-editor: the editor in a window (editor_shell.cpp: GLFW + Vulkan swapchain + Dear ImGui).
 # With TOONAMP_EDITOR_CORE (default: on when the toonamp::editor target exists) it runs the
 # editor core; without, a scene viewer, so the window and canvas path build on their own.

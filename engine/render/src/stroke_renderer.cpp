@@ -9,6 +9,7 @@
 
 #include "gpu_resources.h"
 #include "render_layer.h"
+#include "skinned_pass.h"
 #include "sprite_pass.h"
 #include "toonamp/shaders/raw_triangles.frag.h"
 #include "toonamp/shaders/raw_triangles.vert.h"
@@ -103,6 +104,7 @@ struct StrokeRenderer::Impl {
   // that pass them.
   std::vector<RenderLayer*> layers;
   std::unique_ptr<SpritePass> sprite_pass;  // made on first use
+  std::unique_ptr<SkinnedPass> skinned_pass;  // made on first use
 
   explicit Impl(Device::Impl& d, RendererOptions o) : dev(d), options(o) {}
   ~Impl();
@@ -619,6 +621,28 @@ void StrokeRenderer::draw(const Frame& frame, std::span<const SpriteMesh> sprite
   stats_.sprites = m.sprite_pass->sprites_drawn();
   stats_.texture_uploads = std::uint32_t(m.sprite_pass->textures().uploads() - uploads);
   m.sprite_pass->end_frame();
+}
+
+Image StrokeRenderer::render(const Frame& frame, std::span<const SpriteMesh> sprites, const MeshScene& meshes,
+                             std::span<const Stroke> strokes) {
+  check_frame(frame);
+  Impl& m = *impl_;
+  if (!m.sprite_pass) m.sprite_pass = std::make_unique<SpritePass>(m.dev, m.render_pass);
+  if (!m.skinned_pass) m.skinned_pass = std::make_unique<SkinnedPass>(m.dev, m.render_pass);
+  const std::uint64_t uploads = m.sprite_pass->textures().uploads() + m.skinned_pass->texture_uploads();
+  m.sprite_pass->prepare(sprites, frame.view);
+  m.skinned_pass->prepare(meshes);
+  LayerScope scope{m.layers};
+  m.layers.push_back(m.sprite_pass.get());
+  m.layers.push_back(m.skinned_pass.get());
+  Image image = render(frame, strokes);
+  stats_.sprites = m.sprite_pass->sprites_drawn();
+  stats_.meshes = m.skinned_pass->meshes_drawn();
+  stats_.texture_uploads =
+      std::uint32_t(m.sprite_pass->textures().uploads() + m.skinned_pass->texture_uploads() - uploads);
+  m.sprite_pass->end_frame();
+  m.skinned_pass->end_frame();
+  return image;
 }
 
 void StrokeRenderer::set_raw_triangles(const Frame& frame, std::span<const Stroke> strokes) {

@@ -30,6 +30,8 @@
 
 namespace toonamp::render {
 
+struct MeshScene;  // render/skinned.h
+
 // Largest width or height of a frame.
 constexpr std::uint32_t kMaxTargetSize = 16384;
 // Largest frame, in bytes of RGBA8 (the Image the CPU holds): 512 MiB, e.g. 16384 x 8192.
@@ -51,6 +53,7 @@ struct RendererOptions {
 struct FrameStats {
   std::uint32_t segments = 0, triangles = 0, draw_calls = 0, tiles = 0, strokes = 0;
   std::uint32_t sprites = 0, texture_uploads = 0;  // sprites drawn; textures uploaded this frame
+  std::uint32_t meshes = 0;                         // skinned meshes drawn
 };
 
 class StrokeRenderer {
@@ -76,6 +79,13 @@ class StrokeRenderer {
   // vertices, and an upload per new texture.
   Image render(const Frame& frame, std::span<const SpriteMesh> sprites, std::span<const Stroke> strokes);
   void draw(const Frame& frame, std::span<const SpriteMesh> sprites, std::span<const Stroke> strokes);
+
+  // The same with skinned meshes (render/skinned.h) between the sprites and the strokes: sprites,
+  // then the meshes (depth tested among themselves, seen through meshes.camera, whose pixels are
+  // the frame's; the frame's View does not apply to them), then the strokes over everything.
+  // Throws Error as above and for a mesh whose sizes or indices disagree.
+  Image render(const Frame& frame, std::span<const SpriteMesh> sprites, const MeshScene& meshes,
+               std::span<const Stroke> strokes);
 
   // The benchmark's ceiling: the very triangles `strokes` tessellate to, drawn through a
   // pass-through vertex shader and a constant-colour fragment shader (no blending, no depth
