@@ -1,4 +1,4 @@
-// toonamp: render scenes offscreen (lavapipe when there is no GPU).
+// toonamp: render scenes and clips offscreen (lavapipe when there is no GPU), bake clips.
 //
 // Exit codes: 0 done; 2 bad input (usage, unreadable or malformed file, bad size);
 // 1 anything else (no Vulkan device, a failed write).
@@ -14,6 +14,7 @@
 #include <string>
 
 #include "cli_args.h"
+#include "clip_command.h"
 #include "toonamp/render/gif.h"
 #include "toonamp/scene/player.h"
 #include "toonamp/io/scene.h"
@@ -37,6 +38,23 @@ commands:
       lattice,path,line_of_action,control_point or all.
   sheet OUT.png SCENE.json... [--columns N] [--cell WxH] [--overlay LIST]
       A contact sheet: one row per scene, N moments of its loop side by side.
+  clip CLIP.(bvh|gltf|glb) --gif OUT.gif [AMPLIFY] [--clip NAME] [--size WxH]
+  clip CLIP.(bvh|gltf|glb) --out FRAME.png [--phase P] [AMPLIFY] [--clip NAME] [--size WxH]
+      The clip and its amplified version side by side (left original, right amplified), seen
+      from the side by a camera that frames both over the whole clip. A glTF file's meshes are
+      drawn skinned with their textures; a BVH gets a generated cartoon body and its bones.
+      --clip picks a glTF animation by name (default: the first). Default size 640x300.
+      --out draws one frame, at phase P in [0, 1] of the clip.
+  bake CLIP.bvh -o OUT.bvh [AMPLIFY]
+      Writes the amplified clip as BVH (same skeleton and channels, one key per frame).
+      AMPLIFY is any of:
+        --exaggerate C        push the joint curves' extremes away from their median by C
+                              degrees (default 15; paper eq. 1)
+        --mode paper|detail   rebuild the curves through the extremes (paper) or add the
+                              offset to the original, keeping its detail (default)
+        --cartoon-filter A    the cartoon animation filter x - A*LoG(x) after exaggeration
+        --time-shift S        slow down (S > 0) or speed up (S < 0) near the root's extremes
+        --foot-lock           keep planted feet where they landed (two-bone IK)
   version
       Print the version.
 
@@ -309,6 +327,8 @@ int run(int argc, char** argv) {
   Args args(argc, argv, 2);
   if (command == "render") return render_command(args);
   if (command == "sheet") return sheet_command(args);
+  if (command == "clip") return clip_command(args);
+  if (command == "bake") return bake_command(args);
   if (command == "version" || command == "--version") {
     std::printf("toonamp %s\n", toonamp::version());
     return 0;
