@@ -185,6 +185,7 @@ int run_shell(const ShellOptions& options, ShellContent& content_ref) {
   int failures = 0;
   double last = window.time();
   bool screenshot_now = false, print_layout = false;
+  bool gif_armed = !options.gif_on_key;  // --gif-on-key: recording starts at F10
 
   while (true) {
     const Clock::time_point t0 = Clock::now();
@@ -212,6 +213,7 @@ int run_shell(const ShellOptions& options, ShellContent& content_ref) {
       if (e.kind == K::key_down) {
         if (e.key == GLFW_KEY_F12) screenshot_now = true;
         if (e.key == GLFW_KEY_F11) print_layout = true;
+        if (e.key == GLFW_KEY_F10) gif_armed = true;
         continue;
       }
       if (e.kind == K::key_up) continue;
@@ -260,7 +262,7 @@ int run_shell(const ShellOptions& options, ShellContent& content_ref) {
     }
 
     const bool last_frame = options.frames > 0 && frame_index + 1 >= options.frames;
-    const bool want_gif = !options.gif.empty() && int(gif_frames.size()) < options.gif_frames;
+    const bool want_gif = !options.gif.empty() && gif_armed && int(gif_frames.size()) < options.gif_frames;
     const bool capture = want_gif || (!options.screenshot.empty() && (screenshot_now || last_frame));
     double canvas_ms = 0, present_ms = 0, acquire_ms = 0;
     try {

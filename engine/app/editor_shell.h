@@ -64,6 +64,7 @@ struct ShellOptions {
   std::string screenshot;             // F12 (and the last frame of --frames) writes this PNG
   std::string gif;                    // record --gif-frames frames of the window into this GIF
   int gif_frames = 0;
+  bool gif_on_key = false;            // start recording the GIF when F10 is pressed
   bool log_input = false;             // print input event counts at exit
   bool blit_canvas = false;           // convert the canvas with a blit, not the red/blue-swap copy
 };

@@ -30,6 +30,7 @@ options:
   --screenshot OUT.png  F12 writes the window to OUT.png (and the last frame of --frames)
   --gif OUT.gif         record the window into a looping GIF ...
   --gif-frames N        ... of N frames (default 50), from the first frame
+  --gif-on-key          ... from when F10 is pressed
   --blit-canvas         copy the canvas into the window with a converting blit (the default
                         draws it red/blue-swapped and copies the bytes; same pixels)
   --log-input           print how many input events arrived and went to the canvas
@@ -106,6 +107,8 @@ toonamp::app::ShellOptions parse(int argc, char** argv, bool& version) {
     } else if (a == "--gif") {
       o.gif = value();
       if (o.gif_frames == 0) o.gif_frames = 50;
+    } else if (a == "--gif-on-key") {
+      o.gif_on_key = true;
     } else if (a == "--gif-frames") {
       o.gif_frames = whole(a, value(), 1, 1000);
     } else if (a == "--blit-canvas") {
