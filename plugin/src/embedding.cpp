@@ -6,28 +6,48 @@
 
 #include "toonamp/embedding.h"
 
+#include "simd.h"
+
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace toonamp {
+
+namespace {
+
+// Branch-free (so it vectorises): grid coordinates clamped onto the lattice, a non-finite point at
+// the centre.
+TOONAMP_CLONES void embed_kernel(const float* __restrict px, std::size_t n, float ox, float oy, float inv_h,
+                                 float max_i, float max_j, float mid_i, float mid_j, std::int32_t cw,
+                                 std::int32_t* __restrict cell, float* __restrict fx, float* __restrict fy) {
+  for (std::size_t k = 0; k < n; ++k) {
+    float gx = (px[2 * k] - ox) * inv_h, gy = (px[2 * k + 1] - oy) * inv_h;
+    const bool ok = std::fabs(gx) + std::fabs(gy) < 1e30f;  // false for NaN and inf
+    gx = ok ? gx : mid_i;
+    gy = ok ? gy : mid_j;
+    gx = gx < 0.f ? 0.f : (gx > max_i + 1.f ? max_i + 1.f : gx);
+    gy = gy < 0.f ? 0.f : (gy > max_j + 1.f ? max_j + 1.f : gy);
+    float ci = float(std::int32_t(gx)), cj = float(std::int32_t(gy));  // gx ≥ 0: truncation is floor
+    ci = ci > max_i ? max_i : ci;
+    cj = cj > max_j ? max_j : cj;
+    cell[k] = std::int32_t(cj) * cw + std::int32_t(ci);
+    fx[k] = gx - ci;
+    fy[k] = gy - cj;
+  }
+}
+
+}  // namespace
 
 void embed_points(const LatticeGrid& g, std::span<const glm::vec2> points, Embedding& out) {
   const std::size_t n = points.size();
   out.cell.resize(n);
   out.fx.resize(n);
   out.fy.resize(n);
-  const float inv_h = 1.f / g.cell_size;
-  const float max_i = float(g.nx - 2), max_j = float(g.ny - 2);
-  for (std::size_t k = 0; k < n; ++k) {
-    glm::vec2 p = points[k];
-    if (!std::isfinite(p.x) || !std::isfinite(p.y)) p = g.centre();
-    const float gx = std::clamp((p.x - g.origin.x) * inv_h, 0.f, max_i + 1.f);
-    const float gy = std::clamp((p.y - g.origin.y) * inv_h, 0.f, max_j + 1.f);
-    const float ci = std::min(std::floor(gx), max_i), cj = std::min(std::floor(gy), max_j);
-    out.cell[k] = std::uint32_t(cj) * std::uint32_t(g.nx - 1) + std::uint32_t(ci);
-    out.fx[k] = gx - ci;
-    out.fy[k] = gy - cj;
-  }
+  static_assert(sizeof(glm::vec2) == 2 * sizeof(float) && sizeof(std::uint32_t) == sizeof(std::int32_t));
+  embed_kernel(reinterpret_cast<const float*>(points.data()), n, g.origin.x, g.origin.y, 1.f / g.cell_size,
+               float(g.nx - 2), float(g.ny - 2), float(g.nx / 2), float(g.ny / 2), g.nx - 1,
+               reinterpret_cast<std::int32_t*>(out.cell.data()), out.fx.data(), out.fy.data());
 }
 
 void bilinear_coefficients(const LatticeGrid& g, std::span<const float> x, std::span<const float> y,
@@ -52,7 +72,32 @@ void bilinear_coefficients(const LatticeGrid& g, std::span<const float> x, std::
   }
 }
 
-void deform_points(const Embedding& e, std::span<const float> coeffs, std::span<glm::vec2> out) {
+std::vector<std::uint32_t> used_cells(const Embedding& e) {
+  std::vector<std::uint32_t> c(e.cell.begin(), e.cell.end());
+  std::sort(c.begin(), c.end());
+  c.erase(std::unique(c.begin(), c.end()), c.end());
+  return c;
+}
+
+void bilinear_coefficients(const LatticeGrid& g, std::span<const float> x, std::span<const float> y,
+                           std::span<const std::uint32_t> cells, std::span<float> coeffs) {
+  const std::uint32_t cw = std::uint32_t(g.nx - 1);
+  for (const std::uint32_t cell : cells) {
+    const std::size_t i = cell % cw, j = cell / cw;
+    const std::size_t a = j * std::size_t(g.nx) + i, b = a + 1, c = a + std::size_t(g.nx), d = c + 1;
+    float* k = coeffs.data() + std::size_t(cell) * 8;
+    k[0] = x[a];
+    k[1] = y[a];
+    k[2] = x[b] - x[a];
+    k[3] = y[b] - y[a];
+    k[4] = x[c] - x[a];
+    k[5] = y[c] - y[a];
+    k[6] = (x[d] - x[c]) - (x[b] - x[a]);
+    k[7] = (y[d] - y[c]) - (y[b] - y[a]);
+  }
+}
+
+TOONAMP_CLONES void deform_points(const Embedding& e, std::span<const float> coeffs, std::span<glm::vec2> out) {
   const std::size_t n = e.size();
   const std::uint32_t* cell = e.cell.data();
   const float* fx = e.fx.data();

@@ -21,6 +21,7 @@
 #include "baked_motion.h"
 #include "lattice_kernels.h"
 #include "numeric.h"
+#include "simd.h"
 #include "toonamp/embedding.h"
 
 
@@ -29,7 +30,6 @@ namespace {
 
 using detail::BakedMotion;
 
-constexpr float kMinCellRatio = 0.02f;   // the dynamics never leave a cell thinner than this
 constexpr float kMinTargetRatio = 0.05f; // the goal shape never asks for a cell thinner than this
 constexpr int kHistory = 64;             // driven objects: centre positions remembered
 
@@ -49,10 +49,13 @@ struct Object {
   float size = 1.f;  // longer side of the object's box, px
   std::vector<float> rest_x, rest_y, cell_valid;
   std::vector<NodeRole> roles, roles_eff;
+  bool roles_dirty = true;           // roles_eff must be rebuilt (painting, switches)
+  bool roles_arcs = false, roles_follow = false;  // what roles_eff was built for
   std::vector<std::uint8_t> solid;
   Embedding stroke_embedding, sprite_embedding;
   std::vector<std::size_t> stroke_offset;
   std::vector<glm::vec2> sprite_uv;
+  std::vector<std::uint32_t> used_cells;  // cells the strokes and the sprite are embedded in
   BakedMotion baked;
   TimingTable slow_table = uniform_timing();
   SquashStretchContext squash;
@@ -89,6 +92,8 @@ struct Object {
   std::vector<glm::vec2> stroke_out, sprite_out, line_out, path_out, trail_points;
   std::vector<Trail> trails_out;
   int trail_count = 0;
+  bool outputs_stale = false;  // written lazily, on the first read after a step
+  float output_alpha = 1.f;
 
   bool recorded() const {
     return baked.kind == MotionKind::kTranslation || baked.kind == MotionKind::kRotation;
@@ -177,6 +182,28 @@ class DrivenPath final : public CentrePath {
   float h_;
 };
 
+// The rest shape carried by a rigid frame: the goal shape before any amplifier.
+TOONAMP_CLONES void place_rest(const Rigid2& frame, const float* __restrict rx, const float* __restrict ry,
+                               float* __restrict tx, float* __restrict ty, std::size_t n) {
+  const detail::Transform place(frame);
+  for (std::size_t i = 0; i < n; ++i) {
+    tx[i] = place.c * rx[i] - place.s * ry[i] + place.t.x;
+    ty[i] = place.s * rx[i] + place.c * ry[i] + place.t.y;
+  }
+}
+
+// No follow-through: the lattice takes the goal shape; velocities follow from the move.
+TOONAMP_CLONES void take_targets(const float* __restrict tx, const float* __restrict ty, float* __restrict x,
+                                 float* __restrict y, float* __restrict vx, float* __restrict vy, std::size_t n,
+                                 float inv_h) {
+  for (std::size_t i = 0; i < n; ++i) {
+    vx[i] = (tx[i] - x[i]) * inv_h;
+    vy[i] = (ty[i] - y[i]) * inv_h;
+    x[i] = tx[i];
+    y[i] = ty[i];
+  }
+}
+
 Rigid2 lerp_frame(const Rigid2& a, const Rigid2& b, float t) {
   return {a.angle + t * (b.angle - a.angle), a.translation + t * (b.translation - a.translation)};
 }
@@ -222,6 +249,16 @@ struct World::Impl {
   void guard_targets(Object& o, const Rigid2& frame);
   void guard_lattice(Object& o, const Rigid2& frame);
   void write_outputs(Object& o, float alpha);
+  // The object with its outputs up to date (they are written on the first read after a step).
+  const Object* ready(ObjectId id) const {
+    const Object* o = get(id);
+    if (o && o->outputs_stale) {
+      Object& m = const_cast<Object&>(*o);
+      const_cast<Impl*>(this)->write_outputs(m, m.output_alpha);
+      m.outputs_stale = false;
+    }
+    return o;
+  }
   void apply_amplifiers(Object& o, const AmplifierSettings& a);
 };
 
@@ -292,12 +329,7 @@ void World::Impl::step_object(Object& o, float h, float driven_t) {
   const glm::vec2 centre = apply(frame, o.grid.centre());
 
   // 4. Goal shape: the rest shape in the frame, bent and scaled by the amplifiers.
-  const detail::Transform place(frame);
-  for (std::size_t i = 0; i < n; ++i) {
-    const glm::vec2 p = place({o.rest_x[i], o.rest_y[i]});
-    o.tx[i] = p.x;
-    o.ty[i] = p.y;
-  }
+  place_rest(frame, o.rest_x.data(), o.rest_y.data(), o.tx.data(), o.ty.data(), n);
   if (amps.anticipation.enabled)
     anticipation::shape(amps.anticipation, o.anticipation, o.grid, frame, pull, o.tx, o.ty);
   if (o.driven()) {
@@ -322,27 +354,38 @@ void World::Impl::step_object(Object& o, float h, float driven_t) {
   }
   if (amps.secondary_motion.enabled && o.parent_node >= 0) secondary_motion::apply(lock, o.tx, o.ty);
   o.lock = lock;
-  guard_targets(o, compose(lock, frame));
+  // The rigid frame and squash & stretch cannot fold a cell; bending amplifiers can.
+  const bool may_fold = (amps.arcs.enabled || (amps.anticipation.enabled && pull > 0.f) ||
+                         time_warp::active(amps.time_warp, amps.arcs.enabled, amps.slow_in_out.enabled,
+                                           amps.squash_stretch.enabled)) && moving;
+  if (may_fold) guard_targets(o, compose(lock, frame));
 
   // 5. Dynamics: follow-through over the goal shape, or the goal shape itself.
-  std::copy(o.roles.begin(), o.roles.end(), o.roles_eff.begin());
-  if (amps.arcs.enabled && moving) arcs::mark_line_of_action(o.grid, o.roles_eff);
-  if (amps.follow_through.enabled) {
-    follow_through::ensure_anchor(o.grid, o.roles_eff);
-    follow_through::step(amps.follow_through, o.solver, o.grid, o.size, h,
-                         LatticeNodes{o.x, o.y, o.vx, o.vy, o.tx, o.ty, o.rest_x, o.rest_y, o.roles_eff},
-                         o.follow);
+  const bool arcs_rigid = amps.arcs.enabled && moving, follow = amps.follow_through.enabled;
+  if (o.roles_dirty || arcs_rigid != o.roles_arcs || follow != o.roles_follow) {
+    std::copy(o.roles.begin(), o.roles.end(), o.roles_eff.begin());
+    if (arcs_rigid) arcs::mark_line_of_action(o.grid, o.roles_eff);
+    if (follow) follow_through::ensure_anchor(o.grid, o.roles_eff);
+    o.roles_dirty = false;
+    o.roles_arcs = arcs_rigid;
+    o.roles_follow = follow;
+    o.follow.roles_changed = true;
+  }
+  int bad_cells = 0;
+  if (follow) {
+    bad_cells = follow_through::step(amps.follow_through, o.solver, o.grid, o.size, h,
+                                     LatticeNodes{o.x, o.y, o.vx, o.vy, o.tx, o.ty, o.rest_x, o.rest_y, o.roles_eff},
+                                     o.follow);
   } else {
     o.follow.primed = false;
-    const float inv_h = 1.f / h;
-    for (std::size_t i = 0; i < n; ++i) {
-      o.vx[i] = (o.tx[i] - o.x[i]) * inv_h;
-      o.vy[i] = (o.ty[i] - o.y[i]) * inv_h;
-      o.x[i] = o.tx[i];
-      o.y[i] = o.ty[i];
-    }
+    o.follow.areas_valid = false;
+    take_targets(o.tx.data(), o.ty.data(), o.x.data(), o.y.data(), o.vx.data(), o.vy.data(), n, 1.f / h);
   }
-  guard_lattice(o, compose(lock, frame));
+  // Kinematic nodes on checked targets cannot fold; dynamics report their own thin cells.
+  if (bad_cells > 0) {
+    guard_lattice(o, compose(lock, frame));
+    o.follow.areas_valid = false;
+  }
 
   // 6. Bookkeeping: the centre's speed (staging threshold) and the trails' history.
   const glm::vec2 c{o.tx[o.mid()], o.ty[o.mid()]};
@@ -380,17 +423,17 @@ void World::Impl::guard_targets(Object& o, const Rigid2& frame) {
 }
 
 // The hard inversion guarantee (DESIGN.md §2: "must never produce NaN", no inverted cell): if the
-// dynamics left a cell thinner than kMinCellRatio, its free nodes go to their targets; if that is
+// dynamics left a cell thinner than kMinCellAreaRatio, its free nodes go to their targets; if that is
 // not enough, the whole lattice takes the goal shape; as a last resort the rigid frame of the
 // rest shape (stationary nodes give way for that step).
 void World::Impl::guard_lattice(Object& o, const Rigid2& frame) {
   const auto thin = [&] {
-    return detail::count_thin_cells(o.grid, o.x.data(), o.y.data(), o.cell_valid.data(), kMinCellRatio);
+    return detail::count_thin_cells(o.grid, o.x.data(), o.y.data(), o.cell_valid.data(), kMinCellAreaRatio);
   };
   if (thin() == 0) return;
   ++stats.guard_events;
   const std::size_t n = o.n(), nx = std::size_t(o.grid.nx);
-  const float limit = kMinCellRatio * o.grid.cell_size * o.grid.cell_size;
+  const float limit = kMinCellAreaRatio * o.grid.cell_size * o.grid.cell_size;
   for (int j = 0; j + 1 < o.grid.ny; ++j)
     for (int i = 0; i + 1 < o.grid.nx; ++i) {
       const float a = cell_area(o.grid, o.x, o.y, i, j);
@@ -426,7 +469,7 @@ void World::Impl::write_outputs(Object& o, float alpha) {
     std::copy(o.x.begin(), o.x.end(), o.out_x.begin());
     std::copy(o.y.begin(), o.y.end(), o.out_y.begin());
   }
-  bilinear_coefficients(o.grid, o.out_x, o.out_y, o.coeffs);
+  bilinear_coefficients(o.grid, o.out_x, o.out_y, o.used_cells, o.coeffs);
   deform_points(o.stroke_embedding, o.coeffs, o.stroke_out);
   deform_points(o.sprite_embedding, o.coeffs, o.sprite_out);
   const int row = o.grid.line_of_action_row();
@@ -591,6 +634,10 @@ Status World::create_object(const ObjectDesc& desc, ObjectId& out) {
   }
   embed_points(g, points, o->sprite_embedding);
   o->sprite_out.resize(points.size());
+  o->used_cells = used_cells(o->stroke_embedding);
+  for (std::uint32_t c : used_cells(o->sprite_embedding)) o->used_cells.push_back(c);
+  std::sort(o->used_cells.begin(), o->used_cells.end());
+  o->used_cells.erase(std::unique(o->used_cells.begin(), o->used_cells.end()), o->used_cells.end());
   staging::prepare(g, o->solid, o->staging);
   o->path_out.clear();
   if (o->recorded())
@@ -677,12 +724,14 @@ Status World::set_solver(ObjectId id, const SolverSettings& settings) {
 Status World::paint_roles(ObjectId id, std::span<const glm::vec2> polygon, NodeRole role) {
   Object* o = impl_->get(id);
   if (!o) return not_found("paint_roles");
+  o->roles_dirty = true;
   return toonamp::paint_roles(o->grid, polygon, role, o->roles);
 }
 
 Status World::paint_roles(ObjectId id, const RoleMask& mask, NodeRole role) {
   Object* o = impl_->get(id);
   if (!o) return not_found("paint_roles");
+  o->roles_dirty = true;
   return toonamp::paint_roles(o->grid, mask, role, o->roles);
 }
 
@@ -696,6 +745,7 @@ Status World::set_roles(ObjectId id, std::span<const NodeRole> roles) {
     if (std::uint8_t(roles[i]) > 2)
       return {StatusCode::kInvalidArgument, "set_roles: role " + std::to_string(i) + " is not a NodeRole"};
   std::copy(roles.begin(), roles.end(), o->roles.begin());
+  o->roles_dirty = true;
   return {};
 }
 
@@ -773,7 +823,7 @@ void World::step(float dt) {
       if (Object* o = w.get(id)) o->driven_from = o->driven_to;
   const float alpha = float(std::clamp(1.0 - (sim - w.clock) / h, 0.0, 1.0));
   for (const ObjectId id : w.order)
-    if (Object* o = w.get(id)) w.write_outputs(*o, o->stepped ? alpha : 1.f);
+    if (Object* o = w.get(id)) o->outputs_stale = true, o->output_alpha = o->stepped ? alpha : 1.f;
 }
 
 std::size_t World::stroke_count(ObjectId id) const {
@@ -782,13 +832,13 @@ std::size_t World::stroke_count(ObjectId id) const {
 }
 
 std::span<const glm::vec2> World::deformed_stroke(ObjectId id, std::size_t k) const {
-  const Object* o = impl_->get(id);
+  const Object* o = impl_->ready(id);
   if (!o || k >= o->strokes.size()) return {};
   return std::span<const glm::vec2>(o->stroke_out).subspan(o->stroke_offset[k], o->stroke_offset[k + 1] - o->stroke_offset[k]);
 }
 
 Status World::read_deformed_stroke(ObjectId id, std::size_t k, std::span<glm::vec2> out) const {
-  const Object* o = impl_->get(id);
+  const Object* o = impl_->ready(id);
   if (!o) return not_found("read_deformed_stroke");
   if (k >= o->strokes.size())
     return {StatusCode::kInvalidArgument, "read_deformed_stroke: stroke " + std::to_string(k) + " of " +
@@ -806,7 +856,7 @@ std::span<const Stroke> World::strokes(ObjectId id) const {
   return o ? std::span<const Stroke>(o->strokes) : std::span<const Stroke>{};
 }
 std::span<const glm::vec2> World::sprite_vertices(ObjectId id) const {
-  const Object* o = impl_->get(id);
+  const Object* o = impl_->ready(id);
   return o ? std::span<const glm::vec2>(o->sprite_out) : std::span<const glm::vec2>{};
 }
 std::span<const glm::vec2> World::sprite_uvs(ObjectId id) const {
@@ -814,16 +864,16 @@ std::span<const glm::vec2> World::sprite_uvs(ObjectId id) const {
   return o ? std::span<const glm::vec2>(o->sprite_uv) : std::span<const glm::vec2>{};
 }
 LatticeView World::lattice(ObjectId id) const {
-  const Object* o = impl_->get(id);
+  const Object* o = impl_->ready(id);
   if (!o) return {};
   return {o->grid, o->out_x, o->out_y, o->rest_x, o->rest_y, o->roles, o->solid};
 }
 std::span<const Trail> World::trails(ObjectId id) const {
-  const Object* o = impl_->get(id);
+  const Object* o = impl_->ready(id);
   return o ? std::span<const Trail>(o->trails_out.data(), std::size_t(o->trail_count)) : std::span<const Trail>{};
 }
 std::span<const glm::vec2> World::line_of_action(ObjectId id) const {
-  const Object* o = impl_->get(id);
+  const Object* o = impl_->ready(id);
   return o ? std::span<const glm::vec2>(o->line_out) : std::span<const glm::vec2>{};
 }
 std::span<const glm::vec2> World::path(ObjectId id) const {
@@ -859,7 +909,7 @@ const Motion* World::motion(ObjectId id) const {
 
 void World::debug_draw(DebugDraw& draw) const {
   for (const ObjectId id : impl_->order) {
-    const Object* o = impl_->get(id);
+    const Object* o = impl_->ready(id);
     if (!o) continue;
     draw.lattice(id, lattice(id));
     if (!o->path_out.empty()) draw.path(id, o->path_out);

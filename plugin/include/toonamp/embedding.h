@@ -30,6 +30,14 @@ void embed_points(const LatticeGrid& grid, std::span<const glm::vec2> points, Em
 void bilinear_coefficients(const LatticeGrid& grid, std::span<const float> x,
                            std::span<const float> y, std::span<float> coeffs);
 
+// The cells `embedding` uses, sorted, each once. Allocates; O(points · log points).
+std::vector<std::uint32_t> used_cells(const Embedding& embedding);
+
+// As above for the listed cells only (from used_cells); the rest of `coeffs` is left as it was.
+// O(listed cells), no allocation.
+void bilinear_coefficients(const LatticeGrid& grid, std::span<const float> x, std::span<const float> y,
+                           std::span<const std::uint32_t> cells, std::span<float> coeffs);
+
 // Deformed positions of embedded points from coefficients made by bilinear_coefficients.
 // `out` holds embedding.size() points. O(points), no allocation.
 void deform_points(const Embedding& embedding, std::span<const float> coeffs,

@@ -12,7 +12,8 @@
 //
 // Ownership: the world copies what it is given. Spans it returns stay valid until the next call
 // that changes that object (step, set_*, destroy) or the world's destruction.
-// Threading: a World is not thread-safe; distinct Worlds are independent.
+// Outputs are written on the first read after a step (a caller pays only for what it reads), so
+// even the const readers mutate: a World is not thread-safe; distinct Worlds are independent.
 
 #include <cstdint>
 #include <optional>
@@ -172,7 +173,10 @@ class World {
   void step(float dt);
 
   // --- outputs (valid after step; before the first step: the rest pose) --------------------
+  // Each reader brings the object's outputs up to date on its first call after a step:
+  // O(nodes + points + trail points) once, O(1) after; no allocation.
 
+  // Number of strokes the object was made from (0 if invalid).
   std::size_t stroke_count(ObjectId id) const;
   // Deformed positions of stroke k (same count and order as its points). Empty if invalid.
   std::span<const glm::vec2> deformed_stroke(ObjectId id, std::size_t k) const;

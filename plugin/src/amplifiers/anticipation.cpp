@@ -8,6 +8,8 @@
 
 #include "toonamp/amplifiers/anticipation.h"
 
+#include "../simd.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -98,7 +100,7 @@ Rigid2 pullback(const AnticipationSettings& settings, float pull, float object_s
   return {0.f, -d * detail::safe_normalize(direction, glm::vec2(0.f))};
 }
 
-void shape(const AnticipationSettings& settings, const AnticipationContext& ctx, const LatticeGrid& grid,
+TOONAMP_CLONES void shape(const AnticipationSettings& settings, const AnticipationContext& ctx, const LatticeGrid& grid,
            const Rigid2& frame, float pull, std::span<float> tx, std::span<float> ty) {
   const float k = std::clamp(finite_or(settings.strength, 0.f), 0.f, 1.f) * std::clamp(pull, 0.f, 1.f);
   if (k == 0.f || ctx.pose.size() != std::size_t(grid.nx)) return;

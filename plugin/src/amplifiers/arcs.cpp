@@ -6,6 +6,8 @@
 
 #include "toonamp/amplifiers/arcs.h"
 
+#include "../simd.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -19,7 +21,7 @@ void mark_line_of_action(const LatticeGrid& grid, std::span<NodeRole> roles) {
   for (int c = 0; c < grid.nx; ++c) roles[std::size_t(grid.index(c, row))] = NodeRole::kRigid;
 }
 
-void apply(const ArcsSettings& settings, const LatticeGrid& grid, const Rigid2& frame,
+TOONAMP_CLONES void apply(const ArcsSettings& settings, const LatticeGrid& grid, const Rigid2& frame,
            glm::vec2 tangent, const CentrePath& path, std::span<float> tx, std::span<float> ty,
            std::span<float> scratch) {
   const float k = std::isfinite(settings.strength) ? std::clamp(settings.strength, 0.f, 1.f) : 0.f;

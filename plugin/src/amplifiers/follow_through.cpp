@@ -46,7 +46,7 @@ void ensure_anchor(const LatticeGrid& grid, std::span<NodeRole> roles) {
         roles[std::size_t(grid.index(i, j))] = NodeRole::kRigid;
 }
 
-TOONAMP_CLONES void step(const FollowThroughSettings& settings, const SolverSettings& solver,
+TOONAMP_CLONES int step(const FollowThroughSettings& settings, const SolverSettings& solver,
           const LatticeGrid& grid, float object_size, float h, LatticeNodes nodes,
           FollowThroughContext& ctx) {
   const std::size_t n = std::size_t(grid.node_count());
@@ -57,23 +57,34 @@ TOONAMP_CLONES void step(const FollowThroughSettings& settings, const SolverSett
   const float guard =
       std::isfinite(solver.inversion_guard) ? std::clamp(solver.inversion_guard, 0.f, 0.95f) : 0.3f;
 
-  // Inversion guard: cell areas now (one flat loop; the cells of the last column are not cells and
-  // are masked to "fine"), then, only if some cell is thin, spread stiffness to its nodes.
+  // Inversion guard: the cell areas of the current positions (kept from the end of the last step
+  // when nothing moved the nodes since), then, only if some cell is thin, stiffness for its nodes.
+  // The cells of the last column are not cells and are masked to "fine".
   float* __restrict area = ctx.area.data();
   const float* __restrict valid = ctx.cell_valid.data();
-  const float* __restrict x = nodes.x.data();
-  const float* __restrict y = nodes.y.data();
   const float rest_area = grid.cell_size * grid.cell_size;
   const float thin = guard * rest_area;
-  int any_thin = 0;
   const std::size_t cells = n - nx - 1;
-  for (std::size_t i = 0; i < cells; ++i) {
-    const float a = 0.5f * ((x[i + nx + 1] - x[i]) * (y[i + nx] - y[i + 1]) -
-                            (y[i + nx + 1] - y[i]) * (x[i + nx] - x[i + 1]));
-    const float v = valid[i] > 0.f ? a : rest_area;
-    area[i] = v;
-    any_thin |= v < thin ? 1 : 0;
-  }
+  const float hard = kMinCellAreaRatio * rest_area;
+  // Fills `area`, counts the thin cells into ctx.thin_cells, returns the cells at the hard limit.
+  const auto measure = [&] {
+    const float* __restrict x = nodes.x.data();
+    const float* __restrict y = nodes.y.data();
+    int below_thin = 0, below_hard = 0;
+    TOONAMP_IVDEP
+    for (std::size_t i = 0; i < cells; ++i) {
+      const float a = 0.5f * ((x[i + nx + 1] - x[i]) * (y[i + nx] - y[i + 1]) -
+                              (y[i + nx + 1] - y[i]) * (x[i + nx] - x[i + 1]));
+      const float v = valid[i] > 0.f ? a : rest_area;
+      area[i] = v;
+      below_thin += v > thin ? 0 : 1;  // NaN counts
+      below_hard += v > hard ? 0 : 1;
+    }
+    ctx.thin_cells = below_thin;
+    return below_hard;
+  };
+  if (!ctx.areas_valid) measure();
+  const int any_thin = ctx.thin_cells;
   float* __restrict alpha = ctx.alpha.data();
   std::fill(alpha, alpha + n, base);
   if (any_thin && guard > 0.f) {
@@ -88,8 +99,10 @@ TOONAMP_CLONES void step(const FollowThroughSettings& settings, const SolverSett
   }
 
   float* __restrict kind = ctx.kind.data();
-  const NodeRole* __restrict roles = nodes.roles.data();
-  for (std::size_t i = 0; i < n; ++i) kind[i] = float(std::uint8_t(roles[i]));
+  if (ctx.roles_changed) {
+    for (std::size_t i = 0; i < n; ++i) kind[i] = float(std::uint8_t(nodes.roles[i]));
+    ctx.roles_changed = false;
+  }
 
   const float keep = 1.f - (std::isfinite(solver.damping) ? std::clamp(solver.damping, 0.f, 1.f) : 0.1f);
   const float vmax = std::max(1.f, (std::isfinite(solver.max_speed) ? std::max(solver.max_speed, 0.f) : 60.f) *
@@ -147,6 +160,9 @@ TOONAMP_IVDEP
     vx[i] = ok ? vxi : 0.f;
     vy[i] = ok ? vyi : 0.f;
   }
+  // The new areas: this step's inversion check, and the next step's guard.
+  ctx.areas_valid = true;
+  return measure();
 }
 
 }  // namespace follow_through

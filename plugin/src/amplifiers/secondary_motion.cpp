@@ -8,6 +8,8 @@
 
 #include "toonamp/amplifiers/secondary_motion.h"
 
+#include "../simd.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -45,7 +47,7 @@ Rigid2 node_frame(const LatticeGrid& grid, std::span<const float> x, std::span<c
   return f;
 }
 
-void apply(const Rigid2& lock, std::span<float> tx, std::span<float> ty) {
+TOONAMP_CLONES void apply(const Rigid2& lock, std::span<float> tx, std::span<float> ty) {
   const float c = std::cos(lock.angle), s = std::sin(lock.angle);
   for (std::size_t i = 0; i < tx.size(); ++i) {
     const float x = tx[i], y = ty[i];

@@ -6,6 +6,8 @@
 
 #include "toonamp/amplifiers/squash_stretch.h"
 
+#include "../simd.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -28,7 +30,7 @@ float amount_driven(const SquashStretchSettings& settings, float speed) {
   return clamp_v(finite_or(settings.strength, 0.f) * std::clamp(finite_or(speed, 0.f) / full, 0.f, 1.f));
 }
 
-void apply(float v, glm::vec2 centre, glm::vec2 tangent, std::span<float> x, std::span<float> y) {
+TOONAMP_CLONES void apply(float v, glm::vec2 centre, glm::vec2 tangent, std::span<float> x, std::span<float> y) {
   v = clamp_v(v);
   const float len2 = tangent.x * tangent.x + tangent.y * tangent.y;
   if (v == 0.f || !(std::fabs(len2 - 1.f) < 1e-3f)) return;

@@ -89,8 +89,9 @@ void record(const StagingSettings& settings, const LatticeGrid& g, std::span<con
     // the motion so the trails spread over the object's back.
     std::size_t m = 0;
     const glm::vec2 across{-dir.y, dir.x};
+    const detail::Transform turn(frame);
     for (std::size_t k = 0; k < ctx.boundary.size(); ++k) {
-      const glm::vec2 nrm = rotate(frame, ctx.normal[k]);
+      const glm::vec2 nrm = turn.rotate(ctx.normal[k]);
       if (nrm.x * dir.x + nrm.y * dir.y < -0.2f) {
         const std::size_t node = std::size_t(ctx.boundary[k]);
         ctx.key[m] = x[node] * across.x + y[node] * across.y;

@@ -8,6 +8,8 @@
 
 #include "toonamp/amplifiers/time_warp.h"
 
+#include "../simd.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -17,7 +19,7 @@ bool active(const TimeWarpSettings& settings, bool arcs, bool slow_in_out, bool 
   return settings.enabled && arcs && slow_in_out && squash_stretch;
 }
 
-void apply(const TimeWarpSettings& settings, const LatticeGrid& grid, glm::vec2 tangent,
+TOONAMP_CLONES void apply(const TimeWarpSettings& settings, const LatticeGrid& grid, glm::vec2 tangent,
            const CentrePath& path, std::span<float> tx, std::span<float> ty) {
   const float lag = std::isfinite(settings.lag) ? std::clamp(settings.lag, 0.f, 1.f) : 0.f;
   const std::size_t n = tx.size();

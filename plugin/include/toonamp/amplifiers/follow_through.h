@@ -32,10 +32,17 @@ struct FollowThroughContext {
   ShapeMatcher matcher;
   std::vector<float> gx, gy, alpha, kind, area, cell_valid;
   std::vector<float> last_tx, last_ty;  // the targets of the previous step (the frame's velocity)
-  bool primed = false;                  // false: last_tx/ty are stale (first step, or just enabled)
+  bool primed = false;         // false: last_tx/ty are stale (first step, or just enabled)
+  bool roles_changed = true;   // set when the roles given to step() differ from the last ones
+  bool areas_valid = false;    // `area` holds the cell areas of the current positions
+  int thin_cells = 0;          // how many of them are below the inversion guard's threshold
   // Sizes everything for `grid`. Allocates; call at creation.
   void resize(const LatticeGrid& grid);
 };
+
+// The dynamics never leave a cell with less than this fraction of its rest area (the world's
+// inversion guard takes over below it).
+inline constexpr float kMinCellAreaRatio = 0.02f;
 
 namespace follow_through {
 
@@ -49,8 +56,9 @@ void ensure_anchor(const LatticeGrid& grid, std::span<NodeRole> roles);
 // to the targets' own motion, so it calms the wobble without dragging the object) with α raised toward 1 in
 // cells near inversion (inversion guard), rigid nodes placed on their targets, stationary nodes
 // on their rest positions. Speeds are clamped to solver.max_speed · object_size; a non-finite
-// result is replaced by the target. O(nodes · w), no allocation.
-void step(const FollowThroughSettings& settings, const SolverSettings& solver,
+// result is replaced by the target. Returns the number of cells left at or below
+// kMinCellAreaRatio of their rest area (0 almost always). O(nodes · w), no allocation.
+int step(const FollowThroughSettings& settings, const SolverSettings& solver,
           const LatticeGrid& grid, float object_size, float h, LatticeNodes nodes,
           FollowThroughContext& context);
 
