@@ -130,12 +130,13 @@ layout() {  # prints the editor's layout JSON (F11)
   grep '^layout: ' "$TMP/editor.log" | tail -1 | sed 's/^layout: //'
 }
 jget() { python3 -c "import json,sys; d=json.loads(sys.argv[1]); print($2)" "$1"; }
-saved_count=0
-save() {
-  local before=$saved_count
+save() {  # Ctrl+S, then wait until the editor says the document is clean
   key ctrl+s
-  sleep 0.8
-  saved_count=$((before + 1))
+  for _ in $(seq 20); do
+    [ "$(jget "$(layout)" 'str(d["dirty"]).lower()')" = false ] && return 0
+    sleep 0.3
+  done
+  fail "Ctrl+S did not save (the document stays dirty)"
 }
 
 # Let the first frames (pipelines, fonts) settle; the pointer starts off the canvas.
