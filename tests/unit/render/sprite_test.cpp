@@ -206,7 +206,8 @@ TEST_F(SpriteTest, DeformedMeshMovesPixelsAsTheMeshSays) {
   EXPECT_EQ(bad, 0) << "worst channel difference " << worst;
 
   // And the blue square's centre (uv of its texel centre) lands where the mesh maps that uv.
-  const SpriteMesh flat = grid(6, 5, 20.f, 16.f, 90.f, 70.f).mesh(tex);
+  const Grid flat_grid = grid(6, 5, 20.f, 16.f, 90.f, 70.f);  // outlives the mesh's spans
+  const SpriteMesh flat = flat_grid.mesh(tex);
   const Image before = r.render(frame(170, 130), std::span(&flat, 1), {});
   auto centroid = [](const Image& im) {
     glm::dvec2 sum{0.0};

@@ -17,6 +17,11 @@ namespace toonamp::render {
 class SkinnedCharacter {
  public:
   SkinnedCharacter(Skeleton skeleton, std::vector<SkinnedModel> models);
+  // The draws point into the character's own buffers: no copies (a move keeps them valid).
+  SkinnedCharacter(const SkinnedCharacter&) = delete;
+  SkinnedCharacter& operator=(const SkinnedCharacter&) = delete;
+  SkinnedCharacter(SkinnedCharacter&&) = default;
+  SkinnedCharacter& operator=(SkinnedCharacter&&) = default;
 
   // Takes a local pose of the skeleton; computes world matrices and every model's palette.
   // No allocation after the first call.
