@@ -45,7 +45,9 @@ TEST(NoAllocation, StepAndPerFrameCallsDoNotAllocate) {
   float checksum = 0.f;
   for (int f = 0; f < 300; ++f) {
     ASSERT_TRUE(w.set_transform(ids[2], Rigid2{0.01f * float(f), {3.f * float(f), 0.f}}).ok());
-    if (f == 100) ASSERT_TRUE(w.anticipate(ids[2], {1.f, 0.f}, 0.3f).ok());
+    if (f == 100) {
+      ASSERT_TRUE(w.anticipate(ids[2], {1.f, 0.f}, 0.3f).ok());
+    }
     w.step(f % 50 == 49 ? 0.5f : (f % 3 ? 1.f / 60.f : 1.f / 144.f));
     for (ObjectId id : ids) {
       const LatticeView v = w.lattice(id);
