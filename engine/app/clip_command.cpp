@@ -122,7 +122,10 @@ ClipOptions parse(Args& args, const std::string& command) {
     if (o.gif.empty() && o.png.empty()) throw UsageError("clip: --gif OUT.gif is required (or --out FRAME.png)");
     if (!o.gif.empty()) check_output_path(o.gif, ".gif");
     if (!o.png.empty()) check_output_path(o.png, ".png");
-    if (std::uint64_t(o.size.width) * o.size.height > kMaxPixels) throw UsageError("--size: too large");
+    // Drawn at twice the size (see kSupersample): each half at most 4096 x 4096 before that.
+    if (o.size.width > 8192 || o.size.height > 4096)
+      throw UsageError("--size " + std::to_string(o.size.width) + "x" + std::to_string(o.size.height) +
+                       ": at most 8192x4096 for a clip");
   }
   if (!o.clip_name.empty() && ext == ".bvh") throw UsageError("--clip names a glTF animation; a BVH has one clip");
   return o;
@@ -240,6 +243,22 @@ class Progress {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_;
 };
 
+// Box filter: each k x k block of an opaque image becomes one pixel.
+render::Image downsample(const render::Image& big, std::uint32_t k) {
+  render::Image out{big.width / k, big.height / k, {}};
+  out.rgba.resize(std::size_t(out.width) * out.height * 4);
+  for (std::uint32_t y = 0; y < out.height; ++y)
+    for (std::uint32_t x = 0; x < out.width; ++x)
+      for (int c = 0; c < 4; ++c) {
+        unsigned sum = 0;
+        for (std::uint32_t dy = 0; dy < k; ++dy)
+          for (std::uint32_t dx = 0; dx < k; ++dx)
+            sum += big.rgba[((std::size_t(y) * k + dy) * big.width + x * k + dx) * 4 + c];
+        out.rgba[(std::size_t(y) * out.width + x) * 4 + c] = std::uint8_t((sum + k * k / 2) / (k * k));
+      }
+  return out;
+}
+
 }  // namespace
 
 int clip_command(Args& args) {
@@ -283,14 +302,18 @@ int clip_command(Args& args) {
   glm::vec3 travel = position_of(world[root]) - start;
   travel.y = 0.f;
   if (glm::length(travel) > 0.25f * std::max(bounds.size().y, 1e-6f)) view.travel = travel;
+  // Meshes have no anti-aliasing of their own: each half is drawn at kSupersample times the
+  // size and box-filtered down.
+  constexpr std::uint32_t kSupersample = 2;
+  const std::uint32_t big_w = half * kSupersample, big_h = o.size.height * kSupersample;
   render::MeshScene scene;
-  scene.camera = render::side_view(bounds, half, o.size.height, view);
+  scene.camera = render::side_view(bounds, big_w, big_h, view);
 
   auto device = render::Device::create();
   render::StrokeRenderer renderer(*device);
   render::Frame frame;
-  frame.width = half;
-  frame.height = o.size.height;
+  frame.width = big_w;
+  frame.height = big_h;
   frame.background = {0.97f, 0.95f, 0.9f, 1.f};
   std::vector<render::Image> images;
   images.reserve(static_cast<std::size_t>(frames));
@@ -298,9 +321,12 @@ int clip_command(Args& args) {
   Progress progress("rendering", o.gif.empty() ? 1 : frames);
   auto draw = [&](render::SkinnedCharacter& c) {
     scene.meshes = c.draws();
-    strokes = {render::ground_line(scene.camera, bounds.min, float(half))};
-    if (l.generated_body) render::bone_strokes(c.skeleton(), c.world(), scene.camera, {.motion_root = root}, strokes);
-    return renderer.render(frame, {}, scene, strokes);
+    strokes = {render::ground_line(scene.camera, bounds.min, float(big_w), 3.f * kSupersample)};
+    if (l.generated_body)
+      render::bone_strokes(c.skeleton(), c.world(), scene.camera,
+                           {.min_width = 2.f * kSupersample, .max_width = 26.f * kSupersample, .motion_root = root},
+                           strokes);
+    return downsample(renderer.render(frame, {}, scene, strokes), kSupersample);
   };
   // --out: one frame, at --phase of the clip.
   const int first = o.gif.empty() ? static_cast<int>(std::lround(o.phase * (frames - 1))) : 0;
