@@ -8,79 +8,70 @@ struct Segment {        // as in stroke.vert
   vec4 shape;
   float rb;
   uint color;
-  float depth;
+  uint stroke;
   uint window;
-  uint far_first;
-  uint far_count;
-  uvec2 padding;
+  uint competitors_first;
+  uint competitors_count;
+  uint joins;
+  uint padding;
 };
 
 layout(std430, set = 0, binding = 0) readonly buffer Segments { Segment segments[]; };
-layout(std430, set = 0, binding = 1) readonly buffer FarOverlaps { uint far[]; };
-
-layout(location = 0) flat in vec4 a_dir;
-layout(location = 1) flat in vec4 shape;
-layout(location = 2) flat in float rb;
-layout(location = 3) flat in vec4 color;
-layout(location = 4) flat in float depth;
-layout(location = 5) flat in uint index;
-layout(location = 6) flat in uint window;
-layout(location = 7) flat in uvec2 far_range;
+layout(std430, set = 0, binding = 1) readonly buffer Competitors { uint competitor[]; };
 
 layout(push_constant) uniform Tile {
   vec2 origin;
   vec2 to_clip;
 } tile;
 
-layout(location = 0) out vec4 out_color;
-layout(depth_greater) out float gl_FragDepth;
+layout(location = 0) noperspective in vec2 local;
+layout(location = 1) flat in vec4 shape;
+layout(location = 2) flat in float rb;
+layout(location = 3) flat in uint color;
+layout(location = 4) flat in uvec3 competitors;
 
-// Signed distance to an uneven capsule (Inigo Quilez's sdUnevenCapsule, in the segment's frame:
-// y along a->b, x across). Mirrors capsule_distance() in stroke_geometry.cpp. `precise` keeps
-// the result bit-identical wherever it is evaluated, so neighbours agree on who is nearest.
-float capsule_distance(vec2 p, vec4 ad, vec4 sh, float r_b) {
+layout(location = 0) out vec4 out_color;
+
+// Signed distance to an uneven capsule (Inigo Quilez's sdUnevenCapsule) from a point given in
+// the capsule's frame (x across, y along a->b). Mirrors capsule_distance() in
+// stroke_geometry.cpp; written with selects and one square root, which suits SIMD lanes.
+float capsule(vec2 l, vec4 sh, float r_b) {
+  const float x = abs(l.x), y = l.y;
+  const float k = sh.z * y - sh.y * x;
+  const bool past_b = k > sh.z * sh.x;
+  const float cap = length(vec2(x, past_b ? y - sh.x : y)) - (past_b ? r_b : sh.w);
+  return (k < 0.0 || past_b) ? cap : sh.z * x + sh.y * y - sh.w;
+}
+
+// The distance used to decide who shades a contested pixel: from the pixel centre and the
+// stored capsule, `precise`, so every segment computes bit-identical values for the same pair.
+float capsule_exact(vec2 p, uint j) {
+  const vec4 ad = segments[j].a_dir;
   precise vec2 q = p - ad.xy;
-  precise float y = q.x * ad.z + q.y * ad.w;
-  precise float x = abs(q.x * ad.w - q.y * ad.z);
-  precise float k = sh.z * y - sh.y * x;
-  precise float d;
-  if (k < 0.0) {
-    d = sqrt(q.x * q.x + q.y * q.y) - sh.w;
-  } else if (k > sh.z * sh.x) {
-    precise float e = y - sh.x;
-    d = sqrt(x * x + e * e) - r_b;
-  } else {
-    d = sh.z * x + sh.y * y - sh.w;
-  }
+  precise vec2 l = vec2(q.x * ad.w - q.y * ad.z, q.x * ad.z + q.y * ad.w);
+  precise float d = capsule(l, segments[j].shape, segments[j].rb);
   return d;
 }
 
 void main() {
-  const vec2 p = gl_FragCoord.xy + tile.origin;
-  precise float d = capsule_distance(p, a_dir, shape, rb);
-  if (d >= 0.5) discard;
-  if (d > -0.5) {
-    // Anti-aliased edge: only the nearest of the overlapping segments of this stroke shades
-    // it, with the union's coverage. (The 1e-3 px slack lets near-ties both shade rather than
-    // neither; depth then keeps one.) Inside (d <= -0.5) coverage is 1 whoever shades it.
-    const uint last = index + (window >> 16);
-    for (uint j = index - (window & 0xffffu); j <= last; ++j) {
-      if (j == index) continue;
-      precise float dj = capsule_distance(p, segments[j].a_dir, segments[j].shape, segments[j].rb);
-      if (dj + 1e-3 < d) discard;
-    }
-    for (uint k = far_range.x; k < far_range.x + far_range.y; ++k) {
-      const uint j = far[k];
-      precise float dj = capsule_distance(p, segments[j].a_dir, segments[j].shape, segments[j].rb);
-      if (dj + 1e-3 < d) discard;
+  float d = capsule(local, shape, rb);
+  // A pixel this segment's quad shares with a competitor (another segment of the stroke whose
+  // quad and capsule overlap this one's) goes to the nearer one, ties to the lower index:
+  // exactly one segment shades it, with the union's coverage. No discard and no depth test:
+  // a loser writes transparent black, which "over" leaves unchanged; on lavapipe both
+  // discard and depth cost more than this. Most segments have no competitor (cut joins).
+  const uint index = competitors.x, first = competitors.y, count = competitors.z;
+  if (count > 0u) {
+    const vec2 p = gl_FragCoord.xy + tile.origin;
+    for (uint k = 0u; k < count; ++k) {
+      const uint j = competitor[first + k];
+      precise float own = capsule_exact(p, index);
+      precise float other = capsule_exact(p, j);
+      if (other < own || (other == own && j < index)) d = 1.0;
     }
   }
-  // Box-filter coverage of a 1 px pixel by a straight edge at distance d, in 1/255 steps.
-  const float steps = floor(clamp(0.5 - d, 0.0, 1.0) * 255.0 + 0.5);
-  if (steps <= 0.0) discard;
-  const float a = color.a * (steps / 255.0);
-  out_color = vec4(color.rgb * a, a);
-  // Less coverage = farther, inside this stroke's level: a later fragment of the same stroke
-  // replaces this one only with more coverage; exact (multiples of 2^-22 near 1).
-  gl_FragDepth = depth + (255.0 - steps) * (1.0 / 4194304.0);
+  // Box-filter coverage of a 1 px pixel by a straight edge at distance d.
+  const vec4 c = unpackUnorm4x8(color);
+  const float a = c.a * clamp(0.5 - d, 0.0, 1.0);
+  out_color = vec4(c.rgb * a, a);
 }

@@ -1,6 +1,8 @@
 #version 450
 // Stroke capsule quads (see toonamp/render/stroke_renderer.h). Vertex pulling: vertex 4*i+k
-// is corner k of segment i.
+// is corner k of segment i. The pixel's position in the capsule's frame is interpolated (an
+// affine function of the pixel), so the fragment shader starts from it. Few inputs: on
+// lavapipe each costs set-up per triangle.
 
 struct Segment {        // toonamp::render::StrokeSegment, 96 bytes
   vec4 corners01;       // corner 0 xy, corner 1 xy (pixels)
@@ -9,11 +11,12 @@ struct Segment {        // toonamp::render::StrokeSegment, 96 bytes
   vec4 shape;           // length, sin_taper, cos_taper, ra
   float rb;
   uint color;           // straight RGBA8, red in the low byte
-  float depth;
-  uint window;          // neighbours to compare with: before (low 16 bits), after (high 16)
-  uint far_first;       // further overlapping segments: far[far_first .. far_first + far_count)
-  uint far_count;
-  uvec2 padding;
+  uint stroke;
+  uint window;          // before (low 16 bits), after (high 16): see StrokeSegment
+  uint competitors_first;  // competitors[first .. first + count): segments to compare with
+  uint competitors_count;
+  uint joins;           // 1/2: cut join with the previous/next segment, 4: has competitors
+  uint padding;
 };
 
 layout(std430, set = 0, binding = 0) readonly buffer Segments { Segment segments[]; };
@@ -23,26 +26,26 @@ layout(push_constant) uniform Tile {
   vec2 to_clip;         // 2 / tile size
 } tile;
 
-layout(location = 0) flat out vec4 a_dir;
-layout(location = 1) flat out vec4 shape;
+layout(location = 0) noperspective out vec2 local;  // (across, along) in the capsule's frame
+layout(location = 1) flat out vec4 shape;           // length, sin_taper, cos_taper, ra
 layout(location = 2) flat out float rb;
-layout(location = 3) flat out vec4 color;     // straight rgb, alpha
-layout(location = 4) flat out float depth;
-layout(location = 5) flat out uint index;
-layout(location = 6) flat out uint window;
-layout(location = 7) flat out uvec2 far_range;  // first, count
+layout(location = 3) flat out uint color;           // straight RGBA8
+layout(location = 4) flat out uvec3 competitors;    // this segment's index, first, count
+
+vec2 to_local(vec2 p, vec4 ad) {
+  const vec2 q = p - ad.xy;
+  return vec2(q.x * ad.w - q.y * ad.z, q.x * ad.z + q.y * ad.w);
+}
 
 void main() {
-  index = uint(gl_VertexIndex) >> 2;
+  const uint index = uint(gl_VertexIndex) >> 2;
   const uint corner = uint(gl_VertexIndex) & 3u;
   const vec4 c = (corner & 2u) == 0u ? segments[index].corners01 : segments[index].corners23;
   const vec2 p = (corner & 1u) == 0u ? c.xy : c.zw;
-  depth = segments[index].depth;
-  gl_Position = vec4((p - tile.origin) * tile.to_clip - 1.0, depth, 1.0);
-  a_dir = segments[index].a_dir;
+  gl_Position = vec4((p - tile.origin) * tile.to_clip - 1.0, 0.0, 1.0);
+  local = to_local(p, segments[index].a_dir);
   shape = segments[index].shape;
+  color = segments[index].color;
+  competitors = uvec3(index, segments[index].competitors_first, segments[index].competitors_count);
   rb = segments[index].rb;
-  color = unpackUnorm4x8(segments[index].color);
-  window = segments[index].window;
-  far_range = uvec2(segments[index].far_first, segments[index].far_count);
 }

@@ -215,14 +215,17 @@ class Amplified {
   FootLockState state_;
 };
 
-// "[=====>    ] 45%" on stderr, only when stderr is a terminal and the work is long.
+// "rendering [=====     ]  45%" on stderr, only when stderr is a terminal and the work takes
+// longer than 0.4 s (TOONAMP_PROGRESS=1: however short, for tests).
 class Progress {
  public:
-  Progress(const char* what, int total) : what_(what), total_(total), tty_(isatty(STDERR_FILENO) != 0) {}
+  Progress(const char* what, int total)
+      : what_(what), total_(total), tty_(isatty(STDERR_FILENO) != 0), always_(std::getenv("TOONAMP_PROGRESS") &&
+                                                                           std::string(std::getenv("TOONAMP_PROGRESS")) == "1") {}
   void step(int done) {
     if (!tty_) return;
     const auto now = std::chrono::steady_clock::now();
-    if (!shown_ && now - start_ < std::chrono::milliseconds(400)) return;  // short work: no bar
+    if (!shown_ && !always_ && now - start_ < std::chrono::milliseconds(400)) return;  // short work: no bar
     if (shown_ && now - last_ < std::chrono::milliseconds(100) && done < total_) return;
     shown_ = true;
     last_ = now;
@@ -231,14 +234,17 @@ class Progress {
                  total_ > 0 ? done * 100 / total_ : 100);
     std::fflush(stderr);
   }
-  ~Progress() {
+  // Ends the bar's line (before anything else is printed).
+  void finish() {
     if (shown_) std::fprintf(stderr, "\n");
+    shown_ = false;
   }
+  ~Progress() { finish(); }
 
  private:
   const char* what_;
   int total_;
-  bool tty_;
+  bool tty_, always_;
   bool shown_ = false;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_;
 };
@@ -348,6 +354,7 @@ int clip_command(Args& args) {
     images.push_back(std::move(both));
     progress.step(i - first + 1);
   }
+  progress.finish();
   if (!o.gif.empty()) {
     render::write_gif(o.gif, images, {.frame_seconds = step});
     std::printf("%s\n", o.gif.c_str());
@@ -379,6 +386,7 @@ int bake_command(Args& args) {
     }
     progress.step(f + 1);
   }
+  progress.finish();
   io::write_bvh(o.out, l.skeleton, to_channel_curves(l.skeleton, out, l.curves->layout));
   std::printf("%s\n", o.out.c_str());
   return 0;

@@ -85,6 +85,15 @@ if [ -f "$fox" ]; then
     echo "FAIL Fox: $(cat "$tmp/stderr")"; failures=$((failures + 1))
   fi
 fi
+# On a terminal (script(1) gives one) the bake shows a progress bar, ended before the result.
+if command -v script >/dev/null; then
+  TOONAMP_PROGRESS=1 script -qec "'$cli' bake '$walk' -o '$tmp/tty.bvh'" /dev/null >"$tmp/tty.out" 2>&1
+  if grep -q 'baking \[=*\] 100%' "$tmp/tty.out" && tr -d '\r' <"$tmp/tty.out" | grep -qx "$tmp/tty.bvh"; then
+    echo "ok   progress bar on a terminal"
+  else
+    echo "FAIL progress bar:"; cat -A "$tmp/tty.out"; failures=$((failures + 1))
+  fi
+fi
 if ls -a "$tmp" | grep -q 'tmp-'; then echo "FAIL temporary file left behind"; failures=$((failures + 1)); fi
 
 [ "$failures" = 0 ] && echo "all clip checks passed" || echo "$failures failure(s)"

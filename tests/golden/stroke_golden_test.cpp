@@ -1,8 +1,8 @@
 // Golden images of the stroke renderer on lavapipe, and an independent coverage check
 // against Cairo.
 //
-// Golden tolerance: a pixel differs when some channel differs by more than kChannelTolerance
-// (of 255); a scene fails when more than kMaxDifferingFraction of its pixels differ. That
+// Golden tolerance: a pixel differs when some channel of its premultiplied colour differs by
+// more than kChannelTolerance (of 255); a scene fails when more than kMaxDifferingFraction of its pixels differ. That
 // absorbs rounding differences between LLVM/Mesa versions, not a changed shape. On failure
 // the actual image and a diff (red = difference x4) are written to
 // <build>/test-output/golden/ and their paths printed.
@@ -62,7 +62,8 @@ TEST_P(GoldenScene, MatchesReviewedImage) {
   }
   ASSERT_TRUE(std::filesystem::exists(path)) << path << " is missing; run with TOONAMP_UPDATE_GOLDEN=1 to create it";
   const Image expected = read_png(path);
-  const test::ImageDiff d = test::compare_images(actual, expected, kChannelTolerance);
+  // Premultiplied: on a transparent background, straight colour under alpha 4/255 is noise.
+  const test::ImageDiff d = test::compare_images(test::premultiplied(actual), test::premultiplied(expected), kChannelTolerance);
   if (d.fraction_over() > kMaxDifferingFraction) {
     const auto dir = test::output_dir("golden");
     const auto actual_path = dir / (scene.name + ".actual.png"), diff_path = dir / (scene.name + ".diff.png");
@@ -118,18 +119,11 @@ TEST_P(GoldenScene, CoverageMatchesCairo) {
 
 // The colours too, translucency included: Cairo's single fill per stroke blends a stroke
 // once, like the renderer. Differences are anti-aliasing (box filter vs exact area) on edges.
-// Compared premultiplied: where alpha is tiny, straight colour is noise.
-Image premultiplied(Image img) {
-  for (std::size_t i = 0; i < img.rgba.size(); i += 4)
-    for (int c = 0; c < 3; ++c) img.rgba[i + c] = std::uint8_t((img.rgba[i + c] * img.rgba[i + 3] + 127) / 255);
-  return img;
-}
-
 TEST_P(GoldenScene, ColoursMatchCairo) {
   const Scene scene = scene_named(GetParam());
   StrokeRenderer renderer(test::test_device());
-  const Image ours = premultiplied(renderer.render(scene.frame, scene.strokes));
-  const Image cairo = premultiplied(cairo_render(scene.frame, scene.strokes));
+  const Image ours = test::premultiplied(renderer.render(scene.frame, scene.strokes));
+  const Image cairo = test::premultiplied(cairo_render(scene.frame, scene.strokes));
   const test::ImageDiff near = test::compare_images(ours, cairo, 4);
   const test::ImageDiff far = test::compare_images(ours, cairo, 64);
   std::printf("%s: vs Cairo %.3f %% of pixels differ by > 4, %.3f %% by > 64 (max %d)\n", scene.name.c_str(),

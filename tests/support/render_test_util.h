@@ -59,6 +59,14 @@ inline ImageDiff compare_images(const Image& a, const Image& b, int tolerance) {
   return d;
 }
 
+// Straight RGBA -> premultiplied (rounded): compare this way where alpha can be small, as
+// straight colour under a tiny alpha is mostly rounding noise.
+inline Image premultiplied(Image img) {
+  for (std::size_t i = 0; i < img.rgba.size(); i += 4)
+    for (int c = 0; c < 3; ++c) img.rgba[i + c] = std::uint8_t((img.rgba[i + c] * img.rgba[i + 3] + 127) / 255);
+  return img;
+}
+
 // Black where equal, the difference scaled up (x4) in red where not: easy to see by eye.
 inline Image diff_image(const Image& a, const Image& b) {
   Image d{a.width, a.height, std::vector<std::uint8_t>(std::size_t(a.width) * a.height * 4, 0)};

@@ -21,11 +21,6 @@ std::uint32_t pack_rgba8(float r, float g, float b, float a) {
   return q(r) | (q(g) << 8) | (q(b) << 16) | (q(a) << 24);
 }
 
-// Depth level of the n-th stroke of an epoch: 1 - (n + 1) / 2^14. stroke.frag adds up to
-// 255 / 2^22 (< 2^-14) for partial coverage, so a stroke's depths never reach the previous
-// stroke's level. All these values are exact in float.
-float depth_level(std::uint32_t n) { return 1.f - float(n + 1) * (1.f / 16384.f); }
-
 // The tapered capsule from (a, ra) to (b, rb): the hull of the two discs, or the larger disc
 // when it contains the other.
 StrokeSegment make_segment(glm::vec2 a, float ra, glm::vec2 b, float rb) {
@@ -67,8 +62,58 @@ bool overlap(const Box& a, const Box& b) {
   return a.lo.x <= b.hi.x && b.lo.x <= a.hi.x && a.lo.y <= b.hi.y && b.lo.y <= a.hi.y;
 }
 
+float point_segment_distance(glm::vec2 p, glm::vec2 a, glm::vec2 b) {
+  const glm::vec2 ab = b - a;
+  const float len2 = glm::dot(ab, ab);
+  const float t = len2 > 0.f ? std::clamp(glm::dot(p - a, ab) / len2, 0.f, 1.f) : 0.f;
+  return glm::distance(p, a + ab * t);
+}
+
+float cross2(glm::vec2 a, glm::vec2 b) { return a.x * b.y - a.y * b.x; }
+
+// Whether the two capsules grown by the anti-aliasing band can share a pixel: the distance
+// between their axes is less than their larger radii (+0.5 each). Conservative for tapers.
+bool capsules_overlap(const StrokeSegment& s, const StrokeSegment& t) {
+  const glm::vec2 a = s.a, b = s.a + s.dir * s.length, c = t.a, d = t.a + t.dir * t.length;
+  const float reach = std::max(s.ra, s.rb) + std::max(t.ra, t.rb) + 1.f;
+  const float d1 = cross2(b - a, c - a), d2 = cross2(b - a, d - a), d3 = cross2(d - c, a - c), d4 = cross2(d - c, b - c);
+  if (((d1 > 0.f && d2 < 0.f) || (d1 < 0.f && d2 > 0.f)) && ((d3 > 0.f && d4 < 0.f) || (d3 < 0.f && d4 > 0.f)))
+    return true;  // the axes cross
+  const float dist = std::min(std::min(point_segment_distance(a, c, d), point_segment_distance(b, c, d)),
+                              std::min(point_segment_distance(c, a, b), point_segment_distance(d, a, b)));
+  return dist < reach;
+}
+
+// Whether two convex quads share interior (separating-axis test). Quads that only touch --
+// the shared edge of a cut join -- do not: the rasteriser gives each pixel to one of them.
+bool quads_overlap(const StrokeSegment& s, const StrokeSegment& t) {
+  static constexpr int kOrder[4] = {0, 1, 3, 2};  // corners around the quad
+  for (const StrokeSegment* q : {&s, &t})
+    for (int e = 0; e < 4; ++e) {
+      const glm::vec2 a = q->corners[kOrder[e]], b = q->corners[kOrder[(e + 1) % 4]];
+      const glm::vec2 n{a.y - b.y, b.x - a.x};
+      const float len = std::sqrt(n.x * n.x + n.y * n.y);
+      if (!(len > 0.f)) continue;
+      float lo_s = 1e30f, hi_s = -1e30f, lo_t = 1e30f, hi_t = -1e30f;
+      for (int k = 0; k < 4; ++k) {
+        const float ps = glm::dot(s.corners[k], n) / len, pt = glm::dot(t.corners[k], n) / len;
+        lo_s = std::min(lo_s, ps);
+        hi_s = std::max(hi_s, ps);
+        lo_t = std::min(lo_t, pt);
+        hi_t = std::max(hi_t, pt);
+      }
+      if (hi_s <= lo_t + 1e-3f || hi_t <= lo_s + 1e-3f) return false;
+    }
+  return true;
+}
+
+// Two segments of a stroke must compare distances where both may shade the same pixel: their
+// quads overlap and their grown capsules do.
+bool compete(const StrokeSegment& s, const StrokeSegment& t) { return capsules_overlap(s, t) && quads_overlap(s, t); }
+
 struct Scratch {
   std::vector<Point> points;
+  std::vector<std::uint32_t> starts;  // per segment of the stroke: index of its first point
   std::vector<Box> boxes;
   std::vector<std::uint32_t> order;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;  // (segment, far segment), run-relative
@@ -79,26 +124,30 @@ struct Scratch {
 // segments are wide: those are the contiguous window. A part of the stroke that comes back
 // over an earlier one goes in the far lists, found by a sweep over the boxes sorted by x.
 void set_overlaps(std::span<StrokeSegment> run, std::uint32_t first, Scratch& scratch,
-                  std::vector<std::uint32_t>& far_overlaps) {
+                  std::vector<std::uint32_t>& competitors) {
   const std::size_t n = run.size();
   auto& boxes = scratch.boxes;
   boxes.resize(n);
   for (std::size_t i = 0; i < n; ++i) boxes[i] = coverage_box(run[i]);
   for (std::size_t i = 0; i < n; ++i) {
     std::uint16_t before = 0, after = 0;
-    while (before < kOwnershipWindow && before < i && overlap(boxes[i], boxes[i - before - 1])) ++before;
-    while (after < kOwnershipWindow && i + after + 1 < n && overlap(boxes[i], boxes[i + after + 1])) ++after;
+    auto touches = [&](std::size_t j) { return overlap(boxes[i], boxes[j]) && compete(run[i], run[j]); };
+    while (before < kOwnershipWindow && before < i && touches(i - before - 1)) ++before;
+    while (after < kOwnershipWindow && i + after + 1 < n && touches(i + after + 1)) ++after;
     run[i].before = before;
     run[i].after = after;
-    run[i].far_first = run[i].far_count = 0;
+    run[i].competitors_first = run[i].competitors_count = 0;
   }
-  if (n < 3) return;
   auto& order = scratch.order;
   order.resize(n);
   for (std::size_t i = 0; i < n; ++i) order[i] = std::uint32_t(i);
   std::sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) { return boxes[x].lo.x < boxes[y].lo.x; });
   auto& pairs = scratch.pairs;
   pairs.clear();
+  for (std::uint32_t i = 0; i < n; ++i) {
+    for (std::uint32_t k = 1; k <= run[i].before; ++k) pairs.emplace_back(i, i - k);
+    for (std::uint32_t k = 1; k <= run[i].after; ++k) pairs.emplace_back(i, i + k);
+  }
   auto in_window = [&](std::uint32_t i, std::uint32_t j) {
     return j < i ? i - j <= run[i].before : j - i <= run[i].after;
   };
@@ -106,7 +155,7 @@ void set_overlaps(std::span<StrokeSegment> run, std::uint32_t first, Scratch& sc
     const std::uint32_t i = order[a];
     for (std::size_t b = a + 1; b < n && boxes[order[b]].lo.x <= boxes[i].hi.x; ++b) {
       const std::uint32_t j = order[b];
-      if (!overlap(boxes[i], boxes[j])) continue;
+      if (!overlap(boxes[i], boxes[j]) || !compete(run[i], run[j])) continue;
       if (!in_window(i, j)) pairs.emplace_back(i, j);
       if (!in_window(j, i)) pairs.emplace_back(j, i);
     }
@@ -114,12 +163,79 @@ void set_overlaps(std::span<StrokeSegment> run, std::uint32_t first, Scratch& sc
   std::sort(pairs.begin(), pairs.end());
   for (std::size_t k = 0; k < pairs.size();) {
     const std::uint32_t i = pairs[k].first;
-    run[i].far_first = std::uint32_t(far_overlaps.size());
+    run[i].competitors_first = std::uint32_t(competitors.size());
     for (; k < pairs.size() && pairs[k].first == i; ++k)
-      if (run[i].far_count < kMaxFarOverlaps) {
-        far_overlaps.push_back(first + pairs[k].second);
-        ++run[i].far_count;
+      if (run[i].competitors_count < kMaxCompetitors) {
+        competitors.push_back(first + pairs[k].second);
+        ++run[i].competitors_count;
       }
+  }
+}
+
+// Cut joins: where two consecutive segments meet at a point at up to 120 degrees and both
+// are long for their width, the plane through the shared point along the angle bisector
+// splits their union exactly: on each side, every point of the other capsule is also in this
+// one (it is nearer this axis than that one), so the distance to this capsule is the
+// distance to the union. Both quads are then cut along that plane, sharing the edge, and the
+// rasteriser shades each pixel once -- no distance comparison, no overdraw. Conditions:
+// tapers are mild, each segment is longer than the zone where the two grown capsules overlap
+// (R / sin(half the angle between the legs)), and a segment's two cuts do not cross inside
+// its quad. Other overlapping segments (further along, or far) are still compared by
+// distance; on each side of the cut that side's segment is the nearer of the two, so the
+// two rules agree.
+void cut_joins(std::span<StrokeSegment> run, std::span<const std::uint32_t> starts) {
+  const std::size_t n = run.size();
+  for (auto& s : run) s.joins = 0;
+  struct Cut {
+    bool ok = false;
+    float reach = 0.f;  // R tan(theta/2): how far along each axis the cut leans
+  };
+  std::vector<Cut> cuts(n);  // cuts[i]: the join between i and i + 1
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const StrokeSegment &s = run[i], &t = run[i + 1];
+    if (starts[i + 1] != starts[i] + 1 || s.length <= 0.f || t.length <= 0.f) continue;
+    if (std::fabs(s.sin_taper) > 0.25f || std::fabs(t.sin_taper) > 0.25f) continue;
+    const float cos_turn = glm::dot(s.dir, t.dir);
+    if (cos_turn < -0.5f) continue;                               // sharper than 120 degrees
+    const float cos_half = std::sqrt(std::max(0.f, (1.f + cos_turn) * 0.5f));  // cos(theta/2)
+    const float sin_half = std::sqrt(std::max(0.f, (1.f - cos_turn) * 0.5f));
+    const float R = std::max(std::max(s.ra, s.rb), std::max(t.ra, t.rb)) + kQuadMargin;
+    const float overlap_zone = R / std::max(cos_half, 1e-3f);  // R / sin(phi/2), phi = pi - theta
+    if (s.length < overlap_zone || t.length < overlap_zone) continue;
+    cuts[i] = {true, R * sin_half / std::max(cos_half, 1e-3f)};
+  }
+  // A segment's two cuts must not cross inside its quad; dropping a cut only helps the other.
+  for (std::size_t i = 0; i < n; ++i) {
+    const float start = i > 0 && cuts[i - 1].ok ? cuts[i - 1].reach : 0.f;
+    const float end = i + 1 < n && cuts[i].ok ? cuts[i].reach : 0.f;
+    if (start + end >= run[i].length) {
+      if (i > 0) cuts[i - 1].ok = false;
+      if (i + 1 < n) cuts[i].ok = false;
+    }
+  }
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    if (!cuts[i].ok) continue;
+    StrokeSegment &s = run[i], &t = run[i + 1];
+    const glm::vec2 p = t.a;                                  // the shared point
+    const glm::vec2 nrm = glm::normalize(s.dir + t.dir);      // normal of the cut plane
+    const float R = std::max(std::max(s.ra, s.rb), std::max(t.ra, t.rb)) + kQuadMargin;
+    const float half_extent = R / glm::dot(nrm, s.dir);       // along the cut, to lateral R
+    glm::vec2 along{-nrm.y, nrm.x};
+    if (glm::dot(along, glm::vec2(-s.dir.y, s.dir.x)) > 0.f) along = -along;  // towards "right" (-v)
+    const glm::vec2 right = p + along * half_extent, left = p - along * half_extent;
+    s.corners[1] = right;
+    s.corners[3] = left;
+    t.corners[0] = right;
+    t.corners[2] = left;
+    s.joins |= StrokeSegment::kJoinedToNext;
+    t.joins |= StrokeSegment::kJoinedToPrevious;
+  }
+}
+
+void set_comparison_flags(std::span<StrokeSegment> run) {
+  for (auto& s : run) {
+    // A cut join's neighbour never shares a pixel (quads only touch), so it is not in the window.
+    if (s.competitors_count > 0) s.joins |= StrokeSegment::kComparesNeighbours;
   }
 }
 
@@ -137,8 +253,7 @@ float capsule_distance(const StrokeSegment& s, glm::vec2 p) {
 
 void tessellate_strokes(std::span<const Stroke> strokes, const View& view, StrokeGeometry& out) {
   out.segments.clear();
-  out.far_overlaps.clear();
-  out.epochs.clear();
+  out.competitors.clear();
   out.strokes_drawn = 0;
   const float scale = view.scale;
   if (!(std::isfinite(scale) && scale > 0.f) || !std::isfinite(view.origin.x) || !std::isfinite(view.origin.y))
@@ -146,7 +261,6 @@ void tessellate_strokes(std::span<const Stroke> strokes, const View& view, Strok
 
   Scratch scratch;
   std::vector<Point>& points = scratch.points;
-  std::uint32_t in_epoch = kStrokesPerDepthEpoch;  // forces an epoch start at the first stroke drawn
   for (const Stroke& stroke : strokes) {
     const Color& c = stroke.color;
     const float alpha = std::isfinite(c.a) ? std::clamp(c.a, 0.f, 1.f) : 0.f;
@@ -167,32 +281,30 @@ void tessellate_strokes(std::span<const Stroke> strokes, const View& view, Strok
     if (points.empty()) continue;
 
     const std::size_t first = out.segments.size();
-    const bool new_epoch = in_epoch == kStrokesPerDepthEpoch;
-    const float depth = depth_level(new_epoch ? 0 : in_epoch);
-    auto emit = [&](const Point& a, const Point& b) {
+    scratch.starts.clear();
+    auto emit = [&](const Point& a, const Point& b, std::uint32_t start) {
       // Thinner than 1 px: draw 1 px wide, fade by the width (coverage of a sub-pixel line).
       const float fade = std::min(1.f, a.r + b.r);
       const std::uint32_t color = pack_rgba8(c.r, c.g, c.b, alpha * fade);
       if ((color >> 24) == 0) return false;
       StrokeSegment s = make_segment(a.p, std::max(a.r, 0.5f), b.p, std::max(b.r, 0.5f));
       s.color = color;
-      s.depth = depth;
+      s.stroke = out.strokes_drawn;
       out.segments.push_back(s);
+      scratch.starts.push_back(start);
       return true;
     };
     if (points.size() == 1) {
-      if (points[0].r > 0.f) emit(points[0], points[0]);
+      if (points[0].r > 0.f) emit(points[0], points[0], 0);
     } else {
       for (std::size_t i = 0; i + 1 < points.size(); ++i)
-        if (points[i].r > 0.f || points[i + 1].r > 0.f) emit(points[i], points[i + 1]);
+        if (points[i].r > 0.f || points[i + 1].r > 0.f) emit(points[i], points[i + 1], std::uint32_t(i));
     }
     if (out.segments.size() == first) continue;
-    set_overlaps(std::span(out.segments).subspan(first), std::uint32_t(first), scratch, out.far_overlaps);
-    if (new_epoch) {
-      out.epochs.push_back(std::uint32_t(first));
-      in_epoch = 0;
-    }
-    ++in_epoch;
+    const auto run = std::span(out.segments).subspan(first);
+    cut_joins(run, scratch.starts);
+    set_overlaps(run, std::uint32_t(first), scratch, out.competitors);
+    set_comparison_flags(run);
     ++out.strokes_drawn;
   }
 }

@@ -92,7 +92,7 @@ struct StrokeRenderer::Impl {
   GpuBuffer readback;
 
   GpuBuffer segments;      // StrokeSegment records (storage buffer)
-  GpuBuffer far_overlaps;  // StrokeGeometry::far_overlaps (storage buffer)
+  GpuBuffer competitors;   // StrokeGeometry::competitors (storage buffer)
   GpuBuffer indices;       // 0,1,2, 2,1,3 per quad
   std::size_t index_quads = 0;
   StrokeGeometry geometry;  // scratch, reused across frames
@@ -191,7 +191,7 @@ void StrokeRenderer::Impl::create_objects() {
   rp.pDependencies = deps;
   check_vk(vkCreateRenderPass(d, &rp, nullptr, &render_pass), "vkCreateRenderPass");
 
-  // 0: the segments (both stages), 1: the far-overlap lists (fragment).
+  // 0: the segments (both stages), 1: the competitor lists (fragment).
   VkDescriptorSetLayoutBinding bindings[2]{};
   bindings[0].binding = 0;
   bindings[0].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
@@ -284,9 +284,9 @@ VkPipeline StrokeRenderer::Impl::make_pipeline(bool stroke) {
   VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
   ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
   VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-  ds.depthTestEnable = stroke ? VK_TRUE : VK_FALSE;
-  ds.depthWriteEnable = stroke ? VK_TRUE : VK_FALSE;
-  ds.depthCompareOp = VK_COMPARE_OP_LESS;
+  // Neither pipeline tests depth: a stroke's own overlaps are resolved in stroke.frag.
+  ds.depthTestEnable = VK_FALSE;
+  ds.depthWriteEnable = VK_FALSE;
   VkPipelineColorBlendAttachmentState blend{};
   blend.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
                          VK_COLOR_COMPONENT_A_BIT;
@@ -385,7 +385,7 @@ bool StrokeRenderer::Impl::reserve(GpuBuffer& buffer, VkDeviceSize bytes) {
 }
 
 void StrokeRenderer::Impl::write_descriptors() {
-  VkDescriptorBufferInfo infos[2] = {{segments.buffer(), 0, VK_WHOLE_SIZE}, {far_overlaps.buffer(), 0, VK_WHOLE_SIZE}};
+  VkDescriptorBufferInfo infos[2] = {{segments.buffer(), 0, VK_WHOLE_SIZE}, {competitors.buffer(), 0, VK_WHOLE_SIZE}};
   VkWriteDescriptorSet w[2]{};
   for (std::uint32_t i = 0; i < 2; ++i) {
     w[i].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
@@ -401,17 +401,17 @@ void StrokeRenderer::Impl::write_descriptors() {
 void StrokeRenderer::Impl::upload(const StrokeGeometry& g) {
   if (g.segments.empty()) return;
   const VkDeviceSize bytes = g.segments.size() * sizeof(StrokeSegment);
-  const VkDeviceSize far_bytes = std::max<std::size_t>(g.far_overlaps.size(), 1) * sizeof(std::uint32_t);
+  const VkDeviceSize far_bytes = std::max<std::size_t>(g.competitors.size(), 1) * sizeof(std::uint32_t);
   const VkDeviceSize limit = dev.properties.limits.maxStorageBufferRange;
   if (bytes > limit || far_bytes > limit)
     throw Error("render: " + std::to_string(g.segments.size()) + " stroke segments in one frame are more than this device takes (" +
                 std::to_string(limit / sizeof(StrokeSegment)) + ")");
   const bool replaced_segments = reserve(segments, bytes);
-  const bool replaced_far = reserve(far_overlaps, far_bytes);
+  const bool replaced_far = reserve(competitors, far_bytes);
   if (replaced_segments || replaced_far) write_descriptors();
   std::memcpy(segments.mapped(), g.segments.data(), bytes);
-  if (!g.far_overlaps.empty())
-    std::memcpy(far_overlaps.mapped(), g.far_overlaps.data(), g.far_overlaps.size() * sizeof(std::uint32_t));
+  if (!g.competitors.empty())
+    std::memcpy(competitors.mapped(), g.competitors.data(), g.competitors.size() * sizeof(std::uint32_t));
   ensure_indices(g.segments.size());
 }
 
@@ -464,19 +464,9 @@ std::uint32_t StrokeRenderer::Impl::draw_tile(const Frame& frame, std::uint32_t 
     const TilePush push{{float(x), float(y)}, {2.f / float(w), 2.f / float(h)}};
     vkCmdPushConstants(cmd, stroke_layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push,
                        &push);
-    const std::size_t n = geometry.epochs.size();
-    for (std::size_t e = 0; e < n; ++e) {
-      const std::uint32_t first = geometry.epochs[e];
-      const std::uint32_t last = e + 1 < n ? geometry.epochs[e + 1] : std::uint32_t(geometry.segments.size());
-      if (e > 0) {
-        // A new set of depth levels: only depth is cleared, colour keeps what is drawn.
-        VkClearAttachment clear{VK_IMAGE_ASPECT_DEPTH_BIT, 0, clears[1]};
-        VkClearRect rect{scissor, 0, 1};
-        vkCmdClearAttachments(cmd, 1, &clear, 1, &rect);
-      }
-      vkCmdDrawIndexed(cmd, (last - first) * 6, 1, first * 6, 0, 0);
-      ++draws;
-    }
+    // All strokes in one draw: primitive order is array order, later strokes on top.
+    vkCmdDrawIndexed(cmd, std::uint32_t(geometry.segments.size()) * 6, 1, 0, 0, 0);
+    ++draws;
   }
   vkCmdEndRenderPass(cmd);
 

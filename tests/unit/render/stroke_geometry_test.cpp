@@ -19,7 +19,7 @@ Stroke make_stroke(std::initializer_list<StrokePoint> points, Color color = {0.f
 }
 
 bool all_finite(const StrokeSegment& s) {
-  const float values[] = {s.a.x, s.a.y, s.dir.x, s.dir.y, s.length, s.sin_taper, s.cos_taper, s.ra, s.rb, s.depth};
+  const float values[] = {s.a.x, s.a.y, s.dir.x, s.dir.y, s.length, s.sin_taper, s.cos_taper, s.ra, s.rb};
   for (float v : values)
     if (!std::isfinite(v)) return false;
   for (const auto& c : s.corners)
@@ -27,13 +27,18 @@ bool all_finite(const StrokeSegment& s) {
   return true;
 }
 
-// The quad is a rectangle with corners 0-1 along the axis, 0-2 across it.
+float cross2(glm::vec2 a, glm::vec2 b) { return a.x * b.y - a.y * b.x; }
+
+bool triangle_contains(glm::vec2 a, glm::vec2 b, glm::vec2 c, glm::vec2 p) {
+  const float area = cross2(b - a, c - a), e = 1e-4f * std::fabs(area);
+  const float u = cross2(b - a, p - a), v = cross2(c - b, p - b), w = cross2(a - c, p - c);
+  return area > 0.f ? (u >= -e && v >= -e && w >= -e) : (u <= e && v <= e && w <= e);
+}
+
+// The quad is the two triangles the renderer draws: 0-1-2 and 2-1-3.
 bool quad_contains(const StrokeSegment& s, glm::vec2 p) {
-  const glm::vec2 o = s.corners[0], u = s.corners[1] - o, v = s.corners[2] - o;
-  const glm::vec2 q = p - o;
-  const float tu = (q.x * u.x + q.y * u.y) / (u.x * u.x + u.y * u.y);
-  const float tv = (q.x * v.x + q.y * v.y) / (v.x * v.x + v.y * v.y);
-  return tu >= -1e-5f && tu <= 1.f + 1e-5f && tv >= -1e-5f && tv <= 1.f + 1e-5f;
+  const auto& c = s.corners;
+  return triangle_contains(c[0], c[1], c[2], p) || triangle_contains(c[2], c[1], c[3], p);
 }
 
 bool covered(const StrokeGeometry& g, glm::vec2 p) {
@@ -103,7 +108,6 @@ TEST(StrokeGeometry, ZeroWidthDrawsNothing) {
   StrokeGeometry g = tessellate_strokes(std::span(&zero, 1));
   EXPECT_TRUE(g.segments.empty());
   EXPECT_EQ(g.strokes_drawn, 0u);
-  EXPECT_TRUE(g.epochs.empty());
 
   const Stroke dot = make_stroke({{{5.f, 5.f}, 0.f}});
   EXPECT_TRUE(tessellate_strokes(std::span(&dot, 1)).segments.empty());
@@ -118,8 +122,8 @@ TEST(StrokeGeometry, ZeroWidthDrawsNothing) {
   const Stroke mixed = make_stroke({{{0.f, 0.f}, 0.f}, {{10.f, 0.f}, 0.f}, {{20.f, 0.f}, 6.f}, {{30.f, 0.f}, 0.f}});
   g = tessellate_strokes(std::span(&mixed, 1));
   ASSERT_EQ(g.segments.size(), 2u);
-  EXPECT_EQ(g.segments[0].after, 1u);
-  EXPECT_EQ(g.segments[1].before, 1u);
+  EXPECT_TRUE(g.segments[0].after == 1u || (g.segments[0].joins & StrokeSegment::kJoinedToNext));
+  EXPECT_TRUE(g.segments[1].before == 1u || (g.segments[1].joins & StrokeSegment::kJoinedToPrevious));
   // The zero-width end is drawn 1 px wide (anti-aliased tip), not as a spike to nothing.
   EXPECT_FLOAT_EQ(g.segments[0].ra, 0.5f);
   EXPECT_FLOAT_EQ(g.segments[0].rb, 3.f);
@@ -268,36 +272,53 @@ TEST(StrokeGeometry, RandomStrokesAreCoveredAndOrdered) {
   }
   const StrokeGeometry g = tessellate_strokes(strokes);
   EXPECT_EQ(g.strokes_drawn, strokes.size());
-  ASSERT_EQ(g.epochs.size(), 1u);
-  EXPECT_EQ(g.epochs[0], 0u);
-  // Later strokes are nearer (smaller depth); one level per stroke.
-  float last_depth = 2.f;
-  std::uint32_t levels = 0;
+  // Strokes in array order, each stroke's segments together.
+  std::uint32_t last_stroke = 0;
   for (const auto& s : g.segments) {
     ASSERT_TRUE(all_finite(s));
-    ASSERT_LE(s.depth, last_depth);
-    if (s.depth < last_depth) ++levels;
-    last_depth = s.depth;
+    ASSERT_GE(s.stroke, last_stroke);
+    ASSERT_LE(s.stroke, last_stroke + 1);
+    last_stroke = s.stroke;
   }
-  EXPECT_EQ(levels, strokes.size());
+  EXPECT_EQ(last_stroke + 1, strokes.size());
   for (const auto& s : strokes) expect_bounds_contain(g, s);
 }
 
-TEST(StrokeGeometry, OwnershipWindowsStopAtTheFirstSegmentThatDoesNotOverlap) {
-  // A long thin zigzag: each segment overlaps only its direct neighbours; windows never cross
-  // into the next stroke.
+TEST(StrokeGeometry, MildJoinsAreCutSharpOnesCompare) {
+  // A zigzag of 74 degree turns between long legs: every join is cut along its bisector, the
+  // two quads share the edge exactly and need no comparison. Windows never cross strokes.
   Stroke zig = make_stroke({});
   for (int i = 0; i < 6; ++i) zig.points.push_back({{40.f * float(i), (i % 2) ? 30.f : 0.f}, 2.f});
   const Stroke strokes[] = {zig, zig};
-  const StrokeGeometry g = tessellate_strokes(strokes);
+  StrokeGeometry g = tessellate_strokes(strokes);
   ASSERT_EQ(g.segments.size(), 10u);
   for (std::size_t i = 0; i < 10; ++i) {
-    EXPECT_EQ(g.segments[i].before, i % 5 == 0 ? 0u : 1u) << i;
-    EXPECT_EQ(g.segments[i].after, i % 5 == 4 ? 0u : 1u) << i;
+    const StrokeSegment& s = g.segments[i];
+    EXPECT_EQ(s.before, 0u) << i;
+    EXPECT_EQ(s.after, 0u) << i;
+    EXPECT_EQ(bool(s.joins & StrokeSegment::kJoinedToPrevious), i % 5 != 0) << i;
+    EXPECT_EQ(bool(s.joins & StrokeSegment::kJoinedToNext), i % 5 != 4) << i;
+    EXPECT_FALSE(s.joins & StrokeSegment::kComparesNeighbours) << i;
+    if (i % 5 != 4) {
+      EXPECT_EQ(s.corners[1], g.segments[i + 1].corners[0]);
+      EXPECT_EQ(s.corners[3], g.segments[i + 1].corners[2]);
+    }
+  }
+  // Turns sharper than 120 degrees are not cut: the quads overlap and compare distances.
+  Stroke sharp = make_stroke({});
+  for (int i = 0; i < 6; ++i) sharp.points.push_back({{10.f * float(i), (i % 2) ? 60.f : 0.f}, 2.f});
+  g = tessellate_strokes(std::span(&sharp, 1));
+  ASSERT_EQ(g.segments.size(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) {
+    EXPECT_EQ(g.segments[i].before, i == 0 ? 0u : 1u) << i;
+    EXPECT_EQ(g.segments[i].after, i == 4 ? 0u : 1u) << i;
+    EXPECT_TRUE(g.segments[i].joins & StrokeSegment::kComparesNeighbours) << i;
+    EXPECT_FALSE(g.segments[i].joins & (StrokeSegment::kJoinedToPrevious | StrokeSegment::kJoinedToNext)) << i;
   }
 }
 
-// Any two overlapping segments of a stroke know of each other, in the window or the far list.
+// Any two segments of a stroke that could both shade a pixel (their quads and grown capsules
+// share it) know of each other, in the window or the far list.
 TEST(StrokeGeometry, OverlappingSegmentsListEachOther) {
   Stroke loop = make_stroke({{{10.f, 50.f}, 6.f}, {{100.f, 50.f}, 6.f}, {{100.f, 90.f}, 6.f}, {{55.f, 90.f}, 6.f},
                              {{55.f, 10.f}, 6.f}});
@@ -310,23 +331,26 @@ TEST(StrokeGeometry, OverlappingSegmentsListEachOther) {
     const std::size_t n = g.segments.size();
     auto knows = [&](std::size_t i, std::size_t j) {
       const StrokeSegment& a = g.segments[i];
-      if (j < i && i - j <= a.before) return true;
-      if (j > i && j - i <= a.after) return true;
-      for (std::uint32_t k = 0; k < a.far_count; ++k)
-        if (g.far_overlaps[a.far_first + k] == j) return true;
+      // A cut join: the quads only share an edge, the rasteriser gives each pixel to one.
+      if (j + 1 == i && (a.joins & StrokeSegment::kJoinedToPrevious)) return true;
+      if (j == i + 1 && (a.joins & StrokeSegment::kJoinedToNext)) return true;
+      for (std::uint32_t k = 0; k < a.competitors_count; ++k)
+        if (g.competitors[a.competitors_first + k] == j) return true;
       return false;
     };
     int far_pairs = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      EXPECT_LE(g.segments[i].far_count, kMaxFarOverlaps);
+      EXPECT_LE(g.segments[i].competitors_count, kMaxCompetitors);
       for (std::size_t j = 0; j < n; ++j) {
         if (i == j) continue;
-        // Overlap of the capsules grown by 0.5 px, tested on a grid of sample points.
+        // A pixel both would shade, on a grid of sample points.
         bool overlapping = false;
-        for (float y = 0.f; y <= 100.f && !overlapping; y += 0.5f)
-          for (float x = 0.f; x <= 110.f && !overlapping; x += 0.5f)
-            overlapping = capsule_distance(g.segments[i], {x, y}) < 0.5f && capsule_distance(g.segments[j], {x, y}) < 0.5f;
-        if (overlapping && g.segments[i].far_count < kMaxFarOverlaps) {
+        const StrokeSegment &a = g.segments[i], &b = g.segments[j];
+        for (float y = 0.25f; y <= 100.f && !overlapping; y += 0.5f)
+          for (float x = 0.25f; x <= 110.f && !overlapping; x += 0.5f)
+            overlapping = capsule_distance(a, {x, y}) < 0.5f && capsule_distance(b, {x, y}) < 0.5f &&
+                          quad_contains(a, {x, y}) && quad_contains(b, {x, y});
+        if (overlapping && g.segments[i].competitors_count < kMaxCompetitors) {
           EXPECT_TRUE(knows(i, j)) << i << " " << j;
         }
         if (knows(i, j) && (j + 1 < i || j > i + 1)) ++far_pairs;
@@ -334,17 +358,6 @@ TEST(StrokeGeometry, OverlappingSegmentsListEachOther) {
     }
     EXPECT_GT(far_pairs, 0);
   }
-}
-
-TEST(StrokeGeometry, DepthEpochsRestartAfterTheirStrokeCount) {
-  std::vector<Stroke> strokes(kStrokesPerDepthEpoch + 10, make_stroke({{{1.f, 1.f}, 2.f}}));
-  const StrokeGeometry g = tessellate_strokes(strokes);
-  ASSERT_EQ(g.segments.size(), strokes.size());
-  ASSERT_EQ(g.epochs.size(), 2u);
-  EXPECT_EQ(g.epochs[1], kStrokesPerDepthEpoch);
-  EXPECT_EQ(g.segments[0].depth, g.segments[kStrokesPerDepthEpoch].depth);
-  EXPECT_GT(g.segments[kStrokesPerDepthEpoch - 1].depth, 0.f);
-  EXPECT_LT(g.segments[kStrokesPerDepthEpoch - 1].depth, g.segments[kStrokesPerDepthEpoch - 2].depth);
 }
 
 }  // namespace

@@ -193,20 +193,19 @@ TEST_F(StrokeRendererTest, LaterStrokesAreOnTop) {
   EXPECT_EQ(pixel(img2, 20, 20)[0], 255);
 }
 
-TEST_F(StrokeRendererTest, MoreStrokesThanOneDepthEpoch) {
+TEST_F(StrokeRendererTest, ManyStrokesInOneDrawLastOnTop) {
   StrokeRenderer r(test_device());
   Frame f;
   f.width = 64;
   f.height = 64;
-  // kStrokesPerDepthEpoch + 1 dots at one place, alternating colour: the last one wins.
+  // 20001 dots at one place, alternating colour: the last one (blue) wins.
   std::vector<Stroke> strokes;
-  for (std::uint32_t i = 0; i <= kStrokesPerDepthEpoch; ++i)
+  for (std::uint32_t i = 0; i <= 20000; ++i)
     strokes.push_back(line({{{32.f, 32.f}, 20.f}}, i % 2 ? Color{1.f, 0.f, 0.f, 1.f} : Color{0.f, 0.f, 1.f, 1.f}));
   const Image img = r.render(f, strokes);
-  EXPECT_EQ(r.last_stats().draw_calls, 2u);
-  const bool last_red = kStrokesPerDepthEpoch % 2 == 1;
-  EXPECT_EQ(pixel(img, 32, 32)[0], last_red ? 255 : 0);
-  EXPECT_EQ(pixel(img, 32, 32)[2], last_red ? 0 : 255);
+  EXPECT_EQ(r.last_stats().draw_calls, 1u);
+  EXPECT_EQ(pixel(img, 32, 32)[0], 0);
+  EXPECT_EQ(pixel(img, 32, 32)[2], 255);
 }
 
 TEST_F(StrokeRendererTest, TiledRenderMatchesOneTile) {
@@ -231,7 +230,9 @@ TEST_F(StrokeRendererTest, TiledRenderMatchesOneTile) {
   const Image b = tiled.render(f, strokes);
   EXPECT_EQ(whole.last_stats().tiles, 1u);
   EXPECT_EQ(tiled.last_stats().tiles, 20u);
-  const test::ImageDiff d = test::compare_images(a, b, 0);
+  // Not bit-identical: a pixel's position in its capsule's frame is interpolated across the
+  // tile's own viewport, which rounds differently; a difference of 2 of 255 at most.
+  const test::ImageDiff d = test::compare_images(a, b, 2);
   EXPECT_EQ(d.over_tolerance, 0u) << "max diff " << d.max_channel_diff;
 }
 

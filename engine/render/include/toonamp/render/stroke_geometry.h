@@ -28,9 +28,11 @@ struct View {
   float scale = 1.f;
 };
 
-// One capsule quad, laid out exactly as the storage buffer stroke.vert reads (std430).
+// One capsule quad (a trapezoid where a join is cut), laid out exactly as the storage buffer stroke.vert reads (std430).
 struct StrokeSegment {
-  std::array<glm::vec2, 4> corners;  // quad corners in pixels, strip order (two triangles 0-1-2, 2-1-3)
+  // Quad corners in pixels: 0 start/right, 1 end/right, 2 start/left, 3 end/left (triangles
+  // 0-1-2 and 2-1-3); a convex quad.
+  std::array<glm::vec2, 4> corners;
   glm::vec2 a{0.f};                  // first end (pixels); the larger disc's centre for a dot
   glm::vec2 dir{1.f, 0.f};           // unit vector from a to b
   float length = 0.f;                // |b - a|; 0 when one disc contains the other (a dot)
@@ -39,39 +41,43 @@ struct StrokeSegment {
   float ra = 0.f;                    // radius at a (pixels)
   float rb = 0.f;                    // radius at b (pixels)
   std::uint32_t color = 0;           // straight RGBA8, red in the low byte; alpha includes thin-line fade
-  float depth = 1.f;                 // the stroke's depth level (see stroke_renderer.h)
-  // The other segments of the same stroke whose capsules (grown by the anti-aliasing band)
-  // may overlap this one's; stroke.frag compares distances with them to decide which segment
-  // shades an edge pixel. `before`/`after`: the run of records just before/after this one (at
-  // most kOwnershipWindow each); far_first/far_count: further ones, as indices in
-  // StrokeGeometry::far_overlaps (a stroke crossing itself; at most kMaxFarOverlaps).
+  std::uint32_t stroke = 0;          // index of its stroke among those drawn
+  // The competitors: the other segments of the same stroke that could shade a pixel of this
+  // one's (quads and capsules grown by the anti-aliasing band overlap); stroke.frag gives
+  // each such pixel to the nearest. competitors_first/count index StrokeGeometry::competitors
+  // (at most kMaxCompetitors); `before`/`after` say how many of them are the contiguous run
+  // of records just before/after this one (at most kOwnershipWindow each), the rest are
+  // further parts of the stroke (it comes back over itself).
   std::uint16_t before = 0, after = 0;
-  std::uint32_t far_first = 0, far_count = 0;
-  std::uint32_t padding[2] = {0, 0};
+  std::uint32_t competitors_first = 0, competitors_count = 0;
+  // kJoinedToPrevious/kJoinedToNext: at that end the quad is cut along the bisector of the
+  // join and shares its edge (bit-identical corners) with the neighbour's quad, so the
+  // rasteriser gives each pixel to exactly one of the two; used where that is exact (a join
+  // of up to 120 degrees between segments long for their width, see joins_are_cut). Otherwise
+  // the quads overlap and the fragment shader compares distances (kComparesNeighbours: it
+  // has some neighbour to compare with).
+  std::uint32_t joins = 0;
+  std::uint32_t padding = 0;
+  static constexpr std::uint32_t kJoinedToPrevious = 1, kJoinedToNext = 2, kComparesNeighbours = 4;
 };
 static_assert(sizeof(StrokeSegment) == 96, "must match struct Segment in shaders/stroke.vert");
 
 struct StrokeGeometry {
   std::vector<StrokeSegment> segments;  // strokes in array order, each stroke's segments in order
-  std::vector<std::uint32_t> far_overlaps;  // segment indices, see StrokeSegment::far_first
-  // Segment index where each depth epoch starts (see kStrokesPerDepthEpoch); epochs[0] == 0
-  // when there are segments. The renderer clears depth between epochs.
-  std::vector<std::uint32_t> epochs;
+  std::vector<std::uint32_t> competitors;  // segment indices, see StrokeSegment::competitors_first
   std::uint32_t strokes_drawn = 0;  // strokes that produced at least one segment
   std::size_t triangles() const { return segments.size() * 2; }
   std::size_t vertices() const { return segments.size() * 4; }
 };
 
-// Strokes that share one depth buffer clear; beyond it the renderer clears depth and starts
-// again (later strokes still land on top: the clear only affects depth).
-constexpr std::uint32_t kStrokesPerDepthEpoch = 16383;
-// Largest number of neighbours on each side a segment compares itself with (see `before`).
+// Largest contiguous run of neighbours on each side a segment competes with (see `before`).
 constexpr std::uint16_t kOwnershipWindow = 24;
-// Largest number of far overlapping segments a segment compares itself with; beyond that
-// (a scribble over one spot) the depth test alone resolves the overlap, see stroke_renderer.h.
-constexpr std::uint32_t kMaxFarOverlaps = 32;
-// Pixels of margin around each capsule in its quad: the 1 px anti-aliasing ramp plus slack.
-constexpr float kQuadMargin = 1.0f;
+// Largest number of competitors of a segment; beyond that (a scribble going over one spot
+// again and again) the extra overlaps are blended twice, see stroke_renderer.h.
+constexpr std::uint32_t kMaxCompetitors = 64;
+// Pixels of margin around each capsule in its quad: a pixel whose centre is further than
+// 0.5 px outside the capsule gets no coverage (the ramp is 1 px wide, centred on the edge).
+constexpr float kQuadMargin = 0.5f;
 // Consecutive points closer than this (pixels) are merged, keeping the larger width.
 constexpr float kMergeDistance = 1e-3f;
 // Radii are clamped to this many pixels, positions further than kMaxCoordinate from the
@@ -87,8 +93,8 @@ constexpr float kMaxCoordinate = 1.0e7f;
 // - strokes thinner than 1 px are drawn 1 px wide with their alpha scaled by the width
 //   (keeps them anti-aliased instead of vanishing between pixel centres);
 // - every quad covers its capsule grown by kQuadMargin; no output value is NaN or infinite;
-// - any two segments of a stroke whose grown capsules overlap list each other (window or far
-//   list), up to the limits above.
+// - any two segments of a stroke that could shade the same pixel list each other as
+//   competitors, up to kMaxCompetitors; a cut join's two segments never can.
 // Cost: O(points log points) (a sweep over each stroke's segment boxes) plus the overlapping
 // pairs; reuses `out`'s capacity.
 void tessellate_strokes(std::span<const Stroke> strokes, const View& view, StrokeGeometry& out);

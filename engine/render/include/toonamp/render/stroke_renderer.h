@@ -2,21 +2,22 @@
 // Offscreen stroke rendering on the GPU, with readback to an Image.
 //
 // How a semi-transparent stroke is blended once even where its own segments overlap (joins,
-// 180° turns, runs of short wide segments, loops): every segment is a quad whose fragment
-// shader computes the exact signed distance to its capsule and, in the 1 px anti-aliasing
-// band, to the capsules of the other segments of the stroke that overlap it (found on the
-// CPU: StrokeSegment::before/after for neighbours, far_overlaps for parts that come back).
-//  1. Ownership: an edge pixel is shaded only by the nearest of those segments (near-ties
-//     may both shade), with the union's coverage (the least distance): no seam at a join or
-//     crossing, no double blend on an edge.
-//  2. Depth: each stroke has its own depth level (later strokes nearer) and a fragment writes
-//     level + (1 - coverage) * step, with the test LESS. So a stroke's interior (coverage 1)
-//     is blended at most once however many of its segments cover it, near-ties on an edge
-//     keep one, and in the rare case the overlap lists are full (over kMaxFarOverlaps: a
-//     scribble over one spot) a lower coverage is replaced by a higher one -- exact for an
-//     opaque stroke, at worst a slightly darker 1 px edge for a translucent one.
-// Colours blend premultiplied in sRGB-encoded space (R8G8B8A8_UNORM), as Cairo does.
-// All strokes of a frame go in one indexed draw (one per kStrokesPerDepthEpoch strokes).
+// 180° turns, runs of short wide segments, loops) -- every pixel of a stroke is shaded by
+// exactly one of its segments, with the coverage of their union:
+//  1. Cut joins: where two consecutive segments meet at up to 120° and are long for their
+//     width, both quads are cut along the bisector of the join and share that edge exactly
+//     (tessellate_strokes); the rasteriser shades each pixel once, and on each side the
+//     distance to that side's capsule is the distance to the union. Most joins of a drawn
+//     stroke are such.
+//  2. Competitors: any other pair of segments of the stroke whose quads and capsules overlap
+//     (sharp turns, short wide segments, the stroke crossing itself) is listed on the CPU;
+//     stroke.frag gives a shared pixel to the nearer segment (exact signed distance,
+//     computed bit-identically by both, ties to the lower index) and the other writes
+//     transparent black, which leaves the pixel as it was.
+// No depth test and no discard (both cost more than this on lavapipe). Limit: beyond
+// kMaxCompetitors overlapping segments for one segment (a scribble over one spot) the rest
+// blend twice. Colours blend premultiplied in sRGB-encoded space (R8G8B8A8_UNORM), as Cairo
+// does. All strokes of a frame go in one indexed draw, in array order (later on top).
 
 #include <cstdint>
 #include <memory>
