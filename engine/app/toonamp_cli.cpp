@@ -61,6 +61,7 @@ commands:
 environment:
   TOONAMP_DEVICE=<substring>  use the Vulkan device whose name contains it
   TOONAMP_VALIDATION=1        enable the Khronos validation layer; messages go to stderr
+  TOONAMP_PROGRESS=1          clip/bake: show the progress bar (on a terminal) however short
 
 exit codes: 0 done, 2 bad input, 1 other failure
 )";
