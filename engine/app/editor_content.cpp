@@ -66,7 +66,14 @@ class EditorContent final : public ShellContent {
                    std::to_string(r->max.y) + "]"
              : std::string("null");
     }
-    j += "}, \"undo\": " + std::to_string(editor_.undo_steps()) + ", \"redo\": " + std::to_string(editor_.redo_steps());
+    j += "}, \"on\": [";
+    bool first = true;
+    for (int i = 0; i < editor::kAmplifierCount; ++i)
+      if (editor_.selected() && editor_.amplifier_enabled(static_cast<editor::Amplifier>(i))) {
+        j += std::string(first ? "" : ", ") + "\"" + kKeys[i] + "\"";
+        first = false;
+      }
+    j += "], \"undo\": " + std::to_string(editor_.undo_steps()) + ", \"redo\": " + std::to_string(editor_.redo_steps());
     j += ", \"dirty\": " + std::string(editor_.dirty() ? "true" : "false") + "}";
     return j;
   }

@@ -170,14 +170,21 @@ TY=$(jget "$L" 'int(round(d["translate"][1]))')
 drag record "$TX" "$TY" 60 150 2>"$TMP/record.moves"
 RECORD_MOVES=$(cat "$TMP/record.moves")
 sleep 0.5
-# 5. Tap the squash & stretch and slow-in/out icons.
+# 5. Tap the squash & stretch and slow-in/out icons: off before, on after.
 L=$(layout)
+for a in squash_stretch slow_in_out; do
+  [ "$(jget "$L" "'$a' in d['on']")" = False ] || fail "$a is already on before its icon is tapped: $L"
+done
 for a in squash_stretch slow_in_out; do
   CX=$(jget "$L" "int(round((d['icons']['$a'][0] + d['icons']['$a'][2]) / 2))")
   CY=$(jget "$L" "int(round((d['icons']['$a'][1] + d['icons']['$a'][3]) / 2))")
   click "$CX" "$CY"
 done
 xdotool mousemove --sync $((1100 + OX)) $((700 + OY))
+L=$(layout)
+for a in squash_stretch slow_in_out; do
+  [ "$(jget "$L" "'$a' in d['on']")" = True ] || fail "tapping the $a icon did not turn it on: $L"
+done
 # 6. Save.
 save
 cp "$SCENE" "$TMP/first.json"
