@@ -109,7 +109,13 @@ bool quads_overlap(const StrokeSegment& s, const StrokeSegment& t) {
 
 // Two segments of a stroke must compare distances where both may shade the same pixel: their
 // quads overlap and their grown capsules do.
-bool compete(const StrokeSegment& s, const StrokeSegment& t) { return capsules_overlap(s, t) && quads_overlap(s, t); }
+// The two segments of a cut join only share an edge (by construction), so they are skipped
+// without the separating-axis test: most pairs tested are such.
+bool compete(std::span<const StrokeSegment> run, std::size_t i, std::size_t j) {
+  if (j == i + 1 && (run[i].joins & StrokeSegment::kJoinedToNext)) return false;
+  if (i == j + 1 && (run[j].joins & StrokeSegment::kJoinedToNext)) return false;
+  return capsules_overlap(run[i], run[j]) && quads_overlap(run[i], run[j]);
+}
 
 struct Scratch {
   std::vector<Point> points;
@@ -131,7 +137,7 @@ void set_overlaps(std::span<StrokeSegment> run, std::uint32_t first, Scratch& sc
   for (std::size_t i = 0; i < n; ++i) boxes[i] = coverage_box(run[i]);
   for (std::size_t i = 0; i < n; ++i) {
     std::uint16_t before = 0, after = 0;
-    auto touches = [&](std::size_t j) { return overlap(boxes[i], boxes[j]) && compete(run[i], run[j]); };
+    auto touches = [&](std::size_t j) { return overlap(boxes[i], boxes[j]) && compete(run, i, j); };
     while (before < kOwnershipWindow && before < i && touches(i - before - 1)) ++before;
     while (after < kOwnershipWindow && i + after + 1 < n && touches(i + after + 1)) ++after;
     run[i].before = before;
@@ -155,7 +161,7 @@ void set_overlaps(std::span<StrokeSegment> run, std::uint32_t first, Scratch& sc
     const std::uint32_t i = order[a];
     for (std::size_t b = a + 1; b < n && boxes[order[b]].lo.x <= boxes[i].hi.x; ++b) {
       const std::uint32_t j = order[b];
-      if (!overlap(boxes[i], boxes[j]) || !compete(run[i], run[j])) continue;
+      if (!overlap(boxes[i], boxes[j]) || !compete(run, i, j)) continue;
       if (!in_window(i, j)) pairs.emplace_back(i, j);
       if (!in_window(j, i)) pairs.emplace_back(j, i);
     }
