@@ -330,6 +330,7 @@ int run_shell(const ShellOptions& options, ShellContent& content_ref) {
 
     if (auto request = content->take_export_request()) {
       try {
+        swapchain->wait_idle();  // the last frame still copies from the renderer's target
         export_gif(*renderer, *content->document(), content->document_dir(), *request);
         content->export_finished(true, "exported " + *request);
       } catch (const std::exception& e) {

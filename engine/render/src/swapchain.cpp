@@ -531,6 +531,8 @@ void Swapchain::end_frame(ImDrawData* ui, Image* capture) {
   }
 }
 
+void Swapchain::wait_idle() { impl_->wait_previous(); }
+
 bool Swapchain::blue_first() const { return impl_->surface_format.format == VK_FORMAT_B8G8R8A8_UNORM; }
 std::uint32_t Swapchain::width() const { return impl_->extent.width; }
 std::uint32_t Swapchain::height() const { return impl_->extent.height; }

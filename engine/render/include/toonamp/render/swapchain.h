@@ -66,6 +66,11 @@ class Swapchain {
   // the frame and reads it back (straight RGBA8, the pixels as presented).
   void end_frame(ImDrawData* ui, Image* capture = nullptr);
 
+  // Waits until the last submitted frame has finished on the GPU: call before anything that
+  // may free what it reads, e.g. drawing a frame of another size with the same StrokeRenderer
+  // outside begin_frame/end_frame (begin_frame waits by itself).
+  void wait_idle();
+
   std::uint32_t width() const;
   std::uint32_t height() const;
   std::uint32_t image_count() const;

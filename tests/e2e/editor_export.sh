@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# e2e.editor_export: Ctrl+E and Enter in the export prompt make the editor's shell render the
+# open scene's loop offscreen (with the same stroke renderer the window uses) into a looping
+# GIF next to the scene; the window keeps drawing afterwards and Ctrl+Q quits with zero Vulkan
+# validation messages (the export must not free what the last frame still reads).
+# usage: editor_export.sh EDITOR_BINARY SOURCE_DIR
+set -euo pipefail
+
+EDITOR=${1:?editor binary}
+SRC=${2:?source dir}
+export TOONAMP_VALIDATION=${TOONAMP_VALIDATION:-1}
+for tool in Xvfb xdotool python3; do
+  command -v "$tool" >/dev/null || { echo "FAIL: this test needs '$tool' (Debian: xvfb, xdotool, python3)"; exit 1; }
+done
+if ! "$EDITOR" --version | grep -q '(editor)'; then
+  echo "SKIP: $EDITOR was built without the editor core"
+  exit 0
+fi
+
+TMP=$(mktemp -d /tmp/toonamp-e2e.XXXXXX)
+export XDG_CACHE_HOME="$TMP/cache"
+XVFB_PID=""
+EDITOR_PID=""
+cleanup() {
+  [ -n "$EDITOR_PID" ] && kill "$EDITOR_PID" 2>/dev/null || true
+  [ -n "$XVFB_PID" ] && kill "$XVFB_PID" 2>/dev/null || true
+  if [ "${KEEP_TMP:-0}" = 1 ]; then echo "kept $TMP"; else rm -rf "$TMP"; fi
+}
+trap cleanup EXIT
+fail() {
+  echo "FAIL: $*"
+  cat "$TMP/editor.log" 2>/dev/null || true
+  KEEP_TMP=1
+  exit 1
+}
+press() {  # press KEY...: held together for a while (ImGui 1.86 samples keys once a frame)
+  xdotool keydown "$@"
+  sleep 0.3
+  local rev=()
+  for ((i = $#; i >= 1; i--)); do rev+=("${!i}"); done
+  xdotool keyup "${rev[@]}"
+  sleep 0.5
+}
+
+for n in $(seq 281 340); do
+  if [ ! -e "/tmp/.X$n-lock" ] && [ ! -e "/tmp/.X11-unix/X$n" ]; then DISP=$n; break; fi
+done
+[ -n "${DISP:-}" ] || fail "no free X display number"
+Xvfb ":$DISP" -screen 0 1600x1000x24 -nolisten tcp >"$TMP/xvfb.log" 2>&1 &
+XVFB_PID=$!
+export DISPLAY=":$DISP"
+for _ in $(seq 100); do [ -e "/tmp/.X11-unix/X$DISP" ] && break; sleep 0.1; done
+[ -e "/tmp/.X11-unix/X$DISP" ] || fail "Xvfb did not start: $(cat "$TMP/xvfb.log")"
+
+cp "$SRC/assets/scenes/bouncing_ball.json" "$TMP/ball.json"
+EDITOR=$(realpath "$EDITOR")
+(cd "$TMP" && exec "$EDITOR" ball.json --size 1280x720 --screenshot after.png >editor.log 2>&1) &
+EDITOR_PID=$!
+timeout 60 xdotool search --sync --name 'toonamp' >/dev/null || fail "the editor window did not appear"
+sleep 3
+xdotool mousemove --sync 1100 700
+press ctrl e       # the export prompt, the path defaulting to ball.json.gif
+press Return
+for _ in $(seq 300); do [ -s "$TMP/ball.json.gif" ] && break; sleep 0.1; done
+[ -s "$TMP/ball.json.gif" ] || fail "no GIF was exported"
+sleep 1
+press F12         # the window still draws after the export
+for _ in $(seq 50); do grep -q '^screenshot: ' "$TMP/editor.log" && break; sleep 0.1; done
+grep -q '^screenshot: ' "$TMP/editor.log" || fail "no frame after the export"
+press ctrl q
+for _ in $(seq 100); do kill -0 "$EDITOR_PID" 2>/dev/null || break; sleep 0.1; done
+if kill -0 "$EDITOR_PID" 2>/dev/null; then fail "Ctrl+Q did not quit"; fi
+set +e
+wait "$EDITOR_PID"
+RC=$?
+set -e
+EDITOR_PID=""
+[ "$RC" = 0 ] || fail "the editor exited with $RC"
+grep -q ' 0 Vulkan validation messages' "$TMP/editor.log" || fail "validation messages reported"
+python3 - "$TMP/ball.json.gif" <<'PY' || fail "the export is not a looping multi-frame GIF"
+import sys
+d = open(sys.argv[1], "rb").read()
+assert d[:6] in (b"GIF89a", b"GIF87a"), d[:6]
+assert b"NETSCAPE2.0" in d, "no loop extension"
+frames = d.count(b"\x21\xf9\x04")  # graphic control extensions, one per frame
+assert frames >= 10, f"{frames} frames"
+print(f"exported GIF: {len(d)} bytes, {frames} frames, looping")
+PY
+echo "PASS"
