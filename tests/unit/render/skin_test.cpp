@@ -139,6 +139,9 @@ void expect_gpu_matches_cpu(SkinnedCharacter& character, const Pose& pose, const
   for (std::size_t k = 0; k < palettes.size(); ++k)
     model_palette(character.models()[k], character.world(), other_palettes[k]);
   const Agreement wrong = compare(img, cpu_mask(character, scene.camera, W, H, other_palettes));
+  ::testing::Test::RecordProperty("covered_pixels", same.covered);
+  ::testing::Test::RecordProperty("gpu_cpu_disagree", same.disagree);
+  ::testing::Test::RecordProperty("other_pose_disagree", wrong.disagree);
   ASSERT_GT(same.covered, 2000) << "the character should fill a good part of the frame";
   EXPECT_LE(same.disagree, 2) << "GPU and CPU skinning differ on " << same.disagree << " of " << same.covered
                               << " pixels";
