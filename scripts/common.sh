@@ -12,7 +12,7 @@ TOONAMP_PACKAGES=(
   libglm-dev libglfw3-dev libimgui-dev libpng-dev libgif-dev
   nlohmann-json3-dev libtinygltf-dev
   libgtest-dev libbenchmark-dev libcairo2-dev
-  xvfb xauth xdotool python3
+  xvfb xauth xdotool x11-utils python3
 )
 
 log() { printf '\033[1m[toonamp]\033[0m %s\n' "$*" >&2; }

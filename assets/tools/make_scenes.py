@@ -198,8 +198,8 @@ def bird():
     ]
 
     def flight(s):
-        a = 2 * math.pi * s
-        return (bx + 200 - 200 * math.cos(a), by + 60 * math.sin(2 * a))
+        # Across the sky in two swoops, then round again (Fig. 10's flight).
+        return (bx + 380 * s, by + 55 * math.sin(2 * math.pi * 2 * s))
 
     clouds = [stroke(circle(x, y, r, r * 0.5, w=3), "#ced4da") for x, y, r in [(520, 70, 40), (300, 380, 50), (80, 400, 30)]]
     obj = {
@@ -209,7 +209,7 @@ def bird():
         "roles": [{"role": "rigid", "polygon": [[bx - 60, by - 10], [bx + 70, by - 40], [bx + 70, by + 30], [bx - 60, by + 30]]}],
         "motion": {"kind": "translation", "period": period, "samples": samples(flight, period, 72)},
         "amplifiers": {
-            "slow_in_out": {"enabled": True},
+            "slow_in_out": {"enabled": True, "profile": {"knots": [[0, 0.35], [0.25, 1], [0.5, 0.45], [0.75, 1], [1, 0.35]]}},
             "squash_stretch": {"enabled": True, "strength": 0.25},
             "follow_through": {"enabled": True, "strength": 0.12},
             "staging": {"enabled": True, "threshold": 120, "density": 5, "length": 30, "width": 2.5},
@@ -281,7 +281,8 @@ def cart():
             "strokes": cart_strokes,
             "lattice": {"resolution": 10},
             "motion": {"kind": "translation", "period": period, "samples": path},
-            "amplifiers": {"slow_in_out": {"enabled": True}},
+            # A push off and a roll to a stop at each end, without stalling there.
+            "amplifiers": {"slow_in_out": {"enabled": True, "profile": {"knots": [[0, 0.3], [0.25, 0.9], [0.5, 1], [0.75, 0.9], [1, 0.3]]}}},
         },
         {
             "name": "rat",

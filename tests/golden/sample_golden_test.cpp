@@ -1,0 +1,98 @@
+// Golden images of every sample scene (assets/scenes) at three moments of its loop, rendered
+// on lavapipe through the same path as `toonamp render --phase`: the scene played by a
+// scene::Player after two loops of preroll, drawn by the StrokeRenderer (sprites under strokes).
+//
+// Tolerance as for the stroke goldens: a pixel differs when a channel differs by more than
+// kChannelTolerance; at most kMaxDifferingFraction of the pixels may. Failures write actual and
+// diff images to <build>/test-output/samples/. TOONAMP_UPDATE_GOLDEN=1 rewrites the goldens
+// (tests/golden/images/samples/) — look at each before committing.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "render_test_util.h"
+#include "toonamp/io/scene.h"
+#include "toonamp/render/stroke_renderer.h"
+#include "toonamp/scene/player.h"
+
+namespace toonamp::render::golden {
+namespace {
+
+constexpr int kChannelTolerance = 3;
+constexpr double kMaxDifferingFraction = 0.001;
+constexpr float kPhases[] = {0.f, 1.f / 3.f, 2.f / 3.f};
+
+const std::vector<std::string>& samples() {
+  static const std::vector<std::string> names = {"bouncing_ball", "rocket", "flower_pot", "bird",
+                                                 "fox",           "cart",   "snake",      "sprite"};
+  return names;
+}
+
+std::filesystem::path source(const std::string& rel) { return std::filesystem::path(TOONAMP_SOURCE_DIR) / rel; }
+
+class SampleGolden : public ::testing::TestWithParam<std::string> {
+ protected:
+  void TearDown() override { EXPECT_EQ(test::test_device().validation_messages(), 0u); }
+};
+
+TEST_P(SampleGolden, ThreePhasesMatchReviewedImages) {
+  const std::string name = GetParam();
+  const auto scene_path = source("assets/scenes/" + name + ".json");
+  const io::Scene scene = io::load_scene(scene_path.string());
+  scene::Player player(scene, scene_path.parent_path().string());
+  const float seconds = io::loop_seconds(scene);
+  const int frames = scene::loop_frame_count(seconds, scene.playback.fps);
+  const float dt = seconds / static_cast<float>(frames);
+  for (int k = 0; k < 2; ++k) player.preroll(seconds, static_cast<float>(frames) / seconds);
+
+  Frame frame;
+  frame.width = scene.canvas.width / 2;
+  frame.height = scene.canvas.height / 2;
+  frame.background = scene.canvas.background;
+  frame.view.scale = 0.5f;
+  StrokeRenderer renderer(test::test_device());
+  // Sprites as the CLI draws them: each PNG read once, drawn under the strokes.
+  std::map<std::string, Image> textures;
+  std::vector<SpriteMesh> sprites;
+  int at = 0;
+  for (const float phase : kPhases) {
+    const int target = static_cast<int>(std::lround(phase * frames));
+    for (; at < target; ++at) player.step(dt);
+    sprites.clear();
+    for (const scene::SpriteDraw& d : player.sprites()) {
+      auto it = textures.find(d.image);
+      if (it == textures.end()) it = textures.emplace(d.image, read_png(d.image)).first;
+      sprites.push_back({d.vertices, d.uvs, d.columns, d.rows, &it->second});
+    }
+    const Image actual = renderer.render(frame, sprites, player.strokes());
+    const std::string tag = name + "_" + std::to_string(static_cast<int>(std::lround(phase * 100)));
+    const auto path = source("tests/golden/images/samples/" + tag + ".png");
+    if (test::env_is_one("TOONAMP_UPDATE_GOLDEN")) {
+      std::filesystem::create_directories(path.parent_path());
+      write_png(path, actual);
+      continue;
+    }
+    ASSERT_TRUE(std::filesystem::exists(path)) << path << " is missing; TOONAMP_UPDATE_GOLDEN=1 makes it";
+    const Image expected = read_png(path);
+    const test::ImageDiff d = test::compare_images(actual, expected, kChannelTolerance);
+    if (d.fraction_over() > kMaxDifferingFraction) {
+      const auto dir = test::output_dir("samples");
+      const auto actual_path = dir / (tag + ".actual.png"), diff_path = dir / (tag + ".diff.png");
+      write_png(actual_path, actual);
+      if (actual.width == expected.width && actual.height == expected.height)
+        write_png(diff_path, test::diff_image(actual, expected));
+      ADD_FAILURE() << tag << ": " << d.over_tolerance << " of " << d.pixels << " pixels differ by more than "
+                    << kChannelTolerance << " (max " << d.max_channel_diff << ")\n  expected: " << path
+                    << "\n  actual:   " << actual_path << "\n  diff:     " << diff_path;
+    }
+  }
+  if (test::env_is_one("TOONAMP_UPDATE_GOLDEN")) GTEST_SKIP() << "wrote goldens for " << name << ": look at them";
+}
+
+INSTANTIATE_TEST_SUITE_P(Samples, SampleGolden, ::testing::ValuesIn(samples()),
+                         [](const auto& info) { return info.param; });
+
+}  // namespace
+}  // namespace toonamp::render::golden
