@@ -172,6 +172,10 @@ ExaggeratedClip prepare_exaggeration(const Skeleton& skeleton, const Clip& clip,
     }
   }
 
+  e.median_soa.resize(static_cast<size_t>(nj) * 4);
+  for (int j = 0; j < nj; ++j)
+    for (int c = 0; c < 4; ++c) e.median_soa[static_cast<size_t>(c) * nj + j] = e.median[j][c];
+
   e.translation_base = clip.translations;
   if (settings.root_translation) {
     e.translation_offset.assign(e.translation_base.size(), glm::vec3(0.f));
@@ -193,6 +197,22 @@ ExaggeratedClip prepare_exaggeration(const Skeleton& skeleton, const Clip& clip,
   return e;
 }
 
+namespace {
+// exp of a rotation vector as a quaternion, branch-free for |r| <= 2π: cos(θ/2) and
+// sin(θ/2)/θ are even, entire functions of θ, so truncated Taylor series in s = θ² (to θ^16,
+// error below 2e-7 up to θ = 2π) need neither sqrt nor sin / cos and vectorise.
+constexpr float kExpLimit = 4.f * std::numbers::pi_v<float> * std::numbers::pi_v<float>;
+inline void exp_series(float s, float& cos_half, float& sinc_half) {
+  // cos(θ/2) = Σ (-1)^n s^n / (4^n (2n)!),  sin(θ/2)/θ = Σ (-1)^n s^n / (2·4^n (2n+1)!)
+  cos_half = 1.f + s * (-1.f / 8 + s * (1.f / 384 + s * (-1.f / 46080 + s * (1.f / 10321920 +
+             s * (-1.f / 3715891200.f + s * (1.f / 1961990553600.f + s * (-1.f / 1428329123020800.f +
+             s * (1.f / 1371195958099968000.f))))))));
+  sinc_half = 0.5f + s * (-1.f / 48 + s * (1.f / 3840 + s * (-1.f / 645120 + s * (1.f / 185794560 +
+              s * (-1.f / 81749606400.f + s * (1.f / 51011754393600.f + s * (-1.f / 42849873690624000.f +
+              s * (1.f / 46620662575398912000.f))))))));
+}
+}  // namespace
+
 void sample(const ExaggeratedClip& e, float coefficient, double time, Pose& out, Wrap wrap) {
   if (e.frame_count == 0) return;
   const KeyPosition k = key_position(e.frame_time, e.frame_count, time, wrap);
@@ -202,28 +222,70 @@ void sample(const ExaggeratedClip& e, float coefficient, double time, Pose& out,
   const float* b1 = &e.base[static_cast<size_t>(k.next) * 3 * nj];
   const float* o0 = &e.offset[static_cast<size_t>(k.key) * 3 * nj];
   const float* o1 = &e.offset[static_cast<size_t>(k.next) * 3 * nj];
-  for (int j = 0; j < nj; ++j) {
-    float r[3];
-    for (int c = 0; c < 3; ++c) {
-      const size_t i = static_cast<size_t>(c) * nj + j;
-      const float v0 = b0[i] + C * o0[i], v1 = b1[i] + C * o1[i];
-      r[c] = v0 + (v1 - v0) * a;
+  if (e.space == RotationSpace::rotation_vectors) {
+    // Blocks of joints through stack scratch: straight-line loops over plain arrays that the
+    // compiler turns into SIMD; then one interleaving pass into the quaternions.
+    constexpr int kBlock = 64;
+    const float* mx = e.median_soa.data();
+    const float* my = mx + nj;
+    const float* mz = my + nj;
+    const float* mw = mz + nj;
+    for (int start = 0; start < nj; start += kBlock) {
+      const int n = std::min(kBlock, nj - start);
+      alignas(64) float qx[kBlock], qy[kBlock], qz[kBlock], qw[kBlock], ss[kBlock];
+      for (int i = 0; i < n; ++i) {
+        const int j = start + i;
+        const float rx0 = b0[j] + C * o0[j], rx1 = b1[j] + C * o1[j];
+        const float ry0 = b0[nj + j] + C * o0[nj + j], ry1 = b1[nj + j] + C * o1[nj + j];
+        const float rz0 = b0[2 * nj + j] + C * o0[2 * nj + j], rz1 = b1[2 * nj + j] + C * o1[2 * nj + j];
+        const float rx = rx0 + (rx1 - rx0) * a, ry = ry0 + (ry1 - ry0) * a, rz = rz0 + (rz1 - rz0) * a;
+        const float s = rx * rx + ry * ry + rz * rz;
+        float ch, sh;
+        exp_series(s, ch, sh);
+        const float ex = rx * sh, ey = ry * sh, ez = rz * sh, ew = ch;
+        // median * exp(r)
+        qw[i] = mw[j] * ew - mx[j] * ex - my[j] * ey - mz[j] * ez;
+        qx[i] = mw[j] * ex + mx[j] * ew + my[j] * ez - mz[j] * ey;
+        qy[i] = mw[j] * ey - mx[j] * ez + my[j] * ew + mz[j] * ex;
+        qz[i] = mw[j] * ez + mx[j] * ey - my[j] * ex + mz[j] * ew;
+        ss[i] = s;
+      }
+      for (int i = 0; i < n; ++i) {
+        const int j = start + i;
+        if (ss[i] > kExpLimit) {  // rare: beyond a full turn, take the exact path
+          const glm::vec3 r(b0[j] + C * o0[j] + ((b1[j] + C * o1[j]) - (b0[j] + C * o0[j])) * a,
+                            b0[nj + j] + C * o0[nj + j] + ((b1[nj + j] + C * o1[nj + j]) - (b0[nj + j] + C * o0[nj + j])) * a,
+                            b0[2 * nj + j] + C * o0[2 * nj + j] + ((b1[2 * nj + j] + C * o1[2 * nj + j]) - (b0[2 * nj + j] + C * o0[2 * nj + j])) * a);
+          out.rotations[j] = e.median[j] * from_rotation_vector(r);
+        } else {
+          out.rotations[j] = glm::quat(qw[i], qx[i], qy[i], qz[i]);
+        }
+      }
     }
-    if (e.space == RotationSpace::rotation_vectors)
-      out.rotations[j] = e.median[j] * from_rotation_vector(glm::vec3(r[0], r[1], r[2]));
-    else
-      out.rotations[j] = euler_to_quat_f(e.axes[j], r[0], r[1], r[2]);
-  }
-  const glm::vec3* t0 = &e.translation_base[static_cast<size_t>(k.key) * nj];
-  const glm::vec3* t1 = &e.translation_base[static_cast<size_t>(k.next) * nj];
-  if (e.translation_offset.empty()) {
-    for (int j = 0; j < nj; ++j) out.translations[j] = t0[j] + (t1[j] - t0[j]) * a;
   } else {
-    const glm::vec3* u0 = &e.translation_offset[static_cast<size_t>(k.key) * nj];
-    const glm::vec3* u1 = &e.translation_offset[static_cast<size_t>(k.next) * nj];
     for (int j = 0; j < nj; ++j) {
-      const glm::vec3 v0 = t0[j] + C * u0[j], v1 = t1[j] + C * u1[j];
-      out.translations[j] = v0 + (v1 - v0) * a;
+      float r[3];
+      for (int c = 0; c < 3; ++c) {
+        const size_t i = static_cast<size_t>(c) * nj + j;
+        const float v0 = b0[i] + C * o0[i], v1 = b1[i] + C * o1[i];
+        r[c] = v0 + (v1 - v0) * a;
+      }
+      out.rotations[j] = euler_to_quat_f(e.axes[j], r[0], r[1], r[2]);
+    }
+  }
+  // Translations as flat float arrays (vec3 is three packed floats).
+  const float* t0 = &e.translation_base[static_cast<size_t>(k.key) * nj].x;
+  const float* t1 = &e.translation_base[static_cast<size_t>(k.next) * nj].x;
+  float* t = &out.translations[0].x;
+  const int n3 = 3 * nj;
+  if (e.translation_offset.empty()) {
+    for (int i = 0; i < n3; ++i) t[i] = t0[i] + (t1[i] - t0[i]) * a;
+  } else {
+    const float* u0 = &e.translation_offset[static_cast<size_t>(k.key) * nj].x;
+    const float* u1 = &e.translation_offset[static_cast<size_t>(k.next) * nj].x;
+    for (int i = 0; i < n3; ++i) {
+      const float v0 = t0[i] + C * u0[i], v1 = t1[i] + C * u1[i];
+      t[i] = v0 + (v1 - v0) * a;
     }
   }
 }

@@ -12,17 +12,20 @@ namespace toonamp {
 
 namespace {
 glm::quat rotation_between(const glm::vec3& a, const glm::vec3& b) {
-  const float la = glm::length(a), lb = glm::length(b);
-  if (la < 1e-12f || lb < 1e-12f) return glm::quat(1.f, 0.f, 0.f, 0.f);
-  const glm::vec3 u = a / la, v = b / lb;
-  const float d = glm::dot(u, v);
-  if (d < -1.f + 1e-6f) {
+  // q = (|a||b| + a.b, a x b), normalised: the half-way quaternion, two square roots.
+  const float ab = std::sqrt(glm::dot(a, a) * glm::dot(b, b));
+  const float d = glm::dot(a, b);
+  if (!(ab > 1e-24f)) return glm::quat(1.f, 0.f, 0.f, 0.f);
+  if (d < -0.999999f * ab) {
+    const glm::vec3 u = a * (1.f / std::sqrt(glm::dot(a, a)));
     glm::vec3 axis = glm::cross(glm::vec3(1.f, 0.f, 0.f), u);
     if (glm::dot(axis, axis) < 1e-6f) axis = glm::cross(glm::vec3(0.f, 1.f, 0.f), u);
     return glm::angleAxis(std::numbers::pi_v<float>, glm::normalize(axis));
   }
-  const glm::vec3 c = glm::cross(u, v);
-  return glm::normalize(glm::quat(1.f + d, c.x, c.y, c.z));
+  const glm::vec3 c = glm::cross(a, b);
+  const float w = ab + d;
+  const float inv = 1.f / std::sqrt(w * w + glm::dot(c, c));
+  return glm::quat(w * inv, c.x * inv, c.y * inv, c.z * inv);
 }
 }  // namespace
 
@@ -59,6 +62,16 @@ FollowThrough make_follow_through(const Skeleton& skeleton,
   s.previous_tip.assign(n, glm::vec3(0.f));
   s.root.assign(s.start.size() - 1, glm::vec3(0.f));
   s.world.resize(skeleton.joints.size());
+  std::vector<char> needed(skeleton.joints.size(), 0);
+  for (size_t c = 0; c + 1 < s.start.size(); ++c)
+    for (int j = s.joints[s.start[c]]; j >= 0 && !needed[j]; j = skeleton.joints[j].parent) needed[j] = 1;
+  for (int j = 0; j < skeleton.size(); ++j)
+    if (needed[j]) s.fk_joints.push_back(j);
+  s.bone.assign(n, glm::vec3(0.f));
+  s.joint.assign(s.start.size() - 1, glm::vec3(0.f));
+  s.frame.assign(s.start.size() - 1, glm::quat(1.f, 0.f, 0.f, 0.f));
+  for (size_t c = 0; c + 1 < s.start.size(); ++c)
+    s.longest = std::max(s.longest, s.start[c + 1] - s.start[c] - 1);
   return s;
 }
 
@@ -70,7 +83,21 @@ void reset(FollowThrough& s) {
 void apply_follow_through(const Skeleton& skeleton, FollowThrough& s, float dt, Pose& pose) {
   const int chains = static_cast<int>(s.start.size()) - 1;
   if (chains <= 0) return;
-  forward_kinematics(skeleton, pose, s.world);
+  // World transforms of the chain bases (and their ancestors) only; down the chains the
+  // animated bones are walked in world space directly.
+  for (int j : s.fk_joints) {
+    const int p = skeleton.joints[j].parent;
+    s.world[j] = p >= 0 ? s.world[p] * local_matrix(pose, j) : local_matrix(pose, j);
+  }
+  for (int ch = 0; ch < chains; ++ch) s.frame[ch] = world_rotation(s.world[s.joints[s.start[ch]]]);
+  for (int level = 0; level < s.longest; ++level)
+    for (int ch = 0; ch < chains; ++ch) {
+      const int i = s.start[ch] + level;
+      if (i + 1 >= s.start[ch + 1]) continue;
+      const int next = s.joints[i + 1];
+      s.bone[i] = s.frame[ch] * pose.translations[next];
+      s.frame[ch] = s.frame[ch] * pose.rotations[next];
+    }
   const float h = s.settings.step;
   const float omega = 2.f * std::numbers::pi_v<float> * s.settings.frequency;
   const float k = omega * omega, c = 2.f * s.settings.damping * omega;
@@ -82,24 +109,33 @@ void apply_follow_through(const Skeleton& skeleton, FollowThrough& s, float dt, 
     if (glm::length(base - s.root[ch]) > s.settings.teleport_distance * total) restart = true;
   }
   if (restart) {
-    for (int ch = 0; ch < chains; ++ch)
+    for (int ch = 0; ch < chains; ++ch) {
+      glm::vec3 at = position_of(s.world[s.joints[s.start[ch]]]);
       for (int i = s.start[ch]; i + 1 < s.start[ch + 1]; ++i) {
-        s.tip[i] = s.previous_tip[i] = position_of(s.world[s.joints[i + 1]]);
+        at += s.bone[i];
+        s.tip[i] = s.previous_tip[i] = at;
         s.tip_velocity[i] = glm::vec3(0.f);
       }
+    }
     s.accumulator = 0.f;
     s.started = true;
   } else {
     s.accumulator += std::max(0.f, dt);
   }
+  // Chains are walked level by level (bone 0 of every chain, then bone 1, ...): a chain is a
+  // serial dependency (each bone hangs from the one before), so interleaving the chains keeps
+  // the CPU busy instead of waiting on one square root after another.
   int steps = 0;
   while (s.accumulator >= h && steps < s.settings.max_steps) {
     s.accumulator -= h;
     ++steps;
-    for (int ch = 0; ch < chains; ++ch) {
-      glm::vec3 joint = position_of(s.world[s.joints[s.start[ch]]]);  // the base follows exactly
-      for (int i = s.start[ch]; i + 1 < s.start[ch + 1]; ++i) {
-        const glm::vec3 bone = position_of(s.world[s.joints[i + 1]]) - position_of(s.world[s.joints[i]]);
+    for (int ch = 0; ch < chains; ++ch) s.joint[ch] = position_of(s.world[s.joints[s.start[ch]]]);
+    for (int level = 0; level < s.longest; ++level)
+      for (int ch = 0; ch < chains; ++ch) {
+        const int i = s.start[ch] + level;
+        if (i + 1 >= s.start[ch + 1]) continue;
+        const glm::vec3 joint = s.joint[ch];  // the base follows the animation exactly
+        const glm::vec3 bone = s.bone[i];
         s.previous_tip[i] = s.tip[i];
         // Semi-implicit Euler on a damped spring towards the animated tip, then the bone's
         // length is restored (the tip stays on a sphere about its joint).
@@ -107,38 +143,39 @@ void apply_follow_through(const Skeleton& skeleton, FollowThrough& s, float dt, 
         s.tip_velocity[i] += accel * h;
         glm::vec3 p = s.tip[i] + s.tip_velocity[i] * h;
         const glm::vec3 d = p - joint;
-        const float len = glm::length(d);
-        if (len > 1e-12f) p = joint + d * (s.length[i] / len);
+        const float len2 = glm::dot(d, d);
+        if (len2 > 1e-24f) p = joint + d * (s.length[i] / std::sqrt(len2));
         s.tip[i] = p;
-        joint = p;
+        s.joint[ch] = p;
       }
-    }
   }
   if (steps == s.settings.max_steps) s.accumulator = std::min(s.accumulator, h);
   const float alpha = std::clamp(s.accumulator / h, 0.f, 1.f);
   const float strength = std::clamp(s.settings.strength, 0.f, 1.f);
 
   for (int ch = 0; ch < chains; ++ch) {
-    const int first = s.start[ch];
-    const int base = s.joints[first];
+    const int base = s.joints[s.start[ch]];
     const int parent = skeleton.joints[base].parent;
     // New world rotation of the current joint's parent, walked down the chain.
-    glm::quat parent_rotation = parent >= 0 ? world_rotation(s.world[parent]) : glm::quat(1, 0, 0, 0);
-    glm::vec3 joint = position_of(s.world[base]);
-    s.root[ch] = joint;
-    for (int i = first; i + 1 < s.start[ch + 1]; ++i) {
+    s.frame[ch] = parent >= 0 ? world_rotation(s.world[parent]) : glm::quat(1, 0, 0, 0);
+    s.joint[ch] = position_of(s.world[base]);
+    s.root[ch] = s.joint[ch];
+  }
+  for (int level = 0; level < s.longest; ++level)
+    for (int ch = 0; ch < chains; ++ch) {
+      const int i = s.start[ch] + level;
+      if (i + 1 >= s.start[ch + 1]) continue;
       const int j = s.joints[i];
       const glm::vec3 tip = s.previous_tip[i] + (s.tip[i] - s.previous_tip[i]) * alpha;
       // Both directions in the parent's (new) frame: the animated bone and the simulated one.
       const glm::vec3 animated = pose.rotations[j] * pose.translations[s.joints[i + 1]];
-      const glm::vec3 simulated = glm::conjugate(parent_rotation) * (tip - joint);
+      const glm::vec3 simulated = glm::conjugate(s.frame[ch]) * (tip - s.joint[ch]);
       glm::quat turn = rotation_between(animated, simulated);
       if (strength < 1.f) turn = glm::slerp(glm::quat(1, 0, 0, 0), turn, strength);
-      pose.rotations[j] = glm::normalize(turn * pose.rotations[j]);
-      parent_rotation = parent_rotation * pose.rotations[j];
-      joint = joint + parent_rotation * pose.translations[s.joints[i + 1]];
+      pose.rotations[j] = turn * pose.rotations[j];  // unit times unit: no renormalising
+      s.frame[ch] = s.frame[ch] * pose.rotations[j];
+      s.joint[ch] = s.joint[ch] + s.frame[ch] * pose.translations[s.joints[i + 1]];
     }
-  }
 }
 
 BoneSquash make_bone_squash(const Skeleton& skeleton, std::span<const int> joints,

@@ -69,6 +69,7 @@ struct ExaggeratedClip {
   int frame_count = 0;
   int joint_count = 0;
   std::vector<glm::quat> median;             // per joint (rotation_vectors)
+  std::vector<float> median_soa;             // the same as x[J], y[J], z[J], w[J] (for sampling)
   std::vector<std::array<int, 3>> axes;      // per joint Euler order (euler_channels)
   // Key k, component c (0..2), joint j at [(k * 3 + c) * joint_count + j], radians; the offset
   // is per degree of C.

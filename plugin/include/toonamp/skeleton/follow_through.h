@@ -33,7 +33,12 @@ struct FollowThrough {
   std::vector<glm::vec3> tip_velocity;
   std::vector<glm::vec3> previous_tip;  // state one internal step ago (for interpolation)
   std::vector<glm::vec3> root;    // per chain: last root position (teleport test)
-  std::vector<glm::mat4> world;   // scratch for forward kinematics
+  std::vector<glm::mat4> world;   // scratch for forward kinematics (of fk_joints only)
+  std::vector<int> fk_joints;     // the chain bases and their ancestors, parents first
+  std::vector<glm::vec3> bone;    // scratch per slot: the animated bone in world space
+  std::vector<glm::vec3> joint;   // scratch per chain: the current joint while walking down
+  std::vector<glm::quat> frame;   // scratch per chain: the current parent's world rotation
+  int longest = 0;                // bones in the longest chain
   float accumulator = 0.f;
   bool started = false;
 };
@@ -55,7 +60,8 @@ void reset(FollowThrough& state);
 
 // Takes the skeleton, the state, the seconds since the last update and the animated local pose;
 // replaces the rotations of the chain joints so each bone points at its spring-simulated tip.
-// Costs O(chain bones) per internal step plus one quaternion fix-up per bone; no allocation.
+// Costs forward kinematics of the chain bases' ancestors, O(chain bones) per internal step and
+// one quaternion fix-up per bone; no allocation. Scales on chain joints are ignored.
 void apply_follow_through(const Skeleton& skeleton, FollowThrough& state, float dt, Pose& pose);
 
 // Bone squash & stretch by velocity: a bone moving fast stretches along its length and thins

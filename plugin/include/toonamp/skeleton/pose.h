@@ -30,6 +30,10 @@ Pose rest_pose(const Skeleton& skeleton);
 // Costs one 4x4 multiply per joint; no allocation.
 void forward_kinematics(const Skeleton& skeleton, const Pose& local, std::span<glm::mat4> world);
 
+// Takes a local pose and a joint; returns its local matrix T * R * S. Costs a quaternion to
+// matrix conversion.
+glm::mat4 local_matrix(const Pose& local, int joint);
+
 // The world position of a joint: the translation column of its world matrix.
 inline glm::vec3 position_of(const glm::mat4& world) { return glm::vec3(world[3]); }
 
