@@ -147,6 +147,31 @@ TEST(ExaggerateMocap, FootLockCutsSkateOnEveryClip) {
   EXPECT_GE(clips_with_contacts, 14);
 }
 
+// Exaggerate every clip (C = 10), bake it to the file's own Euler channels, write BVH, read it
+// back: the poses match the exaggerated clip within 1e-4.
+TEST(ExaggerateMocap, BakedExaggerationRoundTripsThroughBvh) {
+  SKIP_WITHOUT_MOCAP();
+  for (const fs::path& file : mocap_files()) {
+    SCOPED_TRACE(file.filename().string());
+    const Bvh b = read_bvh(file.string());
+    const Clip clip = to_clip(b.skeleton, b.curves);
+    const Clip baked = bake(prepare_exaggeration(b.skeleton, clip, &b.curves), 10.f);
+    const Bvh back = parse_bvh(format_bvh(b.skeleton, to_channel_curves(b.skeleton, baked, b.curves.layout)),
+                               "baked.bvh");
+    const Clip again = to_clip(back.skeleton, back.curves);
+    ASSERT_EQ(again.rotations.size(), baked.rotations.size());
+    float worst = 0.f;
+    for (size_t i = 0; i < baked.rotations.size(); ++i) {
+      glm::quat q = again.rotations[i];
+      if (glm::dot(q, baked.rotations[i]) < 0.f) q = -q;
+      for (int k = 0; k < 4; ++k) worst = std::fmax(worst, std::fabs(q[k] - baked.rotations[i][k]));
+      const glm::vec3 d = again.translations[i] - baked.translations[i];
+      worst = std::fmax(worst, std::fmax(std::fabs(d.x), std::fmax(std::fabs(d.y), std::fabs(d.z))));
+    }
+    EXPECT_LT(worst, 1e-4f);
+  }
+}
+
 // Standard deviation of a rotation channel (unwrapped) over the clip: its swing.
 double spread(const ChannelCurves& c, int ch) {
   std::vector<float> x(c.frame_count);
