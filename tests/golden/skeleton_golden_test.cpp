@@ -62,24 +62,7 @@ class SkeletonGolden : public ::testing::Test {
       EXPECT_EQ(renderer.last_stats().meshes, character.draws().size());
       const std::string tag = name + "_" + std::to_string(static_cast<int>(std::lround(phase * 100)));
       const auto path = source("tests/golden/images/skeleton/" + tag + ".png");
-      if (test::env_is_one("TOONAMP_UPDATE_GOLDEN")) {
-        std::filesystem::create_directories(path.parent_path());
-        write_png(path, actual);
-        continue;
-      }
-      ASSERT_TRUE(std::filesystem::exists(path)) << path << " is missing; TOONAMP_UPDATE_GOLDEN=1 makes it";
-      const Image expected = read_png(path);
-      const test::ImageDiff d = test::compare_images(actual, expected, kChannelTolerance);
-      if (d.fraction_over() > kMaxDifferingFraction) {
-        const auto dir = test::output_dir("skeleton");
-        const auto actual_path = dir / (tag + ".actual.png"), diff_path = dir / (tag + ".diff.png");
-        write_png(actual_path, actual);
-        if (actual.width == expected.width && actual.height == expected.height)
-          write_png(diff_path, test::diff_image(actual, expected));
-        ADD_FAILURE() << tag << ": " << d.over_tolerance << " of " << d.pixels << " pixels differ by more than "
-                      << kChannelTolerance << " (max " << d.max_channel_diff << ")\n  expected: " << path
-                      << "\n  actual:   " << actual_path << "\n  diff:     " << diff_path;
-      }
+      test::expect_matches_golden(actual, path, "skeleton", tag, kChannelTolerance, kMaxDifferingFraction);
     }
     if (test::env_is_one("TOONAMP_UPDATE_GOLDEN")) GTEST_SKIP() << "wrote goldens for " << name << ": look at them";
   }

@@ -55,26 +55,10 @@ TEST_P(GoldenScene, MatchesReviewedImage) {
   StrokeRenderer renderer(test::test_device());
   const Image actual = renderer.render(scene.frame, scene.strokes);
   EXPECT_LE(renderer.last_stats().draw_calls, 1u);
-  const auto path = golden_path(scene.name);
-  if (test::env_is_one("TOONAMP_UPDATE_GOLDEN")) {
-    write_png(path, actual);
-    GTEST_SKIP() << "wrote " << path << " (TOONAMP_UPDATE_GOLDEN=1): look at it before committing";
-  }
-  ASSERT_TRUE(std::filesystem::exists(path)) << path << " is missing; run with TOONAMP_UPDATE_GOLDEN=1 to create it";
-  const Image expected = read_png(path);
-  // Premultiplied: on a transparent background, straight colour under alpha 4/255 is noise.
-  const test::ImageDiff d = test::compare_images(test::premultiplied(actual), test::premultiplied(expected), kChannelTolerance);
-  if (d.fraction_over() > kMaxDifferingFraction) {
-    const auto dir = test::output_dir("golden");
-    const auto actual_path = dir / (scene.name + ".actual.png"), diff_path = dir / (scene.name + ".diff.png");
-    write_png(actual_path, actual);
-    if (actual.width == expected.width && actual.height == expected.height)
-      write_png(diff_path, test::diff_image(actual, expected));
-    ADD_FAILURE() << scene.name << ": " << d.over_tolerance << " of " << d.pixels << " pixels differ by more than "
-                  << kChannelTolerance << " (max " << d.max_channel_diff << "), allowed "
-                  << kMaxDifferingFraction * 100 << " %\n  expected: " << path << "\n  actual:   " << actual_path
-                  << "\n  diff:     " << diff_path;
-  }
+  test::expect_matches_golden(actual, golden_path(scene.name), "golden", scene.name, kChannelTolerance,
+                              kMaxDifferingFraction);
+  if (test::env_is_one("TOONAMP_UPDATE_GOLDEN"))
+    GTEST_SKIP() << "wrote the golden of " << scene.name << " (TOONAMP_UPDATE_GOLDEN=1): look at it before committing";
 }
 
 // Same strokes, alpha forced to 1, on a transparent background: alpha is the union's coverage.

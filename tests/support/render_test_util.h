@@ -93,4 +93,30 @@ inline bool env_is_one(const char* name) {
   return v && std::string(v) == "1";
 }
 
+// Compares `actual` with the reviewed PNG at `golden`: a pixel differs when a channel differs by
+// more than `tolerance`, and at most `max_fraction` of the pixels may. On failure writes
+// <build>/test-output/<group>/<tag>.actual.png and .diff.png and names them. With
+// TOONAMP_UPDATE_GOLDEN=1 it writes the golden instead (look at it before committing).
+inline void expect_matches_golden(const Image& actual, const std::filesystem::path& golden,
+                                  const std::string& group, const std::string& tag, int tolerance,
+                                  double max_fraction) {
+  if (env_is_one("TOONAMP_UPDATE_GOLDEN")) {
+    std::filesystem::create_directories(golden.parent_path());
+    write_png(golden, actual);
+    return;
+  }
+  ASSERT_TRUE(std::filesystem::exists(golden)) << golden << " is missing; TOONAMP_UPDATE_GOLDEN=1 makes it";
+  const Image expected = read_png(golden);
+  const ImageDiff d = compare_images(actual, expected, tolerance);
+  if (d.fraction_over() <= max_fraction) return;
+  const auto dir = output_dir(group);
+  const auto actual_path = dir / (tag + ".actual.png"), diff_path = dir / (tag + ".diff.png");
+  write_png(actual_path, actual);
+  if (actual.width == expected.width && actual.height == expected.height)
+    write_png(diff_path, diff_image(actual, expected));
+  ADD_FAILURE() << tag << ": " << d.over_tolerance << " of " << d.pixels << " pixels differ by more than "
+                << tolerance << " (max " << d.max_channel_diff << "), allowed " << max_fraction * 100
+                << " %\n  expected: " << golden << "\n  actual:   " << actual_path << "\n  diff:     " << diff_path;
+}
+
 }  // namespace toonamp::render::test
