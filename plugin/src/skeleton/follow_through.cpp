@@ -43,7 +43,7 @@ std::vector<int> chain_between(const Skeleton& skeleton, int base, int tip) {
 
 FollowThrough make_follow_through(const Skeleton& skeleton,
                                   const std::vector<std::vector<int>>& chains,
-                                  const FollowThroughSettings& settings) {
+                                  const ChainFollowThroughSettings& settings) {
   FollowThrough s;
   s.settings = settings;
   for (const std::vector<int>& chain : chains) {

@@ -13,7 +13,7 @@
 
 namespace toonamp {
 
-struct FollowThroughSettings {
+struct ChainFollowThroughSettings {
   float frequency = 2.5f;   // Hz: how quickly a bone catches up with the animation
   float damping = 0.35f;    // damping ratio: below 1 the chain overshoots before it settles
   float strength = 1.f;     // 0 = the animation as is, 1 = the full spring
@@ -25,7 +25,7 @@ struct FollowThroughSettings {
 
 // Runtime state of a set of chains on one skeleton, sized once at creation.
 struct FollowThrough {
-  FollowThroughSettings settings;
+  ChainFollowThroughSettings settings;
   std::vector<int> joints;        // all chains, each root first; chain c is [start[c], start[c+1])
   std::vector<int> start;
   std::vector<float> length;      // per joint slot: length of the bone to the next slot
@@ -48,7 +48,7 @@ struct FollowThrough {
 // Chains shorter than 2 joints are ignored. Allocates.
 FollowThrough make_follow_through(const Skeleton& skeleton,
                                   const std::vector<std::vector<int>>& chains,
-                                  const FollowThroughSettings& settings = {});
+                                  const ChainFollowThroughSettings& settings = {});
 
 // Takes a skeleton and two joints, `tip` below `base`; returns the joints from base to tip, or
 // an empty list when tip is not below base. Allocates.

@@ -25,7 +25,7 @@ Skeleton tailed() {
 
 // The body slides along +Z at 1 m/s for the first second, then stops; returns, per update, the
 // sideways (Z) offset of the tail tip from where the animation puts it.
-std::vector<float> run(float fps, float seconds, FollowThroughSettings settings = {}) {
+std::vector<float> run(float fps, float seconds, ChainFollowThroughSettings settings = {}) {
   const Skeleton s = tailed();
   FollowThrough ft = make_follow_through(s, {chain_between(s, 1, 5)}, settings);
   std::vector<float> lag;
@@ -85,7 +85,7 @@ TEST(FollowThrough, TeleportResetsInsteadOfWhipping) {
 }
 
 TEST(FollowThrough, ZeroStrengthIsTheAnimation) {
-  FollowThroughSettings off;
+  ChainFollowThroughSettings off;
   off.strength = 0.f;
   const std::vector<float> lag = run(60.f, 1.5f, off);
   for (float v : lag) EXPECT_NEAR(v, 0.f, 1e-5f);
