@@ -61,10 +61,20 @@ class EditorContent final : public ShellContent {
       const auto a = static_cast<editor::Amplifier>(i);
       const auto r = editor_.amplifier_icon_rect(a);
       if (i) j += ", ";
-      j += "\"" + std::string(kKeys[i]) + "\": ";
-      j += r ? "[" + std::to_string(r->min.x) + ", " + std::to_string(r->min.y) + ", " + std::to_string(r->max.x) + ", " +
-                   std::to_string(r->max.y) + "]"
-             : std::string("null");
+      // Appended piece by piece: GCC 12 warns falsely on "literal" + string (-Wrestrict).
+      j += '"';
+      j += kKeys[i];
+      j += "\": ";
+      if (!r) {
+        j += "null";
+        continue;
+      }
+      const float corners[4] = {r->min.x, r->min.y, r->max.x, r->max.y};
+      for (int k = 0; k < 4; ++k) {
+        j += k ? ", " : "[";
+        j += std::to_string(corners[k]);
+      }
+      j += "]";
     }
     j += "}, \"on\": [";
     bool first = true;

@@ -126,7 +126,10 @@ void write_png(const std::filesystem::path& path, const Image& image) {
     throw Error(name + ": cannot write a PNG of an image " + std::to_string(image.width) + "x" +
                 std::to_string(image.height) + " with " + std::to_string(image.rgba.size()) + " bytes");
   const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-  std::string temp = (dir / ("." + path.filename().string() + ".tmp.XXXXXX")).string();
+  std::string temp_name = ".";  // built with += : GCC 12 warns falsely on "." + string (-Wrestrict)
+  temp_name += path.filename().string();
+  temp_name += ".tmp.XXXXXX";
+  std::string temp = (dir / temp_name).string();
   const int fd = ::mkstemp(temp.data());
   if (fd < 0) throw Error(name + ": cannot create a temporary file in " + dir.string() + ": " + errno_text());
   // mkstemp makes the file 0600; give it the mode a plain create would (0666 less umask).

@@ -34,7 +34,9 @@ TEST(ReadmeExample, DrivenBallGetsJuice) {
     const float t = static_cast<float>(frame) / 60.f;
     const glm::vec2 player_position{600.f * t, 0.f};  // 600 px/s to the right
     ASSERT_TRUE(world.set_transform(id, {.angle = 0.f, .translation = player_position}).ok());
-    if (frame == 30) ASSERT_TRUE(world.anticipate(id, {0.f, -1.f}, 0.15f).ok());
+    if (frame == 30) {
+      ASSERT_TRUE(world.anticipate(id, {0.f, -1.f}, 0.15f).ok());
+    }
     world.step(1.f / 60.f);
     ASSERT_EQ(world.stroke_count(id), 1u);
     float lo = 1e9f, hi = -1e9f;
