@@ -23,34 +23,8 @@ if ! "$EDITOR" --version | grep -q '(editor)'; then
   exit 0
 fi
 
-TMP=$(mktemp -d /tmp/toonamp-e2e.XXXXXX)
-export XDG_CACHE_HOME="$TMP/cache"  # autosave of a never-saved document goes here, not to ~
-XVFB_PID=""
-EDITOR_PID=""
-cleanup() {
-  [ -n "$EDITOR_PID" ] && kill "$EDITOR_PID" 2>/dev/null || true
-  [ -n "$XVFB_PID" ] && kill "$XVFB_PID" 2>/dev/null || true
-  if [ "${KEEP_TMP:-0}" = 1 ]; then echo "kept $TMP"; else rm -rf "$TMP"; fi
-}
-trap cleanup EXIT
-fail() {
-  echo "FAIL: $*"
-  echo "--- editor output ---"
-  cat "$TMP/editor.log" 2>/dev/null || true
-  KEEP_TMP=1
-  exit 1
-}
-
-# A free display.
-for n in $(seq 101 160); do
-  if [ ! -e "/tmp/.X$n-lock" ] && [ ! -e "/tmp/.X11-unix/X$n" ]; then DISP=$n; break; fi
-done
-[ -n "${DISP:-}" ] || fail "no free X display number"
-Xvfb ":$DISP" -screen 0 1600x1000x24 -nolisten tcp >"$TMP/xvfb.log" 2>&1 &
-XVFB_PID=$!
-export DISPLAY=":$DISP"
-for _ in $(seq 100); do [ -e "/tmp/.X11-unix/X$DISP" ] && break; sleep 0.1; done
-[ -e "/tmp/.X11-unix/X$DISP" ] || fail "Xvfb did not start: $(cat "$TMP/xvfb.log")"
+source "$(dirname "$0")/lib/session.bash"
+start_xvfb 101 160 -screen 0 1600x1000x24
 
 SCENE="$TMP/scene.json"
 # Started in $TMP with a relative path, so the toolbar shows the same "scene.json" every run.

@@ -17,31 +17,9 @@ if ! command -v xprop >/dev/null; then
   exit 0
 fi
 
-TMP=$(mktemp -d /tmp/toonamp-e2e.XXXXXX)
-export XDG_CACHE_HOME="$TMP/cache"
-XVFB_PID=""
-cleanup() {
-  [ -n "$XVFB_PID" ] && kill "$XVFB_PID" 2>/dev/null || true
-  if [ "${KEEP_TMP:-0}" = 1 ]; then echo "kept $TMP"; else rm -rf "$TMP"; fi
-}
-trap cleanup EXIT
-fail() {
-  echo "FAIL: $*"
-  cat "$TMP/editor.log" 2>/dev/null || true
-  KEEP_TMP=1
-  exit 1
-}
-
-for n in $(seq 221 280); do
-  if [ ! -e "/tmp/.X$n-lock" ] && [ ! -e "/tmp/.X11-unix/X$n" ]; then DISP=$n; break; fi
-done
-[ -n "${DISP:-}" ] || fail "no free X display number"
+source "$(dirname "$0")/lib/session.bash"
 # -noreset: the root window's resources (Xft.dpi) must outlive the xprop client that sets them.
-Xvfb ":$DISP" -noreset -screen 0 2000x1200x24 -nolisten tcp >"$TMP/xvfb.log" 2>&1 &
-XVFB_PID=$!
-export DISPLAY=":$DISP"
-for _ in $(seq 100); do [ -e "/tmp/.X11-unix/X$DISP" ] && break; sleep 0.1; done
-[ -e "/tmp/.X11-unix/X$DISP" ] || fail "Xvfb did not start: $(cat "$TMP/xvfb.log")"
+start_xvfb 221 280 -noreset -screen 0 2000x1200x24
 xprop -root -f RESOURCE_MANAGER 8s -set RESOURCE_MANAGER 'Xft.dpi: 192'
 xprop -root RESOURCE_MANAGER | grep -q 192 || fail "could not set Xft.dpi on the root window"
 

@@ -13,33 +13,8 @@ for tool in Xvfb xdotool python3; do
   command -v "$tool" >/dev/null || { echo "FAIL: this test needs '$tool' (Debian: xvfb, xdotool, python3)"; exit 1; }
 done
 
-TMP=$(mktemp -d /tmp/toonamp-e2e.XXXXXX)
-export XDG_CACHE_HOME="$TMP/cache"
-XVFB_PID=""
-EDITOR_PID=""
-cleanup() {
-  [ -n "$EDITOR_PID" ] && kill "$EDITOR_PID" 2>/dev/null || true
-  [ -n "$XVFB_PID" ] && kill "$XVFB_PID" 2>/dev/null || true
-  if [ "${KEEP_TMP:-0}" = 1 ]; then echo "kept $TMP"; else rm -rf "$TMP"; fi
-}
-trap cleanup EXIT
-fail() {
-  echo "FAIL: $*"
-  echo "--- editor output ---"
-  cat "$TMP/editor.log" 2>/dev/null || true
-  KEEP_TMP=1
-  exit 1
-}
-
-for n in $(seq 161 220); do
-  if [ ! -e "/tmp/.X$n-lock" ] && [ ! -e "/tmp/.X11-unix/X$n" ]; then DISP=$n; break; fi
-done
-[ -n "${DISP:-}" ] || fail "no free X display number"
-Xvfb ":$DISP" -screen 0 1600x1000x24 -nolisten tcp >"$TMP/xvfb.log" 2>&1 &
-XVFB_PID=$!
-export DISPLAY=":$DISP"
-for _ in $(seq 100); do [ -e "/tmp/.X11-unix/X$DISP" ] && break; sleep 0.1; done
-[ -e "/tmp/.X11-unix/X$DISP" ] || fail "Xvfb did not start: $(cat "$TMP/xvfb.log")"
+source "$(dirname "$0")/lib/session.bash"
+start_xvfb 161 220 -screen 0 1600x1000x24
 
 cp "$SRC/assets/scenes/bouncing_ball.json" "$TMP/ball.json"
 "$EDITOR" "$TMP/ball.json" --size 1000x640 --screenshot "$TMP/shot.png" >"$TMP/editor.log" 2>&1 &

@@ -1,0 +1,38 @@
+# Shared set-up of the editor's end-to-end tests (sourced): a temporary folder, cleanup of the
+# editor and Xvfb on exit, fail() that keeps the folder and shows the editor's output, and an
+# Xvfb on a free display. Each test scans its own range of display numbers, so tests never
+# collide even when run at once.
+
+TMP=$(mktemp -d /tmp/toonamp-e2e.XXXXXX)
+export XDG_CACHE_HOME="$TMP/cache"  # autosave of a never-saved document goes here, not to ~
+XVFB_PID=""
+EDITOR_PID=""
+cleanup() {
+  [ -n "$EDITOR_PID" ] && kill "$EDITOR_PID" 2>/dev/null || true
+  [ -n "$XVFB_PID" ] && kill "$XVFB_PID" 2>/dev/null || true
+  if [ "${KEEP_TMP:-0}" = 1 ]; then echo "kept $TMP"; else rm -rf "$TMP"; fi
+}
+trap cleanup EXIT
+fail() {
+  echo "FAIL: $*"
+  echo "--- editor output ---"
+  cat "$TMP/editor.log" 2>/dev/null || true
+  KEEP_TMP=1
+  exit 1
+}
+
+# start_xvfb FIRST LAST [Xvfb options...]: the first free display in FIRST..LAST; sets DISPLAY.
+start_xvfb() {
+  local first=$1 last=$2 n
+  shift 2
+  DISP=""
+  for n in $(seq "$first" "$last"); do
+    if [ ! -e "/tmp/.X$n-lock" ] && [ ! -e "/tmp/.X11-unix/X$n" ]; then DISP=$n; break; fi
+  done
+  [ -n "$DISP" ] || fail "no free X display number in $first..$last"
+  Xvfb ":$DISP" "$@" -nolisten tcp >"$TMP/xvfb.log" 2>&1 &
+  XVFB_PID=$!
+  export DISPLAY=":$DISP"
+  for _ in $(seq 100); do [ -e "/tmp/.X11-unix/X$DISP" ] && break; sleep 0.1; done
+  [ -e "/tmp/.X11-unix/X$DISP" ] || fail "Xvfb did not start: $(cat "$TMP/xvfb.log")"
+}
