@@ -13,26 +13,15 @@
 #include "toonamp/skeleton/clip.h"
 #include "toonamp/skeleton/pose.h"
 
+#include "shared_data.h"
+
 namespace toonamp::io {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path mocap_dir() { return fs::path(TOONAMP_SHARED_DIR) / "data" / "mocap"; }
-
-std::vector<fs::path> mocap_files() {
-  std::vector<fs::path> files;
-  if (!fs::is_directory(mocap_dir())) return files;
-  for (const auto& e : fs::recursive_directory_iterator(mocap_dir()))
-    if (e.is_regular_file() && e.path().extension() == ".bvh") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
-#define SKIP_WITHOUT_MOCAP()                                                           \
-  if (!fs::is_directory(mocap_dir()))                                                  \
-  GTEST_SKIP() << "shared mocap folder absent (" << mocap_dir().string()               \
-               << "); set TOONAMP_SHARED_DIR to run the BVH data tests"
+using test::mocap_dir;
+using test::mocap_files;
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
