@@ -36,6 +36,22 @@ class GpuBuffer {
   bool coherent_ = true;
 };
 
+// What differs between toonamp's triangle pipelines (strokes, raw ceiling, sprites, skinned
+// meshes). Everything else is shared: triangle lists, no culling, one sample, one colour
+// attachment, dynamic viewport and scissor.
+struct PipelineDesc {
+  VkShaderModule vertex = VK_NULL_HANDLE, fragment = VK_NULL_HANDLE;
+  const VkPipelineVertexInputStateCreateInfo* vertex_input = nullptr;  // nullptr: none (vertex pulling)
+  VkFrontFace front_face = VK_FRONT_FACE_COUNTER_CLOCKWISE;            // only gl_FrontFacing reads it
+  bool depth_test = false;   // LESS, writing depth
+  bool blend = true;         // premultiplied "over", as every layer composes
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  VkRenderPass render_pass = VK_NULL_HANDLE;
+};
+
+// Creates the pipeline; returns the Vulkan result (the caller owns the shader modules).
+VkResult create_pipeline(VkDevice device, const PipelineDesc& desc, VkPipeline& out);
+
 class GpuImage {
  public:
   GpuImage() = default;
