@@ -1,5 +1,7 @@
 #include "gpu_resources.h"
 
+#include <algorithm>
+
 namespace toonamp::render {
 
 GpuBuffer::GpuBuffer(Device::Impl& dev, VkDeviceSize size, VkBufferUsageFlags usage, bool host, bool host_cached)
@@ -116,6 +118,14 @@ void GpuImage::reset() {
   image_ = VK_NULL_HANDLE;
   memory_ = VK_NULL_HANDLE;
   dev_ = nullptr;
+}
+
+bool grow_buffer(Device::Impl& dev, GpuBuffer& buffer, VkDeviceSize bytes, VkBufferUsageFlags usage) {
+  if (bytes <= buffer.size()) return false;
+  VkDeviceSize capacity = std::max<VkDeviceSize>(buffer.size() * 2, 64 * 1024);
+  while (capacity < bytes) capacity *= 2;
+  buffer = GpuBuffer(dev, capacity, usage, true);
+  return true;
 }
 
 VkResult create_pipeline(VkDevice device, const PipelineDesc& desc, VkPipeline& out) {

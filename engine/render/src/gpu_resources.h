@@ -2,6 +2,7 @@
 // Small owning wrappers for the few buffers and images the renderer needs; each frees what it
 // holds on destruction (the validation layer reports leaks when the device is destroyed).
 
+#include <cstddef>
 #include <cstdint>
 #include <utility>
 
@@ -36,6 +37,17 @@ class GpuBuffer {
   bool coherent_ = true;
 };
 
+// A shader module from embedded SPIR-V (the arrays shaders/CMakeLists.txt generates).
+template <std::size_t N>
+VkShaderModule shader_module(VkDevice device, const std::uint32_t (&code)[N]) {
+  VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+  info.codeSize = sizeof(code);
+  info.pCode = code;
+  VkShaderModule module = VK_NULL_HANDLE;
+  check_vk(vkCreateShaderModule(device, &info, nullptr, &module), "vkCreateShaderModule");
+  return module;
+}
+
 // What differs between toonamp's triangle pipelines (strokes, raw ceiling, sprites, skinned
 // meshes). Everything else is shared: triangle lists, no culling, one sample, one colour
 // attachment, dynamic viewport and scissor.
@@ -51,6 +63,10 @@ struct PipelineDesc {
 
 // Creates the pipeline; returns the Vulkan result (the caller owns the shader modules).
 VkResult create_pipeline(VkDevice device, const PipelineDesc& desc, VkPipeline& out);
+
+// Grows a host-visible buffer (doubling, from 64 KiB) to hold `bytes`; true when it was
+// replaced, so descriptors pointing at it must be written again.
+bool grow_buffer(Device::Impl& dev, GpuBuffer& buffer, VkDeviceSize bytes, VkBufferUsageFlags usage);
 
 class GpuImage {
  public:

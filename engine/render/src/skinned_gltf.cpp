@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 
+#include "toonamp/io/base64.h"
 #include "toonamp/io/json.h"
 #include "toonamp/render/skinned_model.h"
 
@@ -41,32 +42,6 @@ std::uint32_t u32(std::string_view b, std::size_t at) {
   std::uint32_t v;
   std::memcpy(&v, b.data() + at, 4);
   return v;
-}
-
-bool base64(std::string_view in, std::string& out) {
-  auto value = [](char c) -> int {
-    if (c >= 'A' && c <= 'Z') return c - 'A';
-    if (c >= 'a' && c <= 'z') return c - 'a' + 26;
-    if (c >= '0' && c <= '9') return c - '0' + 52;
-    if (c == '+' || c == '-') return 62;
-    if (c == '/' || c == '_') return 63;
-    return -1;
-  };
-  out.clear();
-  std::uint32_t acc = 0;
-  int bits = 0;
-  for (char c : in) {
-    if (c == '=') break;
-    const int v = value(c);
-    if (v < 0) return false;
-    acc = (acc << 6) | std::uint32_t(v);
-    bits += 6;
-    if (bits >= 8) {
-      bits -= 8;
-      out.push_back(char((acc >> bits) & 0xff));
-    }
-  }
-  return true;
 }
 
 double number_of(const Json* j, double fallback) {
@@ -208,7 +183,7 @@ class Appearance {
   bool load_uri(const std::string& uri, std::string& out) {
     if (uri.rfind("data:", 0) == 0) {
       const std::size_t comma = uri.find(',');
-      return comma != std::string::npos && uri.find(";base64") < comma && base64(std::string_view(uri).substr(comma + 1), out);
+      return comma != std::string::npos && uri.find(";base64") < comma && io::decode_base64(std::string_view(uri).substr(comma + 1), out);
     }
     try {
       out = io::read_file((std::filesystem::path(base_dir_) / uri).string(), std::size_t(1) << 30);

@@ -21,25 +21,6 @@ struct DrawPush {  // skinned.vert's Draw block: 128 bytes, the guaranteed push-
 };
 static_assert(sizeof(DrawPush) == 128);
 
-template <std::size_t N>
-VkShaderModule shader_module(VkDevice device, const std::uint32_t (&code)[N]) {
-  VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-  info.codeSize = sizeof(code);
-  info.pCode = code;
-  VkShaderModule module = VK_NULL_HANDLE;
-  check_vk(vkCreateShaderModule(device, &info, nullptr, &module), "vkCreateShaderModule");
-  return module;
-}
-
-// Grows a host-visible buffer (doubling) to hold `bytes`; true when it was replaced.
-bool grow(Device::Impl& dev, GpuBuffer& buffer, VkDeviceSize bytes, VkBufferUsageFlags usage) {
-  if (bytes <= buffer.size()) return false;
-  VkDeviceSize capacity = std::max<VkDeviceSize>(buffer.size() * 2, 64 * 1024);
-  while (capacity < bytes) capacity *= 2;
-  buffer = GpuBuffer(dev, capacity, usage, true);
-  return true;
-}
-
 float unit(float v) { return std::isfinite(v) ? std::clamp(v, 0.f, 1.f) : 0.f; }
 
 }  // namespace
@@ -189,9 +170,9 @@ void SkinnedPass::prepare(const MeshScene& scene) {
   const VkDeviceSize palette_bytes = palette_scratch_.size() * sizeof(glm::mat4);
   if (palette_bytes > dev_.properties.limits.maxStorageBufferRange)
     throw Error("render: " + std::to_string(palette_scratch_.size()) + " joint matrices in one frame are more than this device takes");
-  grow(dev_, vertices_, vertex_scratch_.size() * sizeof(Vertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
-  grow(dev_, indices_, index_scratch_.size() * sizeof(std::uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
-  if (grow(dev_, palette_, palette_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT)) write_palette_descriptor();
+  grow_buffer(dev_, vertices_, vertex_scratch_.size() * sizeof(Vertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+  grow_buffer(dev_, indices_, index_scratch_.size() * sizeof(std::uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+  if (grow_buffer(dev_, palette_, palette_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT)) write_palette_descriptor();
   std::memcpy(vertices_.mapped(), vertex_scratch_.data(), vertex_scratch_.size() * sizeof(Vertex));
   std::memcpy(indices_.mapped(), index_scratch_.data(), index_scratch_.size() * sizeof(std::uint32_t));
   std::memcpy(palette_.mapped(), palette_scratch_.data(), palette_bytes);

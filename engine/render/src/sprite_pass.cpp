@@ -11,24 +11,6 @@ namespace toonamp::render {
 
 namespace {
 
-template <std::size_t N>
-VkShaderModule shader_module(VkDevice device, const std::uint32_t (&code)[N]) {
-  VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-  info.codeSize = sizeof(code);
-  info.pCode = code;
-  VkShaderModule module = VK_NULL_HANDLE;
-  check_vk(vkCreateShaderModule(device, &info, nullptr, &module), "vkCreateShaderModule");
-  return module;
-}
-
-// Grows a host-visible buffer (doubling) to hold `bytes`.
-void grow(Device::Impl& dev, GpuBuffer& buffer, VkDeviceSize bytes, VkBufferUsageFlags usage) {
-  if (bytes <= buffer.size()) return;
-  VkDeviceSize capacity = std::max<VkDeviceSize>(buffer.size() * 2, 16 * 1024);
-  while (capacity < bytes) capacity *= 2;
-  buffer = GpuBuffer(dev, capacity, usage, true);
-}
-
 bool usable(glm::vec2 p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::fabs(p.x) <= kMaxCoordinate &&
          std::fabs(p.y) <= kMaxCoordinate;
@@ -139,8 +121,8 @@ void SpritePass::prepare(std::span<const SpriteMesh> sprites, const View& view) 
     if (draw.index_count > 0) draws_.push_back(draw);
   }
   if (draws_.empty()) return;
-  grow(dev_, vertices_, vertex_scratch_.size() * sizeof(float), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
-  grow(dev_, indices_, index_scratch_.size() * sizeof(std::uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+  grow_buffer(dev_, vertices_, vertex_scratch_.size() * sizeof(float), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+  grow_buffer(dev_, indices_, index_scratch_.size() * sizeof(std::uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
   std::memcpy(vertices_.mapped(), vertex_scratch_.data(), vertex_scratch_.size() * sizeof(float));
   std::memcpy(indices_.mapped(), index_scratch_.data(), index_scratch_.size() * sizeof(std::uint32_t));
 }

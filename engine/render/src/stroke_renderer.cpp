@@ -29,16 +29,6 @@ struct TilePush {
   float to_clip[2];
 };
 
-template <std::size_t N>
-VkShaderModule make_shader(VkDevice device, const std::uint32_t (&code)[N]) {
-  VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-  info.codeSize = sizeof(code);
-  info.pCode = code;
-  VkShaderModule module = VK_NULL_HANDLE;
-  check_vk(vkCreateShaderModule(device, &info, nullptr, &module), "vkCreateShaderModule");
-  return module;
-}
-
 void check_frame(const Frame& frame) {
   const std::string size = std::to_string(frame.width) + "x" + std::to_string(frame.height);
   if (frame.width == 0 || frame.height == 0) throw Error("render target " + size + ": width and height must be at least 1");
@@ -245,10 +235,10 @@ void StrokeRenderer::Impl::create_objects() {
 
 VkPipeline StrokeRenderer::Impl::make_pipeline(bool stroke) {
   VkDevice d = dev.device;
-  VkShaderModule vs = stroke ? make_shader(d, spv_stroke_vert) : make_shader(d, spv_raw_triangles_vert);
+  VkShaderModule vs = stroke ? shader_module(d, spv_stroke_vert) : shader_module(d, spv_raw_triangles_vert);
   VkShaderModule fs = VK_NULL_HANDLE;
   try {
-    fs = stroke ? make_shader(d, spv_stroke_frag) : make_shader(d, spv_raw_triangles_frag);
+    fs = stroke ? shader_module(d, spv_stroke_frag) : shader_module(d, spv_raw_triangles_frag);
   } catch (...) {
     vkDestroyShaderModule(d, vs, nullptr);
     throw;

@@ -10,6 +10,7 @@
 #include <glm/gtx/matrix_decompose.hpp>
 #include <limits>
 
+#include "toonamp/io/base64.h"
 #include "toonamp/io/json.h"
 
 namespace toonamp::io {
@@ -29,35 +30,6 @@ std::uint32_t read_u32(std::string_view b, size_t at) {
 
 [[noreturn]] void fail_byte(const std::string& file, size_t byte, const std::string& message) {
   throw ParseError(file, 0, 0, "byte " + std::to_string(byte) + ": " + message);
-}
-
-bool decode_base64(std::string_view in, std::string& out) {
-  auto value = [](char c) -> int {
-    if (c >= 'A' && c <= 'Z') return c - 'A';
-    if (c >= 'a' && c <= 'z') return c - 'a' + 26;
-    if (c >= '0' && c <= '9') return c - '0' + 52;
-    if (c == '+' || c == '-') return 62;
-    if (c == '/' || c == '_') return 63;
-    return -1;
-  };
-  out.clear();
-  out.reserve(in.size() / 4 * 3);
-  std::uint32_t acc = 0;
-  int bits = 0;
-  size_t i = 0;
-  for (; i < in.size() && in[i] != '='; ++i) {
-    const int v = value(in[i]);
-    if (v < 0) return false;
-    acc = (acc << 6) | static_cast<std::uint32_t>(v);
-    bits += 6;
-    if (bits >= 8) {
-      bits -= 8;
-      out.push_back(static_cast<char>((acc >> bits) & 0xFF));
-    }
-  }
-  for (; i < in.size(); ++i)
-    if (in[i] != '=') return false;
-  return true;
 }
 
 std::string percent_decode(std::string_view s) {
