@@ -1,0 +1,121 @@
+#pragma once
+// The clip pipeline the CLI (`toonamp clip`, `toonamp bake`) and the editor's Clip panel share
+// (DESIGN.md §4): load a BVH or glTF clip -> prepare it once -> pose it at any time with the
+// settings live (C, mode, foot lock, time shift, cartoon filter), no re-bake when they change.
+//
+// Amplified pose at output time t:  s = the time shift's source time of t (or t);
+//   pose = exaggerated clip at s (live C, paper or detail-preserving);
+//   cartoon filter: the filter's change of the original pose at s, layered on top (live A);
+//   foot lock at s, on the original timeline.
+
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "toonamp/io/gltf.h"
+#include "toonamp/skeleton/channels.h"
+#include "toonamp/skeleton/clip.h"
+#include "toonamp/skeleton/exaggerate.h"
+#include "toonamp/skeleton/foot_lock.h"
+#include "toonamp/skeleton/pose.h"
+#include "toonamp/skeleton/skeleton.h"
+#include "toonamp/skeleton/time_shift.h"
+
+namespace toonamp::scene {
+
+// A clip file that cannot be used (beyond what io::ParseError reports): "path: what".
+struct ClipError : std::runtime_error {
+  enum class Kind { unusable, no_such_animation };
+  explicit ClipError(const std::string& what, Kind k = Kind::unusable) : std::runtime_error(what), kind(k) {}
+  Kind kind;
+};
+
+// What a clip file gives.
+struct ClipSource {
+  std::string path;
+  Skeleton skeleton;
+  Clip clip;
+  std::optional<ChannelCurves> curves;      // BVH: the file's channels (bake writes this layout)
+  std::optional<io::Gltf> gltf;             // glTF: the whole file (its meshes are drawn)
+  std::vector<std::string> animation_names; // glTF: every animation, in file order ("" unnamed)
+  std::string animation;                    // glTF: the one loaded
+  bool is_bvh() const { return curves.has_value(); }
+};
+
+// True for a path ending in .bvh, .gltf or .glb (any case).
+bool is_clip_path(const std::string& path);
+
+// Takes a .bvh, .gltf or .glb path and, for glTF, the animation's name ("" = the first); returns
+// the clip. Throws io::ParseError (file:line:column) for a malformed file and ClipError for one
+// that parses but cannot play: no animation, no such animation (naming those there are), fewer
+// than two frames, a skeleton and clip that disagree.
+ClipSource load_clip(const std::string& path, const std::string& animation = "");
+
+// Every handle and switch of the Clip panel (and the CLI's options).
+struct ClipSettings {
+  float exaggerate = 15.f;  // C, degrees (paper eq. 1)
+  ExaggerateMode mode = ExaggerateMode::detail_preserving;
+  bool foot_lock = false;
+  float time_shift = 0.f;      // > 0 slows down near the root's extremes, < 0 speeds up; 0 off
+  float cartoon_filter = 0.f;  // A of the cartoon animation filter; 0 off
+  friend bool operator==(const ClipSettings&, const ClipSettings&) = default;
+};
+
+// Ranges the CLI and the panel accept.
+inline constexpr float kMaxExaggerate = 360.f;
+inline constexpr float kMaxTimeShift = 0.9f;
+inline constexpr float kMaxCartoonFilter = 10.f;
+
+// A source prepared for live amplification. Keeps a reference to the source: it must outlive this.
+class AmplifiedClip {
+ public:
+  // Prepares both exaggeration modes, the cartoon filter and the foot lock once (allocates).
+  explicit AmplifiedClip(const ClipSource& source, const ClipSettings& settings = {});
+  AmplifiedClip(const AmplifiedClip&) = delete;
+  AmplifiedClip& operator=(const AmplifiedClip&) = delete;
+
+  // New settings take effect at the next pose_at. C, mode, foot lock and A cost nothing; a new
+  // time-shift amount rebuilds the retiming table (O(frames * extremes), no clip is re-baked).
+  void set(const ClipSettings& settings);
+  const ClipSettings& settings() const { return settings_; }
+
+  // Seconds of the amplified clip (a time shift may change it; kept by default).
+  double duration() const;
+  // Takes an output time in [0, duration]; writes the amplified local pose (sized to the
+  // skeleton). No allocation.
+  void pose_at(double t, Pose& pose);
+  // The original clip's pose at t (clamped), for the side-by-side preview. No allocation.
+  void original_at(double t, Pose& pose) const;
+
+  // False when the skeleton has no joint named foot or ankle (the foot lock does nothing).
+  bool has_legs() const { return !legs_.empty(); }
+  // The extremes the time shift is centred on (source frames), for the panel's curve.
+  const std::vector<int>& time_shift_extremes() const { return extremes_; }
+  const ClipSource& source() const { return source_; }
+
+  // The amplified clip with one key per original frame time over duration() (what bake writes);
+  // `progress` (if set) hears (keys done, keys) after each key.
+  using Progress = std::function<void(int done, int total)>;
+  Clip bake(const Progress& progress = {});
+
+ private:
+  const ClipSource& source_;
+  ClipSettings settings_;
+  ExaggeratedClip exaggerated_[2];  // paper, detail_preserving
+  ExaggeratedClip cartoon_;
+  std::vector<Limb> legs_;
+  FootLock lock_;
+  FootLockState lock_state_;
+  std::optional<TimeShift> shift_;
+  std::vector<int> extremes_;
+  Pose original_, filtered_;
+};
+
+// Writes the amplified clip as BVH, atomically (io::write_bvh), in the source's channel layout.
+// Throws ClipError for a glTF source (bake reads a BVH) and std::runtime_error for a failed write
+// (the previous file is untouched).
+void bake_to_bvh(AmplifiedClip& clip, const std::string& out_path, const AmplifiedClip::Progress& progress = {});
+
+}  // namespace toonamp::scene
