@@ -82,7 +82,7 @@ struct BenchTimes {
 };
 
 void print_bench(const BenchTimes& t, const render::Swapchain& swapchain, const render::Device& device,
-                 const render::FrameStats& stats) {
+                 const render::FrameStats& stats, int send_buffer) {
   auto line = [](const char* what, const std::vector<double>& v) {
     std::printf("  %-8s p50 %6.2f ms  p95 %6.2f ms  p99 %6.2f ms  max %6.2f ms\n", what, percentile(v, 50),
                 percentile(v, 95), percentile(v, 99), v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()));
@@ -91,6 +91,7 @@ void print_bench(const BenchTimes& t, const render::Swapchain& swapchain, const 
               swapchain.width(), swapchain.height(), swapchain.present_mode().c_str(), device.name().c_str(),
               stats.strokes, stats.segments);
   std::printf("  load average before: %s (the machine's other work shares its cores)\n", t.load_before.c_str());
+  if (send_buffer > 0) std::printf("  X11 socket send buffer: %d KiB\n", send_buffer / 1024);
   line("frame", t.frame);
   line("cpu", t.cpu);
   line("ui", t.ui);
@@ -146,7 +147,7 @@ int run_shell(const ShellOptions& options, ShellContent& content_ref) {
   glm::ivec2 fb = window.framebuffer_size();
   auto swapchain = std::make_unique<render::Swapchain>(
       *device, [&](void* instance) { return window.create_surface(instance); }, std::uint32_t(std::max(fb.x, 0)),
-      std::uint32_t(std::max(fb.y, 0)), render::SwapchainOptions{.vsync = options.vsync, .present_mode = options.present_mode});
+      std::uint32_t(std::max(fb.y, 0)), render::SwapchainOptions{.vsync = options.vsync, .present_mode = options.present_mode, .present_thread = options.present_thread});
 
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
@@ -359,7 +360,7 @@ int run_shell(const ShellOptions& options, ShellContent& content_ref) {
     if (options.frames > 0 && frame_index >= options.frames) break;
   }
 
-  if (options.bench_frames > 0) print_bench(bench, *swapchain, *device, renderer->last_stats());
+  if (options.bench_frames > 0) print_bench(bench, *swapchain, *device, renderer->last_stats(), window.x11_send_buffer());
   if (options.log_input)
     std::printf("input: %llu events received, %llu pointer events to the canvas\n",
                 static_cast<unsigned long long>(window.events_received()), static_cast<unsigned long long>(delivered));

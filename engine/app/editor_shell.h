@@ -57,6 +57,7 @@ struct ShellOptions {
   int width = 1280, height = 720;     // window size (screen coordinates)
   bool vsync = true;                  // FIFO present; off by default for --bench-frames
   std::string present_mode;           // "" (from vsync), or fifo, mailbox, immediate
+  bool present_thread = true;         // present on a worker thread (render::SwapchainOptions)
   int bench_frames = 0;               // > 0: run this many frames, print frame-time percentiles, exit
   int frames = 0;                     // > 0: quit after this many frames
   double fixed_dt = -1.0;             // >= 0: every update gets this dt (deterministic captures)

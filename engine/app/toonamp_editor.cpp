@@ -25,6 +25,8 @@ options:
   --no-vsync, --vsync   present without / with waiting for vsync (default: vsync, except
                         with --bench-frames)
   --present-mode M      fifo, mailbox or immediate (falls back to fifo when the surface lacks it)
+  --present-inline      present on the main thread (default: a worker thread presents while
+                        the next frame's UI runs)
   --frames N            quit after N frames
   --fixed-dt S          advance the animation S seconds per frame (deterministic captures)
   --screenshot OUT.png  F12 writes the window to OUT.png (and the last frame of --frames)
@@ -94,6 +96,8 @@ toonamp::app::ShellOptions parse(int argc, char** argv, bool& version) {
       o.present_mode = value();
       if (o.present_mode != "fifo" && o.present_mode != "mailbox" && o.present_mode != "immediate")
         throw Usage("--present-mode " + o.present_mode + ": expected fifo, mailbox or immediate");
+    } else if (a == "--present-inline") {
+      o.present_thread = false;
     } else if (a == "--frames") {
       o.frames = whole(a, value(), 1, 100000000);
     } else if (a == "--fixed-dt") {

@@ -4,6 +4,9 @@
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 #include <imgui.h>
+#define GLFW_EXPOSE_NATIVE_X11
+#include <GLFW/glfw3native.h>
+#include <sys/socket.h>
 
 #include <cstdlib>
 #include <stdexcept>
@@ -17,6 +20,7 @@ struct Window::Impl {
   bool close_requested = false;
   bool imgui = false;
   glm::vec2 cursor{0.f};
+  int send_buffer = 0;  // bytes the X socket may hold unread (0: not X11)
 
   void push(InputEvent e) {
     e.time = glfwGetTime();
@@ -28,6 +32,23 @@ struct Window::Impl {
 namespace {
 
 Window::Impl& impl_of(GLFWwindow* w) { return *static_cast<Window::Impl*>(glfwGetWindowUserPointer(w)); }
+
+// A software Vulkan device (lavapipe) presents on an X server without DRI3 (Xvfb, VNC, ssh -X)
+// by writing each frame into the X socket with xcb_put_image: 3.7 MB at 1280x720. With the
+// default ~200 KB send buffer our present waits while the server reads every piece; a buffer
+// that holds a whole frame lets the server take it on another core while we draw the next.
+// The kernel caps the size at net.core.wmem_max (no privileges needed); returns what it gave.
+int widen_x11_send_buffer() {
+  Display* display = glfwGetX11Display();
+  if (!display) return 0;
+  const int fd = ConnectionNumber(display);
+  int want = 16 << 20;
+  setsockopt(fd, SOL_SOCKET, SO_SNDBUF, &want, sizeof want);
+  int got = 0;
+  socklen_t size = sizeof got;
+  if (getsockopt(fd, SOL_SOCKET, SO_SNDBUF, &got, &size) != 0) return 0;
+  return got;
+}
 
 void on_glfw_error(int code, const char* message) {
   // GLFW errors that matter also surface as a failed call, which throws with context.
@@ -128,6 +149,7 @@ Window::Window(const WindowOptions& options) : impl_(std::make_unique<Impl>()) {
   double x = 0, y = 0;
   glfwGetCursorPos(w, &x, &y);
   impl_->cursor = {float(x), float(y)};
+  impl_->send_buffer = widen_x11_send_buffer();
 }
 
 Window::~Window() {
@@ -159,6 +181,7 @@ void Window::take_events(std::vector<InputEvent>& out) {
 }
 
 std::uint64_t Window::events_received() const { return impl_->received; }
+int Window::x11_send_buffer() const { return impl_->send_buffer; }
 
 glm::ivec2 Window::framebuffer_size() const {
   int w = 0, h = 0;

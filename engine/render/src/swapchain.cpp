@@ -4,7 +4,10 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <condition_variable>
 #include <cstring>
+#include <mutex>
+#include <thread>
 #include <vector>
 
 #include "gpu_resources.h"
@@ -75,8 +78,23 @@ struct Swapchain::Impl {
   std::uint32_t asked_w = 0, asked_h = 0;  // the framebuffer size the swapchain was made for
   GpuBuffer capture;
 
+  // Presenting waits for the frame's rendering and then, on a software device, writes the
+  // whole frame into the window system (xcb_put_image: 3.7 MB at 1280x720): milliseconds in
+  // which the next frame's UI and simulation can run. So a worker thread presents, and what
+  // uses the queue or the swapchain again (begin_frame, wait_idle, submits, the destructor)
+  // joins it first: the queue and the swapchain are never used from two threads at once.
+  std::thread presenter;
+  std::mutex present_mutex;
+  std::condition_variable present_cv;
+  bool present_queued = false, present_quit = false;
+  std::uint32_t present_index = 0;
+  VkResult present_result = VK_SUCCESS;
+
   Impl(Device::Impl& d, SwapchainOptions o) : dev(d), options(o) {}
   ~Impl();
+  VkResult present_now(std::uint32_t image);
+  void present(std::uint32_t image);  // on the worker (options.present_thread) or here
+  void join_present();                // waits for a present in flight and takes its result
   void choose_formats();
   void create_objects();
   void destroy_swapchain_objects();
@@ -88,6 +106,19 @@ struct Swapchain::Impl {
 
 Swapchain::Impl::~Impl() {
   VkDevice d = dev.device;
+  try {
+    join_present();
+  } catch (const Error&) {
+    // The window is going away: a failed last present changes nothing.
+  }
+  if (presenter.joinable()) {
+    {
+      std::lock_guard lock(present_mutex);
+      present_quit = true;
+    }
+    present_cv.notify_all();
+    presenter.join();
+  }
   vkDeviceWaitIdle(d);
   if (imgui) ImGui_ImplVulkan_Shutdown();
   if (imgui_pool) vkDestroyDescriptorPool(d, imgui_pool, nullptr);
@@ -305,6 +336,57 @@ bool Swapchain::Impl::recreate(std::uint32_t width, std::uint32_t height) {
   return true;
 }
 
+VkResult Swapchain::Impl::present_now(std::uint32_t image) {
+  VkPresentInfoKHR info{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
+  info.waitSemaphoreCount = 1;
+  info.pWaitSemaphores = &rendered[image];
+  info.swapchainCount = 1;
+  info.pSwapchains = &swapchain;
+  info.pImageIndices = &image;
+  return vkQueuePresentKHR(dev.queue, &info);
+}
+
+void Swapchain::Impl::present(std::uint32_t image) {
+  if (!options.present_thread) {
+    present_result = present_now(image);
+    return;
+  }
+  if (!presenter.joinable()) {
+    presenter = std::thread([this] {
+      std::unique_lock lock(present_mutex);
+      while (true) {
+        present_cv.wait(lock, [this] { return present_quit || present_queued; });
+        if (present_quit) return;
+        const std::uint32_t i = present_index;
+        lock.unlock();
+        const VkResult r = present_now(i);
+        lock.lock();
+        present_result = r;
+        present_queued = false;
+        present_cv.notify_all();
+      }
+    });
+  }
+  {
+    std::lock_guard lock(present_mutex);
+    present_index = image;
+    present_queued = true;
+  }
+  present_cv.notify_all();
+}
+
+void Swapchain::Impl::join_present() {
+  VkResult r = VK_SUCCESS;
+  {
+    std::unique_lock lock(present_mutex);
+    present_cv.wait(lock, [this] { return !present_queued; });
+    r = present_result;
+    present_result = VK_SUCCESS;
+  }
+  if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR) stale = true;
+  else check_vk(r, "vkQueuePresentKHR");
+}
+
 void Swapchain::Impl::wait_previous() {
   if (!fence_pending) return;
   check_vk(vkWaitForFences(dev.device, 1, &fence, VK_TRUE, UINT64_MAX), "vkWaitForFences (window)");
@@ -313,6 +395,7 @@ void Swapchain::Impl::wait_previous() {
 }
 
 void Swapchain::Impl::submit_one_time(const std::function<void(VkCommandBuffer)>& record) {
+  join_present();
   wait_previous();
   check_vk(vkResetCommandBuffer(cmd, 0), "vkResetCommandBuffer");
   VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
@@ -375,6 +458,7 @@ void Swapchain::init_imgui() {
 bool Swapchain::begin_frame(std::uint32_t width, std::uint32_t height) {
   Impl& m = *impl_;
   if (m.in_frame) throw Error("Swapchain::begin_frame: the previous frame was not ended");
+  m.join_present();  // the swapchain and the queue are ours again
   if (width == 0 || height == 0) return false;
   if (m.stale || !m.swapchain || m.images.empty() || width != m.asked_w || height != m.asked_h) {
     if (!m.recreate(width, height)) return false;
@@ -502,15 +586,8 @@ void Swapchain::end_frame(ImDrawData* ui, Image* capture) {
   check_vk(vkQueueSubmit(m.dev.queue, 1, &submit, m.fence), "vkQueueSubmit (window)");
   m.fence_pending = true;
 
-  VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
-  present.waitSemaphoreCount = 1;
-  present.pWaitSemaphores = &m.rendered[m.index];
-  present.swapchainCount = 1;
-  present.pSwapchains = &m.swapchain;
-  present.pImageIndices = &m.index;
-  const VkResult r = vkQueuePresentKHR(m.dev.queue, &present);
-  if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR) m.stale = true;
-  else check_vk(r, "vkQueuePresentKHR");
+  m.present(m.index);
+  if (!m.options.present_thread) m.join_present();
 
   if (capture) {
     if (!capturing) throw Error("this window's swapchain images cannot be read back (no TRANSFER_SRC usage)");
@@ -531,7 +608,10 @@ void Swapchain::end_frame(ImDrawData* ui, Image* capture) {
   }
 }
 
-void Swapchain::wait_idle() { impl_->wait_previous(); }
+void Swapchain::wait_idle() {
+  impl_->join_present();
+  impl_->wait_previous();
+}
 
 bool Swapchain::blue_first() const { return impl_->surface_format.format == VK_FORMAT_B8G8R8A8_UNORM; }
 std::uint32_t Swapchain::width() const { return impl_->extent.width; }

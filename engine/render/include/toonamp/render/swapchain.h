@@ -29,6 +29,9 @@ struct SwapchainOptions {
   bool vsync = true;  // FIFO; false: IMMEDIATE, else MAILBOX, else FIFO (what the surface has)
   // Overrides vsync: "fifo", "mailbox" or "immediate" (FIFO when the surface lacks it).
   std::string present_mode;
+  // Present on a worker thread, so end_frame returns while the frame goes to the window and
+  // the next frame's CPU work overlaps it. false: end_frame returns after the present.
+  bool present_thread = true;
 };
 
 class Swapchain {
@@ -64,11 +67,15 @@ class Swapchain {
   bool blue_first() const;
   // Draws `ui` (may be null) over the frame, submits and presents. With `capture`, waits for
   // the frame and reads it back (straight RGBA8, the pixels as presented).
+  // With SwapchainOptions::present_thread the present itself runs on a worker thread after
+  // end_frame returns: until the next begin_frame or wait_idle, do not use the device's queue
+  // (no StrokeRenderer::render or draw outside a frame without wait_idle first).
   void end_frame(ImDrawData* ui, Image* capture = nullptr);
 
-  // Waits until the last submitted frame has finished on the GPU: call before anything that
-  // may free what it reads, e.g. drawing a frame of another size with the same StrokeRenderer
-  // outside begin_frame/end_frame (begin_frame waits by itself).
+  // Waits until the last frame has been presented and has finished on the GPU: call before
+  // anything else that uses the device's queue or may free what the frame reads, e.g. drawing
+  // a frame of another size with the same StrokeRenderer outside begin_frame/end_frame
+  // (begin_frame waits by itself).
   void wait_idle();
 
   std::uint32_t width() const;
