@@ -4,9 +4,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 
 #include "toonamp/skeleton/two_bone_ik.h"
+
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 namespace toonamp {
 
@@ -29,6 +34,98 @@ glm::quat rotation_between(const glm::vec3& a, const glm::vec3& b) {
 }
 }  // namespace
 
+namespace {
+// Four chains at a time: GCC vector extensions (SSE on x86-64, plain code elsewhere). Every
+// operation is an element-wise IEEE operation without FMA, so a lane gives the same bits as the
+// same arithmetic on scalars.
+constexpr int kLanes = 4;
+typedef float F4 __attribute__((vector_size(16)));
+typedef int I4 __attribute__((vector_size(16)));
+inline F4 load(const float* p) {
+  F4 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store(float* p, F4 v) { std::memcpy(p, &v, sizeof v); }
+inline F4 splat(float x) { return F4{x, x, x, x}; }
+inline F4 vsqrt(F4 x) {
+#if defined(__SSE2__)
+  return _mm_sqrt_ps(x);
+#else
+  return F4{std::sqrt(x[0]), std::sqrt(x[1]), std::sqrt(x[2]), std::sqrt(x[3])};
+#endif
+}
+struct V4 {
+  F4 x, y, z;
+};
+struct Q4 {
+  F4 w, x, y, z;
+};
+// A vector or quaternion of four lanes from planes `plane` floats apart.
+inline V4 load_v(const float* p, size_t plane) { return {load(p), load(p + plane), load(p + 2 * plane)}; }
+inline void store_v(float* p, size_t plane, const V4& v) {
+  store(p, v.x);
+  store(p + plane, v.y);
+  store(p + 2 * plane, v.z);
+}
+inline Q4 load_q(const float* p, size_t plane) {
+  return {load(p), load(p + plane), load(p + 2 * plane), load(p + 3 * plane)};
+}
+inline void store_q(float* p, size_t plane, const Q4& q) {
+  store(p, q.w);
+  store(p + plane, q.x);
+  store(p + 2 * plane, q.y);
+  store(p + 3 * plane, q.z);
+}
+inline V4 add(const V4& a, const V4& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+inline V4 sub(const V4& a, const V4& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline V4 scale(const V4& a, F4 s) { return {a.x * s, a.y * s, a.z * s}; }
+inline F4 dot(const V4& a, const V4& b) { return (a.x * b.x + a.y * b.y) + a.z * b.z; }
+inline V4 cross(const V4& a, const V4& b) {
+  return {a.y * b.z - b.y * a.z, a.z * b.x - b.z * a.x, a.x * b.y - b.x * a.y};
+}
+inline Q4 conjugate(const Q4& q) { return {q.w, -q.x, -q.y, -q.z}; }
+inline Q4 mul(const Q4& p, const Q4& q) {
+  return {p.w * q.w - p.x * q.x - p.y * q.y - p.z * q.z, p.w * q.x + p.x * q.w + p.y * q.z - p.z * q.y,
+          p.w * q.y + p.y * q.w + p.z * q.x - p.x * q.z, p.w * q.z + p.z * q.w + p.x * q.y - p.y * q.x};
+}
+// q v q*, as v + 2 (w (u x v) + u x (u x v)) with u the vector part.
+inline V4 rotate(const Q4& q, const V4& v) {
+  const V4 u{q.x, q.y, q.z};
+  const V4 uv = cross(u, v), uuv = cross(u, uv);
+  return add(v, scale(add(scale(uv, q.w), uuv), splat(2.f)));
+}
+inline glm::quat lane(const Q4& q, int i) { return glm::quat(q.w[i], q.x[i], q.y[i], q.z[i]); }
+inline void set_lane(Q4& q, int i, const glm::quat& r) {
+  q.w[i] = r.w;
+  q.x[i] = r.x;
+  q.y[i] = r.y;
+  q.z[i] = r.z;
+}
+// rotation_between for four lanes; the rare opposite directions are solved per lane.
+Q4 rotation_between(const V4& a, const V4& b) {
+  const F4 ab = vsqrt(dot(a, a) * dot(b, b));
+  const F4 d = dot(a, b);
+  const V4 c = cross(a, b);
+  const F4 w = ab + d;
+  const F4 inv = splat(1.f) / vsqrt(w * w + dot(c, c));
+  const I4 ok = ab > splat(1e-24f);
+  const F4 one = splat(1.f), zero = splat(0.f);
+  Q4 q{ok ? w * inv : one, ok ? c.x * inv : zero, ok ? c.y * inv : zero, ok ? c.z * inv : zero};
+  const I4 opposite = ok & (d < splat(-0.999999f) * ab);
+  if (opposite[0] | opposite[1] | opposite[2] | opposite[3])
+    for (int i = 0; i < kLanes; ++i)
+      if (opposite[i])
+        set_lane(q, i, rotation_between(glm::vec3(a.x[i], a.y[i], a.z[i]), glm::vec3(b.x[i], b.y[i], b.z[i])));
+  return q;
+}
+// A fraction of each lane's turn (strength below 1).
+Q4 partial(Q4 turn, float strength) {
+  for (int i = 0; i < kLanes; ++i) set_lane(turn, i, glm::slerp(glm::quat(1, 0, 0, 0), lane(turn, i), strength));
+  return turn;
+}
+}  // namespace
+
 std::vector<int> chain_between(const Skeleton& skeleton, int base, int tip) {
   std::vector<int> chain;
   for (int j = tip; j >= 0; j = skeleton.joints[j].parent) {
@@ -46,32 +143,51 @@ FollowThrough make_follow_through(const Skeleton& skeleton,
                                   const ChainFollowThroughSettings& settings) {
   FollowThrough s;
   s.settings = settings;
-  for (const std::vector<int>& chain : chains) {
-    if (chain.size() < 2) continue;
+  // Longest chain first, so the chains that still have a bone at a level are a prefix of lanes.
+  std::vector<const std::vector<int>*> order;
+  for (const std::vector<int>& chain : chains)
+    if (chain.size() >= 2) order.push_back(&chain);
+  std::stable_sort(order.begin(), order.end(),
+                   [](const auto* a, const auto* b) { return a->size() > b->size(); });
+  for (const std::vector<int>* chain : order) {
     s.start.push_back(static_cast<int>(s.joints.size()));
-    for (int j : chain) s.joints.push_back(j);
+    for (int j : *chain) s.joints.push_back(j);
   }
   s.start.push_back(static_cast<int>(s.joints.size()));
-  const size_t n = s.joints.size();
-  s.length.assign(n, 0.f);
-  for (size_t c = 0; c + 1 < s.start.size(); ++c)
-    for (int i = s.start[c]; i + 1 < s.start[c + 1]; ++i)
-      s.length[i] = glm::length(skeleton.joints[s.joints[i + 1]].rest_offset);
-  s.tip.assign(n, glm::vec3(0.f));
-  s.tip_velocity.assign(n, glm::vec3(0.f));
-  s.previous_tip.assign(n, glm::vec3(0.f));
-  s.root.assign(s.start.size() - 1, glm::vec3(0.f));
+  const int chain_count = static_cast<int>(order.size());
+  s.longest = chain_count > 0 ? static_cast<int>(order[0]->size()) - 1 : 0;
+  s.lanes = (chain_count + kLanes - 1) / kLanes * kLanes;
+  const size_t slots = static_cast<size_t>(s.longest) * s.lanes;
+  s.active.assign(static_cast<size_t>(s.longest), 0);
+  s.length.assign(slots, 0.f);
+  s.total.assign(static_cast<size_t>(chain_count), 0.f);
+  for (int c = 0; c < chain_count; ++c)
+    for (int i = s.start[c]; i + 1 < s.start[c + 1]; ++i) {
+      const int level = i - s.start[c];
+      ++s.active[level];
+      const float len = glm::length(skeleton.joints[s.joints[i + 1]].rest_offset);
+      s.length[static_cast<size_t>(level) * s.lanes + c] = len;
+      s.total[c] += len;
+    }
+  s.tip.assign(3 * slots, 0.f);
+  s.tip_velocity.assign(3 * slots, 0.f);
+  s.previous_tip.assign(3 * slots, 0.f);
+  s.root.assign(static_cast<size_t>(chain_count), glm::vec3(0.f));
   s.world.resize(skeleton.joints.size());
+  s.world_rotations.resize(skeleton.joints.size());
   std::vector<char> needed(skeleton.joints.size(), 0);
-  for (size_t c = 0; c + 1 < s.start.size(); ++c)
+  for (int c = 0; c < chain_count; ++c)
     for (int j = s.joints[s.start[c]]; j >= 0 && !needed[j]; j = skeleton.joints[j].parent) needed[j] = 1;
   for (int j = 0; j < skeleton.size(); ++j)
     if (needed[j]) s.fk_joints.push_back(j);
-  s.bone.assign(n, glm::vec3(0.f));
-  s.joint.assign(s.start.size() - 1, glm::vec3(0.f));
-  s.frame.assign(s.start.size() - 1, glm::quat(1.f, 0.f, 0.f, 0.f));
-  for (size_t c = 0; c + 1 < s.start.size(); ++c)
-    s.longest = std::max(s.longest, s.start[c + 1] - s.start[c] - 1);
+  s.bone.assign(3 * slots, 0.f);
+  s.offset.assign(3 * slots, 0.f);
+  s.rotation.assign(4 * slots, 0.f);
+  s.parent_frame.assign(4 * static_cast<size_t>(s.lanes), 0.f);
+  s.base.assign(3 * static_cast<size_t>(s.lanes), 0.f);
+  // Unused lanes compute on identity rotations and zero vectors: finite, and never written back.
+  std::fill(s.rotation.begin(), s.rotation.begin() + static_cast<std::ptrdiff_t>(slots), 1.f);
+  std::fill(s.parent_frame.begin(), s.parent_frame.begin() + s.lanes, 1.f);
   return s;
 }
 
@@ -83,38 +199,71 @@ void reset(FollowThrough& s) {
 void apply_follow_through(const Skeleton& skeleton, FollowThrough& s, float dt, Pose& pose) {
   const int chains = static_cast<int>(s.start.size()) - 1;
   if (chains <= 0) return;
+  const int lanes = s.lanes, levels = s.longest;
+  const size_t S = static_cast<size_t>(levels) * lanes;  // plane size of the per-slot arrays
   // World transforms of the chain bases (and their ancestors) only; down the chains the
-  // animated bones are walked in world space directly.
+  // animated bones are walked in world space directly. World rotations are composed as
+  // quaternions (scales on the ancestors do not turn anything).
   for (int j : s.fk_joints) {
     const int p = skeleton.joints[j].parent;
     s.world[j] = p >= 0 ? s.world[p] * local_matrix(pose, j) : local_matrix(pose, j);
+    s.world_rotations[j] = p >= 0 ? s.world_rotations[p] * pose.rotations[j] : pose.rotations[j];
   }
-  for (int ch = 0; ch < chains; ++ch) s.frame[ch] = world_rotation(s.world[s.joints[s.start[ch]]]);
-  for (int level = 0; level < s.longest; ++level)
-    for (int ch = 0; ch < chains; ++ch) {
+  // Gather the chains into lanes: the base's parent frame and position, then per slot the
+  // joint's local rotation and the local offset of the bone's tip.
+  for (int ch = 0; ch < chains; ++ch) {
+    const int b = s.joints[s.start[ch]];
+    const int parent = skeleton.joints[b].parent;
+    const glm::quat f = parent >= 0 ? s.world_rotations[parent] : glm::quat(1.f, 0.f, 0.f, 0.f);
+    const glm::vec3 at = position_of(s.world[b]);
+    for (int c = 0; c < 4; ++c) s.parent_frame[static_cast<size_t>(c) * lanes + ch] = c == 0 ? f.w : f[c - 1];
+    for (int c = 0; c < 3; ++c) s.base[static_cast<size_t>(c) * lanes + ch] = at[c];
+  }
+  for (int level = 0; level < levels; ++level)
+    for (int ch = 0; ch < s.active[level]; ++ch) {
       const int i = s.start[ch] + level;
-      if (i + 1 >= s.start[ch + 1]) continue;
-      const int next = s.joints[i + 1];
-      s.bone[i] = s.frame[ch] * pose.translations[next];
-      s.frame[ch] = s.frame[ch] * pose.rotations[next];
+      const size_t slot = static_cast<size_t>(level) * lanes + ch;
+      const glm::quat& q = pose.rotations[s.joints[i]];
+      const glm::vec3& t = pose.translations[s.joints[i + 1]];
+      s.rotation[slot] = q.w;
+      s.rotation[S + slot] = q.x;
+      s.rotation[2 * S + slot] = q.y;
+      s.rotation[3 * S + slot] = q.z;
+      s.offset[slot] = t.x;
+      s.offset[S + slot] = t.y;
+      s.offset[2 * S + slot] = t.z;
     }
+  // The animated bones in world space, lane blocks level by level (a chain is a serial
+  // dependency, so interleaving the chains keeps the CPU busy).
+  const int blocks = lanes / kLanes;
+  for (int k = 0; k < blocks; ++k) {
+    const size_t l = static_cast<size_t>(k) * kLanes;
+    Q4 frame = load_q(s.parent_frame.data() + l, lanes);
+    for (int level = 0; level < levels && static_cast<int>(l) < s.active[level]; ++level) {
+      const size_t slot = static_cast<size_t>(level) * lanes + l;
+      frame = mul(frame, load_q(s.rotation.data() + slot, S));
+      store_v(s.bone.data() + slot, S, rotate(frame, load_v(s.offset.data() + slot, S)));
+    }
+  }
+
   const float h = s.settings.step;
   const float omega = 2.f * std::numbers::pi_v<float> * s.settings.frequency;
   const float k = omega * omega, c = 2.f * s.settings.damping * omega;
   bool restart = !s.started;
   for (int ch = 0; ch < chains && !restart; ++ch) {
-    float total = 0.f;
-    for (int i = s.start[ch]; i + 1 < s.start[ch + 1]; ++i) total += s.length[i];
-    const glm::vec3 base = position_of(s.world[s.joints[s.start[ch]]]);
-    if (glm::length(base - s.root[ch]) > s.settings.teleport_distance * total) restart = true;
+    const glm::vec3 at = position_of(s.world[s.joints[s.start[ch]]]);
+    if (glm::length(at - s.root[ch]) > s.settings.teleport_distance * s.total[ch]) restart = true;
   }
   if (restart) {
-    for (int ch = 0; ch < chains; ++ch) {
-      glm::vec3 at = position_of(s.world[s.joints[s.start[ch]]]);
-      for (int i = s.start[ch]; i + 1 < s.start[ch + 1]; ++i) {
-        at += s.bone[i];
-        s.tip[i] = s.previous_tip[i] = at;
-        s.tip_velocity[i] = glm::vec3(0.f);
+    for (int b = 0; b < blocks; ++b) {
+      const size_t l = static_cast<size_t>(b) * kLanes;
+      V4 at = load_v(s.base.data() + l, lanes);
+      for (int level = 0; level < levels; ++level) {
+        const size_t slot = static_cast<size_t>(level) * lanes + l;
+        at = add(at, load_v(s.bone.data() + slot, S));
+        store_v(s.tip.data() + slot, S, at);
+        store_v(s.previous_tip.data() + slot, S, at);
+        store_v(s.tip_velocity.data() + slot, S, V4{});
       }
     }
     s.accumulator = 0.f;
@@ -122,60 +271,70 @@ void apply_follow_through(const Skeleton& skeleton, FollowThrough& s, float dt, 
   } else {
     s.accumulator += std::max(0.f, dt);
   }
-  // Chains are walked level by level (bone 0 of every chain, then bone 1, ...): a chain is a
-  // serial dependency (each bone hangs from the one before), so interleaving the chains keeps
-  // the CPU busy instead of waiting on one square root after another.
   int steps = 0;
+  const F4 vk = splat(k), vc = splat(c), vh = splat(h), tiny = splat(1e-24f);
   while (s.accumulator >= h && steps < s.settings.max_steps) {
     s.accumulator -= h;
     ++steps;
-    for (int ch = 0; ch < chains; ++ch) s.joint[ch] = position_of(s.world[s.joints[s.start[ch]]]);
-    for (int level = 0; level < s.longest; ++level)
-      for (int ch = 0; ch < chains; ++ch) {
-        const int i = s.start[ch] + level;
-        if (i + 1 >= s.start[ch + 1]) continue;
-        const glm::vec3 joint = s.joint[ch];  // the base follows the animation exactly
-        const glm::vec3 bone = s.bone[i];
-        s.previous_tip[i] = s.tip[i];
+    for (int b = 0; b < blocks; ++b) {
+      const size_t l = static_cast<size_t>(b) * kLanes;
+      V4 joint = load_v(s.base.data() + l, lanes);  // the base follows the animation exactly
+      for (int level = 0; level < levels && static_cast<int>(l) < s.active[level]; ++level) {
+        const size_t slot = static_cast<size_t>(level) * lanes + l;
+        const V4 tip = load_v(s.tip.data() + slot, S);
+        V4 velocity = load_v(s.tip_velocity.data() + slot, S);
+        store_v(s.previous_tip.data() + slot, S, tip);
         // Semi-implicit Euler on a damped spring towards the animated tip, then the bone's
         // length is restored (the tip stays on a sphere about its joint).
-        const glm::vec3 accel = k * (joint + bone - s.tip[i]) - c * s.tip_velocity[i];
-        s.tip_velocity[i] += accel * h;
-        glm::vec3 p = s.tip[i] + s.tip_velocity[i] * h;
-        const glm::vec3 d = p - joint;
-        const float len2 = glm::dot(d, d);
-        if (len2 > 1e-24f) p = joint + d * (s.length[i] / std::sqrt(len2));
-        s.tip[i] = p;
-        s.joint[ch] = p;
+        const V4 pull = sub(add(joint, load_v(s.bone.data() + slot, S)), tip);
+        velocity = add(velocity, scale(sub(scale(pull, vk), scale(velocity, vc)), vh));
+        V4 p = add(tip, scale(velocity, vh));
+        const V4 d = sub(p, joint);
+        const F4 len2 = dot(d, d);
+        const F4 fit = load(s.length.data() + slot) / vsqrt(len2);
+        const I4 ok = len2 > tiny;
+        const V4 fitted = add(joint, scale(d, fit));
+        p = {ok ? fitted.x : p.x, ok ? fitted.y : p.y, ok ? fitted.z : p.z};
+        store_v(s.tip_velocity.data() + slot, S, velocity);
+        store_v(s.tip.data() + slot, S, p);
+        joint = p;
       }
+    }
   }
   if (steps == s.settings.max_steps) s.accumulator = std::min(s.accumulator, h);
   const float alpha = std::clamp(s.accumulator / h, 0.f, 1.f);
   const float strength = std::clamp(s.settings.strength, 0.f, 1.f);
 
-  for (int ch = 0; ch < chains; ++ch) {
-    const int base = s.joints[s.start[ch]];
-    const int parent = skeleton.joints[base].parent;
-    // New world rotation of the current joint's parent, walked down the chain.
-    s.frame[ch] = parent >= 0 ? world_rotation(s.world[parent]) : glm::quat(1, 0, 0, 0);
-    s.joint[ch] = position_of(s.world[base]);
-    s.root[ch] = s.joint[ch];
-  }
-  for (int level = 0; level < s.longest; ++level)
-    for (int ch = 0; ch < chains; ++ch) {
-      const int i = s.start[ch] + level;
-      if (i + 1 >= s.start[ch + 1]) continue;
-      const int j = s.joints[i];
-      const glm::vec3 tip = s.previous_tip[i] + (s.tip[i] - s.previous_tip[i]) * alpha;
+  // Turn each joint so its bone points at the simulated tip, walking down with the new frames.
+  const F4 va = splat(alpha);
+  for (int b = 0; b < blocks; ++b) {
+    const size_t l = static_cast<size_t>(b) * kLanes;
+    Q4 frame = load_q(s.parent_frame.data() + l, lanes);  // the current joint's parent, new
+    V4 joint = load_v(s.base.data() + l, lanes);
+    for (int level = 0; level < levels && static_cast<int>(l) < s.active[level]; ++level) {
+      const size_t slot = static_cast<size_t>(level) * lanes + l;
+      const V4 before = load_v(s.previous_tip.data() + slot, S);
+      const V4 tip = add(before, scale(sub(load_v(s.tip.data() + slot, S), before), va));
+      const Q4 local = load_q(s.rotation.data() + slot, S);
+      const V4 offset = load_v(s.offset.data() + slot, S);
       // Both directions in the parent's (new) frame: the animated bone and the simulated one.
-      const glm::vec3 animated = pose.rotations[j] * pose.translations[s.joints[i + 1]];
-      const glm::vec3 simulated = glm::conjugate(s.frame[ch]) * (tip - s.joint[ch]);
-      glm::quat turn = rotation_between(animated, simulated);
-      if (strength < 1.f) turn = glm::slerp(glm::quat(1, 0, 0, 0), turn, strength);
-      pose.rotations[j] = turn * pose.rotations[j];  // unit times unit: no renormalising
-      s.frame[ch] = s.frame[ch] * pose.rotations[j];
-      s.joint[ch] = s.joint[ch] + s.frame[ch] * pose.translations[s.joints[i + 1]];
+      const V4 animated = rotate(local, offset);
+      const V4 simulated = rotate(conjugate(frame), sub(tip, joint));
+      Q4 turn = rotation_between(animated, simulated);
+      if (strength < 1.f) turn = partial(turn, strength);
+      const Q4 turned = mul(turn, local);  // unit times unit: no renormalising
+      store_q(s.rotation.data() + slot, S, turned);
+      frame = mul(frame, turned);
+      joint = add(joint, rotate(frame, offset));
     }
+  }
+  for (int level = 0; level < levels; ++level)
+    for (int ch = 0; ch < s.active[level]; ++ch) {
+      const size_t slot = static_cast<size_t>(level) * lanes + ch;
+      pose.rotations[s.joints[s.start[ch] + level]] =
+          glm::quat(s.rotation[slot], s.rotation[S + slot], s.rotation[2 * S + slot], s.rotation[3 * S + slot]);
+    }
+  for (int ch = 0; ch < chains; ++ch) s.root[ch] = position_of(s.world[s.joints[s.start[ch]]]);
 }
 
 BoneSquash make_bone_squash(const Skeleton& skeleton, std::span<const int> joints,

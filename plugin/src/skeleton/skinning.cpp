@@ -1,6 +1,8 @@
 #include "toonamp/skeleton/skinning.h"
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
@@ -18,43 +20,92 @@ void skin_matrices(std::span<const glm::mat4> world, const SkinBinding& binding,
 #if defined(TOONAMP_SKIN_X86)
 namespace {
 // AVX (no FMA, so every product and sum is the same IEEE operation as in the SSE and scalar
-// paths: bit-identical results on every CPU): two matrix columns per 256-bit register.
+// paths: bit-identical results on every CPU): two matrix columns per 256-bit register. Normals
+// are normalised eight vertices at a time (one vector square root and division for eight
+// instead of a scalar pair each, which bound the per-vertex loop).
+__attribute__((target("avx"))) inline __m128 blend_vertex(const float* mf, const std::array<std::uint16_t, 4>& j,
+                                                         const glm::vec4& w, const glm::vec3& p, __m128* c0,
+                                                         __m128* c1, __m128* c2) {
+  const __m256 wx = _mm256_set1_ps(w.x), wy = _mm256_set1_ps(w.y);
+  const __m256 wz = _mm256_set1_ps(w.z), ww = _mm256_set1_ps(w.w);
+  const float* a = mf + static_cast<size_t>(j[0]) * 16;
+  const float* b = mf + static_cast<size_t>(j[1]) * 16;
+  const float* c = mf + static_cast<size_t>(j[2]) * 16;
+  const float* d = mf + static_cast<size_t>(j[3]) * 16;
+  const __m256 c01 = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(_mm256_loadu_ps(a), wx), _mm256_mul_ps(_mm256_loadu_ps(b), wy)),
+                                   _mm256_add_ps(_mm256_mul_ps(_mm256_loadu_ps(c), wz), _mm256_mul_ps(_mm256_loadu_ps(d), ww)));
+  const __m256 c23 = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(_mm256_loadu_ps(a + 8), wx), _mm256_mul_ps(_mm256_loadu_ps(b + 8), wy)),
+                                   _mm256_add_ps(_mm256_mul_ps(_mm256_loadu_ps(c + 8), wz), _mm256_mul_ps(_mm256_loadu_ps(d + 8), ww)));
+  *c0 = _mm256_castps256_ps128(c01);
+  *c1 = _mm256_extractf128_ps(c01, 1);
+  *c2 = _mm256_castps256_ps128(c23);
+  const __m128 c3 = _mm256_extractf128_ps(c23, 1);
+  return _mm_add_ps(_mm_add_ps(_mm_mul_ps(*c0, _mm_set1_ps(p.x)), _mm_mul_ps(*c1, _mm_set1_ps(p.y))),
+                    _mm_add_ps(_mm_mul_ps(*c2, _mm_set1_ps(p.z)), c3));
+}
+
+// The blended 3x3 times the normal, unnormalised, and its squared length (scalar order as below).
+__attribute__((target("avx"))) inline __m128 blend_normal(__m128 c0, __m128 c1, __m128 c2, const glm::vec3& nv,
+                                                         float* len2) {
+  const __m128 r = _mm_add_ps(_mm_add_ps(_mm_mul_ps(c0, _mm_set1_ps(nv.x)), _mm_mul_ps(c1, _mm_set1_ps(nv.y))),
+                              _mm_mul_ps(c2, _mm_set1_ps(nv.z)));
+  const __m128 r2 = _mm_mul_ps(r, r);
+  _mm_store_ss(len2, _mm_add_ss(_mm_add_ss(r2, _mm_shuffle_ps(r2, r2, 0x55)), _mm_shuffle_ps(r2, r2, 0xAA)));
+  return r;
+}
+
 __attribute__((target("avx"))) size_t skin_avx(const SkinnedMesh& mesh, const float* mf,
                                                glm::vec3* positions, glm::vec3* normals,
                                                size_t n, bool with_normals) {
+  const std::array<std::uint16_t, 4>* joints = mesh.joints.data();
+  const glm::vec4* weights = mesh.weights.data();
+  const glm::vec3* in_p = mesh.positions.data();
+  const glm::vec3* in_n = with_normals ? mesh.normals.data() : nullptr;
   size_t v = 0;
-  for (; v + 1 < n; ++v) {
-    const std::array<std::uint16_t, 4>& j = mesh.joints[v];
-    const glm::vec4& w = mesh.weights[v];
-    const __m256 wx = _mm256_set1_ps(w.x), wy = _mm256_set1_ps(w.y);
-    const __m256 wz = _mm256_set1_ps(w.z), ww = _mm256_set1_ps(w.w);
-    const float* a = mf + static_cast<size_t>(j[0]) * 16;
-    const float* b = mf + static_cast<size_t>(j[1]) * 16;
-    const float* c = mf + static_cast<size_t>(j[2]) * 16;
-    const float* d = mf + static_cast<size_t>(j[3]) * 16;
-    const __m256 c01 = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(_mm256_loadu_ps(a), wx), _mm256_mul_ps(_mm256_loadu_ps(b), wy)),
-                                     _mm256_add_ps(_mm256_mul_ps(_mm256_loadu_ps(c), wz), _mm256_mul_ps(_mm256_loadu_ps(d), ww)));
-    const __m256 c23 = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(_mm256_loadu_ps(a + 8), wx), _mm256_mul_ps(_mm256_loadu_ps(b + 8), wy)),
-                                     _mm256_add_ps(_mm256_mul_ps(_mm256_loadu_ps(c + 8), wz), _mm256_mul_ps(_mm256_loadu_ps(d + 8), ww)));
-    const __m128 c0 = _mm256_castps256_ps128(c01), c1 = _mm256_extractf128_ps(c01, 1);
-    const __m128 c2 = _mm256_castps256_ps128(c23), c3 = _mm256_extractf128_ps(c23, 1);
-    const glm::vec3& p = mesh.positions[v];
-    const __m128 q = _mm_add_ps(_mm_add_ps(_mm_mul_ps(c0, _mm_set1_ps(p.x)), _mm_mul_ps(c1, _mm_set1_ps(p.y))),
-                                _mm_add_ps(_mm_mul_ps(c2, _mm_set1_ps(p.z)), c3));
-    _mm_storeu_ps(&positions[v].x, q);
-    if (with_normals) {
-      const glm::vec3& nv = mesh.normals[v];
-      const __m128 r = _mm_add_ps(_mm_add_ps(_mm_mul_ps(c0, _mm_set1_ps(nv.x)), _mm_mul_ps(c1, _mm_set1_ps(nv.y))),
-                                  _mm_mul_ps(c2, _mm_set1_ps(nv.z)));
-      const __m128 r2 = _mm_mul_ps(r, r);
-      const __m128 len2 = _mm_add_ss(_mm_add_ss(r2, _mm_shuffle_ps(r2, r2, 0x55)), _mm_shuffle_ps(r2, r2, 0xAA));
-      if (_mm_cvtss_f32(len2) > 0.f) {
-        const __m128 inv = _mm_div_ss(_mm_set_ss(1.f), _mm_sqrt_ss(len2));
-        _mm_storeu_ps(&normals[v].x, _mm_mul_ps(r, _mm_shuffle_ps(inv, inv, 0x00)));
-      } else {
-        normals[v] = nv;
+  __m128 c0, c1, c2;
+  if (with_normals) {
+    alignas(32) float r[8][4];
+    for (; v + 8 < n; v += 8) {
+      for (size_t i = 0; i < 8; ++i) {
+        _mm_storeu_ps(&positions[v + i].x, blend_vertex(mf, joints[v + i], weights[v + i], in_p[v + i], &c0, &c1, &c2));
+        const glm::vec3& nv = in_n[v + i];
+        _mm_store_ps(r[i], _mm_add_ps(_mm_add_ps(_mm_mul_ps(c0, _mm_set1_ps(nv.x)), _mm_mul_ps(c1, _mm_set1_ps(nv.y))),
+                                      _mm_mul_ps(c2, _mm_set1_ps(nv.z))));
+      }
+      // Squared lengths of the eight, transposed to x, y, z planes (lanes i and i + 4 per row).
+      const __m256 r04 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_load_ps(r[0])), _mm_load_ps(r[4]), 1);
+      const __m256 r15 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_load_ps(r[1])), _mm_load_ps(r[5]), 1);
+      const __m256 r26 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_load_ps(r[2])), _mm_load_ps(r[6]), 1);
+      const __m256 r37 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_load_ps(r[3])), _mm_load_ps(r[7]), 1);
+      const __m256 t0 = _mm256_unpacklo_ps(r04, r15), t1 = _mm256_unpackhi_ps(r04, r15);  // x0 x1 y0 y1, z0 z1 . .
+      const __m256 t2 = _mm256_unpacklo_ps(r26, r37), t3 = _mm256_unpackhi_ps(r26, r37);
+      const __m256 x = _mm256_shuffle_ps(t0, t2, 0x44), y = _mm256_shuffle_ps(t0, t2, 0xEE);
+      const __m256 z = _mm256_shuffle_ps(t1, t3, 0x44);
+      const __m256 len2 = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(x, x), _mm256_mul_ps(y, y)), _mm256_mul_ps(z, z));
+      alignas(32) float inv[8];
+      _mm256_store_ps(inv, _mm256_div_ps(_mm256_set1_ps(1.f), _mm256_sqrt_ps(len2)));
+      const int positive = _mm256_movemask_ps(_mm256_cmp_ps(len2, _mm256_setzero_ps(), _CMP_GT_OQ));
+      // After the transpose lane i is vertex i.
+      for (size_t i = 0; i < 8; ++i) {
+        if (positive & (1 << i))
+          _mm_storeu_ps(&normals[v + i].x, _mm_mul_ps(_mm_load_ps(r[i]), _mm_broadcast_ss(&inv[i])));
+        else
+          normals[v + i] = in_n[v + i];
       }
     }
+    // The rest one by one, all but the last vertex (a 16-byte store writes one float past it).
+    for (; v + 1 < n; ++v) {
+      _mm_storeu_ps(&positions[v].x, blend_vertex(mf, joints[v], weights[v], in_p[v], &c0, &c1, &c2));
+      float l2;
+      const __m128 r1 = blend_normal(c0, c1, c2, in_n[v], &l2);
+      if (l2 > 0.f)
+        _mm_storeu_ps(&normals[v].x, _mm_mul_ps(r1, _mm_set1_ps(1.f / std::sqrt(l2))));
+      else
+        normals[v] = in_n[v];
+    }
+  } else {
+    for (; v + 1 < n; ++v)
+      _mm_storeu_ps(&positions[v].x, blend_vertex(mf, joints[v], weights[v], in_p[v], &c0, &c1, &c2));
   }
   return v;
 }
@@ -75,9 +126,18 @@ void skin(const SkinnedMesh& mesh, std::span<const glm::mat4> matrices,
   const bool with_normals = !mesh.normals.empty() && normals.size() >= n;
   size_t v = 0;
 #if defined(TOONAMP_SKIN_X86)
-  if (n > 0 && has_avx())
-    v = skin_avx(mesh, &matrices[0][0][0], positions.data(), with_normals ? normals.data() : nullptr, n,
-                 with_normals);
+  if (n > 0 && has_avx()) {
+    // A small palette is copied to cache-line-aligned stack memory first: a matrix is then one
+    // line, and no 32-byte load of it straddles two.
+    constexpr size_t kStackPalette = 256;
+    alignas(64) float aligned[kStackPalette * 16];
+    const float* mf = &matrices[0][0][0];
+    if (matrices.size() <= kStackPalette && (reinterpret_cast<std::uintptr_t>(mf) & 63) != 0) {
+      std::memcpy(aligned, mf, matrices.size() * sizeof(glm::mat4));
+      mf = aligned;
+    }
+    v = skin_avx(mesh, mf, positions.data(), with_normals ? normals.data() : nullptr, n, with_normals);
+  }
   // SSE: a matrix column is four floats, so blending and transforming are whole-register
   // operations. Exact sqrt and divide (no rsqrt estimate), so results do not depend on the CPU
   // model. A 16-byte store writes one float past a vec3: safe for every vertex but the last,

@@ -23,22 +23,30 @@ struct ChainFollowThroughSettings {
   float teleport_distance = 2.f;
 };
 
-// Runtime state of a set of chains on one skeleton, sized once at creation.
+// Runtime state of a set of chains on one skeleton, sized once at creation. The per-bone state
+// is laid out for SIMD across chains: chains are sorted longest first and padded to a multiple
+// of four lanes, and bone `level` of chain `lane` lives in slot level * lanes + lane; vectors
+// are stored as planes (x of every slot, then y, then z; quaternions w, x, y, z).
 struct FollowThrough {
   ChainFollowThroughSettings settings;
   std::vector<int> joints;        // all chains, each root first; chain c is [start[c], start[c+1])
-  std::vector<int> start;
-  std::vector<float> length;      // per joint slot: length of the bone to the next slot
-  std::vector<glm::vec3> tip;     // per joint slot: simulated position of the next joint
-  std::vector<glm::vec3> tip_velocity;
-  std::vector<glm::vec3> previous_tip;  // state one internal step ago (for interpolation)
+  std::vector<int> start;         // (in lane order: longest chain first)
+  int longest = 0;                // bones in the longest chain (the levels)
+  int lanes = 0;                  // chains rounded up to the SIMD width
+  std::vector<int> active;        // per level: how many chains have a bone there (a prefix)
+  std::vector<float> length;      // per slot: length of the bone (0 in unused slots)
+  std::vector<float> total;       // per chain: summed bone lengths (teleport test)
+  std::vector<float> tip;         // 3 planes: simulated position of the bone's tip
+  std::vector<float> tip_velocity;
+  std::vector<float> previous_tip;  // state one internal step ago (for interpolation)
   std::vector<glm::vec3> root;    // per chain: last root position (teleport test)
   std::vector<glm::mat4> world;   // scratch for forward kinematics (of fk_joints only)
+  std::vector<glm::quat> world_rotations;  // scratch: world rotations of fk_joints
   std::vector<int> fk_joints;     // the chain bases and their ancestors, parents first
-  std::vector<glm::vec3> bone;    // scratch per slot: the animated bone in world space
-  std::vector<glm::vec3> joint;   // scratch per chain: the current joint while walking down
-  std::vector<glm::quat> frame;   // scratch per chain: the current parent's world rotation
-  int longest = 0;                // bones in the longest chain
+  // Scratch, per slot: the animated bone in world space (3 planes), the local rotation of the
+  // bone's joint (4 planes) and the local offset of its tip (3 planes); per lane: the base's
+  // parent world rotation (4 planes), the base's world position (3 planes).
+  std::vector<float> bone, rotation, offset, parent_frame, base;
   float accumulator = 0.f;
   bool started = false;
 };

@@ -91,6 +91,46 @@ TEST(FollowThrough, ZeroStrengthIsTheAnimation) {
   for (float v : lag) EXPECT_NEAR(v, 0.f, 1e-5f);
 }
 
+// Chains run side by side (SIMD lanes, sorted by length): a chain's motion must not depend on
+// which other chains share the state, how long they are, or where it lands among them.
+TEST(FollowThrough, ChainsAreIndependentOfTheirNeighbours) {
+  Skeleton s = tailed();  // joints 0..5: body and a 4-bone tail (1..5)
+  const auto add_chain = [&](int bones, glm::vec3 at) {
+    int parent = 0;
+    std::vector<int> chain;
+    for (int b = 0; b <= bones; ++b) {
+      s.joints.push_back({"c", parent, b == 0 ? at : glm::vec3(0.f, -0.15f, 0.02f * b), glm::quat(1, 0, 0, 0), false});
+      parent = s.size() - 1;
+      chain.push_back(parent);
+    }
+    return chain;
+  };
+  std::vector<std::vector<int>> crowd;
+  for (int c = 0; c < 6; ++c) crowd.push_back(add_chain(1 + (c * 5) % 7, glm::vec3(0.1f * c, 0.f, 0.f)));
+  crowd.insert(crowd.begin() + 3, chain_between(s, 1, 5));
+  FollowThrough alone = make_follow_through(s, {chain_between(s, 1, 5)});
+  FollowThrough together = make_follow_through(s, crowd);
+  for (int f = 0; f < 90; ++f) {
+    const float t = f / 60.f;
+    Pose a = rest_pose(s);
+    a.translations[0] = glm::vec3(std::sin(3.f * t), 0.2f * t, std::cos(2.f * t));
+    a.rotations[0] = glm::angleAxis(0.7f * std::sin(2.f * t), glm::normalize(glm::vec3(0.3f, 1.f, 0.2f)));
+    Pose b = a;
+    apply_follow_through(s, alone, 1.f / 60.f, a);
+    apply_follow_through(s, together, 1.f / 60.f, b);
+    for (int j = 1; j <= 4; ++j) {
+      ASSERT_EQ(a.rotations[j], b.rotations[j]) << "frame " << f << ", joint " << j;
+    }
+    for (const std::vector<int>& chain : crowd)
+      for (int j : chain) {
+        ASSERT_TRUE(std::isfinite(b.rotations[j].w) && std::fabs(glm::length(b.rotations[j]) - 1.f) < 1e-4f);
+      }
+    if (f > 10) {
+      EXPECT_NE(b.rotations[2], glm::quat(1, 0, 0, 0));  // the tail does move
+    }
+  }
+}
+
 TEST(BoneSquash, StretchesWithSpeedSquashesOnStopKeepsVolume) {
   Skeleton s;
   s.joints.push_back({"root", -1, glm::vec3(0.f), glm::quat(1, 0, 0, 0), false});
