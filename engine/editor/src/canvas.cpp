@@ -43,7 +43,12 @@ std::vector<glm::vec2> positions(const std::vector<StrokePoint>& pts) {
 // --- view ---------------------------------------------------------------------------------------
 
 CanvasView Editor::view() const { return state_->view; }
-Color Editor::background() const { return state_->doc.canvas.background; }
+Color Editor::background() const {
+  const State& s = *state_;
+  // The clip preview's paper, as `toonamp clip` draws it.
+  if (s.clip_loaded && s.clip_show != ClipShow::scene) return {0.97f, 0.95f, 0.9f, 1.f};
+  return s.doc.canvas.background;
+}
 
 glm::vec2 Editor::to_canvas(glm::vec2 window) const {
   return window / state_->view.scale + state_->view.origin;
@@ -139,6 +144,8 @@ std::optional<glm::vec2> Editor::radial_handle(RadialHandle handle) const {
 
 void Editor::pointer(const PointerEvent& e) {
   State& s = *state_;
+  // The clip preview covers the canvas: its tools would draw where nothing shows.
+  if (s.clip_loaded && s.clip_show != ClipShow::scene && s.gesture == Gesture::none) return;
   const glm::vec2 c = to_canvas(e.position);
   using Kind = PointerEvent::Kind;
 

@@ -122,7 +122,7 @@ bool commit(State& s, io::Scene candidate, const std::string& what) {
   }
   s.doc = std::move(candidate);
   s.history.resize(s.cursor + 1);
-  s.history.push_back({s.doc, s.next_serial++});
+  s.history.push_back({s.doc, s.clip, s.next_serial++});
   if (s.history.size() > kMaxUndo) s.history.erase(s.history.begin());
   s.cursor = s.history.size() - 1;
   if (s.selected && *s.selected >= s.doc.objects.size()) s.selected.reset();
@@ -134,14 +134,15 @@ void commit_live(State& s) {
   if (!s.live_edit) return;
   s.live_edit = false;
   s.history.resize(s.cursor + 1);
-  s.history.push_back({s.doc, s.next_serial++});
+  s.history.push_back({s.doc, s.clip, s.next_serial++});
+  if (!(s.history[s.history.size() - 2].clip.settings == s.clip.settings)) ++s.clip_settings_version;
   if (s.history.size() > kMaxUndo) s.history.erase(s.history.begin());
   s.cursor = s.history.size() - 1;
 }
 
 void reset_history(State& s) {
   s.history.clear();
-  s.history.push_back({s.doc, s.next_serial++});
+  s.history.push_back({s.doc, s.clip, s.next_serial++});
   s.cursor = 0;
   s.saved_serial = s.history[0].serial;
   s.live_edit = false;
@@ -218,10 +219,25 @@ bool Editor::open(const std::string& file, std::string& error) {
   s.doc = std::move(loaded);
   s.selected.reset();
   s.pivots.clear();
+  // The clip saved beside the scene, if any; one that cannot come back leaves the scene open.
+  std::string clip_note;
+  ClipDocument clip;
+  try {
+    if (auto saved = detail::read_clip_sidecar(file)) clip = std::move(*saved);
+  } catch (const std::exception& e) {
+    clip_note = "; clip not restored: " + std::string(e.what());
+  }
+  std::string clip_error;
+  if (!detail::sync_clip(s, clip, clip_error)) {
+    clip_note = "; clip not restored: " + clip_error;
+    clip = {};
+    (void)detail::sync_clip(s, clip, clip_error);
+  }
+  s.clip = clip;
   detail::reset_history(s);
   s.view_set_by_user = false;
   resize(s.window_size, s.content_scale);
-  s.status = "opened " + file;
+  s.status = "opened " + file + clip_note;
   return true;
 }
 
@@ -256,6 +272,13 @@ bool Editor::save(const std::string& file, std::string& error) {
   if (moved) absolutize_sprites(out, old_dir);
   try {
     io::save_scene(file, out);
+    // The clip rides beside the scene (io::Scene has no place for it); none: no stale sidecar.
+    if (!s.clip.path.empty()) {
+      detail::write_clip_sidecar(file, s.clip);
+    } else {
+      std::error_code ec;
+      std::filesystem::remove(detail::clip_sidecar_path(file), ec);
+    }
   } catch (const std::exception& e) {
     error = e.what();
     s.status = "save failed: " + error;
@@ -284,11 +307,13 @@ bool Editor::dirty() const {
 void Editor::new_document() {
   State& s = *state_;
   s.doc = io::Scene{};
+  s.clip = {};
   s.path.clear();
   s.selected.reset();
   s.pivots.clear();
   std::string ignored;
   (void)detail::sync_player(s, s.doc, ignored);
+  (void)detail::sync_clip(s, s.clip, ignored);
   detail::reset_history(s);
   s.status = "new document";
 }
@@ -385,12 +410,15 @@ bool Editor::undo() {
   detail::commit_live(s);
   if (s.cursor == 0) return false;
   std::string error;
-  if (!detail::sync_player(s, s.history[s.cursor - 1].scene, error)) {
+  if (!detail::sync_player(s, s.history[s.cursor - 1].scene, error) ||
+      !detail::sync_clip(s, s.history[s.cursor - 1].clip, error)) {
+    (void)detail::sync_player(s, s.doc, error);
     s.status = "undo refused: " + error;
     return false;
   }
   --s.cursor;
   s.doc = s.history[s.cursor].scene;
+  s.clip = s.history[s.cursor].clip;
   if (s.selected && *s.selected >= s.doc.objects.size()) s.selected.reset();
   s.status = "undo";
   return true;
@@ -401,12 +429,15 @@ bool Editor::redo() {
   detail::commit_live(s);
   if (s.cursor + 1 >= s.history.size()) return false;
   std::string error;
-  if (!detail::sync_player(s, s.history[s.cursor + 1].scene, error)) {
+  if (!detail::sync_player(s, s.history[s.cursor + 1].scene, error) ||
+      !detail::sync_clip(s, s.history[s.cursor + 1].clip, error)) {
+    (void)detail::sync_player(s, s.doc, error);
     s.status = "redo refused: " + error;
     return false;
   }
   ++s.cursor;
   s.doc = s.history[s.cursor].scene;
+  s.clip = s.history[s.cursor].clip;
   if (s.selected && *s.selected >= s.doc.objects.size()) s.selected.reset();
   s.status = "redo";
   return true;

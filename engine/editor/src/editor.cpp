@@ -2,6 +2,9 @@
 
 #include "toonamp/editor/editor.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "editor_state.h"
 
 namespace toonamp::editor {
@@ -19,6 +22,12 @@ void Editor::update(double dt) {
   State& s = *state_;
   if (!(dt > 0.0)) return;
   if (s.player) s.player->step(static_cast<float>(dt));
+  if (s.clip_loaded) {
+    // The clip loops over the longer of the original and the amplified.
+    const scene::AmplifiedClip& c = *s.clip_loaded->amplified;
+    const double loop = std::max(c.source().clip.duration(), c.duration());
+    s.clip_time = loop > 0.0 ? std::fmod(s.clip_time + dt, loop) : 0.0;
+  }
   // Autosave counts dirty time only: a document left untouched is not rewritten.
   if (!dirty()) {
     s.dirty_time = 0.0;

@@ -15,7 +15,20 @@ namespace toonamp::editor {
 // One undo step: the whole document (exact, simple) and a serial naming that version.
 struct Snapshot {
   io::Scene scene;
+  ClipDocument clip;
   std::uint64_t serial = 0;
+};
+
+// A clip file loaded and prepared (cached per file and animation, so undo never re-reads it).
+struct LoadedClip {
+  std::unique_ptr<scene::ClipSource> source;
+  std::unique_ptr<scene::AmplifiedClip> amplified;
+  std::uint64_t version = 0;
+};
+
+// Where the curve panel's widget is (window pixels); handles map to settings through it.
+struct CurveLayout {
+  glm::vec2 lo{0.f, 0.f}, hi{300.f, 150.f};
 };
 
 // What a left-button drag on the canvas is doing.
@@ -29,7 +42,8 @@ struct Editor::State {
   std::size_t cursor = 0;
   std::uint64_t next_serial = 1;
   std::uint64_t saved_serial = 0;
-  bool live_edit = false;  // doc differs from history[cursor] (a slider or the control point being dragged)
+  bool live_edit = false;  // doc or clip differs from history[cursor] (a slider, control point or handle being dragged)
+  ClipDocument clip;       // the clip part of the document (history[cursor].clip unless live_edit)
 
   // --- playback -------------------------------------------------------------------------------
   std::unique_ptr<scene::Player> player;
@@ -38,6 +52,20 @@ struct Editor::State {
   std::vector<Stroke> draw;           // canvas_strokes(): the still strokes, then the rest
   std::uint64_t draw_still_serial = 0;  // the version whose still strokes head `draw`
   std::size_t draw_still_count = 0;
+
+  // --- the clip playing (clip.cpp) ------------------------------------------------------------
+  std::map<std::string, std::shared_ptr<LoadedClip>> clip_cache;
+  std::shared_ptr<LoadedClip> clip_loaded;  // the one s.clip names, or null
+  std::uint64_t next_clip_version = 1;
+  std::uint64_t clip_settings_version = 1;
+  double clip_time = 0.0;
+  ClipShow clip_show = ClipShow::side_by_side;
+  CurveLayout curve;
+  bool curve_drawn = false;
+  std::optional<ClipHandle> clip_dragging;
+  glm::vec2 clip_drag_grab{0.f};  // mouse minus handle at the press
+  std::optional<std::string> clip_export_request;
+  Editor::Rect clip_viewport{{0.f, 0.f}, {960.f, 720.f}};
 
   // --- canvas ---------------------------------------------------------------------------------
   CanvasView view;
@@ -74,7 +102,7 @@ struct Editor::State {
   std::optional<std::string> export_request;
   double autosave_interval = 30.0;
   double dirty_time = 0.0;
-  enum class FilePopup { none, open, save_as, export_gif, import_png } file_popup = FilePopup::none;
+  enum class FilePopup { none, open, save_as, export_gif, import_png, open_clip, bake_clip, export_clip_gif } file_popup = FilePopup::none;
   bool file_popup_pending = false;  // OpenPopup on the next draw_ui
   char path_buffer[1024] = {};
   std::optional<Editor::Rect> icon_rects[kAmplifierCount];
@@ -109,6 +137,17 @@ bool sync_player(State& s, const io::Scene& target, std::string& error);
 void apply_live(State& s, std::size_t object);
 // Starts a fresh history at the current document (open, new).
 void reset_history(State& s);
+// Brings the playing clip to `target` (loading it, or from the cache). False with `error`
+// (file:line:column for a malformed file) and nothing changed if it cannot be loaded.
+bool sync_clip(State& s, const ClipDocument& target, std::string& error);
+// Makes `candidate` the clip document (one undo step named `what`); refused if it cannot load.
+bool commit_clip(State& s, ClipDocument candidate, const std::string& what);
+// The clip sidecar saved beside a scene file: <scene>.clip.json.
+std::string clip_sidecar_path(const std::string& scene_path);
+// Writes / reads the sidecar ({"toonamp_clip": 1, ...}). read returns nullopt when there is none;
+// throws io::ParseError (file:line:column) for a bad one.
+void write_clip_sidecar(const std::string& scene_path, const ClipDocument& clip);
+std::optional<ClipDocument> read_clip_sidecar(const std::string& scene_path);
 
 // The object's box at rest (strokes and sprite), canvas pixels.
 Box rest_box(const io::SceneObject& object);

@@ -10,6 +10,7 @@
 
 #include <imgui.h>
 
+#include "clip_curve.h"
 #include "editor_state.h"
 
 namespace toonamp::editor {
@@ -25,7 +26,7 @@ constexpr int key(char c) { return static_cast<unsigned char>(c); }
 
 enum class Command {
   none, undo, redo, save, save_as, open, new_document, quit, export_gif, import_png, help,
-  delete_object, deselect, tool, amplifier,
+  delete_object, deselect, tool, amplifier, foot_lock,
 };
 
 struct Binding {
@@ -44,7 +45,7 @@ const std::vector<Binding>& bindings() {
       {key('Y'), true, false, Command::redo, 0, {"Ctrl+Y", "Redo"}},
       {key('S'), true, false, Command::save, 0, {"Ctrl+S", "Save (asks for a file the first time)"}},
       {key('S'), true, true, Command::save_as, 0, {"Ctrl+Shift+S", "Save as"}},
-      {key('O'), true, false, Command::open, 0, {"Ctrl+O", "Open a scene"}},
+      {key('O'), true, false, Command::open, 0, {"Ctrl+O", "Open a scene, or a .bvh / .gltf / .glb clip"}},
       {key('N'), true, false, Command::new_document, 0, {"Ctrl+N", "New document"}},
       {key('I'), true, false, Command::import_png, 0, {"Ctrl+I", "Import a PNG as a sprite object"}},
       {key('E'), true, false, Command::export_gif, 0, {"Ctrl+E", "Export a looping GIF"}},
@@ -67,10 +68,14 @@ const std::vector<Binding>& bindings() {
       {key('5'), false, false, Command::amplifier, int(Amplifier::secondary_motion), {"5", "Toggle secondary motion"}},
       {key('6'), false, false, Command::amplifier, int(Amplifier::slow_in_out), {"6", "Toggle slow-in / slow-out"}},
       {key('7'), false, false, Command::amplifier, int(Amplifier::staging), {"7", "Toggle staging"}},
+      {key('F'), false, false, Command::foot_lock, 0, {"F", "Clip: foot lock on / off"}},
       {kKeyDelete, false, false, Command::delete_object, 0, {"Delete", "Delete the selected object"}},
       {kKeyEscape, false, false, Command::deselect, 0, {"Esc", "Deselect"}},
       {-1, false, false, Command::none, 0, {"Middle / right drag, Space+drag", "Pan the canvas"}},
       {-1, false, false, Command::none, 0, {"Scroll", "Zoom about the cursor"}},
+      {-1, false, false, Command::none, 0, {"Drag the red handle", "Clip: amplitude (exaggeration C of the extremes)"}},
+      {-1, false, false, Command::none, 0, {"Drag the orange handle", "Clip: time near the extremes (right slower, left faster)"}},
+      {-1, false, false, Command::none, 0, {"Drag the purple handle", "Clip: cartoon filter (anticipation, follow-through)"}},
   };
   return table;
 }
@@ -152,6 +157,7 @@ void Editor::draw_ui() {
         case Command::deselect: select(std::nullopt); break;
         case Command::tool: set_tool(static_cast<Tool>(b.argument)); break;
         case Command::amplifier: toggle_amplifier(static_cast<Amplifier>(b.argument)); break;
+        case Command::foot_lock: toggle_foot_lock(); break;
       }
       break;  // one shortcut per frame
     }
@@ -377,12 +383,20 @@ void Editor::draw_ui() {
       }
       ImGui::EndTabItem();
     }
+    if (ImGui::BeginTabItem("Clip", nullptr, front == Tab::clip ? ImGuiTabItemFlags_SetSelected : 0)) {
+      detail::draw_clip_tab(*this, s, remember);
+      ImGui::EndTabItem();
+    }
     ImGui::EndTabBar();
   }
   ImGui::End();
 
+  // --- the clip's curve panel (bottom left, where the profile widgets go for objects) ------------
+  const bool clip_shown = !s.clip.path.empty() && s.clip_show != ClipShow::scene;
+  detail::draw_clip_curve(*this, s, win, kToolbarWidth);
+
   // --- motion-profile widgets at the bottom of the canvas --------------------------------------
-  if (s.selected) {
+  if (s.selected && !clip_shown) {
     const std::size_t i = *s.selected;
     const AmplifierSettings& a = s.doc.objects[i].desc.amplifiers;
     const bool show[2] = {a.slow_in_out.enabled, a.squash_stretch.enabled};
@@ -478,6 +492,11 @@ void Editor::draw_ui() {
     ImGui::TextUnformatted("Sketch with the pen, lasso strokes into an object, select it and drag the");
     ImGui::TextUnformatted("radial menu's T (translate) or R (rotate) handle to record a looping motion.");
     ImGui::TextUnformatted("Tap the amplifier icons along the top to add the principles of animation.");
+    ImGui::TextUnformatted("Clips: open a .bvh / .gltf / .glb (Ctrl+O or the Clip tab). The curve panel's");
+    ImGui::TextUnformatted("three handles amplify it live: red (up/down) the amplitude C of the extremes,");
+    ImGui::TextUnformatted("orange (left/right) the time near them (right: slower, the pose reads; left:");
+    ImGui::TextUnformatted("faster), purple (down) the cartoon filter's anticipation and follow-through.");
+    ImGui::TextUnformatted("The Clip tab: foot lock, paper or detail-preserving mode, bake to BVH, GIF.");
     ImGui::Separator();
     if (ImGui::BeginTable("shortcuts", 2, ImGuiTableFlags_RowBg)) {
       for (const Shortcut& sc : shortcuts()) {
@@ -499,23 +518,29 @@ void Editor::draw_ui() {
   }
   if (ImGui::BeginPopupModal("File", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     using P = State::FilePopup;
-    const char* title = s.file_popup == P::open         ? "Open scene"
-                        : s.file_popup == P::save_as    ? "Save scene as"
-                        : s.file_popup == P::import_png ? "Import PNG as a sprite object"
-                                                        : "Export looping GIF";
+    const char* title = s.file_popup == P::open              ? "Open scene (or a .bvh / .gltf / .glb clip)"
+                        : s.file_popup == P::save_as         ? "Save scene as"
+                        : s.file_popup == P::import_png      ? "Import PNG as a sprite object"
+                        : s.file_popup == P::open_clip       ? "Open clip (.bvh, .gltf, .glb)"
+                        : s.file_popup == P::bake_clip       ? "Bake the amplified clip to BVH"
+                        : s.file_popup == P::export_clip_gif ? "Export the clip (original | amplified) as GIF"
+                                                             : "Export looping GIF";
     ImGui::TextUnformatted(title);
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
     const bool enter = ImGui::InputText("path", s.path_buffer, sizeof s.path_buffer, ImGuiInputTextFlags_EnterReturnsTrue);
     bool close = false;
     // Opening replaces the document and its history: say so when that loses changes.
-    const bool loses = s.file_popup == P::open && dirty();
+    const bool loses = s.file_popup == P::open && dirty() && !scene::is_clip_path(s.path_buffer);
     if (loses) ImGui::TextColored(ImVec4(1.f, 0.6f, 0.2f, 1.f), "The document has unsaved changes; opening discards them.");
     if (ImGui::Button(loses ? "Discard changes and open" : "OK") || enter) {
       const std::string p = s.path_buffer;
       std::string error;
       bool ok = !p.empty();
       if (ok) switch (s.file_popup) {
-          case P::open: ok = open(p, error); break;
+          case P::open: ok = scene::is_clip_path(p) ? open_clip(p, error) : open(p, error); break;
+          case P::open_clip: ok = open_clip(p, error); break;
+          case P::bake_clip: ok = bake_clip(p, error); break;
+          case P::export_clip_gif: request_clip_export(p); break;
           case P::save_as:
             ok = save(p, error);
             if (ok && s.quit_after_save) s.quit = true;

@@ -17,10 +17,10 @@
 // Scene). Everything the panels do is also a public method here, so tests and scripts can drive
 // the editor without pixels.
 //
-// Not here yet: skeleton clips (BVH / glTF, DESIGN.md §4) and their three-handle curve panel.
-// When io::Scene gains clips they join the document like objects do — actions on Editor that
-// commit a new Scene (so undo, save and autosave cover them with no extra work) and a third
-// toolbar tab drawn in panels.cpp.
+// Clips (BVH / glTF, DESIGN.md §4, the second paper's §3.4 curve interface): open_clip loads one
+// beside the scene; the Clip tab and the three-handle curve panel set its ClipSettings, which
+// are part of every undo step (Snapshot holds the scene and the clip) and are saved next to the
+// scene (<scene>.clip.json, see save()). The shell draws the clip in the canvas from clip_view().
 
 #include <cstdint>
 #include <functional>
@@ -33,6 +33,7 @@
 #include <glm/vec2.hpp>
 
 #include "toonamp/io/scene.h"
+#include "toonamp/scene/clip.h"
 #include "toonamp/scene/player.h"
 #include "toonamp/stroke.h"
 
@@ -87,6 +88,26 @@ enum class ProfileKind { velocity, squash_stretch };
 // The radial menu's parts around the selected object: drag translate or rotate to record that
 // motion, drag the pivot to move it; with follow-through on, two more icons pick the brushes.
 enum class RadialHandle { translate, rotate, pivot, rigid_brush, stationary_brush };
+
+// The curve panel's three arrow handles (paper §3.4, Fig. 3): on a curve whose X axis is time and
+// Y axis the amount of change. amplitude (Y drag): the exaggeration coefficient C of the
+// extremes; time (X drag): the time shift near the extremes (right slows down so the extreme
+// pose reads, as the paper; left speeds up, which the paper could not); filter (Y drag down on the
+// flank before the peak): the cartoon filter's amount A, the dip of anticipation before each
+// change and the overshoot of follow-through after it.
+enum class ClipHandle { amplitude, time, filter };
+const char* clip_handle_name(ClipHandle handle);
+
+// What the canvas shows while a clip is open.
+enum class ClipShow { side_by_side, original, amplified, scene };
+
+// The clip part of the document: which file, which animation, and the panel's settings.
+struct ClipDocument {
+  std::string path;       // "" = no clip open
+  std::string animation;  // glTF: the animation played ("" = the first / BVH)
+  scene::ClipSettings settings;
+  friend bool operator==(const ClipDocument&, const ClipDocument&) = default;
+};
 
 // One keyboard shortcut as the help panel lists it.
 struct Shortcut {
@@ -248,11 +269,60 @@ class Editor {
   // Where a toolbar control (its ImGui label, e.g. "strength##ss") was drawn by the last draw_ui.
   std::optional<Rect> control_rect(const std::string& label) const;
   // Brings a toolbar tab to the front on the next draw_ui.
-  enum class Tab { tools, motion_controls };
+  enum class Tab { tools, motion_controls, clip };
   void show_tab(Tab tab);
 
   // The live playback (for tests: the phase must survive toggles).
   scene::Player* player();
+
+  // --- clips ----------------------------------------------------------------------------------
+
+  // Opens a .bvh / .gltf / .glb clip (one undo step; the scene stays). On failure nothing
+  // changes and `error` (also the status) says what and where (file:line:column).
+  bool open_clip(const std::string& path, std::string& error, const std::string& animation = "");
+  bool close_clip();  // one undo step
+  // The clip picker (glTF with several animations): one undo step.
+  bool set_clip_animation(const std::string& animation);
+  // Replaces the clip's settings (one undo step; what a handle's or a slider's release commits).
+  bool set_clip_settings(const scene::ClipSettings& settings);
+  // The same while a handle or slider moves: the preview follows on the next frame, no undo step
+  // until end_clip_edit() (or any other action) commits it.
+  void edit_clip_settings(const scene::ClipSettings& settings);
+  void end_clip_edit();
+  bool toggle_foot_lock();  // one undo step
+  const ClipDocument& clip() const;
+  // The animations of the open glTF clip (empty for a BVH or none).
+  std::vector<std::string> clip_animations() const;
+  // Bakes the amplified clip to a BVH (atomic write). False with `error` for a glTF clip, a
+  // path not ending in .bvh, or a failed write (the old file is then untouched).
+  bool bake_clip(const std::string& bvh_path, std::string& error);
+  // Asks the shell to export the clip as original | amplified GIF (like request_export).
+  void request_clip_export(const std::string& gif_path);
+  std::optional<std::string> take_clip_export_request();
+
+  // The curve panel's handles. handle_drag moves one by a drag of `delta` window pixels, as the
+  // panel does while the mouse holds it (live, like edit_clip_settings); the panel's layout maps
+  // pixels to values (clip_curve.h). Where a handle was drawn by the last draw_ui (window pixels;
+  // nullopt when the panel is hidden).
+  void handle_drag(ClipHandle handle, glm::vec2 delta);
+  std::optional<glm::vec2> clip_handle_position(ClipHandle handle) const;
+  std::optional<Rect> clip_curve_rect() const;
+
+  // What the canvas shows while a clip is open, and the playback clock (looping).
+  void set_clip_show(ClipShow show);
+  ClipShow clip_show() const;
+  double clip_time() const;
+  // For the shell: the prepared clip to draw now, or nullopt (no clip, or showing the scene).
+  struct ClipView {
+    const scene::ClipSource* source = nullptr;
+    scene::AmplifiedClip* clip = nullptr;  // its settings are the document's (live while dragging)
+    double time = 0.0;                     // seconds into the loop
+    ClipShow show = ClipShow::side_by_side;
+    std::uint64_t source_version = 0;      // changes when another file / animation is loaded
+    std::uint64_t settings_version = 0;    // changes when settings are committed (re-frame then)
+    Rect viewport;                         // window pixels the characters are framed in
+  };
+  std::optional<ClipView> clip_view();
 
   struct State;  // defined in the sources; tests of panels may reach in through editor_state.h
 

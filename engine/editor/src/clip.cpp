@@ -1,0 +1,294 @@
+// Clips in the editor (editor.h "clips"): open, settings as undo steps, the live preview's clock,
+// bake and the sidecar saved beside the scene.
+
+#include <cmath>
+#include <filesystem>
+
+#include "clip_curve.h"
+#include "editor_state.h"
+#include "toonamp/io/json.h"
+
+namespace toonamp::editor::detail {
+
+namespace {
+
+std::string cache_key(const ClipDocument& c) { return c.path + '\n' + c.animation; }
+
+}  // namespace
+
+bool sync_clip(State& s, const ClipDocument& target, std::string& error) {
+  if (target.path.empty()) {
+    s.clip_loaded.reset();
+    return true;
+  }
+  std::shared_ptr<LoadedClip>& cached = s.clip_cache[cache_key(target)];
+  if (!cached) {
+    try {
+      auto loaded = std::make_shared<LoadedClip>();
+      loaded->source = std::make_unique<scene::ClipSource>(scene::load_clip(target.path, target.animation));
+      loaded->amplified = std::make_unique<scene::AmplifiedClip>(*loaded->source, target.settings);
+      loaded->version = s.next_clip_version++;
+      cached = std::move(loaded);
+    } catch (const std::exception& e) {  // io::ParseError: file:line:column: message
+      s.clip_cache.erase(cache_key(target));
+      error = e.what();
+      return false;
+    }
+  }
+  if (s.clip_loaded != cached) {
+    s.clip_loaded = cached;
+    s.clip_time = 0.0;
+    ++s.clip_settings_version;
+  }
+  if (!(s.clip_loaded->amplified->settings() == target.settings)) {
+    s.clip_loaded->amplified->set(target.settings);
+    if (!s.live_edit) ++s.clip_settings_version;
+  }
+  return true;
+}
+
+bool commit_clip(State& s, ClipDocument candidate, const std::string& what) {
+  if (s.live_edit) commit_live(s);
+  std::string error;
+  if (!sync_clip(s, candidate, error)) {
+    s.status = what + " refused: " + error;
+    return false;
+  }
+  s.clip = std::move(candidate);
+  s.live_edit = true;  // pushed as one step with the scene as it is
+  commit_live(s);
+  s.status = what;
+  return true;
+}
+
+std::string clip_sidecar_path(const std::string& scene_path) { return scene_path + ".clip.json"; }
+
+void write_clip_sidecar(const std::string& scene_path, const ClipDocument& clip) {
+  io::Json j = io::Json::make_object();
+  j.add("toonamp_clip", io::Json::make_number(1));
+  j.add("path", io::Json::make_string(clip.path));
+  if (!clip.animation.empty()) j.add("animation", io::Json::make_string(clip.animation));
+  const scene::ClipSettings& st = clip.settings;
+  j.add("exaggerate", io::Json::make_float(st.exaggerate));
+  j.add("mode", io::Json::make_string(st.mode == ExaggerateMode::paper ? "paper" : "detail"));
+  j.add("foot_lock", io::Json::make_bool(st.foot_lock));
+  j.add("time_shift", io::Json::make_float(st.time_shift));
+  j.add("cartoon_filter", io::Json::make_float(st.cartoon_filter));
+  io::write_file_atomic(clip_sidecar_path(scene_path), io::write_json(j));
+}
+
+std::optional<ClipDocument> read_clip_sidecar(const std::string& scene_path) {
+  const std::string file = clip_sidecar_path(scene_path);
+  if (!std::filesystem::exists(file)) return std::nullopt;
+  const io::Json j = io::parse_json(io::read_file(file, 1u << 20), file);
+  if (j.kind != io::Json::Kind::object) io::fail_at(file, j, "expected an object");
+  io::JsonObjectReader r(file, j, "the clip file");
+  const io::Json& version = r.required("toonamp_clip");
+  if (io::read_integer(file, version, "toonamp_clip", 1, 1000) != 1)
+    io::fail_at(file, version, "unknown clip file version; this build reads version 1");
+  ClipDocument c;
+  c.path = io::read_string(file, r.required("path"), "path");
+  // Written as opened (absolute); a relative one is the scene folder's.
+  if (const std::filesystem::path p(c.path); p.is_relative())
+    c.path = (std::filesystem::path(scene_path).parent_path() / p).lexically_normal().string();
+  if (const io::Json* a = r.optional("animation")) c.animation = io::read_string(file, *a, "animation");
+  scene::ClipSettings& st = c.settings;
+  if (const io::Json* v = r.optional("exaggerate"))
+    st.exaggerate = float(io::read_number(file, *v, "exaggerate", -scene::kMaxExaggerate, scene::kMaxExaggerate));
+  if (const io::Json* v = r.optional("mode")) {
+    const std::string& m = io::read_string(file, *v, "mode");
+    if (m == "paper") st.mode = ExaggerateMode::paper;
+    else if (m == "detail") st.mode = ExaggerateMode::detail_preserving;
+    else io::fail_at(file, *v, "mode '" + m + "': expected paper or detail");
+  }
+  if (const io::Json* v = r.optional("foot_lock")) st.foot_lock = io::read_bool(file, *v, "foot_lock");
+  if (const io::Json* v = r.optional("time_shift"))
+    st.time_shift = float(io::read_number(file, *v, "time_shift", -scene::kMaxTimeShift, scene::kMaxTimeShift));
+  if (const io::Json* v = r.optional("cartoon_filter"))
+    st.cartoon_filter =
+        float(io::read_number(file, *v, "cartoon_filter", -scene::kMaxCartoonFilter, scene::kMaxCartoonFilter));
+  r.finish();
+  return c;
+}
+
+}  // namespace toonamp::editor::detail
+
+namespace toonamp::editor {
+
+const char* clip_handle_name(ClipHandle handle) {
+  switch (handle) {
+    case ClipHandle::amplitude: return "amplitude";
+    case ClipHandle::time: return "time";
+    case ClipHandle::filter: return "filter";
+  }
+  return "?";
+}
+
+bool Editor::open_clip(const std::string& path, std::string& error, const std::string& animation) {
+  State& s = *state_;
+  if (!scene::is_clip_path(path)) {
+    error = path + ": expected a .bvh, .gltf or .glb file";
+    s.status = error;
+    return false;
+  }
+  std::error_code ec;
+  const std::filesystem::path absolute = std::filesystem::absolute(path, ec);
+  ClipDocument next;
+  next.path = ec ? path : absolute.lexically_normal().string();
+  next.animation = animation;
+  next.settings = s.clip.path.empty() ? scene::ClipSettings{} : s.clip.settings;  // keep the handles
+  // A glTF's first animation is named in the document, so the picker shows it.
+  std::string load_error;
+  if (!detail::sync_clip(s, next, load_error)) {
+    error = load_error;
+    s.status = error;
+    std::string ignored;
+    (void)detail::sync_clip(s, s.clip, ignored);
+    return false;
+  }
+  next.animation = s.clip_loaded->source->animation;
+  if (!detail::commit_clip(s, next, "opened clip " + std::filesystem::path(path).filename().string())) {
+    error = s.status;
+    return false;
+  }
+  s.clip_show = ClipShow::side_by_side;
+  s.show_tab = Tab::clip;
+  return true;
+}
+
+bool Editor::close_clip() {
+  State& s = *state_;
+  if (s.clip.path.empty()) return false;
+  return detail::commit_clip(s, ClipDocument{}, "closed the clip");
+}
+
+bool Editor::set_clip_animation(const std::string& animation) {
+  State& s = *state_;
+  if (s.clip.path.empty()) {
+    s.status = "no clip open";
+    return false;
+  }
+  if (animation == s.clip.animation) return false;
+  ClipDocument next = s.clip;
+  next.animation = animation;
+  return detail::commit_clip(s, next, "animation " + (animation.empty() ? std::string("(unnamed)") : animation));
+}
+
+bool Editor::set_clip_settings(const scene::ClipSettings& settings) {
+  State& s = *state_;
+  if (s.clip.path.empty()) {
+    s.status = "no clip open";
+    return false;
+  }
+  if (s.live_edit) detail::commit_live(s);
+  if (settings == s.clip.settings) return false;
+  ClipDocument next = s.clip;
+  next.settings = settings;
+  return detail::commit_clip(s, next, "clip settings changed");
+}
+
+void Editor::edit_clip_settings(const scene::ClipSettings& settings) {
+  State& s = *state_;
+  if (s.clip.path.empty() || settings == s.clip.settings) return;
+  s.clip.settings = settings;
+  s.live_edit = true;
+  std::string ignored;
+  (void)detail::sync_clip(s, s.clip, ignored);  // cached: only the settings change
+}
+
+void Editor::end_clip_edit() {
+  State& s = *state_;
+  if (!s.live_edit) return;
+  detail::commit_live(s);
+  s.status = "clip settings changed";
+}
+
+bool Editor::toggle_foot_lock() {
+  State& s = *state_;
+  if (s.clip.path.empty()) {
+    s.status = "no clip open";
+    return false;
+  }
+  scene::ClipSettings next = s.clip.settings;
+  next.foot_lock = !next.foot_lock;
+  if (!set_clip_settings(next)) return false;
+  if (next.foot_lock && s.clip_loaded && !s.clip_loaded->amplified->has_legs())
+    s.status = "foot lock on, but the skeleton has no joint named foot or ankle: it does nothing";
+  else
+    s.status = next.foot_lock ? "foot lock on" : "foot lock off";
+  return true;
+}
+
+const ClipDocument& Editor::clip() const { return state_->clip; }
+
+std::vector<std::string> Editor::clip_animations() const {
+  const State& s = *state_;
+  if (!s.clip_loaded) return {};
+  return s.clip_loaded->source->animation_names;
+}
+
+bool Editor::bake_clip(const std::string& bvh_path, std::string& error) {
+  State& s = *state_;
+  if (s.live_edit) detail::commit_live(s);
+  if (!s.clip_loaded) error = "no clip open: open a .bvh first";
+  else if (std::filesystem::path(bvh_path).extension() != ".bvh") error = bvh_path + ": the baked file must end in .bvh";
+  if (error.empty()) {
+    try {
+      scene::bake_to_bvh(*s.clip_loaded->amplified, bvh_path);
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+  }
+  s.status = error.empty() ? "baked " + bvh_path : "bake failed: " + error;
+  return error.empty();
+}
+
+void Editor::request_clip_export(const std::string& gif_path) {
+  state_->clip_export_request = gif_path;
+  state_->status = "exporting " + gif_path + " ...";
+}
+
+std::optional<std::string> Editor::take_clip_export_request() {
+  std::optional<std::string> r = std::move(state_->clip_export_request);
+  state_->clip_export_request.reset();
+  return r;
+}
+
+void Editor::handle_drag(ClipHandle handle, glm::vec2 delta) {
+  State& s = *state_;
+  if (s.clip.path.empty()) return;
+  const glm::vec2 at = detail::handle_position(s.curve, handle, s.clip.settings) + delta;
+  edit_clip_settings(detail::settings_from_handle(s.curve, handle, at, s.clip.settings));
+}
+
+std::optional<glm::vec2> Editor::clip_handle_position(ClipHandle handle) const {
+  const State& s = *state_;
+  if (s.clip.path.empty() || !s.curve_drawn) return std::nullopt;
+  return detail::handle_position(s.curve, handle, s.clip.settings);
+}
+
+std::optional<Editor::Rect> Editor::clip_curve_rect() const {
+  const State& s = *state_;
+  if (s.clip.path.empty() || !s.curve_drawn) return std::nullopt;
+  return Rect{s.curve.lo, s.curve.hi};
+}
+
+void Editor::set_clip_show(ClipShow show) { state_->clip_show = show; }
+ClipShow Editor::clip_show() const { return state_->clip_show; }
+double Editor::clip_time() const { return state_->clip_time; }
+
+std::optional<Editor::ClipView> Editor::clip_view() {
+  State& s = *state_;
+  if (!s.clip_loaded || s.clip_show == ClipShow::scene) return std::nullopt;
+  ClipView v;
+  v.source = s.clip_loaded->source.get();
+  v.clip = s.clip_loaded->amplified.get();
+  v.time = s.clip_time;
+  v.show = s.clip_show;
+  v.source_version = s.clip_loaded->version;
+  v.settings_version = s.clip_settings_version;
+  v.viewport = s.clip_viewport;
+  return v;
+}
+
+}  // namespace toonamp::editor
