@@ -18,7 +18,8 @@ else()
 endif()
 option(TOONAMP_EDITOR_CORE "Build toonamp-editor with the editor core (toonamp::editor)" ${toonamp_editor_core_default})
 if(TARGET toonamp::platform)
-  add_executable(toonamp-editor toonamp_editor.cpp editor_shell.cpp editor_content.cpp editor_viewer.cpp)
+  add_executable(toonamp-editor toonamp_editor.cpp editor_shell.cpp editor_content.cpp editor_viewer.cpp
+                 editor_clip_preview.cpp clip_render.cpp)
   target_link_libraries(toonamp-editor PRIVATE toonamp::platform toonamp::render toonamp::scene toonamp::io
                         toonamp::toonamp tp::imgui tp::glfw toonamp_warnings)
   # editor_shell.h uses the plain structs of the editor's contract header in both builds.

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 
+#include "editor_clip_preview.h"
 #include "editor_shell.h"
 
 namespace toonamp::app {
@@ -16,6 +17,10 @@ class EditorContent final : public ShellContent {
   explicit EditorContent(const ShellOptions& options) {
     if (options.scene.empty()) return;
     std::string error;
+    if (scene::is_clip_path(options.scene)) {  // a clip on the command line: opened beside an empty scene
+      if (!editor_.open_clip(options.scene, error)) throw OpenError(error);
+      return;
+    }
     if (!std::filesystem::exists(options.scene)) {
       // A new scene there: written empty at once, so Ctrl+S saves to it without asking.
       if (!editor_.save(options.scene, error)) throw OpenError(options.scene + ": cannot create it: " + error);
@@ -41,6 +46,27 @@ class EditorContent final : public ShellContent {
   }
   std::optional<std::string> take_export_request() override { return editor_.take_export_request(); }
   void export_finished(bool ok, const std::string& message) override { editor_.export_finished(ok, message); }
+  const CanvasMeshes* canvas_meshes(std::uint32_t fb_width, std::uint32_t fb_height, float fb_scale) override {
+    const auto v = editor_.clip_view();
+    if (!v || v->show == editor::ClipShow::scene) return nullptr;
+    return preview_.update(*v, fb_width, fb_height, fb_scale);
+  }
+  bool clip_export_pending() const override { return editor_.clip_export_requested(); }
+  void export_clip(render::StrokeRenderer& renderer) override {
+    const auto request = editor_.take_clip_export_request();
+    const auto v = editor_.clip_view();
+    if (!request) return;
+    if (!v) {
+      editor_.export_finished(false, "no clip open");
+      return;
+    }
+    try {
+      preview_.export_gif(renderer, *v, *request);
+      editor_.export_finished(true, *request);
+    } catch (const std::exception& e) {
+      editor_.export_finished(false, e.what());
+    }
+  }
   const io::Scene* document() const override { return &editor_.scene(); }
   std::string document_dir() const override { return editor_.scene_dir(); }
   bool is_editor() const override { return true; }
@@ -84,12 +110,23 @@ class EditorContent final : public ShellContent {
         first = false;
       }
     j += "], \"undo\": " + std::to_string(editor_.undo_steps()) + ", \"redo\": " + std::to_string(editor_.redo_steps());
-    j += ", \"dirty\": " + std::string(editor_.dirty() ? "true" : "false") + "}";
+    j += ", \"dirty\": " + std::string(editor_.dirty() ? "true" : "false");
+    // The clip: its settings and where the curve panel's handles are.
+    if (!editor_.clip().path.empty()) {
+      const scene::ClipSettings& c = editor_.clip().settings;
+      j += ", \"clip\": {\"exaggerate\": " + std::to_string(c.exaggerate) + ", \"time_shift\": " + std::to_string(c.time_shift) +
+           ", \"cartoon_filter\": " + std::to_string(c.cartoon_filter) + ", \"foot_lock\": " + (c.foot_lock ? "true" : "false");
+      for (editor::ClipHandle h : {editor::ClipHandle::amplitude, editor::ClipHandle::time, editor::ClipHandle::filter})
+        point(editor::clip_handle_name(h), editor_.clip_handle_position(h));
+      j += "}";
+    }
+    j += "}";
     return j;
   }
 
  private:
   editor::Editor editor_;
+  ClipPreview preview_;
 };
 
 }  // namespace

@@ -298,15 +298,21 @@ int run_shell(const ShellOptions& options, ShellContent& content_ref) {
           if (it->second) meshes.push_back({d.vertices, d.uvs, d.columns, d.rows, &*it->second});
         }
         // (Sprite textures are not swapped: with sprites the canvas is blitted.)
-        const bool swap = swapchain->blue_first() && !options.blit_canvas && meshes.empty();
-        std::span<const Stroke> strokes = content->strokes();
+        const ShellContent::CanvasMeshes* clip = content->canvas_meshes(frame.width, frame.height, fb_scale);
+        const bool swap = swapchain->blue_first() && !options.blit_canvas && meshes.empty() && !clip;
+        std::span<const Stroke> strokes = clip ? clip->strokes : content->strokes();
         if (swap) {
           swapped.assign(strokes.begin(), strokes.end());
           for (Stroke& st : swapped) std::swap(st.color.r, st.color.b);
           std::swap(frame.background.r, frame.background.b);
           strokes = swapped;
         }
-        renderer->draw(frame, meshes, strokes);
+        if (clip) {
+          frame.view = {};  // the clip's camera maps straight to framebuffer pixels
+          renderer->draw(frame, meshes, clip->scene, strokes);
+        } else {
+          renderer->draw(frame, meshes, strokes);
+        }
         collect();  // finer input timestamps: the canvas pass is most of a frame
         swapchain->copy_canvas(*renderer, frame, swap);
         canvas_ms = ms_since(tc);
@@ -337,6 +343,10 @@ int run_shell(const ShellOptions& options, ShellContent& content_ref) {
       } catch (const std::exception& e) {
         content->export_finished(false, e.what());
       }
+    }
+    if (content->clip_export_pending()) {
+      swapchain->wait_idle();  // the last frame still copies from the renderer's target
+      content->export_clip(*renderer);
     }
     if (!options.gif.empty() && int(gif_frames.size()) == options.gif_frames) {
       render::write_gif(options.gif, gif_frames, {.frame_seconds = options.fixed_dt > 0 ? options.fixed_dt : 1.0 / 25.0});

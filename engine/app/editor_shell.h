@@ -16,6 +16,8 @@
 
 #include "toonamp/editor/editor.h"
 #include "toonamp/io/scene.h"
+#include "toonamp/render/skinned.h"
+#include "toonamp/render/stroke_renderer.h"
 #include "toonamp/scene/player.h"
 #include "toonamp/stroke.h"
 
@@ -45,6 +47,22 @@ class ShellContent {
     (void)ok;
     (void)message;
   }
+  // 3D content that covers the canvas this frame (the editor's clip preview): skinned meshes and
+  // strokes in framebuffer pixels, drawn with the canvas view not applied. Null: the strokes.
+  struct CanvasMeshes {
+    render::MeshScene scene;
+    std::span<const Stroke> strokes;
+  };
+  virtual const CanvasMeshes* canvas_meshes(std::uint32_t fb_width, std::uint32_t fb_height, float fb_scale) {
+    (void)fb_width;
+    (void)fb_height;
+    (void)fb_scale;
+    return nullptr;
+  }
+  // A clip GIF the user asked for (original | amplified): the content renders it with the
+  // shell's renderer after the frame and reports back itself.
+  virtual bool clip_export_pending() const { return false; }
+  virtual void export_clip(render::StrokeRenderer& renderer) { (void)renderer; }
   virtual const io::Scene* document() const { return nullptr; }  // what an export renders
   virtual std::string document_dir() const { return "."; }
   virtual bool is_editor() const = 0;  // false: the scene viewer (no editor core built)

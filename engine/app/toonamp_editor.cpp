@@ -13,10 +13,11 @@
 
 namespace {
 
-constexpr const char* kUsage = R"(usage: toonamp-editor [SCENE.json] [options]
+constexpr const char* kUsage = R"(usage: toonamp-editor [SCENE.json | CLIP.bvh | CLIP.gltf | CLIP.glb] [options]
 
 Opens SCENE.json, or an empty canvas. A SCENE.json that does not exist yet is created empty
-(so Ctrl+S saves there).
+(so Ctrl+S saves there). A clip (BVH or glTF) opens in the Clip tab beside an empty canvas:
+original and amplified side by side, the curve panel's three handles amplify it live.
 
 options:
   --size WxH            window size (default 1280x720)
@@ -124,7 +125,7 @@ toonamp::app::ShellOptions parse(int argc, char** argv, bool& version) {
     } else if (o.scene.empty()) {
       o.scene = a;
     } else {
-      throw Usage("one scene at a time (got " + o.scene + " and " + a + ")");
+      throw Usage("one scene or clip at a time (got " + o.scene + " and " + a + ")");
     }
   }
   if (o.bench_frames > 0 && !vsync_set) o.vsync = false;

@@ -254,6 +254,8 @@ std::optional<std::string> Editor::take_clip_export_request() {
   return r;
 }
 
+bool Editor::clip_export_requested() const { return state_->clip_export_request.has_value(); }
+
 void Editor::handle_drag(ClipHandle handle, glm::vec2 delta) {
   State& s = *state_;
   if (s.clip.path.empty()) return;
@@ -279,7 +281,7 @@ double Editor::clip_time() const { return state_->clip_time; }
 
 std::optional<Editor::ClipView> Editor::clip_view() {
   State& s = *state_;
-  if (!s.clip_loaded || s.clip_show == ClipShow::scene) return std::nullopt;
+  if (!s.clip_loaded) return std::nullopt;
   ClipView v;
   v.source = s.clip_loaded->source.get();
   v.clip = s.clip_loaded->amplified.get();

@@ -36,5 +36,7 @@ float curve_baseline(const CurveLayout& layout);
 // the bottom left of the canvas, when a clip is open); clip_panel.cpp.
 void draw_clip_tab(Editor& editor, State& s, const std::function<void(const char*)>& remember);
 void draw_clip_curve(Editor& editor, State& s, glm::vec2 window, float toolbar_width);
+// Opens the bake prompt, the path defaulting to <clip>_amplified.bvh beside the clip.
+void open_bake_prompt(State& s);
 
 }  // namespace toonamp::editor::detail

@@ -50,6 +50,18 @@ std::string file_name(const std::string& path) { return std::filesystem::path(pa
 
 }  // namespace
 
+void open_bake_prompt(State& s) {
+  if (s.clip.path.empty()) {
+    s.status = "no clip open: open a .bvh first (Ctrl+O)";
+    return;
+  }
+  s.file_popup = State::FilePopup::bake_clip;
+  s.file_popup_pending = true;
+  const std::filesystem::path p(s.clip.path);
+  std::snprintf(s.path_buffer, sizeof s.path_buffer, "%s",
+                (p.parent_path() / (p.stem().string() + "_amplified.bvh")).string().c_str());
+}
+
 void draw_clip_tab(Editor& e, State& s, const std::function<void(const char*)>& remember) {
   if (ImGui::Button("Open clip...")) {
     s.file_popup = State::FilePopup::open_clip;
@@ -120,8 +132,6 @@ void draw_clip_tab(Editor& e, State& s, const std::function<void(const char*)>& 
   if (s.clip_loaded && !s.clip_loaded->amplified->has_legs())
     ImGui::TextDisabled("(no joint named foot or ankle)");
 
-  ImGui::TextUnformatted("show:");
-  ImGui::SameLine();
   auto show = [&](const char* label, ClipShow which) {
     if (ImGui::RadioButton(label, s.clip_show == which)) s.clip_show = which;
     remember(label);
@@ -132,16 +142,10 @@ void draw_clip_tab(Editor& e, State& s, const std::function<void(const char*)>& 
   ImGui::SameLine();
   show("amplified", ClipShow::amplified);
   ImGui::SameLine();
-  show("scene", ClipShow::scene);
+  show("scene", ClipShow::scene);  // the 2D canvas again, the clip kept
   ImGui::Separator();
-  if (ImGui::Button("Bake BVH...")) {
-    s.file_popup = State::FilePopup::bake_clip;
-    s.file_popup_pending = true;
-    const std::filesystem::path p(s.clip.path);
-    std::snprintf(s.path_buffer, sizeof s.path_buffer, "%s",
-                  (p.parent_path() / (p.stem().string() + "_amplified.bvh")).string().c_str());
-  }
-  remember("Bake BVH...");
+  if (ImGui::Button("Bake BVH... (Ctrl+B)")) open_bake_prompt(s);
+  remember("Bake BVH... (Ctrl+B)");
   ImGui::SameLine();
   if (ImGui::Button("Export clip GIF...")) {
     s.file_popup = State::FilePopup::export_clip_gif;

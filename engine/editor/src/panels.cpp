@@ -26,7 +26,7 @@ constexpr int key(char c) { return static_cast<unsigned char>(c); }
 
 enum class Command {
   none, undo, redo, save, save_as, open, new_document, quit, export_gif, import_png, help,
-  delete_object, deselect, tool, amplifier, foot_lock,
+  delete_object, deselect, tool, amplifier, foot_lock, bake_clip,
 };
 
 struct Binding {
@@ -69,6 +69,7 @@ const std::vector<Binding>& bindings() {
       {key('6'), false, false, Command::amplifier, int(Amplifier::slow_in_out), {"6", "Toggle slow-in / slow-out"}},
       {key('7'), false, false, Command::amplifier, int(Amplifier::staging), {"7", "Toggle staging"}},
       {key('F'), false, false, Command::foot_lock, 0, {"F", "Clip: foot lock on / off"}},
+      {key('B'), true, false, Command::bake_clip, 0, {"Ctrl+B", "Clip: bake the amplified clip to BVH"}},
       {kKeyDelete, false, false, Command::delete_object, 0, {"Delete", "Delete the selected object"}},
       {kKeyEscape, false, false, Command::deselect, 0, {"Esc", "Deselect"}},
       {-1, false, false, Command::none, 0, {"Middle / right drag, Space+drag", "Pan the canvas"}},
@@ -158,6 +159,7 @@ void Editor::draw_ui() {
         case Command::tool: set_tool(static_cast<Tool>(b.argument)); break;
         case Command::amplifier: toggle_amplifier(static_cast<Amplifier>(b.argument)); break;
         case Command::foot_lock: toggle_foot_lock(); break;
+        case Command::bake_clip: detail::open_bake_prompt(s); break;
       }
       break;  // one shortcut per frame
     }

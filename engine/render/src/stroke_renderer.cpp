@@ -575,6 +575,24 @@ Image StrokeRenderer::render(const Frame& frame, std::span<const SpriteMesh> spr
   return image;
 }
 
+void StrokeRenderer::draw(const Frame& frame, std::span<const SpriteMesh> sprites, const MeshScene& meshes,
+                          std::span<const Stroke> strokes) {
+  check_frame(frame);
+  Impl& m = *impl_;
+  if (!m.sprite_pass) m.sprite_pass = std::make_unique<SpritePass>(m.dev, m.render_pass);
+  if (!m.skinned_pass) m.skinned_pass = std::make_unique<SkinnedPass>(m.dev, m.render_pass);
+  m.sprite_pass->prepare(sprites, frame.view);
+  m.skinned_pass->prepare(meshes);
+  LayerScope scope{m.layers};
+  m.layers.push_back(m.sprite_pass.get());
+  m.layers.push_back(m.skinned_pass.get());
+  draw(frame, strokes);
+  stats_.sprites = m.sprite_pass->sprites_drawn();
+  stats_.meshes = m.skinned_pass->meshes_drawn();
+  m.sprite_pass->end_frame();
+  m.skinned_pass->end_frame();
+}
+
 void StrokeRenderer::set_raw_triangles(const Frame& frame, std::span<const Stroke> strokes) {
   check_frame(frame);
   Impl& m = *impl_;

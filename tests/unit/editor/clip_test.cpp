@@ -67,7 +67,7 @@ TEST(EditorClip, OpensABvhAsOneUndoStepAndPlaysItInALoop) {
   EXPECT_EQ(e.clip_view()->clip, prepared);
   // Showing the scene hides the preview without closing the clip.
   e.set_clip_show(ClipShow::scene);
-  EXPECT_FALSE(e.clip_view());
+  EXPECT_EQ(e.clip_view()->show, ClipShow::scene);
   EXPECT_FALSE(e.clip().path.empty());
 }
 

@@ -299,6 +299,7 @@ class Editor {
   // Asks the shell to export the clip as original | amplified GIF (like request_export).
   void request_clip_export(const std::string& gif_path);
   std::optional<std::string> take_clip_export_request();
+  bool clip_export_requested() const;
 
   // The curve panel's handles. handle_drag moves one by a drag of `delta` window pixels, as the
   // panel does while the mouse holds it (live, like edit_clip_settings); the panel's layout maps
@@ -312,7 +313,8 @@ class Editor {
   void set_clip_show(ClipShow show);
   ClipShow clip_show() const;
   double clip_time() const;
-  // For the shell: the prepared clip to draw now, or nullopt (no clip, or showing the scene).
+  // For the shell: the prepared clip to draw now (show == scene: the scene covers the canvas), or
+  // nullopt without a clip.
   struct ClipView {
     const scene::ClipSource* source = nullptr;
     scene::AmplifiedClip* clip = nullptr;  // its settings are the document's (live while dragging)

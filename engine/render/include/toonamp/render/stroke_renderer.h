@@ -87,6 +87,9 @@ class StrokeRenderer {
   // Throws Error as above and for a mesh whose sizes or indices disagree.
   Image render(const Frame& frame, std::span<const SpriteMesh> sprites, const MeshScene& meshes,
                std::span<const Stroke> strokes);
+  // The same without readback (the editor's clip preview, copied into the window from target()).
+  void draw(const Frame& frame, std::span<const SpriteMesh> sprites, const MeshScene& meshes,
+            std::span<const Stroke> strokes);
 
   // The benchmark's ceiling: the very triangles `strokes` tessellate to, drawn through a
   // pass-through vertex shader and a constant-colour fragment shader (no blending, no depth
