@@ -19,6 +19,9 @@ float amplitude(const CurveLayout& l, float c) { return rest_amplitude(l) * (1.f
 // The peak's half-width: wider when the clip lingers at its extremes.
 float peak_width(const CurveLayout& l, float shift) { return 0.12f * width(l) * (1.f + shift); }
 float filter_depth(const CurveLayout& l) { return 0.1f * height(l); }  // per unit of A
+// The cartoon filter raises the peak too (x - A * LoG(x) on a bump): the red peak's height is
+// amplitude * lift, so the amplitude handle sits on it.
+float filter_lift(const CurveLayout& l, float a) { return 1.f + 1.5f * a * filter_depth(l) / rest_amplitude(l); }
 
 }  // namespace
 
@@ -27,7 +30,7 @@ float curve_baseline(const CurveLayout& l) { return l.hi.y - 0.25f * height(l); 
 glm::vec2 handle_position(const CurveLayout& l, ClipHandle handle, const scene::ClipSettings& st) {
   const float cx = centre_x(l), y0 = curve_baseline(l);
   switch (handle) {
-    case ClipHandle::amplitude: return {cx, y0 - amplitude(l, st.exaggerate)};
+    case ClipHandle::amplitude: return {cx, y0 - amplitude(l, st.exaggerate) * filter_lift(l, st.cartoon_filter)};
     case ClipHandle::time: return {cx + 0.2f * width(l) * (1.f + st.time_shift), y0 - 0.5f * amplitude(l, st.exaggerate)};
     case ClipHandle::filter: return {cx - 0.3f * width(l), y0 + st.cartoon_filter * filter_depth(l)};
   }
@@ -38,7 +41,7 @@ scene::ClipSettings settings_from_handle(const CurveLayout& l, ClipHandle handle
   const float cx = centre_x(l), y0 = curve_baseline(l);
   switch (handle) {
     case ClipHandle::amplitude: {
-      const float c = ((y0 - p.y) / rest_amplitude(l) - 1.f) * kDegreesPerAmplitude;
+      const float c = ((y0 - p.y) / filter_lift(l, st.cartoon_filter) / rest_amplitude(l) - 1.f) * kDegreesPerAmplitude;
       st.exaggerate = std::clamp(c, kCurveMinC, kCurveMaxC);
       break;
     }

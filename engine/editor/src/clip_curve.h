@@ -3,7 +3,7 @@
 // (Y), grey as the clip is, red as the settings change it, and the three arrow handles that set
 // those settings. Pure functions of the widget's rectangle, so tests check the mapping.
 //
-//   amplitude  at the peak; its height is the red peak: a(C) = a0 * (1 + C / 45 deg)
+//   amplitude  on the red peak: a(C) = a0 * (1 + C / 45 deg) (times the filter's lift of the peak)
 //   time       on the right flank; right of its rest place slows the clip down near the extremes
 //              (time shift > 0, the peak widens), left speeds it up (< 0, the peak narrows)
 //   filter     below the left flank; its depth is the cartoon filter's A (the anticipation dip)

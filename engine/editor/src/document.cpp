@@ -234,6 +234,7 @@ bool Editor::open(const std::string& file, std::string& error) {
     (void)detail::sync_clip(s, clip, clip_error);
   }
   s.clip = clip;
+  if (!clip.path.empty()) s.show_tab = Tab::clip;
   detail::reset_history(s);
   s.view_set_by_user = false;
   resize(s.window_size, s.content_scale);

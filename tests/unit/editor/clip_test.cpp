@@ -185,7 +185,11 @@ TEST(EditorClip, HandleMappingRoundTrips) {
   st.time_shift = -0.4f;
   st.cartoon_filter = 1.25f;
   for (ClipHandle h : {ClipHandle::amplitude, ClipHandle::time, ClipHandle::filter}) {
-    const scene::ClipSettings back = detail::settings_from_handle(l, h, detail::handle_position(l, h, st), scene::ClipSettings{});
+    // From the settings with this handle's own value cleared (the amplitude handle rides on the
+    // peak the filter lifts, so the others stay).
+    scene::ClipSettings cleared = st;
+    (h == ClipHandle::amplitude ? cleared.exaggerate : h == ClipHandle::time ? cleared.time_shift : cleared.cartoon_filter) = 0.f;
+    const scene::ClipSettings back = detail::settings_from_handle(l, h, detail::handle_position(l, h, st), cleared);
     const float want = h == ClipHandle::amplitude ? st.exaggerate : h == ClipHandle::time ? st.time_shift : st.cartoon_filter;
     const float got = h == ClipHandle::amplitude ? back.exaggerate : h == ClipHandle::time ? back.time_shift : back.cartoon_filter;
     EXPECT_NEAR(got, want, 1e-4f) << clip_handle_name(h);
@@ -194,6 +198,8 @@ TEST(EditorClip, HandleMappingRoundTrips) {
   scene::ClipSettings rest;
   rest.exaggerate = 0.f;
   EXPECT_GT(detail::curve_height(l, st, 0.5f), detail::curve_height(l, rest, 0.5f));
+  // The amplitude handle sits on the red peak, whatever the filter.
+  EXPECT_NEAR(detail::handle_position(l, ClipHandle::amplitude, st).y, detail::curve_baseline(l) - detail::curve_height(l, st, 0.5f), 1e-3f);
 }
 
 TEST(EditorClip, FootLockToggleAndModeSwitchAreUndoSteps) {
