@@ -3,7 +3,8 @@
 #   `toonamp-editor walk.bvh` -> original | amplified side by side, the curve panel -> drag the red
 #   amplitude handle up (C grows by the pixels dragged, the amplified character changes on the
 #   next frame) -> F (foot lock) -> screenshot vs golden -> Ctrl+B, Enter: a baked BVH that reads
-#   back (same hierarchy and frames, other motion) -> undo / redo of both -> Ctrl+S: the clip's
+#   back (same hierarchy and frames, other motion) -> Ctrl+E, Enter: the clip as a looping GIF ->
+#   undo / redo of both -> Ctrl+S: the clip's
 #   settings saved beside the scene -> Ctrl+Q with zero Vulkan validation messages.
 # The clock is held (--fixed-dt 0): the characters stay at the clip's first frame, so the
 # screenshot is the same every run.
@@ -143,6 +144,21 @@ assert f0 == f1 == len(r1), (f0, f1, len(r1))
 diff = max(abs(a - b) for ra, rb in zip(r0, r1) for a, b in zip(ra[6:], rb[6:]))
 assert diff > 5, f"largest rotation change {diff} degrees"
 print(f"baked: {len(j1)} joints, {f1} frames, rotations changed up to {diff:.1f} degrees")
+PY
+
+# 3b. Ctrl+E while the clip shows exports it (original | amplified) as a looping GIF.
+key ctrl+e Return
+for _ in $(seq 600); do [ -s "$TMP/walk_amplified.gif" ] && break; sleep 0.1; done
+[ -s "$TMP/walk_amplified.gif" ] || fail "Ctrl+E, Enter exported no clip GIF"
+python3 - "$TMP/walk_amplified.gif" <<'PY' || fail "the clip export is not a looping multi-frame GIF"
+import struct, sys
+d = open(sys.argv[1], "rb").read()
+assert d[:6] in (b"GIF89a", b"GIF87a"), d[:6]
+assert b"NETSCAPE2.0" in d, "no loop extension"
+w, h = struct.unpack("<HH", d[6:10])
+frames = d.count(b"\x21\xf9\x04")
+assert frames >= 50 and (w, h) == (800, 360), (frames, w, h)
+print(f"clip GIF: {w}x{h}, {frames} frames, looping")
 PY
 
 # 4. Undo the foot lock and the drag, redo both.

@@ -38,5 +38,7 @@ void draw_clip_tab(Editor& editor, State& s, const std::function<void(const char
 void draw_clip_curve(Editor& editor, State& s, glm::vec2 window, float toolbar_width);
 // Opens the bake prompt, the path defaulting to <clip>_amplified.bvh beside the clip.
 void open_bake_prompt(State& s);
+// Opens the clip GIF export prompt, the path defaulting to <clip>_amplified.gif beside the clip.
+void open_clip_export_prompt(State& s);
 
 }  // namespace toonamp::editor::detail

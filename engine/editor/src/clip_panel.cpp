@@ -62,6 +62,14 @@ void open_bake_prompt(State& s) {
                 (p.parent_path() / (p.stem().string() + "_amplified.bvh")).string().c_str());
 }
 
+void open_clip_export_prompt(State& s) {
+  s.file_popup = State::FilePopup::export_clip_gif;
+  s.file_popup_pending = true;
+  const std::filesystem::path p(s.clip.path);
+  std::snprintf(s.path_buffer, sizeof s.path_buffer, "%s",
+                (p.parent_path() / (p.stem().string() + "_amplified.gif")).string().c_str());
+}
+
 void draw_clip_tab(Editor& e, State& s, const std::function<void(const char*)>& remember) {
   if (ImGui::Button("Open clip...")) {
     s.file_popup = State::FilePopup::open_clip;
@@ -147,13 +155,7 @@ void draw_clip_tab(Editor& e, State& s, const std::function<void(const char*)>& 
   if (ImGui::Button("Bake BVH... (Ctrl+B)")) open_bake_prompt(s);
   remember("Bake BVH... (Ctrl+B)");
   ImGui::SameLine();
-  if (ImGui::Button("Export clip GIF...")) {
-    s.file_popup = State::FilePopup::export_clip_gif;
-    s.file_popup_pending = true;
-    const std::filesystem::path p(s.clip.path);
-    std::snprintf(s.path_buffer, sizeof s.path_buffer, "%s",
-                  (p.parent_path() / (p.stem().string() + "_amplified.gif")).string().c_str());
-  }
+  if (ImGui::Button("Export clip GIF...")) open_clip_export_prompt(s);
   remember("Export clip GIF...");
   ImGui::Separator();
   ImGui::TextWrapped("The curve's handles (paper section 3.4): red, up/down: amplitude C of the extremes. "

@@ -48,7 +48,7 @@ const std::vector<Binding>& bindings() {
       {key('O'), true, false, Command::open, 0, {"Ctrl+O", "Open a scene, or a .bvh / .gltf / .glb clip"}},
       {key('N'), true, false, Command::new_document, 0, {"Ctrl+N", "New document"}},
       {key('I'), true, false, Command::import_png, 0, {"Ctrl+I", "Import a PNG as a sprite object"}},
-      {key('E'), true, false, Command::export_gif, 0, {"Ctrl+E", "Export a looping GIF"}},
+      {key('E'), true, false, Command::export_gif, 0, {"Ctrl+E", "Export a looping GIF (of the clip, while it shows)"}},
       {key('Q'), true, false, Command::quit, 0, {"Ctrl+Q", "Quit (asks to save unsaved changes)"}},
       {kKeyF1, false, false, Command::help, 0, {"F1 or H", "Show / hide this help"}},
       {key('H'), false, false, Command::help, 0, {"", ""}},
@@ -149,7 +149,10 @@ void Editor::draw_ui() {
           else new_document();
           break;
         case Command::import_png: open_file_popup(s, State::FilePopup::import_png, ""); break;
-        case Command::export_gif: open_file_popup(s, State::FilePopup::export_gif, s.path.empty() ? "scene.gif" : s.path + ".gif"); break;
+        case Command::export_gif:
+          if (!s.clip.path.empty() && s.clip_show != ClipShow::scene) detail::open_clip_export_prompt(s);
+          else open_file_popup(s, State::FilePopup::export_gif, s.path.empty() ? "scene.gif" : s.path + ".gif");
+          break;
         case Command::quit: request_quit(); break;
         case Command::help: s.help = !s.help; break;
         case Command::delete_object:
