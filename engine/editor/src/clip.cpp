@@ -21,7 +21,14 @@ bool sync_clip(State& s, const ClipDocument& target, std::string& error) {
     s.clip_loaded.reset();
     return true;
   }
-  std::shared_ptr<LoadedClip>& cached = s.clip_cache[cache_key(target)];
+  // The clip playing already (a handle moving: no lookup, nothing allocated).
+  const bool playing = s.clip_loaded && s.clip_loaded->source->path == target.path &&
+                       s.clip_loaded->source->animation == target.animation;
+  std::shared_ptr<LoadedClip> cached = playing ? s.clip_loaded : nullptr;
+  if (!cached) {
+    const auto it = s.clip_cache.find(cache_key(target));
+    if (it != s.clip_cache.end()) cached = it->second;
+  }
   if (!cached) {
     try {
       auto loaded = std::make_shared<LoadedClip>();
@@ -30,10 +37,12 @@ bool sync_clip(State& s, const ClipDocument& target, std::string& error) {
       loaded->version = s.next_clip_version++;
       cached = std::move(loaded);
     } catch (const std::exception& e) {  // io::ParseError: file:line:column: message
-      s.clip_cache.erase(cache_key(target));
       error = e.what();
       return false;
     }
+    // Known by the name asked for and by the animation it resolved to ("" = the first).
+    s.clip_cache[cache_key(target)] = cached;
+    s.clip_cache[cache_key({target.path, cached->source->animation, {}})] = cached;
   }
   if (s.clip_loaded != cached) {
     s.clip_loaded = cached;
