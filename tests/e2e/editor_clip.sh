@@ -29,6 +29,15 @@ fi
 source "$(dirname "$0")/lib/session.bash"
 start_xvfb 341 400 -screen 0 1600x1000x24
 
+# A malformed clip on the command line: exit 2 and file:line:column, before any window.
+head -c 2000 "$SRC/assets/clips/walk.bvh" >"$TMP/truncated.bvh"
+set +e
+"$EDITOR" "$TMP/truncated.bvh" >"$TMP/bad.out" 2>&1
+RC=$?
+set -e
+[ "$RC" = 2 ] || fail "a truncated clip exited with $RC, expected 2: $(cat "$TMP/bad.out")"
+grep -Eq 'truncated\.bvh:[0-9]+:[0-9]+: ' "$TMP/bad.out" || fail "no file:line:column for the truncated clip: $(cat "$TMP/bad.out")"
+
 # The clip is copied, so the bake (beside it by default) never writes into the source tree.
 cp "$SRC/assets/clips/walk.bvh" "$TMP/walk.bvh"
 EDITOR=$(realpath "$EDITOR")

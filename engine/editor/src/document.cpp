@@ -342,6 +342,13 @@ bool Editor::autosave_now(std::string& error) {
     io::Scene out = s.doc;
     if (s.path.empty()) absolutize_sprites(out, detail::scene_dir_of(s));
     io::write_file_atomic(file, io::to_scene_json(out));
+    // The clip's settings beside it, as save() does (opening the autosave brings them back).
+    if (!s.clip.path.empty()) {
+      detail::write_clip_sidecar(file, s.clip);
+    } else {
+      std::error_code ec;
+      std::filesystem::remove(detail::clip_sidecar_path(file), ec);
+    }
   } catch (const std::exception& e) {
     error = e.what();
     s.status = "autosave failed: " + error;

@@ -300,6 +300,19 @@ TEST(EditorClip, TheClipIsSavedBesideTheSceneAndComesBack) {
     ASSERT_TRUE(e.save(scene_path, error));
     EXPECT_FALSE(std::filesystem::exists(scene_path + ".clip.json"));
   }
+  // The autosave carries the clip the same way.
+  {
+    Editor e;
+    std::string error;
+    ASSERT_TRUE(e.open(scene_path, error)) << error;
+    ASSERT_TRUE(e.open_clip(kJump, error)) << error;
+    ASSERT_TRUE(e.autosave_now(error)) << error;
+    Editor back;
+    ASSERT_TRUE(back.open(e.autosave_path(), error)) << error;
+    EXPECT_EQ(back.clip(), e.clip());
+    std::filesystem::remove(e.autosave_path() + ".clip.json");
+    std::filesystem::remove(e.autosave_path());
+  }
   // A scene without a sidecar (every older file) opens as before.
   {
     Editor e;
