@@ -1,5 +1,10 @@
 #version 450
 // Coverage of a stroke capsule (see toonamp/render/stroke_renderer.h for the blending scheme).
+// Two pipelines use it: kCompares false for the segments that have no competitor (nearly all),
+// true for the few that do. llvmpipe runs a loop's body at least once under a mask even when
+// no lane enters it, so the comparison is compiled out where it is not needed, not skipped.
+
+layout(constant_id = 0) const bool kCompares = true;
 
 struct Segment {        // as in stroke.vert
   vec4 corners01;
@@ -61,7 +66,7 @@ void main() {
   // a loser writes transparent black, which "over" leaves unchanged; on lavapipe both
   // discard and depth cost more than this. Most segments have no competitor (cut joins).
   const uint index = competitors.x, first = competitors.y, count = competitors.z;
-  if (count > 0u) {
+  if (kCompares && count > 0u) {
     const vec2 p = gl_FragCoord.xy + tile.origin;
     for (uint k = 0u; k < count; ++k) {
       const uint j = competitor[first + k];

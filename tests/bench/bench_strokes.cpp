@@ -174,6 +174,12 @@ void Tessellate(benchmark::State& state) {
   state.counters["comparing_fraction"] = compares / double(g.segments.size());
   state.counters["cut_ends_fraction"] = cut / double(2 * g.segments.size());
   state.counters["mean_window"] = window / double(g.segments.size());
+  render::DrawPlan plan;
+  render::plan_draws(g, kWidth, kHeight, plan);
+  double compared = 0;
+  for (const auto& d : plan.draws) compared += d.compares ? d.count : 0;
+  state.counters["draws"] = double(plan.draws.size());
+  state.counters["compared_fraction"] = compared / double(g.segments.size());
 }
 BENCHMARK(Tessellate)->Unit(benchmark::kMillisecond);
 

@@ -54,7 +54,8 @@ TEST_P(GoldenScene, MatchesReviewedImage) {
   const Scene scene = scene_named(GetParam());
   StrokeRenderer renderer(test::test_device());
   const Image actual = renderer.render(scene.frame, scene.strokes);
-  EXPECT_LE(renderer.last_stats().draw_calls, 1u);
+  // A handful: one per layer of plan_draws (stroke_geometry.h), not one per stroke.
+  EXPECT_LE(renderer.last_stats().draw_calls, kMaxStrokeDraws);
   test::expect_matches_golden(actual, golden_path(scene.name), "golden", scene.name, kChannelTolerance,
                               kMaxDifferingFraction);
   if (test::env_is_one("TOONAMP_UPDATE_GOLDEN"))

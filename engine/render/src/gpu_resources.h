@@ -53,6 +53,7 @@ VkShaderModule shader_module(VkDevice device, const std::uint32_t (&code)[N]) {
 // attachment, dynamic viewport and scissor.
 struct PipelineDesc {
   VkShaderModule vertex = VK_NULL_HANDLE, fragment = VK_NULL_HANDLE;
+  const VkSpecializationInfo* fragment_specialization = nullptr;  // the fragment shader's constants
   const VkPipelineVertexInputStateCreateInfo* vertex_input = nullptr;  // nullptr: none (vertex pulling)
   VkFrontFace front_face = VK_FRONT_FACE_COUNTER_CLOCKWISE;            // only gl_FrontFacing reads it
   bool depth_test = false;   // LESS, writing depth

@@ -178,6 +178,47 @@ void set_overlaps(std::span<StrokeSegment> run, std::uint32_t first, Scratch& sc
   }
 }
 
+// A leg shorter than the overlap zone (a wide stroke drawn with short steps) may still be cut:
+// the other leg's grown capsule then reaches behind this leg's far end `a`, but there the
+// disc at `a` (in this capsule, and in the previous segment's) is nearer. For x behind a
+// ((x - a).u <= 0, u this leg's direction, p the join, L = |p - a|) and within
+// H = r_other + 0.5 of the other leg (else it gives no coverage): if L cos(theta) >= H sin(theta),
+// the other leg's nearest point to x is p, and |x - p|^2 >= |x - a|^2 + L^2; with
+// d_other >= |x - p| - r_other and d_this <= |x - a| - r_a, this leg is nearer when
+// sqrt(H^2 + L^2) - H >= r_other - r_a (always, for even widths).
+bool short_leg_ok(float length, float r_far, const StrokeSegment& other, float cos_turn) {
+  const float r_other = std::max(other.ra, other.rb), h = r_other + 0.5f;
+  const float sin_turn = std::sqrt(std::max(0.f, 1.f - cos_turn * cos_turn));
+  if (!(length * cos_turn >= h * sin_turn)) return false;
+  return std::sqrt(h * h + length * length) - h >= r_other - r_far + 1e-3f;
+}
+
+// With tapers the bisector is not exact: near the join one capsule's tangent can pass outside
+// the other's disc (a widening stroke), so the side that shades a pixel may see a larger
+// distance than the union's. On the cut line at distance l from the join both distances lie
+// in [l cos(theta/2 + taper angle) - r, l - r] (the tangent line and the disc at the join),
+// so while that spread is within kCutTolerance where coverage can be non-zero the cut is
+// exact enough; else both distances are compared where the coverage ramps, on both sides.
+constexpr float kCutTolerance = 0.01f;  // pixels of distance, about 2.5/255 of coverage
+bool bisector_is_exact(const StrokeSegment& s, const StrokeSegment& t, float cos_half, float sin_half) {
+  if (s.sin_taper == 0.f && t.sin_taper == 0.f) return true;  // the reflection argument holds
+  const float r = t.ra;  // the radius at the join
+  const float st = std::max(std::fabs(s.sin_taper), std::fabs(t.sin_taper)), ct = std::sqrt(1.f - st * st);
+  const float c = cos_half * ct - sin_half * st;  // cos(theta/2 + taper angle)
+  if (c > 0.5f && (r + 0.5f) * (1.f - c) <= kCutTolerance * c) return true;
+  const glm::vec2 p = t.a;
+  const glm::vec2 nrm = glm::normalize(s.dir + t.dir);
+  const glm::vec2 along{-nrm.y, nrm.x};
+  const float to_cut = 1.f / glm::dot(nrm, s.dir);  // lateral offset -> distance along the cut
+  for (const float side : {-1.f, 1.f})
+    for (const float lateral : {r - 0.5f, r, r + 0.5f}) {
+      const glm::vec2 q = p + along * (side * std::max(lateral, 0.f) * to_cut);
+      const float ds = capsule_distance(s, q), dt = capsule_distance(t, q);
+      if (std::min(ds, dt) < 0.5f && std::fabs(ds - dt) > kCutTolerance) return false;
+    }
+  return true;
+}
+
 // Cut joins: where two consecutive segments meet at a point at up to 120 degrees and both
 // are long for their width, the plane through the shared point along the angle bisector
 // splits their union exactly: on each side, every point of the other capsule is also in this
@@ -185,7 +226,7 @@ void set_overlaps(std::span<StrokeSegment> run, std::uint32_t first, Scratch& sc
 // distance to the union. Both quads are then cut along that plane, sharing the edge, and the
 // rasteriser shades each pixel once -- no distance comparison, no overdraw. Conditions:
 // tapers are mild, each segment is longer than the zone where the two grown capsules overlap
-// (R / sin(half the angle between the legs)), and a segment's two cuts do not cross inside
+// (R / sin(half the angle between the legs)) or short_leg_ok, and a segment's two cuts do not cross inside
 // its quad. Other overlapping segments (further along, or far) are still compared by
 // distance; on each side of the cut that side's segment is the nearer of the two, so the
 // two rules agree.
@@ -207,7 +248,10 @@ void cut_joins(std::span<StrokeSegment> run, std::span<const std::uint32_t> star
     const float sin_half = std::sqrt(std::max(0.f, (1.f - cos_turn) * 0.5f));
     const float R = std::max(std::max(s.ra, s.rb), std::max(t.ra, t.rb)) + kQuadMargin;
     const float overlap_zone = R / std::max(cos_half, 1e-3f);  // R / sin(phi/2), phi = pi - theta
-    if (s.length < overlap_zone || t.length < overlap_zone) continue;
+    const bool long_legs = s.length >= overlap_zone && t.length >= overlap_zone;
+    if (!long_legs && !(short_leg_ok(s.length, s.ra, t, cos_turn) && short_leg_ok(t.length, t.rb, s, cos_turn)))
+      continue;
+    if (!bisector_is_exact(s, t, cos_half, sin_half)) continue;
     cuts[i] = {true, R * sin_half / std::max(cos_half, 1e-3f)};
   }
   // A segment's two cuts must not cross inside its quad; dropping a cut only helps the other.
@@ -313,6 +357,79 @@ void tessellate_strokes(std::span<const Stroke> strokes, const View& view, Strok
     set_comparison_flags(run);
     ++out.strokes_drawn;
   }
+}
+
+void plan_draws(const StrokeGeometry& g, std::uint32_t width, std::uint32_t height, DrawPlan& plan) {
+  plan.draws.clear();
+  plan.order.clear();
+  const std::size_t n = g.segments.size();
+  if (n == 0) return;
+  if (g.competitors.empty()) {
+    plan.draws.push_back({0, std::uint32_t(n), false});
+    return;
+  }
+  // Cells of at least 8 px, at most 256 a side.
+  const std::uint32_t side = std::max(width, height);
+  const std::uint32_t cell = std::max<std::uint32_t>(8, (side + 255) / 256);
+  const std::uint32_t gw = (width + cell - 1) / cell, gh = (height + cell - 1) / cell;
+  plan.cells.assign(std::size_t(gw) * gh, DrawPlan::Cell{});
+  plan.layers.resize(n);
+  constexpr std::uint8_t kTop = kMaxStrokeDraws - 1;
+  static_assert(kTop % 2 == 1, "the top layer must compare");
+  std::uint32_t per_layer[kMaxStrokeDraws] = {};
+  const float fw = float(width), fh = float(height);
+  for (std::size_t i = 0; i < n; ++i) {
+    const StrokeSegment& s = g.segments[i];
+    const bool compares = s.competitors_count > 0;
+    glm::vec2 lo = s.corners[0], hi = s.corners[0];
+    for (const glm::vec2& c : s.corners) {
+      lo = glm::min(lo, c);
+      hi = glm::max(hi, c);
+    }
+    std::uint8_t layer = compares ? 1 : 0;
+    if (hi.x >= 0.f && hi.y >= 0.f && lo.x < fw && lo.y < fh) {
+      // The cells of the pixels the quad can reach, clamped to the frame.
+      const std::uint32_t x0 = std::uint32_t(std::max(lo.x, 0.f)) / cell, y0 = std::uint32_t(std::max(lo.y, 0.f)) / cell;
+      const std::uint32_t x1 = std::uint32_t(std::min(hi.x, fw - 1.f)) / cell;
+      const std::uint32_t y1 = std::uint32_t(std::min(hi.y, fh - 1.f)) / cell;
+      // Only other strokes' segments count: within a stroke no two segments blend the same
+      // pixel (cut joins share an edge, competitors give it to one), so their order is free.
+      std::uint8_t below = 0;
+      for (std::uint32_t y = y0; y <= y1; ++y)
+        for (std::uint32_t x = x0; x <= x1; ++x) {
+          const DrawPlan::Cell& c = plan.cells[std::size_t(y) * gw + x];
+          below = std::max(below, c.stroke == s.stroke ? c.others : c.top);
+        }
+      // The lowest layer of this kind at or above `below`; the top one takes both kinds.
+      layer = below;
+      if (layer < kTop && (layer % 2 == 1) != compares) ++layer;
+      for (std::uint32_t y = y0; y <= y1; ++y)
+        for (std::uint32_t x = x0; x <= x1; ++x) {
+          DrawPlan::Cell& c = plan.cells[std::size_t(y) * gw + x];
+          if (c.stroke == s.stroke) {
+            c.top = std::max(c.top, layer);
+          } else if (layer >= c.top) {
+            c.others = c.top;
+            c.top = layer;
+            c.stroke = s.stroke;
+          } else {
+            c.others = std::max(c.others, layer);
+          }
+        }
+    }
+    plan.layers[i] = layer;
+    ++per_layer[layer];
+  }
+  std::uint32_t start[kMaxStrokeDraws] = {};
+  std::uint32_t at = 0;
+  for (std::uint32_t l = 0; l < kMaxStrokeDraws; ++l) {
+    start[l] = at;
+    at += per_layer[l];
+    if (per_layer[l] > 0) plan.draws.push_back({start[l], per_layer[l], l % 2 == 1});
+  }
+  if (plan.draws.size() == 1) return;  // one draw, in array order
+  plan.order.resize(n);
+  for (std::size_t i = 0; i < n; ++i) plan.order[start[plan.layers[i]]++] = std::uint32_t(i);
 }
 
 StrokeGeometry tessellate_strokes(std::span<const Stroke> strokes, const View& view) {

@@ -67,7 +67,8 @@ struct StrokeRenderer::Impl {
   VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
   VkPipelineLayout stroke_layout = VK_NULL_HANDLE;
   VkPipelineLayout raw_layout = VK_NULL_HANDLE;
-  VkPipeline stroke_pipeline = VK_NULL_HANDLE;
+  VkPipeline stroke_pipeline = VK_NULL_HANDLE;   // segments without competitors: no comparison
+  VkPipeline compare_pipeline = VK_NULL_HANDLE;  // the others (stroke.frag's kCompares)
   VkPipeline raw_pipeline = VK_NULL_HANDLE;
   VkDescriptorPool descriptor_pool = VK_NULL_HANDLE;
   VkDescriptorSet descriptor_set = VK_NULL_HANDLE;
@@ -85,7 +86,9 @@ struct StrokeRenderer::Impl {
   GpuBuffer competitors;   // StrokeGeometry::competitors (storage buffer)
   GpuBuffer indices;       // 0,1,2, 2,1,3 per quad
   std::size_t index_quads = 0;
+  GpuBuffer ordered;       // the same per quad in the plan's order, when it has one
   StrokeGeometry geometry;  // scratch, reused across frames
+  DrawPlan plan;
 
   GpuBuffer raw_vertices;
   std::uint32_t raw_quads = 0, raw_w = 0, raw_h = 0;
@@ -99,7 +102,7 @@ struct StrokeRenderer::Impl {
   explicit Impl(Device::Impl& d, RendererOptions o) : dev(d), options(o) {}
   ~Impl();
   void create_objects();
-  VkPipeline make_pipeline(bool stroke);
+  VkPipeline make_pipeline(bool stroke, bool compares = false);
   void ensure_target(std::uint32_t w, std::uint32_t h);
   void upload(const StrokeGeometry& g);
   // Grows `buffer` to hold `bytes` (doubling); returns true when it was replaced.
@@ -120,6 +123,7 @@ StrokeRenderer::Impl::~Impl() {
   if (command_pool) vkDestroyCommandPool(d, command_pool, nullptr);
   if (descriptor_pool) vkDestroyDescriptorPool(d, descriptor_pool, nullptr);
   if (stroke_pipeline) vkDestroyPipeline(d, stroke_pipeline, nullptr);
+  if (compare_pipeline) vkDestroyPipeline(d, compare_pipeline, nullptr);
   if (raw_pipeline) vkDestroyPipeline(d, raw_pipeline, nullptr);
   if (stroke_layout) vkDestroyPipelineLayout(d, stroke_layout, nullptr);
   if (raw_layout) vkDestroyPipelineLayout(d, raw_layout, nullptr);
@@ -205,7 +209,8 @@ void StrokeRenderer::Impl::create_objects() {
   VkPipelineLayoutCreateInfo rl{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   check_vk(vkCreatePipelineLayout(d, &rl, nullptr, &raw_layout), "vkCreatePipelineLayout");
 
-  stroke_pipeline = make_pipeline(true);
+  stroke_pipeline = make_pipeline(true, false);
+  compare_pipeline = make_pipeline(true, true);
   raw_pipeline = make_pipeline(false);
 
   VkDescriptorPoolSize pool_size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2};
@@ -233,7 +238,7 @@ void StrokeRenderer::Impl::create_objects() {
   check_vk(vkCreateFence(d, &fi, nullptr, &fence), "vkCreateFence");
 }
 
-VkPipeline StrokeRenderer::Impl::make_pipeline(bool stroke) {
+VkPipeline StrokeRenderer::Impl::make_pipeline(bool stroke, bool compares) {
   VkDevice d = dev.device;
   VkShaderModule vs = stroke ? shader_module(d, spv_stroke_vert) : shader_module(d, spv_raw_triangles_vert);
   VkShaderModule fs = VK_NULL_HANDLE;
@@ -259,6 +264,10 @@ VkPipeline StrokeRenderer::Impl::make_pipeline(bool stroke) {
   pd.fragment = fs;
   pd.vertex_input = stroke ? nullptr : &vi;
   pd.blend = stroke;
+  const VkBool32 compares_value = compares ? VK_TRUE : VK_FALSE;
+  const VkSpecializationMapEntry entry{0, 0, sizeof compares_value};
+  const VkSpecializationInfo specialization{1, &entry, sizeof compares_value, &compares_value};
+  if (stroke) pd.fragment_specialization = &specialization;
   pd.layout = stroke ? stroke_layout : raw_layout;
   pd.render_pass = render_pass;
   VkPipeline pipeline = VK_NULL_HANDLE;
@@ -353,6 +362,19 @@ void StrokeRenderer::Impl::upload(const StrokeGeometry& g) {
   if (!g.competitors.empty())
     std::memcpy(competitors.mapped(), g.competitors.data(), g.competitors.size() * sizeof(std::uint32_t));
   ensure_indices(g.segments.size());
+  if (!plan.order.empty()) {
+    grow_buffer(dev, ordered, plan.order.size() * 6 * sizeof(std::uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    auto* out = static_cast<std::uint32_t*>(ordered.mapped());
+    for (const std::uint32_t q : plan.order) {
+      const std::uint32_t v = q * 4;
+      *out++ = v;
+      *out++ = v + 1;
+      *out++ = v + 2;
+      *out++ = v + 2;
+      *out++ = v + 1;
+      *out++ = v + 3;
+    }
+  }
 }
 
 std::uint32_t StrokeRenderer::Impl::draw_tile(const Frame& frame, std::uint32_t x, std::uint32_t y, std::uint32_t w,
@@ -398,15 +420,18 @@ std::uint32_t StrokeRenderer::Impl::draw_tile(const Frame& frame, std::uint32_t 
     vkCmdDrawIndexed(cmd, raw_quads * 6, 1, 0, 0, 0);
     ++draws;
   } else if (!raw && !geometry.segments.empty()) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, stroke_pipeline);
+    // The plan's draws (stroke_geometry.h, plan_draws): primitive order is array order within
+    // each, later strokes on top wherever they share pixels.
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, stroke_layout, 0, 1, &descriptor_set, 0, nullptr);
-    vkCmdBindIndexBuffer(cmd, indices.buffer(), 0, VK_INDEX_TYPE_UINT32);
+    vkCmdBindIndexBuffer(cmd, plan.order.empty() ? indices.buffer() : ordered.buffer(), 0, VK_INDEX_TYPE_UINT32);
     const TilePush push{{float(x), float(y)}, {2.f / float(w), 2.f / float(h)}};
     vkCmdPushConstants(cmd, stroke_layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push,
                        &push);
-    // All strokes in one draw: primitive order is array order, later strokes on top.
-    vkCmdDrawIndexed(cmd, std::uint32_t(geometry.segments.size()) * 6, 1, 0, 0, 0);
-    ++draws;
+    for (const DrawPlan::Draw& d : plan.draws) {
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, d.compares ? compare_pipeline : stroke_pipeline);
+      vkCmdDrawIndexed(cmd, d.count * 6, 1, d.first * 6, 0, 0);
+      ++draws;
+    }
   }
   vkCmdEndRenderPass(cmd);
 
@@ -472,6 +497,7 @@ void StrokeRenderer::draw(const Frame& frame, std::span<const Stroke> strokes) {
   check_frame(frame);
   Impl& m = *impl_;
   tessellate_strokes(strokes, frame.view, m.geometry);
+  plan_draws(m.geometry, frame.width, frame.height, m.plan);
   m.upload(m.geometry);
   const std::uint32_t tw = std::min(frame.width, m.tile_limit), th = std::min(frame.height, m.tile_limit);
   m.ensure_target(tw, th);
@@ -500,6 +526,7 @@ Image StrokeRenderer::render(const Frame& frame, std::span<const Stroke> strokes
   image.width = frame.width;
   image.height = frame.height;
   tessellate_strokes(strokes, frame.view, m.geometry);
+  plan_draws(m.geometry, frame.width, frame.height, m.plan);
   m.upload(m.geometry);
   const std::uint32_t tw = std::min(frame.width, m.tile_limit), th = std::min(frame.height, m.tile_limit);
   m.ensure_target(tw, th);

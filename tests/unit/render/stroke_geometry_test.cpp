@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <glm/common.hpp>
+
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -358,6 +361,114 @@ TEST(StrokeGeometry, OverlappingSegmentsListEachOther) {
     }
     EXPECT_GT(far_pairs, 0);
   }
+}
+
+// A short, wide, widening stroke (a pressure ramp with steps shorter than its width): joins
+// are cut only where the bisector is exact; every pixel a segment shades alone, with its own
+// distance, gets the union's coverage (to 0.02).
+TEST(StrokeGeometry, CutJoinsShadeTheUnionsCoverage) {
+  Stroke ramp = make_stroke({});
+  for (int i = 0; i <= 20; ++i) {
+    const float t = float(i) / 20.f;
+    ramp.points.push_back({{20.f + 200.f * t, 120.f - 50.f * std::sin(t * 3.14159f)}, 10.f + 70.f * t});
+  }
+  Stroke even = make_stroke({});
+  for (int i = 0; i <= 40; ++i) {
+    const float t = float(i) / 40.f;
+    even.points.push_back({{40.f + 150.f * t, 60.f + 30.f * std::sin(t * 6.f)}, 24.f});
+  }
+  Stroke pen = make_stroke({});  // pressure rising slowly: mild tapers on short legs
+  for (int i = 0; i <= 30; ++i) pen.points.push_back({{30.f + 6.f * float(i), 150.f + 0.05f * float(i * i)}, 8.f + 0.2f * float(i)});
+  const Stroke strokes[] = {ramp, even, pen};
+  for (const Stroke& s : strokes) {
+    const StrokeGeometry g = tessellate_strokes(std::span(&s, 1));
+    std::size_t cut = 0;
+    for (const auto& seg : g.segments) cut += (seg.joins & StrokeSegment::kJoinedToNext) ? 1 : 0;
+    // Legs shorter than the width are cut too where that is exact (the steep ramp's are not).
+    if (&s != &strokes[0]) {
+      EXPECT_EQ(cut + 1, g.segments.size()) << (&s - strokes);
+    }
+    for (int y = 0; y < 200; ++y)
+      for (int x = 0; x < 260; ++x) {
+        const glm::vec2 p{x + 0.5f, y + 0.5f};
+        float unite = 1e9f;
+        for (const auto& seg : g.segments) unite = std::min(unite, capsule_distance(seg, p));
+        if (unite >= 0.5f) continue;
+        for (const auto& seg : g.segments) {
+          if (seg.competitors_count > 0 || !quad_contains(seg, p)) continue;
+          const float own = std::clamp(0.5f - capsule_distance(seg, p), 0.f, 1.f);
+          ASSERT_NEAR(own, std::clamp(0.5f - unite, 0.f, 1.f), 0.02f) << "pixel " << x << ", " << y;
+        }
+      }
+  }
+}
+
+// plan_draws: later on top wherever two strokes' quads may share a pixel, a handful of draws.
+TEST(StrokeGeometry, DrawPlanKeepsOverlappingStrokesInOrder) {
+  // No competitors anywhere: one draw in array order, without the comparison.
+  Stroke straight = make_stroke({{{10.f, 10.f}, 4.f}, {{60.f, 10.f}, 4.f}});
+  DrawPlan plan;
+  StrokeGeometry g = tessellate_strokes(std::span(&straight, 1));
+  plan_draws(g, 100, 100, plan);
+  ASSERT_EQ(plan.draws.size(), 1u);
+  EXPECT_FALSE(plan.draws[0].compares);
+  EXPECT_TRUE(plan.order.empty());
+
+  // Random scribbles (many sharp turns and self-crossings) over and under straight strokes.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(0.f, 1.f);
+  std::vector<Stroke> strokes;
+  for (int k = 0; k < 60; ++k) {
+    Stroke s = make_stroke({});
+    glm::vec2 p{u(rng) * 300.f, u(rng) * 200.f};
+    const bool scribble = k % 3 == 0;
+    for (int i = 0; i < 12; ++i) {
+      s.points.push_back({p, 2.f + 10.f * u(rng)});
+      p += scribble ? glm::vec2(u(rng) * 40.f - 20.f, u(rng) * 40.f - 20.f) : glm::vec2(12.f, 3.f);
+    }
+    strokes.push_back(s);
+  }
+  g = tessellate_strokes(strokes);
+  plan_draws(g, 300, 200, plan);
+  ASSERT_GE(plan.draws.size(), 2u);
+  ASSERT_LE(plan.draws.size(), kMaxStrokeDraws);
+  ASSERT_EQ(plan.order.size(), g.segments.size());
+  std::vector<std::size_t> position(g.segments.size());
+  std::vector<bool> seen(g.segments.size(), false);
+  for (std::size_t d = 0; d < plan.draws.size(); ++d)
+    for (std::uint32_t k = plan.draws[d].first; k < plan.draws[d].first + plan.draws[d].count; ++k) {
+      const std::uint32_t i = plan.order[k];
+      ASSERT_FALSE(seen[i]);
+      seen[i] = true;
+      position[i] = k;
+      // A segment that compares is drawn by the comparing pipeline.
+      if (g.segments[i].competitors_count > 0) {
+        EXPECT_TRUE(plan.draws[d].compares) << i;
+      }
+    }
+  auto box = [&](const StrokeSegment& s) {
+    glm::vec2 lo = s.corners[0], hi = s.corners[0];
+    for (const auto& c : s.corners) {
+      lo = glm::min(lo, c);
+      hi = glm::max(hi, c);
+    }
+    return std::pair{lo, hi};
+  };
+  std::size_t reordered = 0;
+  for (std::size_t i = 0; i < g.segments.size(); ++i)
+    for (std::size_t j = i + 1; j < g.segments.size(); ++j) {
+      if (position[j] < position[i]) ++reordered;
+      if (g.segments[i].stroke == g.segments[j].stroke) continue;
+      const auto [lo_i, hi_i] = box(g.segments[i]);
+      const auto [lo_j, hi_j] = box(g.segments[j]);
+      // Boxes sharing some part of the frame.
+      const glm::vec2 lo = glm::max(lo_i, lo_j), hi = glm::min(hi_i, hi_j);
+      const bool touch = lo.x <= hi.x && lo.y <= hi.y && hi.x >= 0.f && hi.y >= 0.f && lo.x < 300.f && lo.y < 200.f;
+      if (touch) {
+        ASSERT_LT(position[i], position[j]) << "segments " << i << " and " << j;
+      }
+    }
+  EXPECT_GT(reordered, 0u);  // segments that share no pixel may move
 }
 
 }  // namespace

@@ -208,6 +208,31 @@ TEST_F(StrokeRendererTest, ManyStrokesInOneDrawLastOnTop) {
   EXPECT_EQ(pixel(img, 32, 32)[2], 255);
 }
 
+// A stroke that crosses itself needs the comparing pipeline, the others not: several draws,
+// and still the later stroke on top of the earlier ones where they share pixels.
+TEST_F(StrokeRendererTest, StrokesStayInOrderAcrossTheComparingDraw) {
+  StrokeRenderer r(test_device());
+  Frame f;
+  f.width = 80;
+  f.height = 80;
+  const Stroke under = line({{{5.f, 40.5f}, 6.f}, {{75.f, 40.5f}, 6.f}}, {0.f, 1.f, 0.f, 1.f});
+  const Stroke loop = line({{{10.f, 20.f}, 6.f}, {{60.f, 60.f}, 6.f}, {{60.f, 20.f}, 6.f}, {{10.f, 60.f}, 6.f}},
+                           {1.f, 0.f, 0.f, 0.5f});  // crosses itself at (35, 40)
+  const Stroke over = line({{{40.5f, 5.f}, 4.f}, {{40.5f, 75.f}, 4.f}}, {0.f, 0.f, 1.f, 1.f});
+  const Stroke strokes[] = {under, loop, over};
+  const Image img = r.render(f, strokes);
+  EXPECT_GE(r.last_stats().draw_calls, 2u);
+  EXPECT_LE(r.last_stats().draw_calls, kMaxStrokeDraws);
+  // The blue line is on top of the loop's crossing.
+  EXPECT_EQ(pixel(img, 40, 40)[2], 255);
+  EXPECT_EQ(pixel(img, 40, 40)[0], 0);
+  // At the loop's crossing (35, 40), over the green line: half red over green, blended once.
+  const std::uint8_t* c = pixel(img, 35, 40);
+  EXPECT_NEAR(c[0], 128, 2);
+  EXPECT_NEAR(c[1], 127, 2);
+  EXPECT_EQ(c[2], 0);
+}
+
 TEST_F(StrokeRendererTest, TiledRenderMatchesOneTile) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<float> u(0.f, 1.f);

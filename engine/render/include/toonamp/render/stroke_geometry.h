@@ -100,6 +100,39 @@ constexpr float kMaxCoordinate = 1.0e7f;
 void tessellate_strokes(std::span<const Stroke> strokes, const View& view, StrokeGeometry& out);
 StrokeGeometry tessellate_strokes(std::span<const Stroke> strokes, const View& view = {});
 
+// The draws of a frame's strokes. A segment with competitors needs stroke.frag's distance
+// comparison, which costs on every fragment of every segment the pipeline draws (llvmpipe runs
+// it under a mask even where no lane needs it), so the segments without any (nearly all) go
+// through a pipeline without it. Changing pipeline must keep "later on top" wherever two
+// segments may share a pixel, so the segments are put in layers, drawn one after another: a
+// segment goes into the lowest layer not below any earlier segment whose quad may reach the
+// same pixels (a grid of cells keeps the highest layer so far), of its kind: even layers don't
+// compare, odd ones do. The top layer (kMaxStrokeDraws - 1, odd) takes whatever reaches it.
+// Draws with no segment are dropped. Within a layer segments keep array order.
+constexpr std::uint32_t kMaxStrokeDraws = 8;
+
+struct DrawPlan {
+  struct Draw {
+    std::uint32_t first = 0, count = 0;  // positions in `order` (or segments when order is empty)
+    bool compares = false;               // needs the comparing pipeline
+  };
+  std::vector<Draw> draws;
+  // Segment indices in draw order; empty when the segments are drawn in array order (one draw).
+  std::vector<std::uint32_t> order;
+  // Scratch, reused across frames: per cell, the highest layer so far and the stroke that
+  // drew it there, and the highest layer of the other strokes.
+  struct Cell {
+    std::uint32_t stroke = ~0u;
+    std::uint8_t top = 0, others = 0;
+  };
+  std::vector<Cell> cells;
+  std::vector<std::uint8_t> layers;
+};
+
+// Plans the draws of `g` for a frame of width x height pixels. Cost: O(segments x cells each
+// quad covers); reuses `plan`'s capacity.
+void plan_draws(const StrokeGeometry& g, std::uint32_t width, std::uint32_t height, DrawPlan& plan);
+
 // Signed distance (pixels) from p to the segment's capsule: < 0 inside. The same formula as
 // capsule_distance in shaders/stroke.frag (an uneven capsule, after Inigo Quilez).
 float capsule_distance(const StrokeSegment& segment, glm::vec2 p);

@@ -17,7 +17,9 @@
 // No depth test and no discard (both cost more than this on lavapipe). Limit: beyond
 // kMaxCompetitors overlapping segments for one segment (a scribble over one spot) the rest
 // blend twice. Colours blend premultiplied in sRGB-encoded space (R8G8B8A8_UNORM), as Cairo
-// does. All strokes of a frame go in one indexed draw, in array order (later on top).
+// does. All strokes of a frame go in a handful of indexed draws (at most kMaxStrokeDraws, see
+// plan_draws): the segments with competitors through a pipeline that compares, the others
+// through one that does not, later strokes on top wherever they share pixels.
 
 #include <cstdint>
 #include <memory>
