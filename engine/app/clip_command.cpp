@@ -82,6 +82,8 @@ ClipOptions parse(Args& args, const std::string& command) {
       else throw UsageError("--mode " + m + ": expected paper or detail");
     } else if (a == "--foot-lock") {
       o.settings.foot_lock = true;
+    } else if (a == "--jump") {
+      o.settings.jump = true;
     } else if (a == "--time-shift") {
       o.settings.time_shift = number_of(args.value_of(a), a, -scene::kMaxTimeShift, scene::kMaxTimeShift);
     } else if (a == "--cartoon-filter") {

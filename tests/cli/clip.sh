@@ -78,6 +78,14 @@ if [ "$(grep -c '' "$tmp/baked.bvh")" -gt 100 ] && cmp -s <("$cli" bake "$walk" 
 else
   echo "FAIL bake differs between runs"; failures=$((failures + 1))
 fi
+jump="$src/assets/clips/jump.bvh"
+if "$cli" bake "$jump" -o "$tmp/jump_plain.bvh" --exaggerate 30 >/dev/null 2>&1 &&
+   "$cli" bake "$jump" -o "$tmp/jump_high.bvh" --exaggerate 30 --jump >/dev/null 2>&1 &&
+   ! cmp -s "$tmp/jump_plain.bvh" "$tmp/jump_high.bvh"; then
+  echo "ok   --jump changes the bake"
+else
+  echo "FAIL --jump: the bake is the same with and without it"; failures=$((failures + 1))
+fi
 if [ -f "$fox" ]; then
   if "$cli" clip "$fox" --clip Run --out "$tmp/fox.png" --size 200x100 --mode paper >/dev/null 2>"$tmp/stderr" && [ -s "$tmp/fox.png" ]; then
     echo "ok   Fox.glb's Run renders"

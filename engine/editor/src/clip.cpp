@@ -81,6 +81,7 @@ void write_clip_sidecar(const std::string& scene_path, const ClipDocument& clip)
   j.add("exaggerate", io::Json::make_float(st.exaggerate));
   j.add("mode", io::Json::make_string(st.mode == ExaggerateMode::paper ? "paper" : "detail"));
   j.add("foot_lock", io::Json::make_bool(st.foot_lock));
+  j.add("jump", io::Json::make_bool(st.jump));
   j.add("time_shift", io::Json::make_float(st.time_shift));
   j.add("cartoon_filter", io::Json::make_float(st.cartoon_filter));
   io::write_file_atomic(clip_sidecar_path(scene_path), io::write_json(j));
@@ -111,6 +112,7 @@ std::optional<ClipDocument> read_clip_sidecar(const std::string& scene_path) {
     else io::fail_at(file, *v, "mode '" + m + "': expected paper or detail");
   }
   if (const io::Json* v = r.optional("foot_lock")) st.foot_lock = io::read_bool(file, *v, "foot_lock");
+  if (const io::Json* v = r.optional("jump")) st.jump = io::read_bool(file, *v, "jump");
   if (const io::Json* v = r.optional("time_shift"))
     st.time_shift = float(io::read_number(file, *v, "time_shift", -scene::kMaxTimeShift, scene::kMaxTimeShift));
   if (const io::Json* v = r.optional("cartoon_filter"))

@@ -139,6 +139,15 @@ void draw_clip_tab(Editor& e, State& s, const std::function<void(const char*)>& 
   remember("foot lock (F)");
   if (s.clip_loaded && !s.clip_loaded->amplified->has_legs())
     ImGui::TextDisabled("(no joint named foot or ankle)");
+  bool jump = s.clip.settings.jump;
+  if (ImGui::Checkbox("jump: C lifts the root too", &jump)) {
+    scene::ClipSettings next = s.clip.settings;
+    next.jump = jump;
+    e.set_clip_settings(next);
+  }
+  remember("jump: C lifts the root too");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Paper section 3.3.2: apexes rise and landings dip with C, with a rebound after each landing");
 
   auto show = [&](const char* label, ClipShow which) {
     if (ImGui::RadioButton(label, s.clip_show == which)) s.clip_show = which;
@@ -225,8 +234,8 @@ void draw_clip_curve(Editor& e, State& s, glm::vec2 win, float toolbar_width) {
   ImGui::TextColored(ImVec4(0.95f, 0.65f, 0.2f, 1.f), "time shift = %+.2f (%s)", st.time_shift,
                      st.time_shift > 0.f ? "slower at the extremes" : st.time_shift < 0.f ? "faster at the extremes" : "off");
   ImGui::TextColored(ImVec4(0.7f, 0.5f, 0.95f, 1.f), "cartoon filter A = %.2f", st.cartoon_filter);
-  ImGui::Text("%s%s", st.mode == ExaggerateMode::paper ? "paper mode" : "detail-preserving",
-              st.foot_lock ? ", foot lock on" : "");
+  ImGui::Text("%s%s%s", st.mode == ExaggerateMode::paper ? "paper mode" : "detail-preserving",
+              st.foot_lock ? ", foot lock on" : "", st.jump ? ", jump" : "");
   const ImVec2 wpos = ImGui::GetWindowPos();
   ImGui::End();
   // The characters are framed in the canvas left of the toolbar and above this panel.

@@ -71,6 +71,13 @@ AmplifiedClip::AmplifiedClip(const ClipSource& source, const ClipSettings& setti
     exaggerated_[mode_index(mode)] = prepare_exaggeration(source.skeleton, source.clip, curves, es);
   }
   cartoon_ = prepare_cartoon_filter(source.skeleton, source.clip);
+  for (ExaggerateMode mode : {ExaggerateMode::paper, ExaggerateMode::detail_preserving}) {
+    JumpSettings js;
+    js.mode = mode;
+    jump_[mode_index(mode)] = prepare_jump(source.skeleton, source.clip, js);
+  }
+  // C in degrees to apex lift in file units: C = 90 lifts the highest apex by the root's height.
+  jump_units_per_degree_ = std::max(std::abs(jump_[1].height.median), 1e-3f) / 90.f;
   legs_ = find_legs(source.skeleton);
   lock_ = prepare_foot_lock(source.skeleton, source.clip, legs_);
   lock_state_ = make_foot_lock_state(source.skeleton);
@@ -98,6 +105,8 @@ double AmplifiedClip::duration() const { return shift_ ? shift_->duration : sour
 void AmplifiedClip::pose_at(double t, Pose& pose) {
   const double s = shift_ ? source_time(*shift_, t) : t;
   sample(exaggerated_[mode_index(settings_.mode)], settings_.exaggerate, s, pose);
+  const JumpExaggeration& jump = jump_[mode_index(settings_.mode)];
+  if (settings_.jump && jump.root >= 0) apply_jump(jump, settings_.exaggerate * jump_units_per_degree_, s, pose);
   if (settings_.cartoon_filter != 0.f) {
     // The filter's anticipation and follow-through of the original motion, layered on the
     // exaggerated pose as a change per joint: each handle keeps doing one thing.

@@ -2,6 +2,7 @@
 // own calls, live settings equal to a fresh preparation, and no allocation per frame (posing,
 // the editor's clock, a handle moving).
 
+#include <algorithm>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -51,6 +52,7 @@ TEST(ClipPipeline, LiveSettingsPoseAsAFreshPreparation) {
   st.foot_lock = true;
   st.time_shift = 0.3f;
   st.cartoon_filter = 0.6f;
+  st.jump = true;
   live.set(st);
   AmplifiedClip fresh(source, st);
   EXPECT_DOUBLE_EQ(live.duration(), fresh.duration());
@@ -66,6 +68,40 @@ TEST(ClipPipeline, LiveSettingsPoseAsAFreshPreparation) {
   live.pose_at(0.8, a);
   plain.pose_at(0.8, b);
   expect_same(a, b, "reset");
+}
+
+TEST(ClipPipeline, JumpLiftsTheApexWithC) {
+  const ClipSource source = load_clip(kJump);
+  ClipSettings st;
+  st.exaggerate = 45.f;
+  AmplifiedClip clip(source, st);
+  ASSERT_TRUE(clip.can_jump());
+  const int root = moving_root(source.skeleton, source.clip);
+  ASSERT_GE(root, 0);
+  auto apex = [&](bool jump) {
+    ClipSettings now = st;
+    now.jump = jump;
+    clip.set(now);
+    Pose pose = rest_pose(source.skeleton);
+    float top = -1e30f;
+    for (int f = 0; f < source.clip.frame_count; ++f) {
+      clip.pose_at(f * source.clip.frame_time, pose);
+      top = std::max(top, pose.translations[root].y);
+    }
+    return top;
+  };
+  float original_top = -1e30f;
+  std::vector<float> heights;
+  for (int f = 0; f < source.clip.frame_count; ++f) {
+    heights.push_back(source.clip.translation(f, root).y);
+    original_top = std::max(original_top, heights.back());
+  }
+  std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
+  const float median = heights[heights.size() / 2];
+  const float without = apex(false), with = apex(true);
+  EXPECT_NEAR(without, original_top, 1e-3f);  // C alone leaves the root's height
+  // C = 45 lifts the highest apex by half the root's median height.
+  EXPECT_NEAR(with - original_top, 0.5f * median, 0.05f * median) << "median " << median;
 }
 
 TEST(ClipPipeline, BadClipsSayWhatAndWhere) {

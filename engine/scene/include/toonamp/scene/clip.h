@@ -4,7 +4,8 @@
 // settings live (C, mode, foot lock, time shift, cartoon filter), no re-bake when they change.
 //
 // Amplified pose at output time t:  s = the time shift's source time of t (or t);
-//   pose = exaggerated clip at s (live C, paper or detail-preserving);
+//   pose = exaggerated clip at s (live C, paper or detail-preserving); jump: the root's height
+//          exaggerated by the same C;
 //   cartoon filter: the filter's change of the original pose at s, layered on top (live A);
 //   foot lock at s, on the original timeline.
 
@@ -19,6 +20,7 @@
 #include "toonamp/skeleton/clip.h"
 #include "toonamp/skeleton/exaggerate.h"
 #include "toonamp/skeleton/foot_lock.h"
+#include "toonamp/skeleton/jump.h"
 #include "toonamp/skeleton/pose.h"
 #include "toonamp/skeleton/skeleton.h"
 #include "toonamp/skeleton/time_shift.h"
@@ -60,6 +62,9 @@ struct ClipSettings {
   bool foot_lock = false;
   float time_shift = 0.f;      // > 0 slows down near the root's extremes, < 0 speeds up; 0 off
   float cartoon_filter = 0.f;  // A of the cartoon animation filter; 0 off
+  // Jump (paper §3.3.2): C also raises the root's apexes and deepens its landings, with a
+  // rebound; the highest apex rises by C / 90 deg of the root's median height.
+  bool jump = false;
   friend bool operator==(const ClipSettings&, const ClipSettings&) = default;
 };
 
@@ -91,6 +96,8 @@ class AmplifiedClip {
 
   // False when the skeleton has no joint named foot or ankle (the foot lock does nothing).
   bool has_legs() const { return !legs_.empty(); }
+  // False when no joint's translation moves (nothing for the jump to lift).
+  bool can_jump() const { return jump_[1].root >= 0; }
   // The extremes the time shift is centred on (source frames), for the panel's curve.
   const std::vector<int>& time_shift_extremes() const { return extremes_; }
   const ClipSource& source() const { return source_; }
@@ -105,6 +112,8 @@ class AmplifiedClip {
   ClipSettings settings_;
   ExaggeratedClip exaggerated_[2];  // paper, detail_preserving
   ExaggeratedClip cartoon_;
+  JumpExaggeration jump_[2];  // paper, detail_preserving
+  float jump_units_per_degree_ = 0.f;
   std::vector<Limb> legs_;
   FootLock lock_;
   FootLockState lock_state_;
