@@ -29,11 +29,8 @@ layout(push_constant) uniform Tile {
   vec2 to_clip;
 } tile;
 
-layout(location = 0) noperspective in vec2 local;
-layout(location = 1) flat in vec4 shape;
-layout(location = 2) flat in float rb;
-layout(location = 3) flat in uint color;
-layout(location = 4) flat in uvec3 competitors;
+layout(location = 0) noperspective in vec4 local;  // across, along, length, ra
+layout(location = 1) flat in uvec4 packed;          // colour, sin_taper's and rb's bits, index
 
 layout(location = 0) out vec4 out_color;
 
@@ -59,14 +56,18 @@ float capsule_exact(vec2 p, uint j) {
 }
 
 void main() {
-  float d = capsule(local, shape, rb);
+  const float sin_taper = uintBitsToFloat(packed.y);
+  const vec4 shape = vec4(local.z, sin_taper, sqrt(max(0.0, 1.0 - sin_taper * sin_taper)), local.w);
+  float d = capsule(local.xy, shape, uintBitsToFloat(packed.z));
   // A pixel this segment's quad shares with a competitor (another segment of the stroke whose
   // quad and capsule overlap this one's) goes to the nearer one, ties to the lower index:
   // exactly one segment shades it, with the union's coverage. No discard and no depth test:
   // a loser writes transparent black, which "over" leaves unchanged; on lavapipe both
   // discard and depth cost more than this. Most segments have no competitor (cut joins).
-  const uint index = competitors.x, first = competitors.y, count = competitors.z;
-  if (kCompares && count > 0u) {
+  const uint index = packed.w;
+  const uint count = kCompares ? segments[index].competitors_count : 0u;
+  if (count > 0u) {
+    const uint first = segments[index].competitors_first;
     const vec2 p = gl_FragCoord.xy + tile.origin;
     for (uint k = 0u; k < count; ++k) {
       const uint j = competitor[first + k];
@@ -76,7 +77,7 @@ void main() {
     }
   }
   // Box-filter coverage of a 1 px pixel by a straight edge at distance d.
-  const vec4 c = unpackUnorm4x8(color);
+  const vec4 c = unpackUnorm4x8(packed.x);
   const float a = c.a * clamp(0.5 - d, 0.0, 1.0);
   out_color = vec4(c.rgb * a, a);
 }

@@ -26,11 +26,10 @@ layout(push_constant) uniform Tile {
   vec2 to_clip;         // 2 / tile size
 } tile;
 
-layout(location = 0) noperspective out vec2 local;  // (across, along) in the capsule's frame
-layout(location = 1) flat out vec4 shape;           // length, sin_taper, cos_taper, ra
-layout(location = 2) flat out float rb;
-layout(location = 3) flat out uint color;           // straight RGBA8
-layout(location = 4) flat out uvec3 competitors;    // this segment's index, first, count
+// (across, along) in the capsule's frame, then length and ra, the same at every corner (so
+// interpolated exactly on llvmpipe, within rounding elsewhere): two input slots in all.
+layout(location = 0) noperspective out vec4 local;
+layout(location = 1) flat out uvec4 packed;  // straight RGBA8 colour, sin_taper's and rb's bits, index
 
 vec2 to_local(vec2 p, vec4 ad) {
   const vec2 q = p - ad.xy;
@@ -43,9 +42,7 @@ void main() {
   const vec4 c = (corner & 2u) == 0u ? segments[index].corners01 : segments[index].corners23;
   const vec2 p = (corner & 1u) == 0u ? c.xy : c.zw;
   gl_Position = vec4((p - tile.origin) * tile.to_clip - 1.0, 0.0, 1.0);
-  local = to_local(p, segments[index].a_dir);
-  shape = segments[index].shape;
-  color = segments[index].color;
-  competitors = uvec3(index, segments[index].competitors_first, segments[index].competitors_count);
-  rb = segments[index].rb;
+  const vec4 shape = segments[index].shape;
+  local = vec4(to_local(p, segments[index].a_dir), shape.x, shape.w);
+  packed = uvec4(segments[index].color, floatBitsToUint(shape.y), floatBitsToUint(segments[index].rb), index);
 }

@@ -403,6 +403,12 @@ void plan_draws(const StrokeGeometry& g, std::uint32_t width, std::uint32_t heig
       // The lowest layer of this kind at or above `below`; the top one takes both kinds.
       layer = below;
       if (layer < kTop && (layer % 2 == 1) != compares) ++layer;
+      // Layer 0 raises no cell (every value is at least 0, and the stroke only matters above 0).
+      if (layer == 0) {
+        plan.layers[i] = 0;
+        ++per_layer[0];
+        continue;
+      }
       for (std::uint32_t y = y0; y <= y1; ++y)
         for (std::uint32_t x = x0; x <= x1; ++x) {
           DrawPlan::Cell& c = plan.cells[std::size_t(y) * gw + x];
