@@ -1,6 +1,7 @@
 // The shell's content when the editor core (toonamp::editor) is built in: every call goes
 // straight to editor::Editor (engine/editor/include/toonamp/editor/editor.h).
 
+#include <cstdio>
 #include <filesystem>
 
 #include "editor_clip_preview.h"
@@ -49,7 +50,15 @@ class EditorContent final : public ShellContent {
   const CanvasMeshes* canvas_meshes(std::uint32_t fb_width, std::uint32_t fb_height, float fb_scale) override {
     const auto v = editor_.clip_view();
     if (!v || v->show == editor::ClipShow::scene) return nullptr;
-    return preview_.update(*v, fb_width, fb_height, fb_scale);
+    try {
+      return preview_.update(*v, fb_width, fb_height, fb_scale);
+    } catch (const std::exception& e) {
+      // Meshes the renderer cannot build: say so and show the scene, never lose the document.
+      editor_.set_clip_show(editor::ClipShow::scene);
+      editor_.set_status_message("the clip cannot be drawn: " + std::string(e.what()));
+      std::fprintf(stderr, "toonamp-editor: the clip cannot be drawn: %s\n", e.what());
+      return nullptr;
+    }
   }
   bool clip_export_pending() const override { return editor_.clip_export_requested(); }
   void export_clip(render::StrokeRenderer& renderer) override {

@@ -54,6 +54,7 @@ const char* amplifier_name(Amplifier amplifier) {
 }
 
 const std::string& Editor::status_message() const { return state_->status; }
+void Editor::set_status_message(const std::string& message) { state_->status = message; }
 
 void Editor::show_help(bool show) { state_->help = show; }
 bool Editor::help_shown() const { return state_->help; }

@@ -251,6 +251,8 @@ class Editor {
 
   // Feedback for the user (refusals, errors, saves), shown in the status bar.
   const std::string& status_message() const;
+  // The shell's own feedback (e.g. a clip whose meshes cannot be drawn) in the same status bar.
+  void set_status_message(const std::string& message);
   // Undo depth, for tests.
   std::size_t undo_steps() const;
   std::size_t redo_steps() const;
