@@ -6,8 +6,8 @@
 #   back (same hierarchy and frames, other motion) -> Ctrl+E, Enter: the clip as a looping GIF ->
 #   undo / redo of both -> Ctrl+S: the clip's
 #   settings saved beside the scene -> Ctrl+Q with zero Vulkan validation messages.
-# The clock is held (--fixed-dt 0): the characters stay at the clip's first frame, so the
-# screenshot is the same every run.
+# Two short runs first check that it plays in a loop; then the clock is held (--fixed-dt 0): the
+# characters stay at the clip's first frame, so the screenshot is the same every run.
 # usage: editor_clip.sh EDITOR_BINARY SOURCE_DIR
 # TOONAMP_UPDATE_GOLDEN=1 writes the golden instead of comparing (review it by eye).
 set -euo pipefail
@@ -41,6 +41,25 @@ grep -Eq 'truncated\.bvh:[0-9]+:[0-9]+: ' "$TMP/bad.out" || fail "no file:line:c
 # The clip is copied, so the bake (beside it by default) never writes into the source tree.
 cp "$SRC/assets/clips/walk.bvh" "$TMP/walk.bvh"
 EDITOR=$(realpath "$EDITOR")
+
+# It plays in a loop: the last frame of 10 and of 20 frames 0.1 s apart show both characters
+# elsewhere in their walk (both halves of the canvas change).
+for n in 10 20; do
+  (cd "$TMP" && "$EDITOR" walk.bvh --size 1280x720 --frames $n --fixed-dt 0.1 --screenshot play$n.png >play$n.log 2>&1) ||
+    fail "a $n-frame run failed: $(cat "$TMP/play$n.log")"
+done
+python3 - "$HERE" "$TMP/play10.png" "$TMP/play20.png" <<'PY' || fail "the clip does not play (the characters did not move between frames 10 and 20)"
+import sys
+sys.path.insert(0, sys.argv[1])
+from pngdiff import read_png
+(w, h, c, a), (_, _, _, b) = read_png(sys.argv[2]), read_png(sys.argv[3])
+def count(x0, x1):
+    return sum(any(abs(a[(y * w + x) * c + k] - b[(y * w + x) * c + k]) > 40 for k in range(3))
+               for y in range(0, 440) for x in range(x0, x1))
+left, right = count(0, 440), count(500, 960)
+print(f"playing: {left} pixels changed on the original side, {right} on the amplified side")
+sys.exit(0 if left > 200 and right > 200 else 1)
+PY
 (cd "$TMP" && exec "$EDITOR" walk.bvh --size 1280x720 --fixed-dt 0 --screenshot shot.png >editor.log 2>&1) &
 EDITOR_PID=$!
 WID=$(timeout 60 xdotool search --sync --name 'toonamp' | head -1) || fail "the editor window did not appear"
