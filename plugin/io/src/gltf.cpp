@@ -513,6 +513,31 @@ class Reader {
           }
           normalise_weights(gm.mesh);
         }
+        if (const Json* tj = pj.find("targets")) {
+          // Morph targets: per-vertex offsets of the positions (and normals) of this primitive.
+          for (const Json& t : read_array(file_, *tj, "primitive.targets", 0, 1 << 10)) {
+            object_at(t, "a morph target");
+            MorphTarget target;
+            for (const auto& [key, value] : t.members) index(value, "morph target " + key, accessors_.size());
+            if (const Json* tp = t.find("POSITION")) {
+              const std::vector<float> d = floats(index(*tp, "morph target POSITION", accessors_.size()), 3, "morph target POSITION");
+              if (d.size() != p.size()) fail_at(file_, *tp, "a morph target's POSITION must have one element per vertex");
+              for (size_t v = 0; v < vertices; ++v) target.positions.emplace_back(d[3 * v], d[3 * v + 1], d[3 * v + 2]);
+            }
+            if (const Json* tn = t.find("NORMAL"); tn && !gm.mesh.normals.empty()) {
+              const std::vector<float> d = floats(index(*tn, "morph target NORMAL", accessors_.size()), 3, "morph target NORMAL");
+              if (d.size() != p.size()) fail_at(file_, *tn, "a morph target's NORMAL must have one element per vertex");
+              for (size_t v = 0; v < vertices; ++v) target.normals.emplace_back(d[3 * v], d[3 * v + 1], d[3 * v + 2]);
+            }
+            gm.mesh.targets.push_back(std::move(target));
+          }
+          gm.mesh.target_weights.assign(gm.mesh.targets.size(), 0.f);
+          if (const Json* wj2 = mj.find("weights")) {
+            const std::vector<Json>& ws = read_array(file_, *wj2, "mesh.weights", gm.mesh.targets.size(), gm.mesh.targets.size());
+            for (size_t t = 0; t < ws.size(); ++t)
+              gm.mesh.target_weights[t] = static_cast<float>(read_number(file_, ws[t], "mesh.weights", -1e6, 1e6));
+          }
+        }
         if (const Json* ij = pj.find("indices")) {
           const std::vector<std::uint32_t> idx = integers(index(*ij, "primitive.indices", accessors_.size()), "indices");
           for (size_t i = 0; i < idx.size(); ++i)
@@ -554,42 +579,66 @@ class Reader {
   }
 
   // ---- animations -> clips
+  enum Path { kTranslation, kRotation, kScale, kWeights };
   struct Channel {
     int joint;
-    int path;  // 0 translation, 1 rotation
+    Path path;
+    int components;     // 3, 4 (rotation) or the mesh's morph target count (weights)
     int interpolation;  // 0 linear, 1 step, 2 cubic
     std::vector<float> times, values;
   };
 
-  static glm::vec4 key_value(const Channel& c, size_t k, int part) {
-    const int n = c.path == 1 ? 4 : 3;
+  // Writes key k's value (part 0 in-tangent, 1 value, 2 out-tangent for cubic) times `scale`
+  // added into out (or assigned when `add` is false).
+  static void key_value(const Channel& c, size_t k, int part, float scale, bool add, float* out) {
+    const size_t n = static_cast<size_t>(c.components);
     const size_t stride = c.interpolation == 2 ? 3 : 1;
     const float* v = &c.values[(k * stride + static_cast<size_t>(part)) * n];
-    return n == 4 ? glm::vec4(v[0], v[1], v[2], v[3]) : glm::vec4(v[0], v[1], v[2], 0.f);
+    for (size_t i = 0; i < n; ++i) out[i] = (add ? out[i] : 0.f) + v[i] * scale;
   }
 
-  static glm::vec4 evaluate(const Channel& c, double t) {
+  // The channel's value at time t into out (components floats; rotations as x, y, z, w).
+  static void evaluate(const Channel& c, double t, float* out) {
     const size_t n = c.times.size();
     const int middle = c.interpolation == 2 ? 1 : 0;
-    if (t <= c.times.front() || n == 1) return key_value(c, 0, middle);
-    if (t >= c.times.back()) return key_value(c, n - 1, middle);
+    if (t <= c.times.front() || n == 1) return key_value(c, 0, middle, 1.f, false, out);
+    if (t >= c.times.back()) return key_value(c, n - 1, middle, 1.f, false, out);
     const size_t k = static_cast<size_t>(std::upper_bound(c.times.begin(), c.times.end(), static_cast<float>(t)) - c.times.begin()) - 1;
     const double span = c.times[k + 1] - c.times[k];
     const float s = span > 0.0 ? static_cast<float>((t - c.times[k]) / span) : 0.f;
-    if (c.interpolation == 1) return key_value(c, k, 0);
+    if (c.interpolation == 1) return key_value(c, k, 0, 1.f, false, out);
     if (c.interpolation == 2) {
       const float s2 = s * s, s3 = s2 * s, d = static_cast<float>(span);
-      const glm::vec4 v = (2 * s3 - 3 * s2 + 1) * key_value(c, k, 1) + (s3 - 2 * s2 + s) * d * key_value(c, k, 2) +
-                          (-2 * s3 + 3 * s2) * key_value(c, k + 1, 1) + (s3 - s2) * d * key_value(c, k + 1, 0);
-      return v;
+      key_value(c, k, 1, 2 * s3 - 3 * s2 + 1, false, out);
+      key_value(c, k, 2, (s3 - 2 * s2 + s) * d, true, out);
+      key_value(c, k + 1, 1, -2 * s3 + 3 * s2, true, out);
+      key_value(c, k + 1, 0, (s3 - s2) * d, true, out);
+      return;
     }
-    const glm::vec4 a = key_value(c, k, 0), b = key_value(c, k + 1, 0);
-    if (c.path == 1) {
-      const glm::quat qa(a.w, a.x, a.y, a.z), qb(b.w, b.x, b.y, b.z);
+    if (c.path == kRotation) {
+      float a[4], b[4];
+      key_value(c, k, 0, 1.f, false, a);
+      key_value(c, k + 1, 0, 1.f, false, b);
+      const glm::quat qa(a[3], a[0], a[1], a[2]), qb(b[3], b[0], b[1], b[2]);
       const glm::quat q = glm::slerp(qa, glm::dot(qa, qb) < 0.f ? -qb : qb, s);
-      return glm::vec4(q.x, q.y, q.z, q.w);
+      out[0] = q.x, out[1] = q.y, out[2] = q.z, out[3] = q.w;
+      return;
     }
-    return a + (b - a) * s;
+    key_value(c, k, 0, 1.f - s, false, out);
+    key_value(c, k + 1, 0, s, true, out);
+  }
+
+  // The number of morph targets of the mesh at a node (0 when it has none).
+  size_t morph_targets_at(int node) const {
+    const std::vector<Json>& nodes = root_.find("nodes")->items;
+    const Json* mesh = nodes[static_cast<size_t>(node)].find("mesh");
+    if (!mesh) return 0;
+    const Json* meshes = root_.find("meshes");
+    const Json& mj = meshes->items[static_cast<size_t>(mesh->number)];
+    const Json* prims = mj.find("primitives");
+    if (!prims || prims->items.empty()) return 0;
+    const Json* targets = prims->items[0].find("targets");
+    return targets ? targets->items.size() : 0;
   }
 
   void read_animations() {
@@ -615,11 +664,13 @@ class Reader {
         const Json* path_j = target->find("path");
         if (!path_j) fail_at(file_, *target, "channel.target has no 'path'");
         const std::string& path = read_string(file_, *path_j, "target.path");
-        if (path != "translation" && path != "rotation" && path != "scale" && path != "weights")
-          fail_at(file_, *path_j, "target.path '" + path + "' is not translation, rotation, scale or weights");
-        const int node = optional_index(*target, "node", "target.node", out_.joint_of_node.size());
         Channel c;
-        c.path = path == "rotation" ? 1 : 0;
+        if (path == "translation") c.path = kTranslation;
+        else if (path == "rotation") c.path = kRotation;
+        else if (path == "scale") c.path = kScale;
+        else if (path == "weights") c.path = kWeights;
+        else fail_at(file_, *path_j, "target.path '" + path + "' is not translation, rotation, scale or weights");
+        const int node = optional_index(*target, "node", "target.node", out_.joint_of_node.size());
         const Json* in = sj.find("input");
         const Json* outj = sj.find("output");
         if (!in || !outj) fail_at(file_, sj, "a sampler needs 'input' and 'output'");
@@ -632,17 +683,25 @@ class Reader {
         c.times = floats(index(*in, "sampler.input", accessors_.size()), 1, "sampler.input (key times)");
         for (size_t k = 1; k < c.times.size(); ++k)
           if (c.times[k] < c.times[k - 1]) fail_at(file_, *in, "key times must not decrease (key " + std::to_string(k) + ")");
-        if (path == "weights" || path == "scale" || node < 0) {
-          const int out_index = index(*outj, "sampler.output", accessors_.size());
-          (void)out_index;
+        if (node < 0) {  // a channel for an extension's target: checked, not kept
+          index(*outj, "sampler.output", accessors_.size());
           if (!c.times.empty()) anim.duration = std::max(anim.duration, static_cast<double>(c.times.back()));
           continue;
         }
-        const int comps = c.path == 1 ? 4 : 3;
-        c.values = floats(index(*outj, "sampler.output", accessors_.size()), comps, "sampler.output");
+        if (c.path == kWeights) {
+          const size_t targets = morph_targets_at(node);
+          if (targets == 0) fail_at(file_, *target, "a 'weights' channel targets node " + std::to_string(node) + ", whose mesh has no morph targets");
+          c.components = static_cast<int>(targets);
+          // Weights are scalars, `targets` of them per key.
+          c.values = floats(index(*outj, "sampler.output", accessors_.size()), 1, "sampler.output (morph weights)");
+        } else {
+          c.components = c.path == kRotation ? 4 : 3;
+          c.values = floats(index(*outj, "sampler.output", accessors_.size()), c.components, "sampler.output");
+        }
         const size_t per_key = c.interpolation == 2 ? 3 : 1;
-        if (c.values.size() != c.times.size() * per_key * comps)
-          fail_at(file_, *outj, "sampler.output has " + std::to_string(c.values.size() / comps) + " values for " +
+        if (c.times.empty()) fail_at(file_, *in, "sampler.input has no key times");
+        if (c.values.size() != c.times.size() * per_key * static_cast<size_t>(c.components))
+          fail_at(file_, *outj, "sampler.output has " + std::to_string(c.values.size() / c.components) + " values for " +
                                     std::to_string(c.times.size()) + " key times");
         c.joint = out_.joint_of_node[node];
         anim.duration = std::max(anim.duration, static_cast<double>(c.times.back()));
@@ -662,21 +721,54 @@ class Reader {
     clip.frame_time = duration > 0.0 ? duration / (clip.frame_count - 1) : 1.0 / rate;
     clip.rotations.resize(static_cast<size_t>(clip.frame_count) * clip.joint_count);
     clip.translations.resize(clip.rotations.size());
+    bool scaled = false;
+    for (const Channel& c : channels) {
+      scaled = scaled || c.path == kScale;
+      if (c.path != kWeights) continue;
+      bool seen = false;
+      for (const MorphTrack& t : clip.morph_tracks) seen = seen || t.joint == c.joint;
+      if (!seen) {
+        clip.morph_tracks.push_back({c.joint, clip.weight_count, c.components});
+        clip.weight_count += c.components;
+      }
+    }
+    if (scaled) clip.scales.resize(clip.rotations.size());
+    clip.weights.assign(static_cast<size_t>(clip.frame_count) * clip.weight_count, 0.f);
     for (int f = 0; f < clip.frame_count; ++f)
       for (int j = 0; j < clip.joint_count; ++j) {
         clip.rotation(f, j) = s.joints[j].rest_rotation;
         clip.translation(f, j) = s.joints[j].rest_offset;
+        if (scaled) clip.scales[static_cast<size_t>(f) * clip.joint_count + j] = s.joints[j].rest_scale;
       }
-    for (const Channel& c : channels)
+    // Weights a clip does not animate hold the mesh's default weights.
+    for (const MorphTrack& t : clip.morph_tracks)
+      for (const GltfMesh& m : out_.meshes)
+        if (m.joint == t.joint && m.mesh.target_weights.size() == static_cast<size_t>(t.count))
+          for (int f = 0; f < clip.frame_count; ++f)
+            std::copy(m.mesh.target_weights.begin(), m.mesh.target_weights.end(),
+                      clip.weights.begin() + static_cast<std::ptrdiff_t>(f) * clip.weight_count + t.first);
+    std::vector<float> v;
+    for (const Channel& c : channels) {
+      v.resize(static_cast<size_t>(c.components));
+      const MorphTrack* track = nullptr;
+      for (const MorphTrack& t : clip.morph_tracks)
+        if (c.path == kWeights && t.joint == c.joint) track = &t;
       for (int f = 0; f < clip.frame_count; ++f) {
-        const glm::vec4 v = evaluate(c, f * clip.frame_time);
-        if (c.path == 1) {
-          const glm::quat q(v.w, v.x, v.y, v.z);
-          clip.rotation(f, c.joint) = glm::length(q) > 1e-6f ? glm::normalize(q) : s.joints[c.joint].rest_rotation;
-        } else {
-          clip.translation(f, c.joint) = glm::vec3(v);
+        evaluate(c, f * clip.frame_time, v.data());
+        switch (c.path) {
+          case kRotation: {
+            const glm::quat q(v[3], v[0], v[1], v[2]);
+            clip.rotation(f, c.joint) = glm::length(q) > 1e-6f ? glm::normalize(q) : s.joints[c.joint].rest_rotation;
+            break;
+          }
+          case kTranslation: clip.translation(f, c.joint) = glm::vec3(v[0], v[1], v[2]); break;
+          case kScale: clip.scales[static_cast<size_t>(f) * clip.joint_count + c.joint] = glm::vec3(v[0], v[1], v[2]); break;
+          case kWeights:
+            std::copy(v.begin(), v.end(), clip.weights.begin() + static_cast<std::ptrdiff_t>(f) * clip.weight_count + track->first);
+            break;
         }
       }
+    }
     return clip;
   }
 

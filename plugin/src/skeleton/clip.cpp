@@ -1,5 +1,6 @@
 #include "toonamp/skeleton/clip.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -43,7 +44,34 @@ void sample(const Clip& clip, double time, Pose& out, Wrap wrap) {
     out.rotations[j] = nlerp(ra[j], rb[j], a);
     out.translations[j] = ta[j] + (tb[j] - ta[j]) * a;
   }
+  sample_scales_and_weights(clip.scales, n, clip.weights, clip.weight_count, k, out);
 }
+
+void sample_scales_and_weights(std::span<const glm::vec3> scales, int n, std::span<const float> weights,
+                               int weight_count, const KeyPosition& k, Pose& out) {
+  const float a = k.alpha;
+  const size_t first = static_cast<size_t>(k.key), second = static_cast<size_t>(k.next);
+  if (!scales.empty() && out.scales.size() >= static_cast<size_t>(n) && scales.size() >= (second + 1) * n) {
+    const glm::vec3* sa = &scales[first * n];
+    const glm::vec3* sb = &scales[second * n];
+    for (int j = 0; j < n; ++j) out.scales[j] = sa[j] + (sb[j] - sa[j]) * a;
+  }
+  if (weight_count > 0 && out.weights.size() == static_cast<size_t>(weight_count) &&
+      weights.size() >= (second + 1) * weight_count) {
+    const float* wa = &weights[first * weight_count];
+    const float* wb = &weights[second * weight_count];
+    for (int i = 0; i < weight_count; ++i) out.weights[i] = wa[i] + (wb[i] - wa[i]) * a;
+  }
+}
+
+std::span<const float> weights_for(const Clip& clip, const Pose& pose, int joint) {
+  for (const MorphTrack& t : clip.morph_tracks)
+    if (t.joint == joint && pose.weights.size() >= static_cast<size_t>(t.first + t.count))
+      return std::span<const float>(pose.weights).subspan(static_cast<size_t>(t.first), static_cast<size_t>(t.count));
+  return {};
+}
+
+void size_weights(const Clip& clip, Pose& pose) { pose.weights.assign(static_cast<size_t>(clip.weight_count), 0.f); }
 
 int moving_root(const Skeleton& skeleton, const Clip& clip) {
   int best = -1;
@@ -73,6 +101,21 @@ std::string validate(const Skeleton& skeleton, const Clip& clip) {
   const size_t keys = static_cast<size_t>(clip.frame_count) * clip.joint_count;
   if (clip.rotations.size() != keys || clip.translations.size() != keys)
     return "clip key arrays do not match frame_count * joint_count";
+  if (!clip.scales.empty() && clip.scales.size() != keys)
+    return "clip scales do not match frame_count * joint_count";
+  if (clip.weight_count < 0 ||
+      clip.weights.size() != static_cast<size_t>(clip.frame_count) * static_cast<size_t>(std::max(0, clip.weight_count)))
+    return "clip morph weights do not match frame_count * weight_count";
+  for (const MorphTrack& t : clip.morph_tracks)
+    if (t.joint < 0 || t.joint >= clip.joint_count || t.first < 0 || t.count < 0 || t.first + t.count > clip.weight_count)
+      return "a morph track of the clip points outside its joints or weights";
+  for (size_t i = 0; i < clip.scales.size(); ++i)
+    if (!std::isfinite(clip.scales[i].x + clip.scales[i].y + clip.scales[i].z))
+      return "frame " + std::to_string(i / clip.joint_count) + ", joint '" +
+             skeleton.joints[i % clip.joint_count].name + "' has a scale that is not finite";
+  for (size_t i = 0; i < clip.weights.size(); ++i)
+    if (!std::isfinite(clip.weights[i]))
+      return "frame " + std::to_string(i / clip.weight_count) + " has a morph weight that is not finite";
   for (int f = 0; f < clip.frame_count; ++f)
     for (int j = 0; j < clip.joint_count; ++j) {
       const glm::quat& q = clip.rotation(f, j);

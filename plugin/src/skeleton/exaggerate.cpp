@@ -177,6 +177,10 @@ ExaggeratedClip prepare_exaggeration(const Skeleton& skeleton, const Clip& clip,
     for (int c = 0; c < 4; ++c) e.median_soa[static_cast<size_t>(c) * nj + j] = e.median[j][c];
 
   e.translation_base = clip.translations;
+  e.scales = clip.scales;
+  e.weight_count = clip.weight_count;
+  e.weights = clip.weights;
+  e.morph_tracks = clip.morph_tracks;
   if (settings.root_translation) {
     e.translation_offset.assign(e.translation_base.size(), glm::vec3(0.f));
     for (int j = moving_root(skeleton, clip); j >= 0;) {
@@ -288,6 +292,7 @@ void sample(const ExaggeratedClip& e, float coefficient, double time, Pose& out,
       t[i] = v0 + (v1 - v0) * a;
     }
   }
+  sample_scales_and_weights(e.scales, nj, e.weights, e.weight_count, k, out);
 }
 
 Clip bake(const ExaggeratedClip& e, float coefficient) {
@@ -297,6 +302,10 @@ Clip bake(const ExaggeratedClip& e, float coefficient) {
   clip.joint_count = e.joint_count;
   clip.rotations.resize(static_cast<size_t>(e.frame_count) * e.joint_count);
   clip.translations.resize(clip.rotations.size());
+  clip.scales = e.scales;  // one key per original frame, as they were
+  clip.weight_count = e.weight_count;
+  clip.weights = e.weights;
+  clip.morph_tracks = e.morph_tracks;
   Pose pose;
   pose.rotations.resize(e.joint_count);
   pose.translations.resize(e.joint_count);

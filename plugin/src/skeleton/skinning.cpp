@@ -1,5 +1,6 @@
 #include "toonamp/skeleton/skinning.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -54,13 +55,12 @@ __attribute__((target("avx"))) inline __m128 blend_normal(__m128 c0, __m128 c1, 
   return r;
 }
 
-__attribute__((target("avx"))) size_t skin_avx(const SkinnedMesh& mesh, const float* mf,
+__attribute__((target("avx"))) size_t skin_avx(const SkinnedMesh& mesh, const glm::vec3* in_p,
+                                               const glm::vec3* in_n, const float* mf,
                                                glm::vec3* positions, glm::vec3* normals,
                                                size_t n, bool with_normals) {
   const std::array<std::uint16_t, 4>* joints = mesh.joints.data();
   const glm::vec4* weights = mesh.weights.data();
-  const glm::vec3* in_p = mesh.positions.data();
-  const glm::vec3* in_n = with_normals ? mesh.normals.data() : nullptr;
   size_t v = 0;
   __m128 c0, c1, c2;
   if (with_normals) {
@@ -122,8 +122,16 @@ bool has_avx() {
 
 void skin(const SkinnedMesh& mesh, std::span<const glm::mat4> matrices,
           std::span<glm::vec3> positions, std::span<glm::vec3> normals) {
-  const size_t n = mesh.positions.size();
-  const bool with_normals = !mesh.normals.empty() && normals.size() >= n;
+  skin(mesh, mesh.positions, mesh.normals, matrices, positions, normals);
+}
+
+void skin(const SkinnedMesh& mesh, std::span<const glm::vec3> bind_positions,
+          std::span<const glm::vec3> bind_normals, std::span<const glm::mat4> matrices,
+          std::span<glm::vec3> positions, std::span<glm::vec3> normals) {
+  const size_t n = std::min(bind_positions.size(), mesh.joints.size());
+  const bool with_normals = bind_normals.size() >= n && n > 0 && normals.size() >= n;
+  const glm::vec3* in_p = bind_positions.data();
+  const glm::vec3* in_n = bind_normals.data();
   size_t v = 0;
 #if defined(TOONAMP_SKIN_X86)
   if (n > 0 && has_avx()) {
@@ -136,7 +144,7 @@ void skin(const SkinnedMesh& mesh, std::span<const glm::mat4> matrices,
       std::memcpy(aligned, mf, matrices.size() * sizeof(glm::mat4));
       mf = aligned;
     }
-    v = skin_avx(mesh, mf, positions.data(), with_normals ? normals.data() : nullptr, n, with_normals);
+    v = skin_avx(mesh, in_p, in_n, mf, positions.data(), with_normals ? normals.data() : nullptr, n, with_normals);
   }
   // SSE: a matrix column is four floats, so blending and transforming are whole-register
   // operations. Exact sqrt and divide (no rsqrt estimate), so results do not depend on the CPU
@@ -153,12 +161,12 @@ void skin(const SkinnedMesh& mesh, std::span<const glm::mat4> matrices,
     for (int k = 0; k < 4; ++k)
       c[k] = _mm_add_ps(_mm_add_ps(_mm_mul_ps(column(j[0], k), wx), _mm_mul_ps(column(j[1], k), wy)),
                         _mm_add_ps(_mm_mul_ps(column(j[2], k), wz), _mm_mul_ps(column(j[3], k), ww)));
-    const glm::vec3& p = mesh.positions[v];
+    const glm::vec3& p = in_p[v];
     const __m128 q = _mm_add_ps(_mm_add_ps(_mm_mul_ps(c[0], _mm_set1_ps(p.x)), _mm_mul_ps(c[1], _mm_set1_ps(p.y))),
                                 _mm_add_ps(_mm_mul_ps(c[2], _mm_set1_ps(p.z)), c[3]));
     _mm_storeu_ps(&positions[v].x, q);
     if (with_normals) {
-      const glm::vec3& nv = mesh.normals[v];
+      const glm::vec3& nv = in_n[v];
       const __m128 r = _mm_add_ps(_mm_add_ps(_mm_mul_ps(c[0], _mm_set1_ps(nv.x)), _mm_mul_ps(c[1], _mm_set1_ps(nv.y))),
                                   _mm_mul_ps(c[2], _mm_set1_ps(nv.z)));
       const __m128 r2 = _mm_mul_ps(r, r);
@@ -184,16 +192,42 @@ void skin(const SkinnedMesh& mesh, std::span<const glm::mat4> matrices,
     const glm::vec4 c1 = (m0[1] * w.x + m1[1] * w.y) + (m2[1] * w.z + m3[1] * w.w);
     const glm::vec4 c2 = (m0[2] * w.x + m1[2] * w.y) + (m2[2] * w.z + m3[2] * w.w);
     const glm::vec4 c3 = (m0[3] * w.x + m1[3] * w.y) + (m2[3] * w.z + m3[3] * w.w);
-    const glm::vec3 p = mesh.positions[v];
+    const glm::vec3 p = in_p[v];
     const glm::vec4 q = (c0 * p.x + c1 * p.y) + (c2 * p.z + c3);
     positions[v] = glm::vec3(q);
     if (with_normals) {
-      const glm::vec3 nv = mesh.normals[v];
+      const glm::vec3 nv = in_n[v];
       const glm::vec4 r = (c0 * nv.x + c1 * nv.y) + c2 * nv.z;
       const float len2 = (r.x * r.x + r.y * r.y) + r.z * r.z;
       normals[v] = len2 > 0.f ? glm::vec3(r) * (1.f / std::sqrt(len2)) : nv;
     }
   }
+}
+
+void apply_morph_targets(const SkinnedMesh& mesh, std::span<const float> weights,
+                         std::span<glm::vec3> positions, std::span<glm::vec3> normals) {
+  const size_t n = mesh.positions.size();
+  if (positions.size() < n) return;
+  const bool with_normals = !mesh.normals.empty() && normals.size() >= n;
+  std::copy(mesh.positions.begin(), mesh.positions.end(), positions.begin());
+  if (with_normals) std::copy(mesh.normals.begin(), mesh.normals.end(), normals.begin());
+  bool turned = false;
+  for (size_t t = 0; t < mesh.targets.size() && t < weights.size(); ++t) {
+    const float w = weights[t];
+    if (w == 0.f) continue;  // most targets are off most of the time
+    const MorphTarget& target = mesh.targets[t];
+    if (target.positions.size() == n)
+      for (size_t v = 0; v < n; ++v) positions[v] += target.positions[v] * w;
+    if (with_normals && target.normals.size() == n) {
+      for (size_t v = 0; v < n; ++v) normals[v] += target.normals[v] * w;
+      turned = true;
+    }
+  }
+  if (turned)
+    for (size_t v = 0; v < n; ++v) {
+      const float len2 = glm::dot(normals[v], normals[v]);
+      normals[v] = len2 > 0.f ? normals[v] * (1.f / std::sqrt(len2)) : mesh.normals[v];
+    }
 }
 
 int normalise_weights(SkinnedMesh& mesh) {

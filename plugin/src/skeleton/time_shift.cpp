@@ -87,15 +87,25 @@ Clip apply_time_shift(const Clip& clip, const TimeShift& shift) {
   out.joint_count = clip.joint_count;
   out.rotations.resize(static_cast<size_t>(out.frame_count) * out.joint_count);
   out.translations.resize(out.rotations.size());
+  if (!clip.scales.empty()) out.scales.resize(out.rotations.size());
+  out.weight_count = clip.weight_count;
+  out.weights.resize(static_cast<size_t>(out.frame_count) * std::max(0, clip.weight_count));
+  out.morph_tracks = clip.morph_tracks;
   Pose pose;
   pose.rotations.resize(clip.joint_count);
   pose.translations.resize(clip.joint_count);
+  if (!clip.scales.empty()) pose.scales.resize(clip.joint_count);
+  size_weights(clip, pose);
   for (int k = 0; k < out.frame_count; ++k) {
     sample(clip, shift.source_time[k], pose);
     for (int j = 0; j < clip.joint_count; ++j) {
       out.rotation(k, j) = pose.rotations[j];
       out.translation(k, j) = pose.translations[j];
     }
+    if (!out.scales.empty())
+      std::copy(pose.scales.begin(), pose.scales.end(), out.scales.begin() + static_cast<std::ptrdiff_t>(k) * clip.joint_count);
+    std::copy(pose.weights.begin(), pose.weights.end(),
+              out.weights.begin() + static_cast<std::ptrdiff_t>(k) * std::max(0, clip.weight_count));
   }
   return out;
 }

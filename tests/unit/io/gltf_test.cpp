@@ -9,7 +9,10 @@
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <cstring>
+#include <span>
 
+#include "toonamp/skeleton/clip.h"
 #include "toonamp/skeleton/pose.h"
 #include "toonamp/skeleton/skinning.h"
 
@@ -212,6 +215,134 @@ TEST(GltfMalformed, TruncatedOrMutatedNeverCrashes) {
       }
     }
   }
+}
+
+// ---- scale and morph-weight channels
+
+std::string base64(const std::string& bytes) {
+  static const char* a = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (size_t i = 0; i < bytes.size(); i += 3) {
+    std::uint32_t v = static_cast<unsigned char>(bytes[i]) << 16;
+    if (i + 1 < bytes.size()) v |= static_cast<unsigned char>(bytes[i + 1]) << 8;
+    if (i + 2 < bytes.size()) v |= static_cast<unsigned char>(bytes[i + 2]);
+    out += a[(v >> 18) & 63];
+    out += a[(v >> 12) & 63];
+    out += i + 1 < bytes.size() ? a[(v >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? a[v & 63] : '=';
+  }
+  return out;
+}
+
+// A root that grows from scale 1 to 2 over a second, and under it a three-vertex mesh with two
+// morph targets whose weights go from (0, 0) to (1, 0.5) (the mesh's default weights are
+// (0.25, 0)).
+std::string scaled_and_morphed_gltf() {
+  const std::vector<float> data = {
+      0, 1,                                  // key times
+      1, 1, 1, 2, 2, 2,                      // root scale
+      0, 0, 1, 0.5f,                         // morph weights, two per key
+      0, 0, 0, 1, 0, 0, 0, 1, 0,             // positions
+      0, 0, 1, 0, 0, 1, 0, 0, 1,             // target 0: +Z
+      1, 0, 0, 1, 0, 0, 1, 0, 0};            // target 1: +X
+  std::string bytes(data.size() * 4, '\0');
+  std::memcpy(bytes.data(), data.data(), bytes.size());
+  const int offsets[] = {0, 8, 32, 48, 84, 120}, lengths[] = {8, 24, 16, 36, 36, 36};
+  std::string views, accessors;
+  const char* types[] = {"SCALAR", "VEC3", "SCALAR", "VEC3", "VEC3", "VEC3"};
+  const int counts[] = {2, 2, 4, 3, 3, 3};
+  for (int i = 0; i < 6; ++i) {
+    views += std::string(i ? "," : "") + R"({"buffer":0,"byteOffset":)" + std::to_string(offsets[i]) +
+             R"(,"byteLength":)" + std::to_string(lengths[i]) + "}";
+    accessors += std::string(i ? "," : "") + R"({"bufferView":)" + std::to_string(i) +
+                 R"(,"componentType":5126,"count":)" + std::to_string(counts[i]) + R"(,"type":")" + types[i] + "\"}";
+  }
+  return R"({"asset":{"version":"2.0"},
+  "buffers":[{"byteLength":156,"uri":"data:application/octet-stream;base64,)" + base64(bytes) + R"("}],
+  "bufferViews":[)" + views + R"(],
+  "accessors":[)" + accessors + R"(],
+  "nodes":[{"name":"root","children":[1]},{"name":"body","mesh":0,"translation":[0,1,0]}],
+  "meshes":[{"primitives":[{"attributes":{"POSITION":3},"targets":[{"POSITION":4},{"POSITION":5}]}],"weights":[0.25,0]}],
+  "animations":[{"name":"grow","samplers":[{"input":0,"output":1},{"input":0,"output":2}],
+    "channels":[{"sampler":0,"target":{"node":0,"path":"scale"}},{"sampler":1,"target":{"node":1,"path":"weights"}}]},
+    {"name":"still","samplers":[{"input":0,"output":1}],"channels":[{"sampler":0,"target":{"node":0,"path":"translation"}}]}]})";
+}
+
+TEST(GltfChannels, ScaleAndMorphWeightsAreKeptSampledAndAct) {
+  const Gltf g = parse_gltf(scaled_and_morphed_gltf(), "grow.gltf", ".");
+  ASSERT_EQ(g.animations.size(), 2u);
+  const Clip& clip = g.animations[0].clip;
+  ASSERT_TRUE(validate(g.skeleton, clip).empty()) << validate(g.skeleton, clip);
+  const int root = g.joint_of_node[0], body = g.joint_of_node[1];
+  ASSERT_EQ(clip.scales.size(), clip.rotations.size());
+  ASSERT_EQ(clip.weight_count, 2);
+  ASSERT_EQ(clip.morph_tracks.size(), 1u);
+  EXPECT_EQ(clip.morph_tracks[0].joint, body);
+  ASSERT_EQ(g.meshes.size(), 1u);
+  const SkinnedMesh& mesh = g.meshes[0].mesh;
+  ASSERT_EQ(mesh.targets.size(), 2u);
+  EXPECT_EQ(mesh.target_weights, (std::vector<float>{0.25f, 0.f}));
+
+  Pose pose = rest_pose(g.skeleton);
+  size_weights(clip, pose);
+  sample(clip, 0.5, pose);
+  EXPECT_NEAR(pose.scales[root].x, 1.5f, 1e-6f);
+  EXPECT_NEAR(pose.scales[body].x, 1.f, 1e-6f);
+  const std::span<const float> w = weights_for(clip, pose, body);
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_NEAR(w[0], 0.5f, 1e-6f);
+  EXPECT_NEAR(w[1], 0.25f, 1e-6f);
+  // Scale acts in forward kinematics: the body hangs 1 unit under a root at scale 1.5.
+  std::vector<glm::mat4> world(g.skeleton.joints.size());
+  forward_kinematics(g.skeleton, pose, world);
+  EXPECT_NEAR(position_of(world[body]).y, 1.5f, 1e-6f);
+  // The weights act on the mesh: vertex 0 moves by 0.5 * (0, 0, 1) + 0.25 * (1, 0, 0).
+  std::vector<glm::vec3> p(3), n;
+  apply_morph_targets(mesh, w, p, n);
+  EXPECT_NEAR(glm::length(p[0] - glm::vec3(0.25f, 0.f, 0.5f)), 0.f, 1e-6f);
+  EXPECT_NEAR(glm::length(p[2] - glm::vec3(0.25f, 1.f, 0.5f)), 0.f, 1e-6f);
+  // A clip that animates neither carries neither.
+  EXPECT_TRUE(g.animations[1].clip.scales.empty());
+  EXPECT_EQ(g.animations[1].clip.weight_count, 0);
+}
+
+TEST(GltfChannels, SharedCharactersKeepScaleAndMorphWeights) {
+  SKIP_WITHOUT_GLTF();
+  const Gltf man = read_gltf((gltf_dir() / "CesiumMan.glb").string());
+  EXPECT_FALSE(man.animations[0].clip.scales.empty());
+  const Gltf robot = read_gltf((gltf_dir() / "RobotExpressive.glb").string());
+  // Every one of its 14 clips animates the 3 weights of each of its 3 face meshes (all zero in
+  // the file). Their targets are read: at weight 1 the largest (the mouth's) moves a vertex by
+  // 4.6 mm, as in the file; normals stay unit.
+  int with_weights = 0;
+  for (const GltfAnimation& a : robot.animations) {
+    ASSERT_TRUE(validate(robot.skeleton, a.clip).empty()) << a.name;
+    if (a.clip.weight_count == 0) continue;
+    ++with_weights;
+    EXPECT_EQ(a.clip.weight_count, 9) << a.name;
+    EXPECT_EQ(a.clip.morph_tracks.size(), 3u) << a.name;
+    for (const MorphTrack& t : a.clip.morph_tracks) {
+      bool found = false;
+      for (const GltfMesh& m : robot.meshes)
+        found = found || (m.joint == t.joint && m.mesh.targets.size() == static_cast<size_t>(t.count));
+      EXPECT_TRUE(found) << a.name << ": no mesh with " << t.count << " targets at joint " << t.joint;
+    }
+  }
+  EXPECT_EQ(with_weights, 14);
+  float moved = 0.f;
+  int targets = 0;
+  for (const GltfMesh& m : robot.meshes)
+    for (size_t t = 0; t < m.mesh.targets.size(); ++t) {
+      std::vector<float> w(m.mesh.targets.size(), 0.f);
+      w[t] = 1.f;
+      std::vector<glm::vec3> p(m.mesh.positions.size()), n(m.mesh.normals.size());
+      apply_morph_targets(m.mesh, w, p, n);
+      ++targets;
+      for (size_t v = 0; v < p.size(); ++v) moved = std::max(moved, glm::length(p[v] - m.mesh.positions[v]));
+      for (const glm::vec3& k : n) ASSERT_NEAR(glm::length(k), 1.f, 1e-4f);
+    }
+  EXPECT_EQ(targets, 9);
+  EXPECT_NEAR(moved, 0.00465f, 1e-4f);
 }
 
 }  // namespace

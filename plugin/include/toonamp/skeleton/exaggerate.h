@@ -78,6 +78,11 @@ struct ExaggeratedClip {
   std::vector<glm::vec3> translation_base;    // [k * joint_count + j]
   std::vector<glm::vec3> translation_offset;  // same; empty when no translation is exaggerated
   std::vector<ChannelExaggeration> channels;  // 3 per joint (+3 per exaggerated root position)
+  // The clip's scales and morph weights, carried through unexaggerated (sampled and baked).
+  std::vector<glm::vec3> scales;
+  int weight_count = 0;
+  std::vector<float> weights;
+  std::vector<MorphTrack> morph_tracks;
 
   double duration() const { return frame_count > 1 ? (frame_count - 1) * frame_time : 0.0; }
 };

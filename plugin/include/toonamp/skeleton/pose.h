@@ -18,6 +18,9 @@ struct Pose {
   std::vector<glm::quat> rotations;
   std::vector<glm::vec3> translations;
   std::vector<glm::vec3> scales;
+  // Morph-target weights, laid out as the sampled clip's (Clip::morph_tracks); empty when the
+  // clip has none or the caller does not want them (size_weights).
+  std::vector<float> weights;
 
   int size() const { return static_cast<int>(rotations.size()); }
 };

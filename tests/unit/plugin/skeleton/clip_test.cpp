@@ -2,7 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <span>
+
 #include "toonamp/skeleton/channels.h"
+#include "toonamp/skeleton/exaggerate.h"
+#include "toonamp/skeleton/skinning.h"
+#include "toonamp/skeleton/time_shift.h"
 #include "toonamp/skeleton/rotation.h"
 
 namespace toonamp {
@@ -71,6 +76,62 @@ TEST(Clip, ChannelCurvesRoundTripThroughTheClip) {
   const ChannelCurves back = to_channel_curves(s, clip, c.layout);
   ASSERT_EQ(back.values.size(), c.values.size());
   for (size_t i = 0; i < c.values.size(); ++i) EXPECT_NEAR(back.values[i], c.values[i], 1e-3f) << i;
+}
+
+// Scales and morph weights ride along: sampled, kept by exaggeration, bake and time shift,
+// and a scale acts in forward kinematics and skinning.
+TEST(Clip, ScalesAndMorphWeightsAreSampledCarriedAndAct) {
+  const Skeleton s = arm();
+  Clip clip = to_clip(s, arm_curves());  // 3 keys, 0.5 s apart
+  clip.scales.assign(clip.rotations.size(), glm::vec3(1.f));
+  for (int f = 0; f < 3; ++f) clip.scales[static_cast<size_t>(f) * 3 + 0] = glm::vec3(1.f + f);  // shoulder 1, 2, 3
+  clip.weight_count = 2;
+  clip.morph_tracks = {{1, 0, 2}};
+  clip.weights = {0.f, 1.f, 0.5f, 0.5f, 1.f, 0.f};
+  ASSERT_TRUE(validate(s, clip).empty()) << validate(s, clip);
+
+  Pose pose = rest_pose(s);
+  size_weights(clip, pose);
+  sample(clip, 0.25, pose);
+  EXPECT_NEAR(pose.scales[0].x, 1.5f, 1e-6f);
+  EXPECT_NEAR(pose.weights[0], 0.25f, 1e-6f);
+  EXPECT_NEAR(pose.weights[1], 0.75f, 1e-6f);
+  EXPECT_EQ(weights_for(clip, pose, 1).size(), 2u);
+  EXPECT_TRUE(weights_for(clip, pose, 0).empty());
+
+  // Forward kinematics and skinning: the shoulder at scale 2 (t = 0.5) puts the elbow twice as
+  // far out, and a vertex bound to the shoulder twice as far from it.
+  sample(clip, 0.5, pose);
+  std::vector<glm::mat4> world(3);
+  forward_kinematics(s, pose, world);
+  EXPECT_NEAR(glm::length(position_of(world[1]) - position_of(world[0])), 2.f, 1e-5f);
+  SkinnedMesh mesh;
+  mesh.positions = {glm::vec3(0.f, 0.5f, 0.f)};
+  mesh.joints = {{0, 0, 0, 0}};
+  mesh.weights = {glm::vec4(1, 0, 0, 0)};
+  std::vector<glm::vec3> p(1), n;
+  skin(mesh, std::span<const glm::mat4>(world.data(), 1), p, n);
+  EXPECT_NEAR(glm::length(p[0] - position_of(world[0])), 1.f, 1e-5f);
+
+  // Exaggeration (live and baked) and time shift keep them.
+  const ExaggeratedClip e = prepare_exaggeration(s, clip, nullptr);
+  Pose q = rest_pose(s);
+  size_weights(clip, q);
+  sample(e, 5.f, 0.25, q);
+  EXPECT_NEAR(q.scales[0].x, 1.5f, 1e-6f);
+  EXPECT_NEAR(q.weights[1], 0.75f, 1e-6f);
+  const Clip baked = bake(e, 5.f);
+  EXPECT_EQ(baked.scales, clip.scales);
+  EXPECT_EQ(baked.weights, clip.weights);
+  EXPECT_EQ(baked.weight_count, 2);
+  ASSERT_EQ(baked.morph_tracks.size(), 1u);
+  TimeShift identity;
+  identity.frame_time = 0.25;
+  identity.source_time = {0.0, 0.25, 0.5, 0.75, 1.0};
+  const Clip shifted = apply_time_shift(clip, identity);
+  ASSERT_TRUE(validate(s, shifted).empty()) << validate(s, shifted);
+  EXPECT_NEAR(shifted.scale(1, 0).x, 1.5f, 1e-6f);
+  EXPECT_NEAR(shifted.weights[3 * 2 + 0], 0.75f, 1e-6f);  // key 3 (t = 0.75), weight 0
 }
 
 TEST(ForwardKinematics, ChainsParentTransforms) {

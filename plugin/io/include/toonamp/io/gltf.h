@@ -30,7 +30,9 @@ struct GltfSkin {
 };
 
 // An animation resampled to a Clip over every node of the skeleton (nodes it does not animate
-// hold their rest transform). Scale and morph-weight channels are not kept.
+// hold their rest transform). Scale channels become Clip::scales (rest scale elsewhere);
+// morph-weight channels become Clip::weights, one MorphTrack per animated mesh node (its
+// mesh's default weights where not animated), to feed apply_morph_targets before skinning.
 struct GltfAnimation {
   std::string name;
   Clip clip;
