@@ -30,6 +30,7 @@ std::vector<glm::vec3> all_positions(const Skeleton& skeleton, const Clip& clip)
     for (int j = 0; j < skeleton.size(); ++j) {
       pose.rotations[j] = clip.rotation(f, j);
       pose.translations[j] = clip.translation(f, j);
+      if (!clip.scales.empty()) pose.scales[j] = clip.scale(f, j);
     }
     forward_kinematics(skeleton, pose, world);
     for (int j = 0; j < skeleton.size(); ++j)
@@ -119,7 +120,61 @@ FootLock prepare_foot_lock(const Skeleton& skeleton, const Clip& clip, std::span
     }
     lock.feet.push_back(std::move(foot));
   }
+  // Bringing the feet together moves each footprint sideways towards the walk's centre line:
+  // the midpoint of the hips averaged over a second around the contact (the hips' sway from
+  // foot to foot averages out; the line follows turns). Sideways is along the axis from the
+  // leg's hip to its partner's (the other leg whose hip is closest: left-right, front-front).
+  if (legs.size() >= 2) {
+    std::vector<glm::dvec3> prefix(static_cast<size_t>(nf) + 1, glm::dvec3(0.0));
+    for (int f = 0; f < nf; ++f) {
+      glm::vec3 hips(0.f);
+      for (const Limb& leg : legs) hips += at(f, leg.upper);
+      prefix[f + 1] = prefix[f] + glm::dvec3(hips / static_cast<float>(legs.size()));
+    }
+    const int reach = std::max(1, static_cast<int>(std::lround(0.5 / dt)));
+    for (size_t a = 0; a < lock.feet.size(); ++a) {
+      double best = 1e300;
+      for (size_t b = 0; b < lock.feet.size(); ++b) {
+        const double d = glm::length(at(0, legs[a].upper) - at(0, legs[b].upper));
+        if (b != a && d < best) best = d, lock.feet[a].partner = static_cast<int>(b);
+      }
+    }
+    for (LockedFoot& foot : lock.feet) {
+      const Limb& other = lock.feet[foot.partner].leg;
+      for (Contact& c : foot.contacts) {
+        glm::vec3 side(0.f);
+        for (int f = c.first; f <= c.last; ++f) {
+          const glm::vec3 across = horizontal(at(f, foot.leg.upper) - at(f, other.upper), lock.up);
+          if (const float len = glm::length(across); len > 1e-9f) side += across / len;
+        }
+        const float len = glm::length(side);
+        if (len < 1e-9f) continue;
+        c.side = side / len;
+        const int lo = std::max(0, c.first - reach), hi = std::min(nf - 1, c.last + reach);
+        c.centre = glm::vec3((prefix[hi + 1] - prefix[lo]) / static_cast<double>(hi - lo + 1));
+        c.inward = -c.side * glm::dot(c.anchor - c.centre, c.side);
+      }
+    }
+  }
   return lock;
+}
+
+glm::vec3 locked_position(const FootLock& lock, const Contact& contact) {
+  return contact.anchor + contact.inward * std::clamp(lock.settings.feet_together, 0.f, 1.f);
+}
+
+double feet_lateral_separation(const Skeleton& skeleton, const Clip& clip, const FootLock& lock) {
+  const std::vector<glm::vec3> p = all_positions(skeleton, clip);
+  const int nj = skeleton.size();
+  double sum = 0.0;
+  int frames = 0;
+  for (const LockedFoot& foot : lock.feet)
+    for (const Contact& c : foot.contacts) {
+      if (glm::dot(c.side, c.side) == 0.f) continue;
+      for (int f = c.first; f <= c.last && f < clip.frame_count; ++f, ++frames)
+        sum += std::fabs(glm::dot(p[static_cast<size_t>(f) * nj + foot.leg.end] - c.centre, c.side));
+    }
+  return frames > 0 ? 2.0 * sum / frames : 0.0;
 }
 
 float lock_weight(const FootLock& lock, const LockedFoot& foot, double time, int* contact) {
@@ -163,7 +218,7 @@ void apply_foot_lock(const Skeleton& skeleton, const FootLock& lock, double time
     const glm::vec3 ankle = position_of(state.world[foot.leg.end]);
     // Bend the knee where it bent before: a pole in front of the knee, off the hip-ankle line.
     const glm::vec3 pole = knee + (knee - 0.5f * (hip + ankle));
-    apply_two_bone_ik(skeleton, pose, state.world, foot.leg, foot.contacts[contact].anchor, pole, w);
+    apply_two_bone_ik(skeleton, pose, state.world, foot.leg, locked_position(lock, foot.contacts[contact]), pole, w);
   }
 }
 

@@ -116,4 +116,36 @@ ChannelCurves apply_style(const ChannelCurves& curves, const StyleCoefficients& 
   return out;
 }
 
+ExaggeratedClip prepare_style(const Skeleton& skeleton, const ChannelCurves& curves,
+                              const StyleCoefficients& style) {
+  if (style.gain.size() != static_cast<size_t>(curves.channel_count) ||
+      curves.layout.size() != skeleton.joints.size())
+    throw std::invalid_argument("prepare_style: coefficients were learned for another channel layout");
+  // The clip in its own Euler channels with nothing exaggerated: base = the original angles.
+  ExaggerateSettings settings;
+  settings.space = RotationSpace::euler_channels;
+  settings.joint_weights.assign(skeleton.joints.size(), 0.f);
+  ExaggeratedClip e = prepare_exaggeration(skeleton, to_clip(skeleton, curves), &curves, settings);
+  const int nj = e.joint_count;
+  constexpr float kDegToRad = 3.14159265358979323846f / 180.f;
+  // The offset per unit of amount is apply_style's: (gain - 1) (x - mean(x)) + bias.
+  for (int j = 0; j < nj; ++j) {
+    const JointChannels& jc = curves.layout[j];
+    int slot = 0;  // rotation channels in file order are the Euler order's components 0, 1, 2
+    for (int k = 0; k < jc.count; ++k) {
+      if (!is_rotation(jc.channels[k])) continue;
+      const int ch = curves.first_channel[j] + k, c = slot++;
+      if (!style.learned[ch]) continue;
+      const std::vector<float> x = channel_curve(curves, ch, true);
+      double mean = 0.0;
+      for (float v : x) mean += v;
+      mean /= std::max<size_t>(1, x.size());
+      for (int f = 0; f < curves.frame_count; ++f)
+        e.offset[(static_cast<size_t>(f) * 3 + c) * nj + j] =
+            static_cast<float>((style.gain[ch] - 1.0) * (x[f] - mean) + style.bias[ch]) * kDegToRad;
+    }
+  }
+  return e;
+}
+
 }  // namespace toonamp

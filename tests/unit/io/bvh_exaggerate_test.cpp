@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "toonamp/io/bvh.h"
@@ -134,6 +135,54 @@ TEST(ExaggerateMocap, FootLockCutsSkateOnEveryClip) {
     EXPECT_LE(with, 0.1 * without) << "original " << original;
   }
   EXPECT_GE(clips_with_contacts, 14);
+}
+
+// Exaggerate (C = 15), then lock the feet with and without bringing them together: the feet's
+// lateral separation during contacts shrinks by the requested fraction, and the skate stays cut
+// by at least 90 % against the exaggeration without the lock. On our own walk (in the repo) and
+// on the shared neutral walks.
+TEST(ExaggerateMocap, FeetTogetherShrinksTheirSeparationByTheAmount) {
+  std::vector<fs::path> walks = {fs::path(TOONAMP_SOURCE_DIR) / "assets" / "clips" / "walk.bvh"};
+  for (const char* name : {"bandai_walk_normal_001.bvh", "bandai_walk_feminine_001.bvh"})
+    if (fs::exists(mocap_dir() / name)) walks.push_back(mocap_dir() / name);
+  if (walks.size() == 1) std::printf("  shared mocap absent: feet together checked on our own walk only\n");
+  for (const fs::path& file : walks) {
+    SCOPED_TRACE(file.filename().string());
+    const Bvh b = read_bvh(file.string());
+    const std::vector<Limb> legs = find_legs(b.skeleton);
+    ASSERT_EQ(legs.size(), 2u);
+    const Clip clip = to_clip(b.skeleton, b.curves);
+    const float C = 15.f;
+    const ExaggeratedClip e = prepare_exaggeration(b.skeleton, clip, &b.curves);
+    const Clip loose = bake(e, C);
+    FootLock lock = prepare_foot_lock(b.skeleton, clip, legs);
+    const auto locked_with = [&](float amount) {
+      lock.settings.feet_together = amount;  // live: no new preparation
+      Clip out = loose;
+      FootLockState state = make_foot_lock_state(b.skeleton);
+      Pose pose = rest_pose(b.skeleton);
+      for (int f = 0; f < clip.frame_count; ++f) {
+        const double t = f * clip.frame_time;
+        sample(e, C, t, pose);
+        apply_foot_lock(b.skeleton, lock, t, pose, state);
+        for (int j = 0; j < b.skeleton.size(); ++j) out.rotation(f, j) = pose.rotations[j];
+      }
+      return out;
+    };
+    const Clip apart = locked_with(0.f);
+    const double skate_loose = foot_skate(b.skeleton, loose, lock);
+    const double wide = feet_lateral_separation(b.skeleton, apart, lock);
+    ASSERT_GT(wide, 0.01 * glm::length(b.skeleton.joints[legs[0].middle].rest_offset));
+    for (const float amount : {0.3f, 0.6f}) {
+      const Clip together = locked_with(amount);
+      const double narrow = feet_lateral_separation(b.skeleton, together, lock);
+      const double skate = foot_skate(b.skeleton, together, lock);
+      std::printf("  %-32s together %.1f: separation %.4f -> %.4f (x%.3f), skate %.3f (loose %.3f)\n",
+                  file.filename().string().c_str(), amount, wide, narrow, narrow / wide, skate, skate_loose);
+      EXPECT_NEAR(narrow / wide, 1.0 - amount, 0.02);
+      EXPECT_LE(skate, 0.1 * skate_loose);
+    }
+  }
 }
 
 // Exaggerate every clip (C = 10), bake it to the file's own Euler channels, write BVH, read it

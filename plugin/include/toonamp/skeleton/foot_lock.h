@@ -25,6 +25,13 @@ struct FootLockSettings {
   float speed_tolerance = 0.6f;
   // Seconds over which the lock blends in before a contact and out after it.
   float blend_time = 0.12f;
+  // Brings the planted feet closer together (the paper's stylised walk, §3.3.3: "anchor the
+  // feet with IK handles and bring them closer together"): each footprint moves this fraction
+  // of the way sideways towards the walk's centre line (0 = where the foot landed, 1 = on the
+  // line, one foot in front of the other), so the feet's lateral separation during contacts
+  // shrinks by this fraction. Read when the lock is applied (FootLock::settings), so it may
+  // change every frame.
+  float feet_together = 0.f;
 };
 
 // One contact: frames [first, last] of the original clip with the foot planted at `anchor`
@@ -32,11 +39,19 @@ struct FootLockSettings {
 struct Contact {
   int first = 0, last = 0;
   glm::vec3 anchor{0.f};
+  // The walk's centre line at this contact (the hips' midpoint averaged over a second around
+  // it), the sideways axis (from this leg's hip to its partner's, horizontal, unit; zero with
+  // a single leg) and the sideways vector from the anchor to the line: feet_together moves the
+  // anchor by inward times the amount.
+  glm::vec3 centre{0.f};
+  glm::vec3 side{0.f};
+  glm::vec3 inward{0.f};
 };
 
 struct LockedFoot {
   Limb leg;
   std::vector<Contact> contacts;  // in time order, not overlapping
+  int partner = -1;  // the foot it pairs with (the leg whose hip is closest), -1 for none
 };
 
 // Prepared data for one clip.
@@ -69,10 +84,20 @@ FootLockState make_foot_lock_state(const Skeleton& skeleton);
 
 // Takes the prepared lock, a time on the original clip's timeline and the local pose for that
 // time (e.g. an exaggerated sample); moves each locked leg so its ankle goes to the contact's
-// anchor by the lock weight, the knee bending towards where it bent before. Costs one forward
+// locked_position by the lock weight, the knee bending towards where it bent before. Costs one forward
 // kinematics pass plus an IK solve per locked foot; no allocation.
 void apply_foot_lock(const Skeleton& skeleton, const FootLock& lock, double time, Pose& pose,
                      FootLockState& state);
+
+// Takes the lock and a contact; returns where the lock holds that foot: the anchor moved by
+// feet_together (clamped to [0, 1]) times the contact's inward vector.
+glm::vec3 locked_position(const FootLock& lock, const Contact& contact);
+
+// Feet's lateral separation during contacts: twice the mean, over the frames inside contacts,
+// of the ankle's sideways distance from the walk's centre line (Contact::centre and side, from
+// the original clip, so the measure does not turn with exaggerated hips), for a clip. 0 with a
+// single leg. The measure of feet_together. Costs forward kinematics on every frame.
+double feet_lateral_separation(const Skeleton& skeleton, const Clip& clip, const FootLock& lock);
 
 // Foot skate: the summed horizontal travel of the ankle over consecutive frames that are both
 // inside contacts (the contacts of `lock`), for a clip. The test measure of DESIGN.md §4.

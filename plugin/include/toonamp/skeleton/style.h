@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "toonamp/skeleton/channels.h"
+#include "toonamp/skeleton/exaggerate.h"
 #include "toonamp/skeleton/foot_lock.h"
 
 namespace toonamp {
@@ -39,5 +40,15 @@ StyleCoefficients learn_style(const ChannelCurves& neutral, std::span<const int>
 // x + amount * ((gain - 1) * (x - mean(x)) + bias). Costs O(frames * channels).
 ChannelCurves apply_style(const ChannelCurves& curves, const StyleCoefficients& style,
                           float amount = 1.f);
+
+// The style with a live amount: takes the skeleton, the channel curves of the clip to style
+// (same layout as the learning pair) and the coefficients; returns the clip prepared in its
+// Euler channels with the style's offset per unit of amount, so that
+// sample(prepared, amount, time, pose) gives apply_style(curves, style, amount)'s poses at any
+// amount, changing every frame if wanted, without re-baking (as the exaggeration's C).
+// bake(prepared, amount) gives the plain clip. Throws std::invalid_argument when the layouts
+// differ. Costs O(frames * channels); allocates.
+ExaggeratedClip prepare_style(const Skeleton& skeleton, const ChannelCurves& curves,
+                              const StyleCoefficients& style);
 
 }  // namespace toonamp

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <glm/gtx/quaternion.hpp>
+
 namespace toonamp {
 namespace {
 
@@ -51,6 +53,41 @@ TEST(Style, CoefficientsRecoveredFromASyntheticPair) {
     for (int ch = 3; ch < 6; ++ch) EXPECT_NEAR(styled.value(f, ch), truth.value(f, ch), 0.6f) << f;
   // Amount 0 leaves it alone.
   EXPECT_EQ(apply_style(other, s, 0.f).values, other.values);
+}
+
+// The amount is live: one preparation, then every frame may use another amount, and each pose
+// is the one the re-baked apply_style would give at that amount.
+TEST(Style, AmountIsLiveWithoutRebaking) {
+  const float one[3] = {1.f, 1.f, 1.f}, zero[3] = {0.f, 0.f, 0.f};
+  const float gain[3] = {1.8f, 0.6f, 1.25f}, bias[3] = {4.f, -3.f, 10.f};
+  std::vector<int> nc, sc;
+  const ChannelCurves neutral = walk(200, 40.f, one, zero, &nc), stylised = walk(200, 33.f, gain, bias, &sc);
+  const StyleCoefficients s = learn_style(neutral, nc, stylised, sc);
+  const ChannelCurves other = walk(150, 40.f, one, zero, nullptr);
+  Skeleton skeleton;
+  skeleton.joints.push_back({"Hips", -1, glm::vec3(0.f), glm::quat(1, 0, 0, 0), false});
+  const ExaggeratedClip live = prepare_style(skeleton, other, s);
+  Pose pose = rest_pose(skeleton), truth = rest_pose(skeleton);
+  const float amounts[] = {0.f, 1.f, 0.35f, 1.5f, -0.5f};
+  float turned = 0.f;
+  for (int f = 0; f < 150; ++f) {
+    const float amount = amounts[f % 5];  // changes every frame
+    const double t = f * other.frame_time;
+    sample(live, amount, t, pose);
+    sample(to_clip(skeleton, apply_style(other, s, amount)), t, truth);
+    ASSERT_GT(std::fabs(glm::dot(pose.rotations[0], truth.rotations[0])), 1.f - 1e-6f) << f << " amount " << amount;
+    ASSERT_NEAR(glm::length(pose.translations[0] - truth.translations[0]), 0.f, 1e-5f) << f;
+    sample(to_clip(skeleton, other), t, truth);
+    turned = std::max(turned, glm::angle(pose.rotations[0] * glm::conjugate(truth.rotations[0])));
+  }
+  EXPECT_GT(turned, 0.1f);  // the style does turn the hips
+  // bake gives the plain clip at one amount.
+  const Clip baked = bake(live, 1.f), rebaked = to_clip(skeleton, apply_style(other, s, 1.f));
+  for (int f = 0; f < 150; ++f)
+    EXPECT_GT(std::fabs(glm::dot(baked.rotation(f, 0), rebaked.rotation(f, 0))), 1.f - 1e-6f) << f;
+  Skeleton two = skeleton;
+  two.joints.push_back({"Spine", 0, glm::vec3(0.f, 0.1f, 0.f), glm::quat(1, 0, 0, 0), false});
+  EXPECT_THROW(prepare_style(two, other, s), std::invalid_argument);
 }
 
 TEST(Style, RefusesMismatchedLayouts) {
