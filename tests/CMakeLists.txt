@@ -41,7 +41,59 @@ set_tests_properties(build.plugin_include_check_passes_plugin PROPERTIES LABELS 
 if(TOONAMP_BUILD_IO)
   file(GLOB_RECURSE IO_TEST_SOURCES CONFIGURE_DEPENDS unit/io/*.cpp)
   toonamp_gtest(toonamp-io-tests "${IO_TEST_SOURCES}" "toonamp::io" io)
-  file(GLOB_RECURSE FUZZ_SOURCES CONFIGURE_DEPENDS fuzz/*.cpp)
+
+  # Fuzz entry points of the BVH and glTF readers (tests/fuzz): a deterministic mutation driver
+  # in every build (under ASan + UBSan when the sanitizer tests are on), and libFuzzer builds
+  # with clang when it is installed. Each runs as a ctest of a few seconds.
+  set(TOONAMP_FUZZ_IO_SOURCES ${PROJECT_SOURCE_DIR}/plugin/io/src/bvh.cpp ${PROJECT_SOURCE_DIR}/plugin/io/src/gltf.cpp
+      ${PROJECT_SOURCE_DIR}/plugin/io/src/json.cpp ${PROJECT_SOURCE_DIR}/plugin/io/src/base64.cpp
+      ${PROJECT_SOURCE_DIR}/plugin/io/src/error.cpp)
+  set(TOONAMP_FUZZ_SEEDS_bvh ${PROJECT_SOURCE_DIR}/assets/clips ${TOONAMP_SHARED_DIR}/data/mocap/edge_cases)
+  set(TOONAMP_FUZZ_SEEDS_gltf ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/gltf ${TOONAMP_SHARED_DIR}/data/gltf)
+  set(TOONAMP_FUZZ_MUTANTS_bvh 500)   # per seed file: about a second each under ASan
+  set(TOONAMP_FUZZ_MUTANTS_gltf 300)
+  foreach(reader bvh gltf)
+    add_executable(toonamp-fuzz-${reader} fuzz/fuzz_${reader}.cpp fuzz/mutation_driver.cpp ${TOONAMP_FUZZ_IO_SOURCES})
+    target_include_directories(toonamp-fuzz-${reader} PRIVATE ${PROJECT_SOURCE_DIR}/plugin/io/include ${PROJECT_SOURCE_DIR}/plugin/io/src)
+    if(TARGET toonamp_asan)
+      target_link_libraries(toonamp-fuzz-${reader} PRIVATE toonamp_asan toonamp_warnings)
+    else()
+      target_link_libraries(toonamp-fuzz-${reader} PRIVATE toonamp::toonamp toonamp_warnings)
+    endif()
+    add_test(NAME fuzz.${reader}_mutations COMMAND toonamp-fuzz-${reader} ${TOONAMP_FUZZ_MUTANTS_${reader}} ${TOONAMP_FUZZ_SEEDS_${reader}})
+    set_tests_properties(fuzz.${reader}_mutations PROPERTIES LABELS fuzz TIMEOUT 120
+      ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+  endforeach()
+
+  find_program(TOONAMP_CLANGXX NAMES clang++ clang++-14)
+  option(TOONAMP_LIBFUZZER "Build the readers' libFuzzer targets with clang (tests/fuzz)" ON)
+  if(TOONAMP_LIBFUZZER AND TOONAMP_CLANGXX)
+    include(ExternalProject)
+    set(fuzz_args -DCMAKE_CXX_COMPILER=${TOONAMP_CLANGXX} -DCMAKE_BUILD_TYPE=RelWithDebInfo)
+    if(CMAKE_CXX_COMPILER_LAUNCHER)
+      list(APPEND fuzz_args -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER})
+    endif()
+    ExternalProject_Add(toonamp-libfuzzers SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/fuzz
+      BINARY_DIR ${CMAKE_BINARY_DIR}/fuzz CMAKE_ARGS ${fuzz_args} INSTALL_COMMAND "" BUILD_ALWAYS ON)
+    # A few seconds of coverage-guided fuzzing from the seeds (new inputs go to a scratch
+    # corpus in the build tree); a crash, a leak or a broken promise fails the test.
+    set(fuzz_dict_bvh ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/bvh.dict)
+    set(fuzz_dict_gltf ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/gltf.dict)
+    set(TOONAMP_LIBFUZZ_SEEDS_bvh ${PROJECT_SOURCE_DIR}/assets/clips)
+    set(TOONAMP_LIBFUZZ_SEEDS_gltf ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/gltf)
+    if(IS_DIRECTORY ${TOONAMP_SHARED_DIR}/data/mocap/edge_cases)
+      list(APPEND TOONAMP_LIBFUZZ_SEEDS_bvh ${TOONAMP_SHARED_DIR}/data/mocap/edge_cases)
+    endif()
+    if(IS_DIRECTORY ${TOONAMP_SHARED_DIR}/data/gltf/malformed)
+      list(APPEND TOONAMP_LIBFUZZ_SEEDS_gltf ${TOONAMP_SHARED_DIR}/data/gltf/malformed)
+    endif()
+    foreach(reader bvh gltf)
+      set(corpus ${CMAKE_BINARY_DIR}/fuzz/corpus-${reader})
+      add_test(NAME fuzz.${reader}_libfuzzer
+        COMMAND ${CMAKE_COMMAND} -E chdir ${CMAKE_BINARY_DIR}/fuzz sh -c "mkdir -p ${corpus} && exec ./toonamp-libfuzz-${reader} -max_total_time=4 -seed=1 -max_len=65536 -rss_limit_mb=2048 -timeout=20 -print_final_stats=1 -dict=${fuzz_dict_${reader}} ${corpus} ${TOONAMP_LIBFUZZ_SEEDS_${reader}}")
+      set_tests_properties(fuzz.${reader}_libfuzzer PROPERTIES LABELS fuzz TIMEOUT 120)
+    endforeach()
+  endif()
 endif()
 
 if(TOONAMP_BUILD_ENGINE)

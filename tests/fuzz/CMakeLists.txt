@@ -1,0 +1,25 @@
+# libFuzzer builds of the readers' fuzz entry points, configured by tests/CMakeLists.txt as a
+# separate project with clang (-fsanitize=fuzzer,address,undefined) when clang++ is installed.
+# Only what the BVH and glTF readers use is compiled: the skeleton runtime and toonamp::io's
+# reader sources.
+cmake_minimum_required(VERSION 3.25)
+project(toonamp_fuzz LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+
+file(GLOB SKELETON_SOURCES CONFIGURE_DEPENDS ${ROOT}/plugin/src/skeleton/*.cpp)
+add_library(toonamp_fuzz_readers STATIC ${SKELETON_SOURCES}
+  ${ROOT}/plugin/io/src/bvh.cpp ${ROOT}/plugin/io/src/gltf.cpp ${ROOT}/plugin/io/src/json.cpp
+  ${ROOT}/plugin/io/src/base64.cpp ${ROOT}/plugin/io/src/error.cpp)
+target_include_directories(toonamp_fuzz_readers PUBLIC ${ROOT}/plugin/include ${ROOT}/plugin/io/include
+  PRIVATE ${ROOT}/plugin/src ${ROOT}/plugin/io/src)
+target_compile_definitions(toonamp_fuzz_readers PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
+set(SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+target_compile_options(toonamp_fuzz_readers PUBLIC -g -O1 -ffp-contract=off -fsanitize=fuzzer-no-link ${SANITIZERS})
+
+foreach(reader bvh gltf)
+  add_executable(toonamp-libfuzz-${reader} fuzz_${reader}.cpp)
+  target_link_libraries(toonamp-libfuzz-${reader} PRIVATE toonamp_fuzz_readers)
+  target_link_options(toonamp-libfuzz-${reader} PRIVATE -fsanitize=fuzzer ${SANITIZERS})
+endforeach()
