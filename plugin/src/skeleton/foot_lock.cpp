@@ -140,6 +140,7 @@ FootLock prepare_foot_lock(const Skeleton& skeleton, const Clip& clip, std::span
       }
     }
     for (LockedFoot& foot : lock.feet) {
+      if (foot.partner < 0) continue;  // hips at non-finite places: nothing to pair
       const Limb& other = lock.feet[foot.partner].leg;
       for (Contact& c : foot.contacts) {
         glm::vec3 side(0.f);
