@@ -13,6 +13,9 @@ namespace toonamp {
 glm::vec2 apply(const Rigid2& t, glm::vec2 p) { return rotate(t, p) + t.translation; }
 
 glm::vec2 rotate(const Rigid2& t, glm::vec2 d) {
+  // Most frames do not turn (translations, the identity): no cos/sin for them. (Same value up to
+  // the sign of a zero: cos 0 = 1 and sin 0 = 0 exactly.)
+  if (t.angle == 0.f) return d;
   const float c = std::cos(t.angle), s = std::sin(t.angle);
   return {c * d.x - s * d.y, s * d.x + c * d.y};
 }

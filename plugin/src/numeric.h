@@ -40,7 +40,8 @@ inline glm::vec2 perp(glm::vec2 t) { return {-t.y, t.x}; }
 struct Transform {
   float c = 1.f, s = 0.f;
   glm::vec2 t{0.f};
-  explicit Transform(const Rigid2& r) : c(std::cos(r.angle)), s(std::sin(r.angle)), t(r.translation) {}
+  explicit Transform(const Rigid2& r)
+      : c(r.angle == 0.f ? 1.f : std::cos(r.angle)), s(r.angle == 0.f ? 0.f : std::sin(r.angle)), t(r.translation) {}
   glm::vec2 rotate(glm::vec2 d) const { return {c * d.x - s * d.y, s * d.x + c * d.y}; }
   glm::vec2 operator()(glm::vec2 p) const { return rotate(p) + t; }
 };

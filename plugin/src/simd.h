@@ -12,7 +12,7 @@
 // Neither changes a result bit.
 
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__) && !defined(TOONAMP_NO_TARGET_CLONES)
-#define TOONAMP_CLONES __attribute__((target_clones("avx2", "default")))
+#define TOONAMP_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
 #else
 #define TOONAMP_CLONES
 #endif

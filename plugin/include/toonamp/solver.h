@@ -14,6 +14,10 @@ namespace toonamp {
 
 inline constexpr int kMaxRegionHalfWidth = 3;
 
+namespace detail {
+struct ShapeMatcherAccess;  // the runtime's fused kernels (internal)
+}
+
 // Settings of the solver an object's follow-through runs on. Change them at any moment.
 struct SolverSettings {
   int region_half_width = 1;    // w: regions of (2w+1)² nodes, clamped into [1, 3]; larger = stiffer
@@ -32,8 +36,8 @@ struct SolverSettings {
 glm::vec2 polar_rotation(float a00, float a01, float a10, float a11);
 
 // Region sums and goals for one lattice, with its scratch sized once (the hot loop of the step).
-// Buffers are structure-of-arrays floats with zero guard bands so every pass is a plain
-// vectorised loop.
+// The lattice streams through the box filters row by row: the scratch is a few rows of
+// structure-of-arrays floats with zero guard columns, so every pass is a plain vectorised loop.
 class ShapeMatcher {
  public:
   // Sizes the scratch for an nx × ny lattice. Allocates; call at object creation.
@@ -50,9 +54,9 @@ class ShapeMatcher {
   int ny() const { return ny_; }
 
  private:
-  int nx_ = 0, ny_ = 0, n_ = 0, pad_ = 0, stride_ = 0, cached_w_ = 0;
-  std::vector<float> storage_;
-  float* buf(int k) { return storage_.data() + std::size_t(k) * std::size_t(stride_) + pad_; }
+  friend struct detail::ShapeMatcherAccess;
+  int nx_ = 0, ny_ = 0, n_ = 0, cached_w_ = 0;
+  std::vector<float> storage_;  // region sizes, then the streaming rows (solver.cpp)
 };
 
 }  // namespace toonamp

@@ -60,7 +60,8 @@ TOONAMP_CLONES void apply(const ArcsSettings& settings, const LatticeGrid& grid,
     const glm::vec2 row0 = origin + float(j) * ey;
     float* __restrict x = tx.data() + std::size_t(j) * nx;
     float* __restrict y = ty.data() + std::size_t(j) * nx;
-    for (std::size_t c = 0; c < nx; ++c) {
+    // An int column index: a size_t → float conversion has no AVX2 instruction (scalar loop).
+    for (int c = 0; c < int(nx); ++c) {
       const float bx = row0.x + float(c) * ex.x, by = row0.y + float(c) * ex.y;
       x[c] += k * (cx[c] + d * nxs[c] - bx);
       y[c] += k * (cy[c] + d * nys[c] - by);
