@@ -38,12 +38,14 @@ glm::vec2 polar_rotation(float a00, float a01, float a10, float a11) {
 
 namespace {
 
-// Scratch layout (floats): region sizes (n, rounded to a vector), a ring row of zeros, stage A's
-// six and stage B's four padded rows, then ring A (6 arrays) and ring B (4 arrays) of
+// Scratch layout (floats): region sizes (n, rounded to a vector; stage B reads up to 7 past the
+// last row's end, which land in the zero row), a ring row of zeros, two sets
+// of stage A's six and stage B's four padded rows, then ring A (6 arrays) and ring B (4 arrays) of
 // 2·kMaxRegionHalfWidth + 1 rows each.
 constexpr std::size_t kRingRows = 2 * kMaxRegionHalfWidth + 1;
 std::size_t round8(std::size_t v) { return (v + 7) / 8 * 8; }
-std::size_t padded_row(std::size_t nx) { return round8(detail::kStreamLead + nx + kMaxRegionHalfWidth); }
+// Room for the lead, the row rounded up to whole vectors and the guard after it.
+std::size_t padded_row(std::size_t nx) { return round8(detail::kStreamLead + round8(nx) + kMaxRegionHalfWidth); }
 
 struct GoalSink {
   float* __restrict gx;
@@ -95,13 +97,16 @@ detail::StreamView detail::ShapeMatcherAccess::view(ShapeMatcher& m, int w) {
   StreamView v;
   v.nx = nx;
   v.ny = ny;
+  v.nx8 = round8(nx);
   v.inv = inv;
   const std::size_t row = padded_row(nx), ring = round8(nx);
   float* p = inv + round8(n);
   v.zero = p;
   p += ring;
-  for (float*& r : v.in) r = p, p += row;
-  for (float*& r : v.rot) r = p, p += row;
+  for (auto& set : v.in)
+    for (float*& r : set) r = p, p += row;
+  for (auto& set : v.rot)
+    for (float*& r : set) r = p, p += row;
   for (float*& r : v.ring_a) r = p, p += kRingRows * ring;
   for (float*& r : v.ring_b) r = p, p += kRingRows * ring;
   v.ring_row = ring;
@@ -114,7 +119,7 @@ void ShapeMatcher::resize(int nx, int ny) {
   n_ = nx_ * ny_;
   const std::size_t row = padded_row(std::size_t(nx_)), ring = round8(std::size_t(nx_));
   // Zeros everywhere: the guard columns and the zero row are never written.
-  storage_.assign(round8(std::size_t(n_)) + ring + 10 * row + 10 * kRingRows * ring, 0.f);
+  storage_.assign(round8(std::size_t(n_)) + ring + 20 * row + 10 * kRingRows * ring, 0.f);
   cached_w_ = 0;
 }
 

@@ -19,6 +19,7 @@
 #include <string>
 
 #include "baked_motion.h"
+#include "goal_shape.h"
 #include "lattice_kernels.h"
 #include "numeric.h"
 #include "simd.h"
@@ -85,7 +86,7 @@ struct Object {
   int parent_node = -1;
 
   // Scratch.
-  std::vector<float> arcs_scratch, coeffs;
+  std::vector<float> coeffs;
 
   // Outputs.
   std::vector<float> out_x, out_y;
@@ -181,16 +182,6 @@ class DrivenPath final : public CentrePath {
   glm::vec2 now_;
   float h_;
 };
-
-// The rest shape carried by a rigid frame: the goal shape before any amplifier.
-TOONAMP_CLONES void place_rest(const Rigid2& frame, const float* __restrict rx, const float* __restrict ry,
-                               float* __restrict tx, float* __restrict ty, std::size_t n) {
-  const detail::Transform place(frame);
-  for (std::size_t i = 0; i < n; ++i) {
-    tx[i] = place.c * rx[i] - place.s * ry[i] + place.t.x;
-    ty[i] = place.s * rx[i] + place.c * ry[i] + place.t.y;
-  }
-}
 
 // No follow-through: the lattice takes the goal shape; velocities follow from the move.
 TOONAMP_CLONES void take_targets(const float* __restrict tx, const float* __restrict ty, float* __restrict x,
@@ -328,10 +319,13 @@ void World::Impl::step_object(Object& o, float h, float driven_t) {
   const Rigid2 frame = compose(pre, own);
   const glm::vec2 centre = apply(frame, o.grid.centre());
 
-  // 4. Goal shape: the rest shape in the frame, bent and scaled by the amplifiers.
-  place_rest(frame, o.rest_x.data(), o.rest_y.data(), o.tx.data(), o.ty.data(), n);
+  // 4. Goal shape: the rest shape in the frame, bent and scaled by the amplifiers, in one pass
+  // over the nodes (goal_shape.h): the rigid frame, anticipation and arcs as column lines, then
+  // per node the time warp, squash & stretch and the secondary-motion lock.
+  detail::GoalColumns cols;
+  detail::rigid_columns(o.grid, frame, cols);
   if (amps.anticipation.enabled)
-    anticipation::shape(amps.anticipation, o.anticipation, o.grid, frame, pull, o.tx, o.ty);
+    anticipation::add_columns(amps.anticipation, o.anticipation, o.grid, frame, pull, cols);
   if (o.driven()) {
     for (int k = 0; k < o.history_count; ++k) {  // arc lengths back from now, for DrivenPath
       const auto at = [&](int j) { return o.history[std::size_t((o.history_head - j + kHistory) % kHistory)]; };
@@ -342,17 +336,26 @@ void World::Impl::step_object(Object& o, float h, float driven_t) {
   const DrivenPath driven_path(o, centre, h);
   const CentrePath& path = o.driven() ? static_cast<const CentrePath&>(driven_path) : recorded_path;
   const bool moving = o.recorded() || o.driven();
-  if (amps.arcs.enabled && moving)
-    arcs::apply(amps.arcs, o.grid, frame, o.tangent, path, o.tx, o.ty, o.arcs_scratch);
+  if (amps.arcs.enabled && moving) arcs::add_columns(amps.arcs, o.grid, frame, o.tangent, path, cols);
+  detail::NodeStages stages;
   if (moving && time_warp::active(amps.time_warp, amps.arcs.enabled, amps.slow_in_out.enabled,
-                                  amps.squash_stretch.enabled))
-    time_warp::apply(amps.time_warp, o.grid, o.tangent, path, o.tx, o.ty);
+                                  amps.squash_stretch.enabled)) {
+    float lo, hi;
+    detail::projection_range(o.grid, cols, o.tangent, lo, hi);
+    stages.warp = time_warp::prepare(amps.time_warp, o.tangent, path, lo, hi, stages.w);
+  }
   if (amps.squash_stretch.enabled && moving) {
     const float v = o.recorded() ? squash_stretch::amount(amps.squash_stretch, o.squash, o.u)
                                  : squash_stretch::amount_driven(amps.squash_stretch, glm::length(o.driven_velocity));
-    squash_stretch::apply(v, centre, o.tangent, o.tx, o.ty);
+    stages.squash = squash_stretch::matrix(v, o.tangent, stages.m00, stages.m01, stages.m11);
+    stages.centre = centre;
   }
-  if (amps.secondary_motion.enabled && o.parent_node >= 0) secondary_motion::apply(lock, o.tx, o.ty);
+  if (amps.secondary_motion.enabled && o.parent_node >= 0) {
+    const detail::Transform turn(lock);
+    stages.lock = true;
+    stages.c = turn.c, stages.s = turn.s, stages.t = turn.t;
+  }
+  detail::fill_goal(o.grid, cols, stages, o.tx.data(), o.ty.data());
   o.lock = lock;
   // The rigid frame and squash & stretch cannot fold a cell; bending amplifiers can.
   const bool may_fold = (amps.arcs.enabled || (amps.anticipation.enabled && pull > 0.f) ||
@@ -579,7 +582,6 @@ Status World::create_object(const ObjectDesc& desc, ObjectId& out) {
   for (auto* v : {&o->y, &o->prev_y, &o->out_y}) *v = o->rest_y;
   for (auto* v : {&o->vx, &o->vy, &o->tx, &o->ty, &o->ax, &o->ay}) v->assign(n, 0.f);
   o->follow.resize(g);
-  o->arcs_scratch.assign(std::size_t(4 * g.nx), 0.f);
   o->coeffs.assign(std::size_t(g.cell_count()) * 8, 0.f);
   o->line_out.resize(std::size_t(g.nx));
   o->history.assign(kHistory, g.centre());

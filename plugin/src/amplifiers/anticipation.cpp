@@ -8,7 +8,7 @@
 
 #include "toonamp/amplifiers/anticipation.h"
 
-#include "../simd.h"
+#include "../goal_shape.h"
 
 #include <algorithm>
 #include <cmath>
@@ -100,8 +100,8 @@ Rigid2 pullback(const AnticipationSettings& settings, float pull, float object_s
   return {0.f, -d * detail::safe_normalize(direction, glm::vec2(0.f))};
 }
 
-TOONAMP_CLONES void shape(const AnticipationSettings& settings, const AnticipationContext& ctx, const LatticeGrid& grid,
-           const Rigid2& frame, float pull, std::span<float> tx, std::span<float> ty) {
+void add_columns(const AnticipationSettings& settings, const AnticipationContext& ctx, const LatticeGrid& grid,
+                 const Rigid2& frame, float pull, detail::GoalColumns& g) {
   const float k = std::clamp(finite_or(settings.strength, 0.f), 0.f, 1.f) * std::clamp(pull, 0.f, 1.f);
   if (k == 0.f || ctx.pose.size() != std::size_t(grid.nx)) return;
   // The interpolated line of action p(s) = i(s) + k·(t(s) − i(s)), rest frame. A scratch of nx
@@ -116,13 +116,24 @@ TOONAMP_CLONES void shape(const AnticipationSettings& settings, const Anticipati
   }
   // Area kept: the columns' heights scale inversely with the line's length.
   const float across = std::clamp(ctx.rest_length / std::max(length, 1e-3f * ctx.rest_length), 0.25f, 4.f);
+  // Each column laid along the line's normal at `across` times its rest spacing; the targets move
+  // by that minus the rest place, turned by the frame.
   const detail::Transform place(frame);
-  detail::tube_map(grid, std::span<const glm::vec2>(line, std::size_t(grid.nx)), across,
-                   glm::vec2(1.f, 0.f), [&](int node, glm::vec2 q) {
-                     const glm::vec2 d = place.rotate(q - grid.rest(node % grid.nx, node / grid.nx));
-                     tx[std::size_t(node)] += d.x;
-                     ty[std::size_t(node)] += d.y;
-                   });
+  const std::span<const glm::vec2> curve(line, std::size_t(grid.nx));
+  for (int c = 0; c < grid.nx; ++c) {
+    const glm::vec2 t = detail::curve_tangent(curve, c, glm::vec2(1.f, 0.f));
+    const glm::vec2 at = place.rotate(line[c] - grid.rest(c, row));
+    const glm::vec2 step = place.rotate(grid.cell_size * across * glm::vec2(-t.y, t.x) - glm::vec2(0.f, grid.cell_size));
+    g.px[c] += at.x, g.py[c] += at.y, g.qx[c] += step.x, g.qy[c] += step.y;
+  }
+}
+
+void shape(const AnticipationSettings& settings, const AnticipationContext& ctx, const LatticeGrid& grid,
+           const Rigid2& frame, float pull, std::span<float> tx, std::span<float> ty) {
+  detail::GoalColumns g;
+  g.clear(grid.nx);
+  add_columns(settings, ctx, grid, frame, pull, g);
+  detail::add_columns_to(grid, g, tx, ty);
 }
 
 }  // namespace toonamp::anticipation

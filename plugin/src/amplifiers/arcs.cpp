@@ -6,7 +6,7 @@
 
 #include "toonamp/amplifiers/arcs.h"
 
-#include "../simd.h"
+#include "../goal_shape.h"
 
 #include <algorithm>
 #include <cmath>
@@ -21,21 +21,15 @@ void mark_line_of_action(const LatticeGrid& grid, std::span<NodeRole> roles) {
   for (int c = 0; c < grid.nx; ++c) roles[std::size_t(grid.index(c, row))] = NodeRole::kRigid;
 }
 
-TOONAMP_CLONES void apply(const ArcsSettings& settings, const LatticeGrid& grid, const Rigid2& frame,
-           glm::vec2 tangent, const CentrePath& path, std::span<float> tx, std::span<float> ty,
-           std::span<float> scratch) {
+void add_columns(const ArcsSettings& settings, const LatticeGrid& grid, const Rigid2& frame, glm::vec2 tangent,
+                 const CentrePath& path, detail::GoalColumns& g) {
   const float k = std::isfinite(settings.strength) ? std::clamp(settings.strength, 0.f, 1.f) : 0.f;
-  if (k == 0.f || scratch.size() < std::size_t(4 * grid.nx)) return;
+  if (k == 0.f) return;
   // Which end of the row leads: the one the motion points to. Node order stays left to right, so
   // the object is never mirrored.
   const glm::vec2 row_dir = rotate(frame, glm::vec2(1.f, 0.f));
   const float lead = row_dir.x * tangent.x + row_dir.y * tangent.y >= 0.f ? 1.f : -1.f;
-  // The line of action laid on the path: one point and normal per column (scratch: 4·nx floats).
-  const std::size_t nx = std::size_t(grid.nx);
-  float* cx = scratch.data();
-  float* cy = cx + nx;
-  float* nxs = cy + nx;
-  float* nys = nxs + nx;
+  // The line of action laid on the path: one point per column.
   const int mid = grid.nx / 2, row = grid.line_of_action_row();
   glm::vec2 curve[kMaxLatticeSide];
   for (int c = 0; c < grid.nx; ++c) {
@@ -43,30 +37,30 @@ TOONAMP_CLONES void apply(const ArcsSettings& settings, const LatticeGrid& grid,
     if (!detail::finite(p)) p = apply(frame, grid.rest(c, row));
     curve[c] = p;
   }
-  const std::span<const glm::vec2> line(curve, nx);
+  const std::span<const glm::vec2> line(curve, std::size_t(grid.nx));
   const glm::vec2 fallback = detail::safe_normalize(lead * tangent, row_dir);
-  for (std::size_t c = 0; c < nx; ++c) {
-    const glm::vec2 t = detail::curve_tangent(line, int(c), fallback);
-    cx[c] = curve[c].x, cy[c] = curve[c].y, nxs[c] = -t.y, nys[c] = t.x;
-  }
   // Each node: its column's path point plus its rest distance from the line of action along the
-  // normal; the targets move by strength · (that − the rigid frame's place). Rows outer, columns
-  // inner: flat loops.
+  // normal; the targets move by strength · (that − the rigid frame's place). Per column a line:
+  // at the line of action k·(path point − rigid place), one row down k·(h·normal − rigid row step).
   const detail::Transform place(frame);
-  const glm::vec2 ex = place.rotate({grid.cell_size, 0.f}), ey = place.rotate({0.f, grid.cell_size});
-  const glm::vec2 origin = place(grid.origin);
-  for (int j = 0; j < grid.ny; ++j) {
-    const float d = float(j - row) * grid.cell_size;
-    const glm::vec2 row0 = origin + float(j) * ey;
-    float* __restrict x = tx.data() + std::size_t(j) * nx;
-    float* __restrict y = ty.data() + std::size_t(j) * nx;
-    // An int column index: a size_t → float conversion has no AVX2 instruction (scalar loop).
-    for (int c = 0; c < int(nx); ++c) {
-      const float bx = row0.x + float(c) * ex.x, by = row0.y + float(c) * ex.y;
-      x[c] += k * (cx[c] + d * nxs[c] - bx);
-      y[c] += k * (cy[c] + d * nys[c] - by);
-    }
+  const glm::vec2 down = place.rotate({0.f, grid.cell_size});
+  for (int c = 0; c < grid.nx; ++c) {
+    const glm::vec2 t = detail::curve_tangent(line, c, fallback);
+    const glm::vec2 at = curve[c] - place(grid.rest(c, row));
+    const glm::vec2 step = grid.cell_size * glm::vec2(-t.y, t.x) - down;
+    g.px[c] += k * at.x, g.py[c] += k * at.y;
+    g.qx[c] += k * step.x, g.qy[c] += k * step.y;
   }
+}
+
+void apply(const ArcsSettings& settings, const LatticeGrid& grid, const Rigid2& frame, glm::vec2 tangent,
+           const CentrePath& path, std::span<float> tx, std::span<float> ty, std::span<float> scratch) {
+  const float k = std::isfinite(settings.strength) ? std::clamp(settings.strength, 0.f, 1.f) : 0.f;
+  if (k == 0.f || scratch.size() < std::size_t(4 * grid.nx)) return;
+  detail::GoalColumns g;
+  g.clear(grid.nx);
+  add_columns(settings, grid, frame, tangent, path, g);
+  detail::add_columns_to(grid, g, tx, ty);
 }
 
 }  // namespace toonamp::arcs

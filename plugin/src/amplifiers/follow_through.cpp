@@ -10,6 +10,7 @@
 
 #include "toonamp/amplifiers/follow_through.h"
 
+#include "../shape_match_stream.h"
 #include "../simd.h"
 
 #include <algorithm>
@@ -46,12 +47,108 @@ void ensure_anchor(const LatticeGrid& grid, std::span<NodeRole> roles) {
         roles[std::size_t(grid.index(i, j))] = NodeRole::kRigid;
 }
 
+namespace {
+
+// Stage C of the streamed solver (shape_match_stream.h): each node integrated as soon as its goal
+// exists, then per finished row the never-NaN fix-up and the areas of the cell row above it (the
+// next step's inversion guard). kAlpha: per-node stiffness (some cell is thin), else `base`.
+template <bool kAlpha>
+struct Integrate {
+  float* __restrict px;
+  float* __restrict py;
+  float* __restrict vx;
+  float* __restrict vy;
+  float* __restrict ltx;
+  float* __restrict lty;
+  float* __restrict area;
+  const float* __restrict tx;
+  const float* __restrict ty;
+  const float* __restrict rx;
+  const float* __restrict ry;
+  const float* __restrict kind;
+  const float* __restrict alpha;
+  const float* __restrict valid;
+  std::size_t nx, ny;
+  float base, h, inv_h, keep, vmax, rest_area, thin, hard;
+  int below_thin = 0, below_hard = 0;
+
+  inline __attribute__((always_inline)) void node(std::size_t i, float gx, float gy) {
+    // Every load up front (so the selects below are plain blends and the loop vectorises).
+    const float xi = px[i], yi = py[i], txi = tx[i], tyi = ty[i], rxi = rx[i], ryi = ry[i];
+    const float k = kind[i];
+    const float a = kAlpha ? alpha[i] : base;
+    // Passive: pulled toward the goal; the velocity relative to the target's is damped.
+    const float rvx = (txi - ltx[i]) * inv_h, rvy = (tyi - lty[i]) * inv_h;
+    float pvx = rvx + (vx[i] + a * (gx - xi) * inv_h - rvx) * keep;
+    float pvy = rvy + (vy[i] + a * (gy - yi) * inv_h - rvy) * keep;
+    pvx = pvx > vmax ? vmax : (pvx < -vmax ? -vmax : pvx);
+    pvy = pvy > vmax ? vmax : (pvy < -vmax ? -vmax : pvy);
+    const float pxn = xi + h * pvx, pyn = yi + h * pvy;
+    // Rigid: on the target. Stationary: at rest.
+    const bool rigid = k == 1.f, kin = k != 0.f;
+    const float kx = rigid ? txi : rxi, ky = rigid ? tyi : ryi;
+    px[i] = kin ? kx : pxn;
+    py[i] = kin ? ky : pyn;
+    vx[i] = kin ? (kx - xi) * inv_h : pvx;
+    vy[i] = kin ? (ky - yi) * inv_h : pvy;
+    ltx[i] = txi;
+    lty[i] = tyi;
+  }
+
+  inline __attribute__((always_inline)) void row(std::size_t r) {
+    // Never NaN: a non-finite result snaps to the target, at rest. (Its own loop: one loop with
+    // every select is too much for the vectoriser's if-conversion.)
+    const std::size_t b = r * nx;
+    TOONAMP_IVDEP for (std::size_t i = b; i < b + nx; ++i) {
+      const float xi = px[i], yi = py[i], vxi = vx[i], vyi = vy[i], txi = tx[i], tyi = ty[i];
+      const bool ok = std::fabs(xi) + std::fabs(yi) + std::fabs(vxi) + std::fabs(vyi) < 1e30f;
+      px[i] = ok ? xi : txi;
+      py[i] = ok ? yi : tyi;
+      vx[i] = ok ? vxi : 0.f;
+      vy[i] = ok ? vyi : 0.f;
+    }
+    // The cells between rows r − 1 and r are final: their areas.
+    if (r == 0) return;
+    const std::size_t c0 = b - nx, c1 = r + 1 == ny ? b - 1 : b;  // the last cell is not a cell
+    int t = 0, hd = 0;
+    TOONAMP_IVDEP for (std::size_t i = c0; i < c1; ++i) {
+      const float ar = 0.5f * ((px[i + nx + 1] - px[i]) * (py[i + nx] - py[i + 1]) -
+                               (py[i + nx + 1] - py[i]) * (px[i + nx] - px[i + 1]));
+      const float v = valid[i] > 0.f ? ar : rest_area;
+      area[i] = v;
+      t += v > thin ? 0 : 1;  // NaN counts
+      hd += v > hard ? 0 : 1;
+    }
+    below_thin += t;
+    below_hard += hd;
+  }
+};
+
+template <int W, bool kAlpha>
+inline __attribute__((always_inline)) void integrate(const detail::StreamView& v, const float* qx, const float* qy,
+                                                     Integrate<kAlpha>& sink) {
+  const std::size_t mid = (v.ny / 2) * v.nx + v.nx / 2;
+  detail::stream_goals<W>(v, sink.px, sink.py, qx, qy, sink.px[mid], sink.py[mid], qx[mid], qy[mid], sink);
+}
+
+template <bool kAlpha>
+inline __attribute__((always_inline)) void integrate_w(int w, const detail::StreamView& v, const float* qx,
+                                                       const float* qy, Integrate<kAlpha>& sink) {
+  switch (w) {
+    case 1: integrate<1>(v, qx, qy, sink); break;
+    case 2: integrate<2>(v, qx, qy, sink); break;
+    default: integrate<3>(v, qx, qy, sink); break;
+  }
+}
+
+}  // namespace
+
 TOONAMP_CLONES int step(const FollowThroughSettings& settings, const SolverSettings& solver,
           const LatticeGrid& grid, float object_size, float h, LatticeNodes nodes,
           FollowThroughContext& ctx) {
   const std::size_t n = std::size_t(grid.node_count());
   const std::size_t nx = std::size_t(grid.nx);
-  ctx.matcher.goals(solver.region_half_width, nodes.x, nodes.y, nodes.tx, nodes.ty, ctx.gx, ctx.gy);
+  const int w = std::clamp(solver.region_half_width, 1, kMaxRegionHalfWidth);
 
   const float base = std::isfinite(settings.strength) ? std::clamp(settings.strength, 1e-3f, 1.f) : 0.3f;
   const float guard =
@@ -64,13 +161,12 @@ TOONAMP_CLONES int step(const FollowThroughSettings& settings, const SolverSetti
   const float* __restrict valid = ctx.cell_valid.data();
   const float rest_area = grid.cell_size * grid.cell_size;
   const float thin = guard * rest_area;
-  const std::size_t cells = n - nx - 1;
   const float hard = kMinCellAreaRatio * rest_area;
-  // Fills `area`, counts the thin cells into ctx.thin_cells, returns the cells at the hard limit.
-  const auto measure = [&] {
+  if (!ctx.areas_valid) {
     const float* __restrict x = nodes.x.data();
     const float* __restrict y = nodes.y.data();
-    int below_thin = 0, below_hard = 0;
+    const std::size_t cells = n - nx - 1;
+    int below_thin = 0;
     TOONAMP_IVDEP
     for (std::size_t i = 0; i < cells; ++i) {
       const float a = 0.5f * ((x[i + nx + 1] - x[i]) * (y[i + nx] - y[i + 1]) -
@@ -78,16 +174,13 @@ TOONAMP_CLONES int step(const FollowThroughSettings& settings, const SolverSetti
       const float v = valid[i] > 0.f ? a : rest_area;
       area[i] = v;
       below_thin += v > thin ? 0 : 1;  // NaN counts
-      below_hard += v > hard ? 0 : 1;
     }
     ctx.thin_cells = below_thin;
-    return below_hard;
-  };
-  if (!ctx.areas_valid) measure();
-  const int any_thin = ctx.thin_cells;
+  }
+  const bool stiffen = ctx.thin_cells > 0 && guard > 0.f;
   float* __restrict alpha = ctx.alpha.data();
-  std::fill(alpha, alpha + n, base);
-  if (any_thin && guard > 0.f) {
+  if (stiffen) {
+    std::fill(alpha, alpha + n, base);
     for (int j = 0; j + 1 < grid.ny; ++j)
       for (int i = 0; i + 1 < grid.nx; ++i) {
         const std::size_t c = std::size_t(grid.index(i, j));
@@ -107,62 +200,34 @@ TOONAMP_CLONES int step(const FollowThroughSettings& settings, const SolverSetti
   const float keep = 1.f - (std::isfinite(solver.damping) ? std::clamp(solver.damping, 0.f, 1.f) : 0.1f);
   const float vmax = std::max(1.f, (std::isfinite(solver.max_speed) ? std::max(solver.max_speed, 0.f) : 60.f) *
                                        std::max(object_size, 1.f));
-  const float inv_h = 1.f / h;
   if (!ctx.primed) {
     std::copy(nodes.tx.begin(), nodes.tx.end(), ctx.last_tx.begin());
     std::copy(nodes.ty.begin(), nodes.ty.end(), ctx.last_ty.begin());
     ctx.primed = true;
   }
-  float* __restrict ltx = ctx.last_tx.data();
-  float* __restrict lty = ctx.last_ty.data();
-  float* __restrict px = nodes.x.data();
-  float* __restrict py = nodes.y.data();
-  float* __restrict vx = nodes.vx.data();
-  float* __restrict vy = nodes.vy.data();
-  const float* __restrict gx = ctx.gx.data();
-  const float* __restrict gy = ctx.gy.data();
-  const float* __restrict tx = nodes.tx.data();
-  const float* __restrict ty = nodes.ty.data();
-  const float* __restrict rx = nodes.rest_x.data();
-  const float* __restrict ry = nodes.rest_y.data();
-TOONAMP_IVDEP
-  for (std::size_t i = 0; i < n; ++i) {
-    // Every load up front (so the selects below are plain blends and the loop vectorises).
-    const float xi = px[i], yi = py[i], txi = tx[i], tyi = ty[i], rxi = rx[i], ryi = ry[i];
-    const float k = kind[i];
-    // Passive: pulled toward the goal; the velocity relative to the target's is damped.
-    const float rvx = (txi - ltx[i]) * inv_h, rvy = (tyi - lty[i]) * inv_h;
-    float pvx = rvx + (vx[i] + alpha[i] * (gx[i] - xi) * inv_h - rvx) * keep;
-    float pvy = rvy + (vy[i] + alpha[i] * (gy[i] - yi) * inv_h - rvy) * keep;
-    pvx = pvx > vmax ? vmax : (pvx < -vmax ? -vmax : pvx);
-    pvy = pvy > vmax ? vmax : (pvy < -vmax ? -vmax : pvy);
-    const float pxn = xi + h * pvx, pyn = yi + h * pvy;
-    // Rigid: on the target. Stationary: at rest.
-    const bool rigid = k == 1.f, kin = k != 0.f;
-    const float kx = rigid ? txi : rxi, ky = rigid ? tyi : ryi;
-    const float nxp = kin ? kx : pxn, nyp = kin ? ky : pyn;
-    const float nvx = kin ? (kx - xi) * inv_h : pvx, nvy = kin ? (ky - yi) * inv_h : pvy;
-    px[i] = nxp;
-    py[i] = nyp;
-    vx[i] = nvx;
-    vy[i] = nvy;
-    ltx[i] = txi;
-    lty[i] = tyi;
-  }
-  // Never NaN: a non-finite result snaps to the target, at rest. (A second pass: one loop with
-  // every select is too much for the vectoriser's if-conversion.)
-TOONAMP_IVDEP
-  for (std::size_t i = 0; i < n; ++i) {
-    const float xi = px[i], yi = py[i], vxi = vx[i], vyi = vy[i], txi = tx[i], tyi = ty[i];
-    const bool ok = std::fabs(xi) + std::fabs(yi) + std::fabs(vxi) + std::fabs(vyi) < 1e30f;
-    px[i] = ok ? xi : txi;
-    py[i] = ok ? yi : tyi;
-    vx[i] = ok ? vxi : 0.f;
-    vy[i] = ok ? vyi : 0.f;
-  }
+  const detail::StreamView view = detail::ShapeMatcherAccess::view(ctx.matcher, w);
+  // (A macro, not a lambda: a lambda's body would be compiled for the baseline target only.)
+#define TOONAMP_INTEGRATE(sink)                                                                          \
+  sink.px = nodes.x.data(), sink.py = nodes.y.data(), sink.vx = nodes.vx.data(), sink.vy = nodes.vy.data(); \
+  sink.ltx = ctx.last_tx.data(), sink.lty = ctx.last_ty.data(), sink.area = area;                        \
+  sink.tx = nodes.tx.data(), sink.ty = nodes.ty.data();                                                   \
+  sink.rx = nodes.rest_x.data(), sink.ry = nodes.rest_y.data();                                           \
+  sink.kind = kind, sink.alpha = alpha, sink.valid = valid;                                               \
+  sink.nx = nx, sink.ny = std::size_t(grid.ny);                                                           \
+  sink.base = base, sink.h = h, sink.inv_h = 1.f / h, sink.keep = keep, sink.vmax = vmax;                 \
+  sink.rest_area = rest_area, sink.thin = thin, sink.hard = hard;                                         \
+  integrate_w(w, view, nodes.tx.data(), nodes.ty.data(), sink);                                           \
+  ctx.thin_cells = sink.below_thin;                                                                       \
+  ctx.areas_valid = true;                                                                                 \
+  return sink.below_hard;
   // The new areas: this step's inversion check, and the next step's guard.
-  ctx.areas_valid = true;
-  return measure();
+  if (stiffen) {
+    Integrate<true> sink;
+    TOONAMP_INTEGRATE(sink)
+  }
+  Integrate<false> sink;
+  TOONAMP_INTEGRATE(sink)
+#undef TOONAMP_INTEGRATE
 }
 
 }  // namespace follow_through

@@ -6,7 +6,7 @@
 
 #include "toonamp/amplifiers/squash_stretch.h"
 
-#include "../simd.h"
+#include "../goal_shape.h"
 
 #include <algorithm>
 #include <cmath>
@@ -30,16 +30,22 @@ float amount_driven(const SquashStretchSettings& settings, float speed) {
   return clamp_v(finite_or(settings.strength, 0.f) * std::clamp(finite_or(speed, 0.f) / full, 0.f, 1.f));
 }
 
-TOONAMP_CLONES void apply(float v, glm::vec2 centre, glm::vec2 tangent, std::span<float> x, std::span<float> y) {
+bool matrix(float v, glm::vec2 tangent, float& m00, float& m01, float& m11) {
   v = clamp_v(v);
   const float len2 = tangent.x * tangent.x + tangent.y * tangent.y;
-  if (v == 0.f || !(std::fabs(len2 - 1.f) < 1e-3f)) return;
+  if (v == 0.f || !(std::fabs(len2 - 1.f) < 1e-3f)) return false;
   // M = s·t·tᵀ + (1/s)·n·nᵀ with n ⟂ t: det M = 1.
   const float s = 1.f + v, inv_s = 1.f / s;
   const float tx = tangent.x, ty = tangent.y;
-  const float m00 = s * tx * tx + inv_s * ty * ty;
-  const float m01 = (s - inv_s) * tx * ty;
-  const float m11 = s * ty * ty + inv_s * tx * tx;
+  m00 = s * tx * tx + inv_s * ty * ty;
+  m01 = (s - inv_s) * tx * ty;
+  m11 = s * ty * ty + inv_s * tx * tx;
+  return true;
+}
+
+void apply(float v, glm::vec2 centre, glm::vec2 tangent, std::span<float> x, std::span<float> y) {
+  float m00, m01, m11;
+  if (!matrix(v, tangent, m00, m01, m11)) return;
   const std::size_t n = x.size();
   for (std::size_t i = 0; i < n; ++i) {
     const float dx = x[i] - centre.x, dy = y[i] - centre.y;

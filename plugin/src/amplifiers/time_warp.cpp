@@ -8,7 +8,7 @@
 
 #include "toonamp/amplifiers/time_warp.h"
 
-#include "../simd.h"
+#include "../goal_shape.h"
 
 #include <algorithm>
 #include <cmath>
@@ -19,11 +19,27 @@ bool active(const TimeWarpSettings& settings, bool arcs, bool slow_in_out, bool 
   return settings.enabled && arcs && slow_in_out && squash_stretch;
 }
 
-TOONAMP_CLONES void apply(const TimeWarpSettings& settings, const LatticeGrid& grid, glm::vec2 tangent,
-           const CentrePath& path, std::span<float> tx, std::span<float> ty) {
+bool prepare(const TimeWarpSettings& settings, glm::vec2 tangent, const CentrePath& path, float lo, float hi,
+             Warp& out) {
   const float lag = std::isfinite(settings.lag) ? std::clamp(settings.lag, 0.f, 1.f) : 0.f;
+  if (lag == 0.f || !(hi - lo > 1e-6f) || !std::isfinite(hi - lo)) return false;
+  // The shift s(b) = centre(now − lag·b) − centre(now) is smooth: a quadratic through b = 0, ½, 1
+  // keeps its non-linearity (the slow-in/out acceleration) at a few flops per node.
+  const glm::vec2 now = path.at_time(0.f);
+  const glm::vec2 mid = path.at_time(-0.5f * lag) - now, end = path.at_time(-lag) - now;
+  if (!std::isfinite(mid.x + mid.y + end.x + end.y)) return false;
+  out.tangent = tangent;
+  out.B = 4.f * mid - end;
+  out.C = 2.f * end - 4.f * mid;
+  out.hi = hi;
+  out.inv = 1.f / (hi - lo);
+  return true;
+}
+
+void apply(const TimeWarpSettings& settings, const LatticeGrid& grid, glm::vec2 tangent, const CentrePath& path,
+           std::span<float> tx, std::span<float> ty) {
   const std::size_t n = tx.size();
-  if (lag == 0.f || n != std::size_t(grid.node_count())) return;
+  if (n != std::size_t(grid.node_count())) return;
   // How far back a node sits: its projection on the tangent between the extremes, which a lattice
   // (a bent, stretched disc) reaches on its boundary.
   float lo = 1e30f, hi = -1e30f;
@@ -35,22 +51,9 @@ TOONAMP_CLONES void apply(const TimeWarpSettings& settings, const LatticeGrid& g
   };
   for (int i = 0; i < grid.nx; ++i) scan(i, 0), scan(i, grid.ny - 1);
   for (int j = 0; j < grid.ny; ++j) scan(0, j), scan(grid.nx - 1, j);
-  if (!(hi - lo > 1e-6f) || !std::isfinite(hi - lo)) return;
-  // The shift s(b) = centre(now − lag·b) − centre(now) is smooth: a quadratic through b = 0, ½, 1
-  // keeps its non-linearity (the slow-in/out acceleration) at a few flops per node.
-  const glm::vec2 now = path.at_time(0.f);
-  glm::vec2 mid = path.at_time(-0.5f * lag) - now, end = path.at_time(-lag) - now;
-  if (!std::isfinite(mid.x + mid.y + end.x + end.y)) return;
-  const glm::vec2 B = 4.f * mid - end, C = 2.f * end - 4.f * mid;
-  const float inv = 1.f / (hi - lo);
-  float* __restrict x = tx.data();
-  float* __restrict y = ty.data();
-  for (std::size_t i = 0; i < n; ++i) {
-    float b = (hi - (x[i] * tangent.x + y[i] * tangent.y)) * inv;  // 0 at the front, 1 at the back
-    b = b < 0.f ? 0.f : (b > 1.f ? 1.f : b);
-    x[i] += b * (B.x + b * C.x);
-    y[i] += b * (B.y + b * C.y);
-  }
+  Warp w;
+  if (!prepare(settings, tangent, path, lo, hi, w)) return;
+  for (std::size_t i = 0; i < n; ++i) warp(w, tx[i], ty[i]);
 }
 
 }  // namespace toonamp::time_warp

@@ -1,0 +1,120 @@
+// The goal shape's column lines and its one per-node pass (goal_shape.h).
+// Before any #include (see simd.h): hot loops vectorised at any build type.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC optimize("O3", "no-trapping-math")
+#endif
+
+#include "goal_shape.h"
+
+#include <algorithm>
+
+#include "numeric.h"
+#include "simd.h"
+
+namespace toonamp::detail {
+
+void GoalColumns::clear(int columns) {
+  nx = columns;
+  std::fill(px, px + columns, 0.f);
+  std::fill(py, py + columns, 0.f);
+  std::fill(qx, qx + columns, 0.f);
+  std::fill(qy, qy + columns, 0.f);
+}
+
+void rigid_columns(const LatticeGrid& grid, const Rigid2& frame, GoalColumns& g) {
+  const Transform place(frame);
+  const glm::vec2 down = place.rotate({0.f, grid.cell_size});
+  const int row = grid.line_of_action_row();
+  g.nx = grid.nx;
+  for (int c = 0; c < grid.nx; ++c) {
+    const glm::vec2 p = place(grid.rest(c, row));
+    g.px[c] = p.x, g.py[c] = p.y, g.qx[c] = down.x, g.qy[c] = down.y;
+  }
+}
+
+void add_columns_to(const LatticeGrid& grid, const GoalColumns& g, std::span<float> tx, std::span<float> ty) {
+  const int row = grid.line_of_action_row();
+  for (int r = 0; r < grid.ny; ++r) {
+    const float d = float(r - row);
+    float* __restrict x = tx.data() + std::size_t(r) * std::size_t(grid.nx);
+    float* __restrict y = ty.data() + std::size_t(r) * std::size_t(grid.nx);
+    for (int c = 0; c < grid.nx; ++c) {
+      x[c] += g.px[c] + d * g.qx[c];
+      y[c] += g.py[c] + d * g.qy[c];
+    }
+  }
+}
+
+void projection_range(const LatticeGrid& grid, const GoalColumns& g, glm::vec2 tangent, float& lo, float& hi) {
+  lo = 1e30f, hi = -1e30f;
+  const int row = grid.line_of_action_row();
+  const auto scan = [&](int c, int r) {
+    const float d = float(r - row);
+    const float a = (g.px[c] + d * g.qx[c]) * tangent.x + (g.py[c] + d * g.qy[c]) * tangent.y;
+    lo = std::min(lo, a);
+    hi = std::max(hi, a);
+  };
+  for (int c = 0; c < grid.nx; ++c) scan(c, 0), scan(c, grid.ny - 1);
+  for (int r = 0; r < grid.ny; ++r) scan(0, r), scan(grid.nx - 1, r);
+}
+
+namespace {
+
+template <bool kWarp, bool kSquash, bool kLock>
+inline __attribute__((always_inline)) void fill(const LatticeGrid& grid, const GoalColumns& g, const NodeStages& st,
+                                                float* __restrict tx, float* __restrict ty) {
+  const int row = grid.line_of_action_row();
+  const std::size_t nx = std::size_t(grid.nx);
+  const time_warp::Warp w = st.w;
+  const float cx = st.centre.x, cy = st.centre.y, m00 = st.m00, m01 = st.m01, m11 = st.m11;
+  const float lc = st.c, ls = st.s, ltx = st.t.x, lty = st.t.y;
+  const float* __restrict px = g.px;
+  const float* __restrict py = g.py;
+  const float* __restrict qx = g.qx;
+  const float* __restrict qy = g.qy;
+  for (int r = 0; r < grid.ny; ++r) {
+    const float d = float(r - row);
+    float* __restrict x = tx + std::size_t(r) * nx;
+    float* __restrict y = ty + std::size_t(r) * nx;
+    TOONAMP_IVDEP for (std::size_t c = 0; c < nx; ++c) {
+      float a = px[c] + d * qx[c], b = py[c] + d * qy[c];
+      if constexpr (kWarp) time_warp::warp(w, a, b);
+      if constexpr (kSquash) {
+        const float dx = a - cx, dy = b - cy;
+        a = cx + m00 * dx + m01 * dy;
+        b = cy + m01 * dx + m11 * dy;
+      }
+      if constexpr (kLock) {
+        const float u = a, v = b;
+        a = lc * u - ls * v + ltx;
+        b = ls * u + lc * v + lty;
+      }
+      x[c] = a;
+      y[c] = b;
+    }
+  }
+}
+
+template <bool kWarp, bool kSquash>
+inline __attribute__((always_inline)) void fill_lock(const LatticeGrid& grid, const GoalColumns& g,
+                                                     const NodeStages& st, float* tx, float* ty) {
+  if (st.lock) fill<kWarp, kSquash, true>(grid, g, st, tx, ty);
+  else fill<kWarp, kSquash, false>(grid, g, st, tx, ty);
+}
+
+template <bool kWarp>
+inline __attribute__((always_inline)) void fill_squash(const LatticeGrid& grid, const GoalColumns& g,
+                                                       const NodeStages& st, float* tx, float* ty) {
+  if (st.squash) fill_lock<kWarp, true>(grid, g, st, tx, ty);
+  else fill_lock<kWarp, false>(grid, g, st, tx, ty);
+}
+
+}  // namespace
+
+TOONAMP_CLONES void fill_goal(const LatticeGrid& grid, const GoalColumns& g, const NodeStages& stages, float* tx,
+                              float* ty) {
+  if (stages.warp) fill_squash<true>(grid, g, stages, tx, ty);
+  else fill_squash<false>(grid, g, stages, tx, ty);
+}
+
+}  // namespace toonamp::detail
