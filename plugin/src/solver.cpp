@@ -7,8 +7,7 @@
 // (separable: a pass along x, then along y). The goal of node i averages the predictions of the
 // regions containing it: g_i = (Σ_r R_r q_i + Σ_r (p̄_r − R_r q̄_r)) / |{r}|, again box sums.
 //
-// Hot loop: the rows stream through the filters (shape_match_stream.h) in structure-of-arrays
-// floats with zero guard columns; each pass is one flat loop the compiler vectorises.
+// Hot loop: shape_match_kernel.h, five flat passes over structure-of-arrays floats.
 // Before any #include, so inline helpers from headers get the same options (else GCC will not
 // inline them into the hot loops). See simd.h.
 #if defined(__GNUC__) && !defined(__clang__)
@@ -17,7 +16,7 @@
 
 #include "toonamp/solver.h"
 
-#include "shape_match_stream.h"
+#include "shape_match_kernel.h"
 #include "simd.h"
 
 #include <algorithm>
@@ -38,15 +37,6 @@ glm::vec2 polar_rotation(float a00, float a01, float a10, float a11) {
 
 namespace {
 
-// Scratch layout (floats): region sizes (n, rounded to a vector; stage B reads up to 7 past the
-// last row's end, which land in the zero row), a ring row of zeros, two sets
-// of stage A's six and stage B's four padded rows, then ring A (6 arrays) and ring B (4 arrays) of
-// 2·kMaxRegionHalfWidth + 1 rows each.
-constexpr std::size_t kRingRows = 2 * kMaxRegionHalfWidth + 1;
-std::size_t round8(std::size_t v) { return (v + 7) / 8 * 8; }
-// Room for the lead, the row rounded up to whole vectors and the guard after it.
-std::size_t padded_row(std::size_t nx) { return round8(detail::kStreamLead + round8(nx) + kMaxRegionHalfWidth); }
-
 struct GoalSink {
   float* __restrict gx;
   float* __restrict gy;
@@ -54,38 +44,33 @@ struct GoalSink {
     gx[i] = x;
     gy[i] = y;
   }
-  inline __attribute__((always_inline)) void row(std::size_t) {}
+  inline __attribute__((always_inline)) void done() {}
 };
 
-template <int W>
-inline __attribute__((always_inline)) void goals_w(const detail::StreamView& v, const float* x, const float* y,
-                                                   const float* qx, const float* qy, float* gx, float* gy) {
-  // Centre both shapes on their middle node: the region sums then stay small and exact enough
-  // (shape matching is blind to a translation of p or of q).
-  const std::size_t mid = (v.ny / 2) * v.nx + v.nx / 2;
+TOONAMP_CLONES void goals_w1(const detail::ShapeBuffers& b, const float* x, const float* y, const float* qx,
+                             const float* qy, float* gx, float* gy) {
   GoalSink sink{gx, gy};
-  detail::stream_goals<W>(v, x, y, qx, qy, x[mid], y[mid], qx[mid], qy[mid], sink);
+  detail::shape_goals<1>(b, x, y, qx, qy, sink);
 }
-
-TOONAMP_CLONES void goals_w1(const detail::StreamView& v, const float* x, const float* y, const float* qx,
+TOONAMP_CLONES void goals_w2(const detail::ShapeBuffers& b, const float* x, const float* y, const float* qx,
                              const float* qy, float* gx, float* gy) {
-  goals_w<1>(v, x, y, qx, qy, gx, gy);
+  GoalSink sink{gx, gy};
+  detail::shape_goals<2>(b, x, y, qx, qy, sink);
 }
-TOONAMP_CLONES void goals_w2(const detail::StreamView& v, const float* x, const float* y, const float* qx,
+TOONAMP_CLONES void goals_w3(const detail::ShapeBuffers& b, const float* x, const float* y, const float* qx,
                              const float* qy, float* gx, float* gy) {
-  goals_w<2>(v, x, y, qx, qy, gx, gy);
-}
-TOONAMP_CLONES void goals_w3(const detail::StreamView& v, const float* x, const float* y, const float* qx,
-                             const float* qy, float* gx, float* gy) {
-  goals_w<3>(v, x, y, qx, qy, gx, gy);
+  GoalSink sink{gx, gy};
+  detail::shape_goals<3>(b, x, y, qx, qy, sink);
 }
 
 }  // namespace
 
-detail::StreamView detail::ShapeMatcherAccess::view(ShapeMatcher& m, int w) {
-  const std::size_t nx = std::size_t(m.nx_), ny = std::size_t(m.ny_), n = std::size_t(m.n_);
-  float* inv = m.storage_.data();
+detail::ShapeBuffers detail::ShapeMatcherAccess::buffers(ShapeMatcher& m, int w) {
+  ShapeBuffers b;
+  b.n = std::size_t(m.n_), b.nx = std::size_t(m.nx_), b.ny = std::size_t(m.ny_);
+  for (int k = 0; k < kShapeSlotCount; ++k) b.s[k] = m.buf(k);
   if (w != m.cached_w_) {
+    float* inv = b.s[kInvCount];
     for (int j = 0; j < m.ny_; ++j)
       for (int i = 0; i < m.nx_; ++i) {
         const int cx = std::min(i + w, m.nx_ - 1) - std::max(i - w, 0) + 1;
@@ -94,32 +79,26 @@ detail::StreamView detail::ShapeMatcherAccess::view(ShapeMatcher& m, int w) {
       }
     m.cached_w_ = w;
   }
-  StreamView v;
-  v.nx = nx;
-  v.ny = ny;
-  v.nx8 = round8(nx);
-  v.inv = inv;
-  const std::size_t row = padded_row(nx), ring = round8(nx);
-  float* p = inv + round8(n);
-  v.zero = p;
-  p += ring;
-  for (auto& set : v.in)
-    for (float*& r : set) r = p, p += row;
-  for (auto& set : v.rot)
-    for (float*& r : set) r = p, p += row;
-  for (float*& r : v.ring_a) r = p, p += kRingRows * ring;
-  for (float*& r : v.ring_b) r = p, p += kRingRows * ring;
-  v.ring_row = ring;
-  return v;
+  return b;
 }
 
 void ShapeMatcher::resize(int nx, int ny) {
   nx_ = std::max(nx, 1);
   ny_ = std::max(ny, 1);
   n_ = nx_ * ny_;
-  const std::size_t row = padded_row(std::size_t(nx_)), ring = round8(std::size_t(nx_));
-  // Zeros everywhere: the guard columns and the zero row are never written.
-  storage_.assign(round8(std::size_t(n_)) + ring + 20 * row + 10 * kRingRows * ring, 0.f);
+  // Guard band: w rows (+ w floats) on both sides, rounded to a cache line.
+  pad_ = (kMaxRegionHalfWidth * (nx_ + 1) + 15) / 16 * 16;
+  stride_ = (n_ + 2 * pad_ + 15) / 16 * 16;
+  storage_.assign(std::size_t(stride_) * detail::kShapeSlotCount, 0.f);
+  for (int k = 1; k <= kMaxRegionHalfWidth; ++k) {
+    float* plus = buf(detail::kMaskPlus1 + k - 1);
+    float* minus = buf(detail::kMaskMinus1 + k - 1);
+    for (int i = 0; i < n_; ++i) {
+      const int col = i % nx_;
+      plus[i] = col + k < nx_ ? 1.f : 0.f;
+      minus[i] = col - k >= 0 ? 1.f : 0.f;
+    }
+  }
   cached_w_ = 0;
 }
 
@@ -127,11 +106,11 @@ void ShapeMatcher::goals(int w, std::span<const float> x, std::span<const float>
                          std::span<const float> qx, std::span<const float> qy, std::span<float> gx,
                          std::span<float> gy) {
   w = std::clamp(w, 1, kMaxRegionHalfWidth);
-  const detail::StreamView v = detail::ShapeMatcherAccess::view(*this, w);
+  const detail::ShapeBuffers b = detail::ShapeMatcherAccess::buffers(*this, w);
   switch (w) {
-    case 1: goals_w1(v, x.data(), y.data(), qx.data(), qy.data(), gx.data(), gy.data()); break;
-    case 2: goals_w2(v, x.data(), y.data(), qx.data(), qy.data(), gx.data(), gy.data()); break;
-    default: goals_w3(v, x.data(), y.data(), qx.data(), qy.data(), gx.data(), gy.data()); break;
+    case 1: goals_w1(b, x.data(), y.data(), qx.data(), qy.data(), gx.data(), gy.data()); break;
+    case 2: goals_w2(b, x.data(), y.data(), qx.data(), qy.data(), gx.data(), gy.data()); break;
+    default: goals_w3(b, x.data(), y.data(), qx.data(), qy.data(), gx.data(), gy.data()); break;
   }
 }
 

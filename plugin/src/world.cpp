@@ -195,6 +195,37 @@ TOONAMP_CLONES void take_targets(const float* __restrict tx, const float* __rest
   }
 }
 
+// t = b + λ·(a − b) with b the rest shape carried by `frame` (the goal-shape guard's blend).
+TOONAMP_CLONES void blend_toward_rest(const Rigid2& frame, float lambda, const float* __restrict rx,
+                                      const float* __restrict ry, const float* __restrict ax,
+                                      const float* __restrict ay, float* __restrict tx, float* __restrict ty,
+                                      std::size_t n) {
+  const detail::Transform place(frame);
+  const float c = place.c, s = place.s, ox = place.t.x, oy = place.t.y;
+  for (std::size_t i = 0; i < n; ++i) {
+    const float bx = c * rx[i] - s * ry[i] + ox, by = s * rx[i] + c * ry[i] + oy;
+    tx[i] = bx + lambda * (ax[i] - bx);
+    ty[i] = by + lambda * (ay[i] - by);
+  }
+}
+
+// The lattice guard's first resort: cell by cell in order, the free nodes of a cell at or below
+// `limit` go to their targets, at rest (so a later cell sees the nodes an earlier one released).
+// `kind` is 0 for a passive node.
+void release_thin_cells(const LatticeGrid& g, float limit, const float* __restrict kind, const float* __restrict tx,
+                        const float* __restrict ty, float* __restrict x, float* __restrict y, float* __restrict vx,
+                        float* __restrict vy) {
+  const std::size_t nx = std::size_t(g.nx);
+  for (std::size_t j = 0; j + 1 < std::size_t(g.ny); ++j)
+    for (std::size_t i = j * nx; i < j * nx + nx - 1; ++i) {
+      const float a = 0.5f * ((x[i + nx + 1] - x[i]) * (y[i + nx] - y[i + 1]) -
+                              (y[i + nx + 1] - y[i]) * (x[i + nx] - x[i + 1]));
+      if (a > limit) continue;
+      for (std::size_t k : {i, i + 1, i + nx, i + nx + 1})
+        if (kind[k] == 0.f) x[k] = tx[k], y[k] = ty[k], vx[k] = vy[k] = 0.f;
+    }
+}
+
 Rigid2 lerp_frame(const Rigid2& a, const Rigid2& b, float t) {
   return {a.angle + t * (b.angle - a.angle), a.translation + t * (b.translation - a.translation)};
 }
@@ -412,14 +443,10 @@ void World::Impl::guard_targets(Object& o, const Rigid2& frame) {
   std::copy(o.tx.begin(), o.tx.end(), o.ax.begin());
   std::copy(o.ty.begin(), o.ty.end(), o.ay.begin());
   float lambda = 1.f;
-  const detail::Transform place(frame);
   for (int attempt = 0; attempt < 12; ++attempt) {
     lambda = attempt == 11 ? 0.f : lambda * 0.5f;
-    for (std::size_t i = 0; i < n; ++i) {
-      const glm::vec2 b = place({o.rest_x[i], o.rest_y[i]});
-      o.tx[i] = b.x + lambda * (o.ax[i] - b.x);
-      o.ty[i] = b.y + lambda * (o.ay[i] - b.y);
-    }
+    blend_toward_rest(frame, lambda, o.rest_x.data(), o.rest_y.data(), o.ax.data(), o.ay.data(), o.tx.data(),
+                      o.ty.data(), n);
     if (detail::count_thin_cells(o.grid, o.tx.data(), o.ty.data(), o.cell_valid.data(), kMinTargetRatio) == 0)
       return;
   }
@@ -435,16 +462,11 @@ void World::Impl::guard_lattice(Object& o, const Rigid2& frame) {
   };
   if (thin() == 0) return;
   ++stats.guard_events;
-  const std::size_t n = o.n(), nx = std::size_t(o.grid.nx);
+  const std::size_t n = o.n();
   const float limit = kMinCellAreaRatio * o.grid.cell_size * o.grid.cell_size;
-  for (int j = 0; j + 1 < o.grid.ny; ++j)
-    for (int i = 0; i + 1 < o.grid.nx; ++i) {
-      const float a = cell_area(o.grid, o.x, o.y, i, j);
-      if (a > limit) continue;
-      const std::size_t c = std::size_t(o.grid.index(i, j));
-      for (std::size_t k : {c, c + 1, c + nx, c + nx + 1})
-        if (o.roles_eff[k] == NodeRole::kPassive) o.x[k] = o.tx[k], o.y[k] = o.ty[k], o.vx[k] = o.vy[k] = 0.f;
-    }
+  // (Follow-through's kind array holds the roles as 0 passive, 1 rigid, 2 stationary.)
+  release_thin_cells(o.grid, limit, o.follow.kind.data(), o.tx.data(), o.ty.data(), o.x.data(), o.y.data(),
+                     o.vx.data(), o.vy.data());
   if (thin() == 0) return;
   for (std::size_t i = 0; i < n; ++i) o.x[i] = o.tx[i], o.y[i] = o.ty[i], o.vx[i] = o.vy[i] = 0.f;
   if (thin() == 0) return;

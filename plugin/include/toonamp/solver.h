@@ -36,8 +36,8 @@ struct SolverSettings {
 glm::vec2 polar_rotation(float a00, float a01, float a10, float a11);
 
 // Region sums and goals for one lattice, with its scratch sized once (the hot loop of the step).
-// The lattice streams through the box filters row by row: the scratch is a few rows of
-// structure-of-arrays floats with zero guard columns, so every pass is a plain vectorised loop.
+// Buffers are structure-of-arrays floats with zero guard bands so every pass is a plain
+// vectorised loop.
 class ShapeMatcher {
  public:
   // Sizes the scratch for an nx × ny lattice. Allocates; call at object creation.
@@ -55,8 +55,9 @@ class ShapeMatcher {
 
  private:
   friend struct detail::ShapeMatcherAccess;
-  int nx_ = 0, ny_ = 0, n_ = 0, cached_w_ = 0;
-  std::vector<float> storage_;  // region sizes, then the streaming rows (solver.cpp)
+  int nx_ = 0, ny_ = 0, n_ = 0, pad_ = 0, stride_ = 0, cached_w_ = 0;
+  std::vector<float> storage_;
+  float* buf(int k) { return storage_.data() + std::size_t(k) * std::size_t(stride_) + pad_; }
 };
 
 }  // namespace toonamp

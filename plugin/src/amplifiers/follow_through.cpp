@@ -10,7 +10,7 @@
 
 #include "toonamp/amplifiers/follow_through.h"
 
-#include "../shape_match_stream.h"
+#include "../shape_match_kernel.h"
 #include "../simd.h"
 
 #include <algorithm>
@@ -49,9 +49,9 @@ void ensure_anchor(const LatticeGrid& grid, std::span<NodeRole> roles) {
 
 namespace {
 
-// Stage C of the streamed solver (shape_match_stream.h): each node integrated as soon as its goal
-// exists, then per finished row the never-NaN fix-up and the areas of the cell row above it (the
-// next step's inversion guard). kAlpha: per-node stiffness (some cell is thin), else `base`.
+// The solver's sink (shape_match_kernel.h): each node integrated in the loop that computes its
+// goal, then the never-NaN fix-up and the new cell areas (the next step's inversion guard).
+// kAlpha: per-node stiffness (some cell is thin), else `base`.
 template <bool kAlpha>
 struct Integrate {
   float* __restrict px;
@@ -95,11 +95,11 @@ struct Integrate {
     lty[i] = tyi;
   }
 
-  inline __attribute__((always_inline)) void row(std::size_t r) {
+  inline __attribute__((always_inline)) void done() {
     // Never NaN: a non-finite result snaps to the target, at rest. (Its own loop: one loop with
     // every select is too much for the vectoriser's if-conversion.)
-    const std::size_t b = r * nx;
-    TOONAMP_IVDEP for (std::size_t i = b; i < b + nx; ++i) {
+    const std::size_t n = nx * ny;
+    TOONAMP_IVDEP for (std::size_t i = 0; i < n; ++i) {
       const float xi = px[i], yi = py[i], vxi = vx[i], vyi = vy[i], txi = tx[i], tyi = ty[i];
       const bool ok = std::fabs(xi) + std::fabs(yi) + std::fabs(vxi) + std::fabs(vyi) < 1e30f;
       px[i] = ok ? xi : txi;
@@ -107,11 +107,10 @@ struct Integrate {
       vx[i] = ok ? vxi : 0.f;
       vy[i] = ok ? vyi : 0.f;
     }
-    // The cells between rows r − 1 and r are final: their areas.
-    if (r == 0) return;
-    const std::size_t c0 = b - nx, c1 = r + 1 == ny ? b - 1 : b;  // the last cell is not a cell
+    // The new cell areas: this step's inversion check, and the next step's guard.
+    const std::size_t cells = n - nx - 1;
     int t = 0, hd = 0;
-    TOONAMP_IVDEP for (std::size_t i = c0; i < c1; ++i) {
+    TOONAMP_IVDEP for (std::size_t i = 0; i < cells; ++i) {
       const float ar = 0.5f * ((px[i + nx + 1] - px[i]) * (py[i + nx] - py[i + 1]) -
                                (py[i + nx + 1] - py[i]) * (px[i + nx] - px[i + 1]));
       const float v = valid[i] > 0.f ? ar : rest_area;
@@ -119,25 +118,18 @@ struct Integrate {
       t += v > thin ? 0 : 1;  // NaN counts
       hd += v > hard ? 0 : 1;
     }
-    below_thin += t;
-    below_hard += hd;
+    below_thin = t;
+    below_hard = hd;
   }
 };
 
-template <int W, bool kAlpha>
-inline __attribute__((always_inline)) void integrate(const detail::StreamView& v, const float* qx, const float* qy,
-                                                     Integrate<kAlpha>& sink) {
-  const std::size_t mid = (v.ny / 2) * v.nx + v.nx / 2;
-  detail::stream_goals<W>(v, sink.px, sink.py, qx, qy, sink.px[mid], sink.py[mid], qx[mid], qy[mid], sink);
-}
-
 template <bool kAlpha>
-inline __attribute__((always_inline)) void integrate_w(int w, const detail::StreamView& v, const float* qx,
+inline __attribute__((always_inline)) void integrate_w(int w, const detail::ShapeBuffers& b, const float* qx,
                                                        const float* qy, Integrate<kAlpha>& sink) {
   switch (w) {
-    case 1: integrate<1>(v, qx, qy, sink); break;
-    case 2: integrate<2>(v, qx, qy, sink); break;
-    default: integrate<3>(v, qx, qy, sink); break;
+    case 1: detail::shape_goals<1>(b, sink.px, sink.py, qx, qy, sink); break;
+    case 2: detail::shape_goals<2>(b, sink.px, sink.py, qx, qy, sink); break;
+    default: detail::shape_goals<3>(b, sink.px, sink.py, qx, qy, sink); break;
   }
 }
 
@@ -205,7 +197,7 @@ TOONAMP_CLONES int step(const FollowThroughSettings& settings, const SolverSetti
     std::copy(nodes.ty.begin(), nodes.ty.end(), ctx.last_ty.begin());
     ctx.primed = true;
   }
-  const detail::StreamView view = detail::ShapeMatcherAccess::view(ctx.matcher, w);
+  const detail::ShapeBuffers buffers = detail::ShapeMatcherAccess::buffers(ctx.matcher, w);
   // (A macro, not a lambda: a lambda's body would be compiled for the baseline target only.)
 #define TOONAMP_INTEGRATE(sink)                                                                          \
   sink.px = nodes.x.data(), sink.py = nodes.y.data(), sink.vx = nodes.vx.data(), sink.vy = nodes.vy.data(); \
@@ -216,7 +208,7 @@ TOONAMP_CLONES int step(const FollowThroughSettings& settings, const SolverSetti
   sink.nx = nx, sink.ny = std::size_t(grid.ny);                                                           \
   sink.base = base, sink.h = h, sink.inv_h = 1.f / h, sink.keep = keep, sink.vmax = vmax;                 \
   sink.rest_area = rest_area, sink.thin = thin, sink.hard = hard;                                         \
-  integrate_w(w, view, nodes.tx.data(), nodes.ty.data(), sink);                                           \
+  integrate_w(w, buffers, nodes.tx.data(), nodes.ty.data(), sink);                                           \
   ctx.thin_cells = sink.below_thin;                                                                       \
   ctx.areas_valid = true;                                                                                 \
   return sink.below_hard;
