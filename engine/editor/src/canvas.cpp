@@ -145,7 +145,11 @@ std::optional<glm::vec2> Editor::radial_handle(RadialHandle handle) const {
 void Editor::pointer(const PointerEvent& e) {
   State& s = *state_;
   // The clip preview covers the canvas: its tools would draw where nothing shows.
-  if (s.clip_loaded && s.clip_show != ClipShow::scene && s.gesture == Gesture::none) return;
+  if (s.clip_loaded && s.clip_show != ClipShow::scene && s.gesture == Gesture::none) {
+    if (e.kind == PointerEvent::Kind::down)
+      s.status = "the clip covers the canvas: pick \"scene\" in the Clip tab to draw";
+    return;
+  }
   const glm::vec2 c = to_canvas(e.position);
   using Kind = PointerEvent::Kind;
 

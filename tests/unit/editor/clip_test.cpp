@@ -367,6 +367,7 @@ TEST(EditorClip, ThePanelShowsTheClipTabAndTheCurveOnlyWithAClip) {
   // The canvas tools do nothing while the clip covers the canvas.
   test::drag(e, test::line({100.f, 100.f}, {200.f, 120.f}));
   EXPECT_TRUE(e.scene().strokes.empty());
+  EXPECT_NE(e.status_message().find("the clip covers the canvas"), std::string::npos);
   e.set_clip_show(ClipShow::scene);
   test::drag(e, test::line({100.f, 100.f}, {200.f, 120.f}));
   EXPECT_EQ(e.scene().strokes.size(), 1u);
