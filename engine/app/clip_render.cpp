@@ -83,13 +83,17 @@ ClipExtent measure_clip(ClipCharacters& c, scene::AmplifiedClip& clip) {
   return e;
 }
 
-void clip_strokes(const ClipCharacters& characters, const render::SkinnedCharacter& which, const render::Camera& camera,
-                  const render::Bounds& bounds, float frame_width, float pixel_scale, std::vector<Stroke>& out) {
-  out.push_back(render::ground_line(camera, bounds.min, frame_width, 3.f * pixel_scale));
+std::size_t clip_strokes(const ClipCharacters& characters, const render::SkinnedCharacter& which,
+                         const render::Camera& camera, const render::Bounds& bounds, float frame_width,
+                         float pixel_scale, std::vector<Stroke>& out, std::size_t first) {
+  if (first == out.size()) out.emplace_back();
+  render::ground_line(camera, bounds.min, frame_width, 3.f * pixel_scale, render::kGroundColor, out[first]);
+  std::size_t next = first + 1;
   if (characters.generated_body)
-    render::bone_strokes(which.skeleton(), which.world(), camera,
-                         {.min_width = 2.f * pixel_scale, .max_width = 26.f * pixel_scale, .motion_root = characters.motion_root},
-                         out);
+    next = render::bone_strokes(which.skeleton(), which.world(), camera,
+                                {.min_width = 2.f * pixel_scale, .max_width = 26.f * pixel_scale, .motion_root = characters.motion_root},
+                                out, next);
+  return next;
 }
 
 ClipFrames render_clip_frames(render::StrokeRenderer& renderer, scene::AmplifiedClip& clip, ClipCharacters& characters,
@@ -123,8 +127,7 @@ ClipFrames render_clip_frames(render::StrokeRenderer& renderer, scene::Amplified
   std::vector<Stroke> strokes;
   auto draw = [&](render::SkinnedCharacter& c) {
     scene.meshes = c.draws();
-    strokes.clear();
-    clip_strokes(characters, c, scene.camera, bounds, float(big_w), float(kSupersample), strokes);
+    strokes.resize(clip_strokes(characters, c, scene.camera, bounds, float(big_w), float(kSupersample), strokes, 0));
     return downsample(renderer.render(frame, {}, scene, strokes), kSupersample);
   };
   const int first = only_phase >= 0.0 ? static_cast<int>(std::lround(only_phase * (out.frame_count - 1))) : 0;

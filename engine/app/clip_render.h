@@ -34,10 +34,12 @@ struct ClipExtent {
 };
 ClipExtent measure_clip(ClipCharacters& characters, scene::AmplifiedClip& clip);
 
-// The strokes over a character: the ground line and, for a generated body, its bones.
-void clip_strokes(const ClipCharacters& characters, const render::SkinnedCharacter& which,
-                  const render::Camera& camera, const render::Bounds& bounds, float frame_width,
-                  float pixel_scale, std::vector<Stroke>& out);
+// The strokes over a character: the ground line and, for a generated body, its bones. Written
+// over out[first...] (reusing their storage, appending past the end); returns the index after
+// the last one, so a preview that keeps `out` allocates nothing per frame.
+std::size_t clip_strokes(const ClipCharacters& characters, const render::SkinnedCharacter& which,
+                         const render::Camera& camera, const render::Bounds& bounds, float frame_width,
+                         float pixel_scale, std::vector<Stroke>& out, std::size_t first);
 
 // Renders original | amplified side by side, each half `width / 2` x `height`, drawn at twice the
 // size and box-filtered down (meshes have no anti-aliasing of their own), with a thin divider.

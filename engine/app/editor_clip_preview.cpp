@@ -79,23 +79,23 @@ const ShellContent::CanvasMeshes* ClipPreview::update(const editor::Editor::Clip
   const double t = v.time;
   const bool original = v.show != editor::ClipShow::amplified, amplified = v.show != editor::ClipShow::original;
   draws_.clear();
-  strokes_.clear();
+  std::size_t strokes = 0;  // strokes_ keeps its strokes (and their points) from frame to frame
   if (original) {
     v.clip->original_at(t, pose_);
     c.original.set_pose(pose_);
     draws_.insert(draws_.end(), c.original.draws().begin(), c.original.draws().end());
-    clip_strokes(c, c.original, camera_, bounds_, float(fb_width), fb_scale, strokes_);
+    strokes = clip_strokes(c, c.original, camera_, bounds_, float(fb_width), fb_scale, strokes_, strokes);
   }
   if (amplified) {
     v.clip->pose_at(std::min(t, v.clip->duration()), pose_);
     shift_roots(v.source->skeleton, pose_, shift_);
     c.amplified.set_pose(pose_);
     draws_.insert(draws_.end(), c.amplified.draws().begin(), c.amplified.draws().end());
-    clip_strokes(c, c.amplified, camera_, bounds_, float(fb_width), fb_scale, strokes_);
+    strokes = clip_strokes(c, c.amplified, camera_, bounds_, float(fb_width), fb_scale, strokes_, strokes);
   }
   out_.scene.camera = camera_;
   out_.scene.meshes = draws_;
-  out_.strokes = strokes_;
+  out_.strokes = std::span<const Stroke>(strokes_.data(), strokes);
   return &out_;
 }
 

@@ -31,10 +31,19 @@ struct BoneStyle {
 // Costs O(joints).
 void bone_strokes(const Skeleton& skeleton, std::span<const glm::mat4> world, const Camera& camera,
                   const BoneStyle& style, std::vector<Stroke>& out);
+// The same, reusing strokes (a live preview, every frame): writes over out[first], out[first+1]...
+// keeping their points' storage, appends only past the end, and returns the index after the last
+// one written; out[returned...] are left as they were. A caller that keeps `out` from frame to
+// frame and draws out[0, returned) allocates nothing once the strokes fit.
+std::size_t bone_strokes(const Skeleton& skeleton, std::span<const glm::mat4> world, const Camera& camera,
+                         const BoneStyle& style, std::vector<Stroke>& out, std::size_t first);
 
 // A ground line across the frame through the projection of `ground` (a world point on the
 // floor), e.g. the lowest point of the character over its clip. Width in pixels.
+inline constexpr Color kGroundColor{0.36f, 0.27f, 0.2f, 1.f};
 Stroke ground_line(const Camera& camera, glm::vec3 ground, float frame_width, float width = 3.f,
-                   Color color = {0.36f, 0.27f, 0.2f, 1.f});
+                   Color color = kGroundColor);
+// The same written into `into`, keeping its points' storage (nothing allocated once it has two).
+void ground_line(const Camera& camera, glm::vec3 ground, float frame_width, float width, Color color, Stroke& into);
 
 }  // namespace toonamp::render
