@@ -84,8 +84,8 @@ FootLockState make_foot_lock_state(const Skeleton& skeleton);
 
 // Takes the prepared lock, a time on the original clip's timeline and the local pose for that
 // time (e.g. an exaggerated sample); moves each locked leg so its ankle goes to the contact's
-// locked_position by the lock weight, the knee bending towards where it bent before. Costs one forward
-// kinematics pass plus an IK solve per locked foot; no allocation.
+// locked_position by the lock weight, the knee bending towards where it bent before. Costs one
+// forward kinematics pass plus an IK solve per locked foot; no allocation.
 void apply_foot_lock(const Skeleton& skeleton, const FootLock& lock, double time, Pose& pose,
                      FootLockState& state);
 
