@@ -82,6 +82,8 @@ ClipOptions parse(Args& args, const std::string& command) {
       else throw UsageError("--mode " + m + ": expected paper or detail");
     } else if (a == "--foot-lock") {
       o.settings.foot_lock = true;
+    } else if (a == "--feet-together") {
+      o.settings.feet_together = number_of(args.value_of(a), a, 0.f, 1.f);
     } else if (a == "--jump") {
       o.settings.jump = true;
     } else if (a == "--time-shift") {

@@ -2,7 +2,8 @@
 // The CLI's clip commands (clip_command.cpp):
 //   toonamp clip IN.(bvh|gltf|glb) --gif OUT.gif [options]   original | amplified, side by side
 //   toonamp bake IN.bvh [options] -o OUT.bvh                  the amplified clip as BVH
-// options: --exaggerate C  --mode paper|detail  --foot-lock  --jump  --time-shift S  --cartoon-filter A
+// options: --exaggerate C  --mode paper|detail  --foot-lock  --feet-together F  --jump  --time-shift S
+//          --cartoon-filter A
 //          --clip NAME (glTF animation)  --size WxH (clip only)
 // Bad input throws UsageError or io::ParseError ("file:line:col: what"): exit 2, nothing written.
 

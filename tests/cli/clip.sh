@@ -50,6 +50,7 @@ expect mode          "--mode cubist: expected paper or detail"       "$o" clip "
 expect time_shift    "--time-shift 3: expected a number from -0\.9 to 0\.9" "$o" clip "$walk" --gif "$o" --time-shift 3
 expect clip_on_bvh   "--clip names a glTF animation"                 "$o" clip "$walk" --gif "$o" --clip Walk
 expect option        "clip: unknown option --exagerate"              "$o" clip "$walk" --gif "$o" --exagerate 3
+expect feet          "--feet-together 2: expected a number from 0 to 1" "$o" clip "$walk" --gif "$o" --feet-together 2
 expect bake_no_out   "bake: -o OUT\.bvh is required"                 "$b" bake "$walk"
 expect bake_glb      "garbage\.glb: bake reads a \.bvh file"         "$b" bake "$tmp/garbage.glb" -o "$b"
 expect bake_bad      "bad_channel\.bvh:5:[0-9]+: "                   "$b" bake "$tmp/bad_channel.bvh" -o "$b"

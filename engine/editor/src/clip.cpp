@@ -81,6 +81,7 @@ void write_clip_sidecar(const std::string& scene_path, const ClipDocument& clip)
   j.add("exaggerate", io::Json::make_float(st.exaggerate));
   j.add("mode", io::Json::make_string(st.mode == ExaggerateMode::paper ? "paper" : "detail"));
   j.add("foot_lock", io::Json::make_bool(st.foot_lock));
+  j.add("feet_together", io::Json::make_float(st.feet_together));
   j.add("jump", io::Json::make_bool(st.jump));
   j.add("time_shift", io::Json::make_float(st.time_shift));
   j.add("cartoon_filter", io::Json::make_float(st.cartoon_filter));
@@ -112,6 +113,8 @@ std::optional<ClipDocument> read_clip_sidecar(const std::string& scene_path) {
     else io::fail_at(file, *v, "mode '" + m + "': expected paper or detail");
   }
   if (const io::Json* v = r.optional("foot_lock")) st.foot_lock = io::read_bool(file, *v, "foot_lock");
+  if (const io::Json* v = r.optional("feet_together"))
+    st.feet_together = float(io::read_number(file, *v, "feet_together", 0.0, 1.0));
   if (const io::Json* v = r.optional("jump")) st.jump = io::read_bool(file, *v, "jump");
   if (const io::Json* v = r.optional("time_shift"))
     st.time_shift = float(io::read_number(file, *v, "time_shift", -scene::kMaxTimeShift, scene::kMaxTimeShift));

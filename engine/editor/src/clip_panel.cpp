@@ -137,8 +137,18 @@ void draw_clip_tab(Editor& e, State& s, const std::function<void(const char*)>& 
   bool lock = s.clip.settings.foot_lock;
   if (ImGui::Checkbox("foot lock (F)", &lock)) e.toggle_foot_lock();
   remember("foot lock (F)");
-  if (s.clip_loaded && !s.clip_loaded->amplified->has_legs())
+  if (s.clip_loaded && !s.clip_loaded->amplified->has_legs()) {
     ImGui::TextDisabled("(no joint named foot or ankle)");
+  } else if (s.clip.settings.foot_lock) {
+    // The paper's stylised walk (§3.3.3): the anchored feet brought closer together.
+    scene::ClipSettings next = s.clip.settings;
+    ImGui::PushItemWidth(150.f);
+    const bool moved = ImGui::SliderFloat("feet together##clip", &next.feet_together, 0.f, 1.f, "%.2f");
+    ImGui::PopItemWidth();
+    remember("feet together##clip");
+    if (moved) e.edit_clip_settings(next);
+    if (ImGui::IsItemDeactivatedAfterEdit()) e.end_clip_edit();
+  }
   bool jump = s.clip.settings.jump;
   if (ImGui::Checkbox("jump: C lifts the root too", &jump)) {
     scene::ClipSettings next = s.clip.settings;

@@ -98,6 +98,7 @@ void AmplifiedClip::set(const ClipSettings& settings) {
     }
   }
   settings_ = settings;
+  lock_.settings.feet_together = std::clamp(settings.feet_together, 0.f, 1.f);  // read at apply time
 }
 
 double AmplifiedClip::duration() const { return shift_ ? shift_->duration : source_.clip.duration(); }

@@ -12,6 +12,7 @@
 #include "editor_test_util.h"
 #include "toonamp/scene/clip.h"
 #include "toonamp/skeleton/exaggerate.h"
+#include "toonamp/skeleton/foot_lock.h"
 
 namespace toonamp::scene {
 namespace {
@@ -102,6 +103,24 @@ TEST(ClipPipeline, JumpLiftsTheApexWithC) {
   EXPECT_NEAR(without, original_top, 1e-3f);  // C alone leaves the root's height
   // C = 45 lifts the highest apex by half the root's median height.
   EXPECT_NEAR(with - original_top, 0.5f * median, 0.05f * median) << "median " << median;
+}
+
+TEST(ClipPipeline, FeetTogetherNarrowsThePlantedFeetLive) {
+  const ClipSource source = load_clip(kWalk);
+  ClipSettings st;
+  st.foot_lock = true;
+  AmplifiedClip clip(source, st);
+  ASSERT_TRUE(clip.has_legs());
+  const FootLock measure = prepare_foot_lock(source.skeleton, source.clip, find_legs(source.skeleton));
+  auto separation = [&](float amount) {
+    ClipSettings now = st;
+    now.feet_together = amount;
+    clip.set(now);  // live: no new preparation
+    return feet_lateral_separation(source.skeleton, clip.bake(), measure);
+  };
+  const double apart = separation(0.f), half = separation(0.5f);
+  ASSERT_GT(apart, 0.0);
+  EXPECT_NEAR(half / apart, 0.5, 0.05) << apart << " -> " << half;
 }
 
 TEST(ClipPipeline, BadClipsSayWhatAndWhere) {

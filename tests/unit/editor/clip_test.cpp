@@ -279,6 +279,8 @@ TEST(EditorClip, TheClipIsSavedBesideTheSceneAndComesBack) {
     st.time_shift = 0.25f;
     st.cartoon_filter = 0.75f;
     st.foot_lock = true;
+    st.feet_together = 0.4f;
+    st.jump = true;
     st.mode = ExaggerateMode::paper;
     ASSERT_TRUE(e.set_clip_settings(st));
     EXPECT_TRUE(e.dirty());

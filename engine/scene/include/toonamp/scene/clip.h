@@ -60,6 +60,9 @@ struct ClipSettings {
   float exaggerate = 15.f;  // C, degrees (paper eq. 1)
   ExaggerateMode mode = ExaggerateMode::detail_preserving;
   bool foot_lock = false;
+  // With the foot lock: how far the planted feet move towards the walk's centre line (0..1;
+  // the paper's stylised walk, §3.3.3, "bring them closer together").
+  float feet_together = 0.f;
   float time_shift = 0.f;      // > 0 slows down near the root's extremes, < 0 speeds up; 0 off
   float cartoon_filter = 0.f;  // A of the cartoon animation filter; 0 off
   // Jump (paper §3.3.2): C also raises the root's apexes and deepens its landings, with a
