@@ -24,6 +24,8 @@ struct BakedMotion {
   TimingTable recorded = uniform_timing();   // the performer's timing
   glm::vec2 start_direction{1.f, 0.f};       // centre motion direction at u = 0
   float start_turn = 0.f;                    // rotation: sign of the first turn (+1/−1), 0 none
+  glm::vec2 end_tangent[2] = {};             // tangent_at(0) and tangent_at(1) (fallback 0): where
+                                             // an open path continues (centre_at beyond the ends)
 };
 
 // Builds `motion` for an object whose lattice centre rests at `centre0`. Fails with

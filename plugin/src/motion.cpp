@@ -174,6 +174,8 @@ Status bake_motion(const Motion& motion, glm::vec2 centre0, BakedMotion& out) {
   }
   m.period = motion.period > 0.f ? motion.period : (duration > 1e-3f ? duration : 1.f);
   m.start_direction = tangent_at(m, 0.f, glm::vec2(1.f, 0.f));
+  m.end_tangent[0] = tangent_at(m, 0.f, glm::vec2(0.f));
+  m.end_tangent[1] = tangent_at(m, 1.f, glm::vec2(0.f));
   out = m;
   return {};
 }
@@ -195,7 +197,7 @@ glm::vec2 centre_at(const BakedMotion& m, float u) {
   }
   const float end = u < 0.f ? 0.f : 1.f;
   const glm::vec2 c = apply(frame_at(m, end), m.centre0);
-  const glm::vec2 t = tangent_at(m, end, glm::vec2(0.f));
+  const glm::vec2 t = m.end_tangent[u < 0.f ? 0 : 1];
   return c + (u - end) * m.length * t;
 }
 
