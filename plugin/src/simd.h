@@ -1,9 +1,10 @@
 #pragma once
 // Internal: what the hot loops need from the compiler.
 //
-// TOONAMP_CLONES: build a function twice, for AVX2 and for baseline x86-64, and pick at load time.
-// Every loop is element-wise IEEE arithmetic without FMA (the plugin is built with
-// -ffp-contract=off), so both clones give the same bits.
+// TOONAMP_CLONES: build a function three times, for x86-64-v4 (AVX-512), AVX2 and baseline x86-64,
+// and pick at load time. Every loop is element-wise IEEE arithmetic without FMA (the plugin is
+// built with -ffp-contract=off, so the v4 clone fuses nothing either), so all clones give the
+// same bits.
 // TOONAMP_IVDEP: the loop writes arrays it does not read at other indices; without it GCC's runtime
 // alias checks exceed their limit and it falls back to scalar code.
 //
