@@ -7,8 +7,7 @@
 layout(constant_id = 0) const bool kCompares = true;
 
 struct Segment {        // as in stroke.vert
-  vec4 corners01;
-  vec4 corners23;
+  vec2 corners[4];
   vec4 a_dir;
   vec4 shape;
   float rb;

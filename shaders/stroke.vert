@@ -5,8 +5,7 @@
 // lavapipe each costs set-up per triangle.
 
 struct Segment {        // toonamp::render::StrokeSegment, 96 bytes
-  vec4 corners01;       // corner 0 xy, corner 1 xy (pixels)
-  vec4 corners23;
+  vec2 corners[4];      // pixels; indexed by the corner, so one vec2 is read, not two vec4
   vec4 a_dir;           // a.xy, dir.xy
   vec4 shape;           // length, sin_taper, cos_taper, ra
   float rb;
@@ -39,8 +38,7 @@ vec2 to_local(vec2 p, vec4 ad) {
 void main() {
   const uint index = uint(gl_VertexIndex) >> 2;
   const uint corner = uint(gl_VertexIndex) & 3u;
-  const vec4 c = (corner & 2u) == 0u ? segments[index].corners01 : segments[index].corners23;
-  const vec2 p = (corner & 1u) == 0u ? c.xy : c.zw;
+  const vec2 p = segments[index].corners[corner];
   gl_Position = vec4((p - tile.origin) * tile.to_clip - 1.0, 0.0, 1.0);
   const vec4 shape = segments[index].shape;
   local = vec4(to_local(p, segments[index].a_dir), shape.x, shape.w);
