@@ -66,28 +66,6 @@ WID=$(timeout 60 xdotool search --sync --name 'toonamp' | head -1) || fail "the 
 eval "$(xdotool getwindowgeometry --shell "$WID")"
 OX=$X; OY=$Y
 
-key() {  # key CHORD..., held for a while: ImGui 1.86 sees a key only if it is down at a frame start
-  for chord in "$@"; do
-    IFS=+ read -ra parts <<<"$chord"
-    xdotool keydown "${parts[@]}"
-    sleep 0.3
-    local rev=()
-    for ((i = ${#parts[@]} - 1; i >= 0; i--)); do rev+=("${parts[i]}"); done
-    xdotool keyup "${rev[@]}"
-    sleep 0.3
-  done
-}
-layout() {  # prints the editor's layout JSON (F11)
-  local before
-  before=$(grep -c '^layout: ' "$TMP/editor.log" || true)
-  key F11
-  for _ in $(seq 50); do
-    [ "$(grep -c '^layout: ' "$TMP/editor.log" || true)" -gt "$before" ] && break
-    sleep 0.1
-  done
-  grep '^layout: ' "$TMP/editor.log" | tail -1 | sed 's/^layout: //'
-}
-jget() { python3 -c "import json,sys; d=json.loads(sys.argv[1]); print($2)" "$1"; }
 shot() {  # shot NAME: F12, the window as $TMP/NAME.png
   local before
   before=$(grep -c '^screenshot: ' "$TMP/editor.log" || true)
@@ -121,7 +99,7 @@ PY
 sleep 3
 xdotool mousemove --sync $((1100 + OX)) $((700 + OY))
 sleep 0.5
-L=$(layout)
+L=$(layout_when '"clip" in d')
 [ "$(jget "$L" '"clip" in d')" = True ] || fail "walk.bvh did not open as a clip: $L"
 C0=$(jget "$L" 'd["clip"]["exaggerate"]')
 read -r HX HY <<<"$(jget "$L" '" ".join(str(round(v)) for v in d["clip"]["amplitude"])')"
@@ -136,7 +114,7 @@ for k in $(seq 1 20); do xdotool mousemove $((HX + OX)) $((HY - 2 * k + OY)); sl
 sleep 0.3
 xdotool mouseup 1
 sleep 0.5
-L=$(layout)
+L=$(layout_when "d['clip']['exaggerate'] != $C0 and d['undo'] == 2")
 C1=$(jget "$L" 'd["clip"]["exaggerate"]')
 # The widget is 150 px high: the rest amplitude is 37.5 px, and 40 px more is 48 degrees more.
 python3 -c "import sys; c0, c1 = float(sys.argv[1]), float(sys.argv[2]); sys.exit(0 if abs(c1 - c0 - 48) < 1.5 else 1)" "$C0" "$C1" ||
@@ -147,7 +125,7 @@ halves_differ "$TMP/before.png" "$TMP/dragged.png" || fail "the amplified charac
 
 # 2. Foot lock.
 key f
-L=$(layout)
+L=$(layout_when 'd["clip"]["foot_lock"] is True')
 [ "$(jget "$L" 'str(d["clip"]["foot_lock"]).lower()')" = true ] || fail "F did not turn the foot lock on: $L"
 shot clip
 
@@ -191,11 +169,11 @@ PY
 
 # 4. Undo the foot lock and the drag, redo both.
 key ctrl+z ctrl+z
-L=$(layout)
+L=$(layout_when "d['clip']['exaggerate'] == $C0 and d['clip']['foot_lock'] is False")
 [ "$(jget "$L" 'd["clip"]["exaggerate"]')" = "$C0" ] || fail "undo did not bring C back to $C0: $L"
 [ "$(jget "$L" 'str(d["clip"]["foot_lock"]).lower()')" = false ] || fail "undo did not turn the foot lock off: $L"
 key ctrl+y ctrl+shift+z
-L=$(layout)
+L=$(layout_when "d['clip']['exaggerate'] == $C1 and d['clip']['foot_lock'] is True")
 [ "$(jget "$L" 'd["clip"]["exaggerate"]')" = "$C1" ] || fail "redo did not bring C back to $C1: $L"
 [ "$(jget "$L" 'str(d["clip"]["foot_lock"]).lower()')" = true ] || fail "redo did not turn the foot lock on: $L"
 

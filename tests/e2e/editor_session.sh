@@ -37,18 +37,7 @@ eval "$(xdotool getwindowgeometry --shell "$WID")"
 OX=$X; OY=$Y
 [ "$WIDTH" = 1280 ] && [ "$HEIGHT" = 720 ] || fail "window is ${WIDTH}x${HEIGHT}, expected 1280x720"
 
-# Actions. Keys are held for a while: ImGui 1.86 sees a key only if it is down at a frame start.
-key() {  # key CHORD..., e.g. key ctrl+s
-  for chord in "$@"; do
-    IFS=+ read -ra parts <<<"$chord"
-    xdotool keydown "${parts[@]}"
-    sleep 0.3
-    local rev=()
-    for ((i = ${#parts[@]} - 1; i >= 0; i--)); do rev+=("${parts[i]}"); done
-    xdotool keyup "${rev[@]}"
-    sleep 0.3
-  done
-}
+# Actions (key, layout, layout_when and jget are in lib/session.bash).
 click() {  # click X Y (window pixels)
   xdotool mousemove --sync $(($1 + OX)) $(($2 + OY))
   sleep 0.3
@@ -93,17 +82,6 @@ print(moves, file=sys.stderr)
 EOF
   xdotool $(cat "$TMP/$1.xdo")
 }
-layout() {  # prints the editor's layout JSON (F11)
-  local before
-  before=$(grep -c '^layout: ' "$TMP/editor.log" || true)
-  key F11
-  for _ in $(seq 50); do
-    [ "$(grep -c '^layout: ' "$TMP/editor.log" || true)" -gt "$before" ] && break
-    sleep 0.1
-  done
-  grep '^layout: ' "$TMP/editor.log" | tail -1 | sed 's/^layout: //'
-}
-jget() { python3 -c "import json,sys; d=json.loads(sys.argv[1]); print($2)" "$1"; }
 save() {  # Ctrl+S, then wait until the editor says the document is clean
   key ctrl+s
   for _ in $(seq 20); do
@@ -125,7 +103,7 @@ drag circle 480 360 80 2>"$TMP/circle.moves"
 # 2. Lasso it: the circle becomes an object, selected.
 key l
 drag lasso 480 360 140 2>"$TMP/lasso.moves"
-L=$(layout)
+L=$(layout_when 'd["objects"] == 1 and d["selected"] == 0')
 [ "$(jget "$L" 'd["objects"]')" = 1 ] || fail "after the lasso: expected one object, layout $L"
 [ "$(jget "$L" 'd["selected"]')" = 0 ] || fail "after the lasso: expected the object selected, layout $L"
 # 3. Screenshot of this still state (no motion yet): compared with the golden at the end.
@@ -138,14 +116,14 @@ cp "$TMP/shot.png" "$TMP/lasso.png"
 
 # 4. Record a drag on the translate handle (Select tool).
 key v
-L=$(layout)
+L=$(layout_when '"translate" in d')
 TX=$(jget "$L" 'int(round(d["translate"][0]))')
 TY=$(jget "$L" 'int(round(d["translate"][1]))')
 drag record "$TX" "$TY" 60 150 2>"$TMP/record.moves"
 RECORD_MOVES=$(cat "$TMP/record.moves")
 sleep 0.5
 # 5. Tap the squash & stretch and slow-in/out icons: off before, on after.
-L=$(layout)
+L=$(layout_when 'd["icons"]["squash_stretch"] is not None and d["icons"]["slow_in_out"] is not None')
 for a in squash_stretch slow_in_out; do
   [ "$(jget "$L" "'$a' in d['on']")" = False ] || fail "$a is already on before its icon is tapped: $L"
 done
@@ -155,7 +133,7 @@ for a in squash_stretch slow_in_out; do
   click "$CX" "$CY"
 done
 xdotool mousemove --sync $((1100 + OX)) $((700 + OY))
-L=$(layout)
+L=$(layout_when "'squash_stretch' in d['on'] and 'slow_in_out' in d['on']")
 for a in squash_stretch slow_in_out; do
   [ "$(jget "$L" "'$a' in d['on']")" = True ] || fail "tapping the $a icon did not turn it on: $L"
 done
@@ -193,7 +171,7 @@ STEPS=$(jget "$L" 'd["undo"]')
 [ "$STEPS" -ge 5 ] || fail "expected at least 5 undo steps, layout $L"
 for _ in $(seq "$STEPS"); do key ctrl+z; done
 key ctrl+z  # one more: nothing left to undo
-L=$(layout)
+L=$(layout_when 'd["objects"] == 0 and d["undo"] == 0')
 [ "$(jget "$L" 'd["objects"]')" = 0 ] && [ "$(jget "$L" 'd["undo"]')" = 0 ] || fail "undo did not reach the empty canvas: $L"
 save
 python3 - "$SCENE" <<'EOF' || fail "after undoing everything the saved scene is not empty"

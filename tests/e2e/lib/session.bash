@@ -36,3 +36,41 @@ start_xvfb() {
   for _ in $(seq 100); do [ -e "/tmp/.X11-unix/X$DISP" ] && break; sleep 0.1; done
   [ -e "/tmp/.X11-unix/X$DISP" ] || fail "Xvfb did not start: $(cat "$TMP/xvfb.log")"
 }
+
+# Input and the editor's layout, for tests that drive a running editor (its log in
+# $TMP/editor.log). Keys are held for a while: ImGui 1.86 sees a key only if it is down at a
+# frame start.
+key() {  # key CHORD..., e.g. key ctrl+s
+  for chord in "$@"; do
+    IFS=+ read -ra parts <<<"$chord"
+    xdotool keydown "${parts[@]}"
+    sleep 0.3
+    local rev=()
+    for ((i = ${#parts[@]} - 1; i >= 0; i--)); do rev+=("${parts[i]}"); done
+    xdotool keyup "${rev[@]}"
+    sleep 0.3
+  done
+}
+layout() {  # prints the editor's layout JSON (F11)
+  local before
+  before=$(grep -c '^layout: ' "$TMP/editor.log" || true)
+  key F11
+  for _ in $(seq 50); do
+    [ "$(grep -c '^layout: ' "$TMP/editor.log" || true)" -gt "$before" ] && break
+    sleep 0.1
+  done
+  grep '^layout: ' "$TMP/editor.log" | tail -1 | sed 's/^layout: //'
+}
+jget() { python3 -c "import json,sys; d=json.loads(sys.argv[1]); print($2)" "$1"; }
+# layout_when EXPR: the layout once the Python expression EXPR (of the layout d) is true. On a
+# busy machine the editor may take a few frames to open a file or to lay out what an input
+# changed; after ~15 s this gives the last layout anyway, and the caller's check fails with it.
+layout_when() {
+  local L=""
+  for _ in $(seq 30); do
+    L=$(layout)
+    [ "$(jget "$L" "$1" 2>/dev/null || true)" = True ] && break
+    sleep 0.2
+  done
+  printf '%s\n' "$L"
+}
