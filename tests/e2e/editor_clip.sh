@@ -18,15 +18,9 @@ HERE="$SRC/tests/e2e"
 GOLDEN="$HERE/golden/editor_clip.png"
 export TOONAMP_VALIDATION=${TOONAMP_VALIDATION:-1}
 
-for tool in Xvfb xdotool python3; do
-  command -v "$tool" >/dev/null || { echo "FAIL: this test needs '$tool' (Debian: xvfb, xdotool, python3)"; exit 1; }
-done
-if ! "$EDITOR" --version | grep -q '(editor)'; then
-  echo "SKIP: $EDITOR was built without the editor core: $("$EDITOR" --version)"
-  exit 0
-fi
-
 source "$(dirname "$0")/lib/session.bash"
+need Xvfb xdotool python3
+skip_without_editor_core "$EDITOR"
 start_xvfb 341 400 -screen 0 1600x1000x24
 
 # A malformed clip on the command line: exit 2 and file:line:column, before any window.
@@ -190,15 +184,7 @@ print("saved:", d)
 PY
 
 key ctrl+q
-for _ in $(seq 100); do kill -0 "$EDITOR_PID" 2>/dev/null || break; sleep 0.1; done
-if kill -0 "$EDITOR_PID" 2>/dev/null; then fail "Ctrl+Q did not quit"; fi
-set +e
-wait "$EDITOR_PID"
-RC=$?
-set -e
-EDITOR_PID=""
-[ "$RC" = 0 ] || fail "the editor exited with $RC"
-grep -q ' 0 Vulkan validation messages' "$TMP/editor.log" || fail "validation messages reported"
+expect_clean_exit "Ctrl+Q"
 
 # 6. The screenshot after the drag and the foot lock against the golden (review a new one by eye).
 if [ "${TOONAMP_UPDATE_GOLDEN:-0}" = 1 ]; then

@@ -9,15 +9,9 @@ set -euo pipefail
 EDITOR=${1:?editor binary}
 SRC=${2:?source dir}
 export TOONAMP_VALIDATION=${TOONAMP_VALIDATION:-1}
-for tool in Xvfb xdotool python3; do
-  command -v "$tool" >/dev/null || { echo "FAIL: this test needs '$tool' (Debian: xvfb, xdotool, python3)"; exit 1; }
-done
-if ! "$EDITOR" --version | grep -q '(editor)'; then
-  echo "SKIP: $EDITOR was built without the editor core"
-  exit 0
-fi
-
 source "$(dirname "$0")/lib/session.bash"
+need Xvfb xdotool python3
+skip_without_editor_core "$EDITOR"
 press() {  # press KEY...: held together for a while (ImGui 1.86 samples keys once a frame)
   xdotool keydown "$@"
   sleep 0.3
@@ -44,15 +38,7 @@ press F12         # the window still draws after the export
 for _ in $(seq 50); do grep -q '^screenshot: ' "$TMP/editor.log" && break; sleep 0.1; done
 grep -q '^screenshot: ' "$TMP/editor.log" || fail "no frame after the export"
 press ctrl q
-for _ in $(seq 100); do kill -0 "$EDITOR_PID" 2>/dev/null || break; sleep 0.1; done
-if kill -0 "$EDITOR_PID" 2>/dev/null; then fail "Ctrl+Q did not quit"; fi
-set +e
-wait "$EDITOR_PID"
-RC=$?
-set -e
-EDITOR_PID=""
-[ "$RC" = 0 ] || fail "the editor exited with $RC"
-grep -q ' 0 Vulkan validation messages' "$TMP/editor.log" || fail "validation messages reported"
+expect_clean_exit "Ctrl+Q"
 python3 - "$TMP/ball.json.gif" <<'PY' || fail "the export is not a looping multi-frame GIF"
 import sys
 d = open(sys.argv[1], "rb").read()

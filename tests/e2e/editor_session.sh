@@ -15,15 +15,9 @@ HERE="$SRC/tests/e2e"
 GOLDEN="$HERE/golden/editor_lasso.png"
 export TOONAMP_VALIDATION=${TOONAMP_VALIDATION:-1}
 
-for tool in Xvfb xdotool python3; do
-  command -v "$tool" >/dev/null || { echo "FAIL: this test needs '$tool' (Debian: xvfb, xdotool, python3)"; exit 1; }
-done
-if ! "$EDITOR" --version | grep -q '(editor)'; then
-  echo "SKIP: $EDITOR was built without the editor core: $("$EDITOR" --version)"
-  exit 0
-fi
-
 source "$(dirname "$0")/lib/session.bash"
+need Xvfb xdotool python3
+skip_without_editor_core "$EDITOR"
 start_xvfb 101 160 -screen 0 1600x1000x24
 
 SCENE="$TMP/scene.json"
@@ -192,15 +186,7 @@ EOF
 
 # 9. Quit; the editor reports validation messages and its input counts on the way out.
 key ctrl+q
-for _ in $(seq 100); do kill -0 "$EDITOR_PID" 2>/dev/null || break; sleep 0.1; done
-if kill -0 "$EDITOR_PID" 2>/dev/null; then fail "Ctrl+Q did not quit"; fi
-set +e
-wait "$EDITOR_PID"
-RC=$?
-set -e
-EDITOR_PID=""
-[ "$RC" = 0 ] || fail "the editor exited with $RC"
-grep -q ' 0 Vulkan validation messages' "$TMP/editor.log" || fail "validation messages reported"
+expect_clean_exit "Ctrl+Q"
 grep '^input: ' "$TMP/editor.log" || true
 
 # 10. The screenshot against the golden (review a new golden by eye before committing it).

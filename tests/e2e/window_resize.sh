@@ -9,11 +9,8 @@ set -euo pipefail
 EDITOR=${1:?editor binary}
 SRC=${2:?source dir}
 export TOONAMP_VALIDATION=${TOONAMP_VALIDATION:-1}
-for tool in Xvfb xdotool python3; do
-  command -v "$tool" >/dev/null || { echo "FAIL: this test needs '$tool' (Debian: xvfb, xdotool, python3)"; exit 1; }
-done
-
 source "$(dirname "$0")/lib/session.bash"
+need Xvfb xdotool python3
 start_xvfb 161 220 -screen 0 1600x1000x24
 
 cp "$SRC/assets/scenes/bouncing_ball.json" "$TMP/ball.json"
@@ -67,13 +64,5 @@ done
 xdotool keydown ctrl keydown q
 sleep 0.3
 xdotool keyup q keyup ctrl
-for _ in $(seq 100); do kill -0 "$EDITOR_PID" 2>/dev/null || break; sleep 0.1; done
-if kill -0 "$EDITOR_PID" 2>/dev/null; then fail "the close button did not quit"; fi
-set +e
-wait "$EDITOR_PID"
-RC=$?
-set -e
-EDITOR_PID=""
-[ "$RC" = 0 ] || fail "the editor exited with $RC"
-grep -q ' 0 Vulkan validation messages' "$TMP/editor.log" || fail "validation messages reported"
+expect_clean_exit "the close button"
 echo "PASS"

@@ -21,6 +21,35 @@ fail() {
   exit 1
 }
 
+# need TOOL...: stops the test (failed, naming the Debian package) unless every tool is there.
+need() {
+  local tool package
+  for tool in "$@"; do
+    case $tool in Xvfb) package=xvfb ;; xprop) package=x11-utils ;; *) package=$tool ;; esac
+    command -v "$tool" >/dev/null || { echo "FAIL: this test needs '$tool' (Debian: $package)"; exit 1; }
+  done
+}
+# skip_without_editor_core EDITOR: a viewer-only build (no editor core) has nothing to drive.
+skip_without_editor_core() {
+  if ! "$1" --version | grep -q '(editor)'; then
+    echo "SKIP: $1 was built without the editor core: $("$1" --version)"
+    exit 0
+  fi
+}
+# expect_clean_exit WHAT: the editor quits within 10 s of WHAT (e.g. "Ctrl+Q"), with exit code 0
+# and zero Vulkan validation messages in its log.
+expect_clean_exit() {
+  for _ in $(seq 100); do kill -0 "$EDITOR_PID" 2>/dev/null || break; sleep 0.1; done
+  if kill -0 "$EDITOR_PID" 2>/dev/null; then fail "$1 did not quit"; fi
+  set +e
+  wait "$EDITOR_PID"
+  RC=$?
+  set -e
+  EDITOR_PID=""
+  [ "$RC" = 0 ] || fail "the editor exited with $RC"
+  grep -q ' 0 Vulkan validation messages' "$TMP/editor.log" || fail "validation messages reported"
+}
+
 # start_xvfb FIRST LAST [Xvfb options...]: the first free display in FIRST..LAST; sets DISPLAY.
 start_xvfb() {
   local first=$1 last=$2 n
