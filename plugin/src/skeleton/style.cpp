@@ -11,6 +11,13 @@
 namespace toonamp {
 
 namespace {
+
+double mean_of(const std::vector<float>& x) {
+  double sum = 0.0;
+  for (float v : x) sum += v;
+  return sum / double(std::max<size_t>(1, x.size()));
+}
+
 // The channel's curve, unwrapped if it is a rotation.
 std::vector<float> channel_curve(const ChannelCurves& c, int channel, bool rotation) {
   std::vector<float> x(static_cast<size_t>(c.frame_count));
@@ -106,9 +113,7 @@ ChannelCurves apply_style(const ChannelCurves& curves, const StyleCoefficients& 
   for (int ch = 0; ch < curves.channel_count; ++ch) {
     if (!style.learned[ch]) continue;
     const std::vector<float> x = channel_curve(curves, ch, true);
-    double mean = 0.0;
-    for (float v : x) mean += v;
-    mean /= std::max<size_t>(1, x.size());
+    const double mean = mean_of(x);
     for (int f = 0; f < curves.frame_count; ++f)
       out.value(f, ch) = static_cast<float>(
           x[f] + amount * ((style.gain[ch] - 1.0) * (x[f] - mean) + style.bias[ch]));
@@ -137,9 +142,7 @@ ExaggeratedClip prepare_style(const Skeleton& skeleton, const ChannelCurves& cur
       const int ch = curves.first_channel[j] + k, c = slot++;
       if (!style.learned[ch]) continue;
       const std::vector<float> x = channel_curve(curves, ch, true);
-      double mean = 0.0;
-      for (float v : x) mean += v;
-      mean /= std::max<size_t>(1, x.size());
+      const double mean = mean_of(x);
       for (int f = 0; f < curves.frame_count; ++f)
         e.offset[(static_cast<size_t>(f) * 3 + c) * nj + j] =
             static_cast<float>((style.gain[ch] - 1.0) * (x[f] - mean) + style.bias[ch]) * kDegToRad;
