@@ -83,11 +83,15 @@ ClipExtent measure_clip(ClipCharacters& c, scene::AmplifiedClip& clip) {
   return e;
 }
 
+glm::vec3 ground_point(const ClipExtent& extent, const render::Bounds& framed) {
+  return {framed.min.x, extent.original.min.y, framed.min.z};
+}
+
 std::size_t clip_strokes(const ClipCharacters& characters, const render::SkinnedCharacter& which,
-                         const render::Camera& camera, const render::Bounds& bounds, float frame_width,
-                         float pixel_scale, std::vector<Stroke>& out, std::size_t first) {
+                         const render::Camera& camera, glm::vec3 ground, float frame_width, float pixel_scale,
+                         std::vector<Stroke>& out, std::size_t first) {
   if (first == out.size()) out.emplace_back();
-  render::ground_line(camera, bounds.min, frame_width, 3.f * pixel_scale, render::kGroundColor, out[first]);
+  render::ground_line(camera, ground, frame_width, 3.f * pixel_scale, render::kGroundColor, out[first]);
   std::size_t next = first + 1;
   if (characters.generated_body)
     next = render::bone_strokes(which.skeleton(), which.world(), camera,
@@ -127,7 +131,7 @@ ClipFrames render_clip_frames(render::StrokeRenderer& renderer, scene::Amplified
   std::vector<Stroke> strokes;
   auto draw = [&](render::SkinnedCharacter& c) {
     scene.meshes = c.draws();
-    strokes.resize(clip_strokes(characters, c, scene.camera, bounds, float(big_w), float(kSupersample), strokes, 0));
+    strokes.resize(clip_strokes(characters, c, scene.camera, ground_point(extent, bounds), float(big_w), float(kSupersample), strokes, 0));
     return downsample(renderer.render(frame, {}, scene, strokes), kSupersample);
   };
   const int first = only_phase >= 0.0 ? static_cast<int>(std::lround(only_phase * (out.frame_count - 1))) : 0;

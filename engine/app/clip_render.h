@@ -34,12 +34,18 @@ struct ClipExtent {
 };
 ClipExtent measure_clip(ClipCharacters& characters, scene::AmplifiedClip& clip);
 
-// The strokes over a character: the ground line and, for a generated body, its bones. Written
-// over out[first...] (reusing their storage, appending past the end); returns the index after
-// the last one, so a preview that keeps `out` allocates nothing per frame.
+// A point of the floor the ground line shows: the original's lowest point over the clip (its
+// soles: the capture's floor), below the framed box. A character the exaggeration pushes lower
+// then sinks through the line -- what the foot lock is for -- instead of the line dropping and
+// leaving the original floating above it.
+glm::vec3 ground_point(const ClipExtent& extent, const render::Bounds& framed);
+
+// The strokes over a character: the ground line through `ground` and, for a generated body, its
+// bones. Written over out[first...] (reusing their storage, appending past the end); returns the
+// index after the last one, so a preview that keeps `out` allocates nothing per frame.
 std::size_t clip_strokes(const ClipCharacters& characters, const render::SkinnedCharacter& which,
-                         const render::Camera& camera, const render::Bounds& bounds, float frame_width,
-                         float pixel_scale, std::vector<Stroke>& out, std::size_t first);
+                         const render::Camera& camera, glm::vec3 ground, float frame_width, float pixel_scale,
+                         std::vector<Stroke>& out, std::size_t first);
 
 // Renders original | amplified side by side, each half `width / 2` x `height`, drawn at twice the
 // size and box-filtered down (meshes have no anti-aliasing of their own), with a thin divider.

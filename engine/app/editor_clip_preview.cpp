@@ -56,6 +56,7 @@ void ClipPreview::frame_camera(const editor::Editor::ClipView& v, glm::vec2 orig
   }
   render::SideViewSettings view;
   view.travel = across;
+  ground_ = ground_point(e, bounds_);
   camera_ = render::side_view(bounds_, std::uint32_t(std::max(size.x, 2.f)), std::uint32_t(std::max(size.y, 2.f)), view);
   camera_.world_to_pixels = glm::translate(glm::mat4(1.f), glm::vec3(origin, 0.f)) * camera_.world_to_pixels;
 }
@@ -84,14 +85,14 @@ const ShellContent::CanvasMeshes* ClipPreview::update(const editor::Editor::Clip
     v.clip->original_at(t, pose_);
     c.original.set_pose(pose_);
     draws_.insert(draws_.end(), c.original.draws().begin(), c.original.draws().end());
-    strokes = clip_strokes(c, c.original, camera_, bounds_, float(fb_width), fb_scale, strokes_, strokes);
+    strokes = clip_strokes(c, c.original, camera_, ground_, float(fb_width), fb_scale, strokes_, strokes);
   }
   if (amplified) {
     v.clip->pose_at(std::min(t, v.clip->duration()), pose_);
     shift_roots(v.source->skeleton, pose_, shift_);
     c.amplified.set_pose(pose_);
     draws_.insert(draws_.end(), c.amplified.draws().begin(), c.amplified.draws().end());
-    strokes = clip_strokes(c, c.amplified, camera_, bounds_, float(fb_width), fb_scale, strokes_, strokes);
+    strokes = clip_strokes(c, c.amplified, camera_, ground_, float(fb_width), fb_scale, strokes_, strokes);
   }
   out_.scene.camera = camera_;
   out_.scene.meshes = draws_;

@@ -35,6 +35,7 @@ class ClipPreview {
   glm::vec4 framed_for_{-1.f};  // viewport (fb pixels) the camera was framed for
   render::Camera camera_;
   render::Bounds bounds_;
+  glm::vec3 ground_{0.f};  // a point of the ground line (ground_point)
   glm::vec3 shift_{0.f};  // where the amplified character stands beside the original (world)
   Pose pose_;
   std::vector<render::SkinnedDraw> draws_;
