@@ -82,8 +82,12 @@ std::vector<std::uint32_t> used_cells(const Embedding& e) {
 void bilinear_coefficients(const LatticeGrid& g, std::span<const float> x, std::span<const float> y,
                            std::span<const std::uint32_t> cells, std::span<float> coeffs) {
   const std::uint32_t cw = std::uint32_t(g.nx - 1);
+  // The cells come sorted (used_cells), so most lie in the row of the one before: a division only
+  // when the row changes (one per cell cost more than the coefficients themselves).
+  std::uint32_t row = 0, row_start = 0;
   for (const std::uint32_t cell : cells) {
-    const std::size_t i = cell % cw, j = cell / cw;
+    if (cell < row_start || cell - row_start >= cw) row = cell / cw, row_start = row * cw;
+    const std::size_t i = cell - row_start, j = row;
     const std::size_t a = j * std::size_t(g.nx) + i, b = a + 1, c = a + std::size_t(g.nx), d = c + 1;
     float* k = coeffs.data() + std::size_t(cell) * 8;
     k[0] = x[a];

@@ -257,6 +257,17 @@ struct World::Impl {
   std::vector<ObjectId> order;  // parents before children
   double clock = 0.0;
   StepStats stats;
+  // Follow-through's solver scratch, one per lattice size: objects are stepped one at a time, so
+  // 100 objects share one set of buffers that stays in the cache instead of 100 cold ones.
+  std::vector<std::unique_ptr<ShapeMatcher>> matchers;
+
+  ShapeMatcher* matcher_for(const LatticeGrid& g) {
+    for (const auto& m : matchers)
+      if (m->nx() == g.nx && m->ny() == g.ny) return m.get();
+    matchers.push_back(std::make_unique<ShapeMatcher>());
+    matchers.back()->resize(g.nx, g.ny);
+    return matchers.back().get();
+  }
 
   Object* get(ObjectId id) {
     if (!id || id.index >= slots.size()) return nullptr;
@@ -603,6 +614,7 @@ Status World::create_object(const ObjectDesc& desc, ObjectId& out) {
   for (auto* v : {&o->x, &o->prev_x, &o->out_x}) *v = o->rest_x;
   for (auto* v : {&o->y, &o->prev_y, &o->out_y}) *v = o->rest_y;
   for (auto* v : {&o->vx, &o->vy, &o->tx, &o->ty, &o->ax, &o->ay}) v->assign(n, 0.f);
+  o->follow.shared_matcher = impl_->matcher_for(g);
   o->follow.resize(g);
   o->coeffs.assign(std::size_t(g.cell_count()) * 8, 0.f);
   o->line_out.resize(std::size_t(g.nx));

@@ -21,7 +21,7 @@ namespace toonamp {
 
 void FollowThroughContext::resize(const LatticeGrid& grid) {
   const std::size_t n = std::size_t(grid.node_count());
-  matcher.resize(grid.nx, grid.ny);
+  if (!shared_matcher) matcher.resize(grid.nx, grid.ny);
   gx.assign(n, 0.f);
   gy.assign(n, 0.f);
   alpha.assign(n, 0.f);
@@ -197,7 +197,8 @@ TOONAMP_CLONES int step(const FollowThroughSettings& settings, const SolverSetti
     std::copy(nodes.ty.begin(), nodes.ty.end(), ctx.last_ty.begin());
     ctx.primed = true;
   }
-  const detail::ShapeBuffers buffers = detail::ShapeMatcherAccess::buffers(ctx.matcher, w);
+  const detail::ShapeBuffers buffers =
+      detail::ShapeMatcherAccess::buffers(ctx.shared_matcher ? *ctx.shared_matcher : ctx.matcher, w);
   // (A macro, not a lambda: a lambda's body would be compiled for the baseline target only.)
 #define TOONAMP_INTEGRATE(sink)                                                                          \
   sink.px = nodes.x.data(), sink.py = nodes.y.data(), sink.vx = nodes.vx.data(), sink.vy = nodes.vy.data(); \
