@@ -1,5 +1,7 @@
 #include "gpu_resources.h"
 
+#include <string>
+
 #include <algorithm>
 
 namespace toonamp::render {
@@ -118,6 +120,37 @@ void GpuImage::reset() {
   image_ = VK_NULL_HANDLE;
   memory_ = VK_NULL_HANDLE;
   dev_ = nullptr;
+}
+
+void create_submit_objects(Device::Impl& dev, VkCommandPool& pool, VkCommandBuffer& cmd, VkFence& fence,
+                           const char* what) {
+  const std::string suffix(what);
+  VkCommandPoolCreateInfo cp{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+  cp.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+  cp.queueFamilyIndex = dev.queue_family;
+  check_vk(vkCreateCommandPool(dev.device, &cp, nullptr, &pool), ("vkCreateCommandPool" + suffix).c_str());
+  VkCommandBufferAllocateInfo ca{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  ca.commandPool = pool;
+  ca.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  ca.commandBufferCount = 1;
+  check_vk(vkAllocateCommandBuffers(dev.device, &ca, &cmd), ("vkAllocateCommandBuffers" + suffix).c_str());
+  VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  check_vk(vkCreateFence(dev.device, &fi, nullptr, &fence), ("vkCreateFence" + suffix).c_str());
+}
+
+void create_single_set(VkDevice device, VkDescriptorType type, std::uint32_t count, VkDescriptorSetLayout layout,
+                       VkDescriptorPool& pool, VkDescriptorSet& set) {
+  VkDescriptorPoolSize size{type, count};
+  VkDescriptorPoolCreateInfo dp{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  dp.maxSets = 1;
+  dp.poolSizeCount = 1;
+  dp.pPoolSizes = &size;
+  check_vk(vkCreateDescriptorPool(device, &dp, nullptr, &pool), "vkCreateDescriptorPool");
+  VkDescriptorSetAllocateInfo da{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+  da.descriptorPool = pool;
+  da.descriptorSetCount = 1;
+  da.pSetLayouts = &layout;
+  check_vk(vkAllocateDescriptorSets(device, &da, &set), "vkAllocateDescriptorSets");
 }
 
 bool grow_buffer(Device::Impl& dev, GpuBuffer& buffer, VkDeviceSize bytes, VkBufferUsageFlags usage) {

@@ -65,6 +65,16 @@ struct PipelineDesc {
 // Creates the pipeline; returns the Vulkan result (the caller owns the shader modules).
 VkResult create_pipeline(VkDevice device, const PipelineDesc& desc, VkPipeline& out);
 
+// What each of the renderer's submitters (stroke frames, texture uploads, the window) records
+// into and waits on: a resettable command pool, one primary command buffer from it, and an
+// unsignalled fence. `what` ends the error messages, e.g. " (window)".
+void create_submit_objects(Device::Impl& dev, VkCommandPool& pool, VkCommandBuffer& cmd, VkFence& fence,
+                           const char* what = "");
+
+// A descriptor pool for one set of `count` descriptors of `type`, and that set of `layout`.
+void create_single_set(VkDevice device, VkDescriptorType type, std::uint32_t count, VkDescriptorSetLayout layout,
+                       VkDescriptorPool& pool, VkDescriptorSet& set);
+
 // Grows a host-visible buffer (doubling, from 64 KiB) to hold `bytes`; true when it was
 // replaced, so descriptors pointing at it must be written again.
 bool grow_buffer(Device::Impl& dev, GpuBuffer& buffer, VkDeviceSize bytes, VkBufferUsageFlags usage);

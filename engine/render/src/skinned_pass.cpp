@@ -37,17 +37,7 @@ SkinnedPass::SkinnedPass(Device::Impl& dev, VkRenderPass render_pass)
   sl.bindingCount = 1;
   sl.pBindings = &binding;
   check_vk(vkCreateDescriptorSetLayout(d, &sl, nullptr, &palette_layout_), "vkCreateDescriptorSetLayout");
-  VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1};
-  VkDescriptorPoolCreateInfo dp{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  dp.maxSets = 1;
-  dp.poolSizeCount = 1;
-  dp.pPoolSizes = &size;
-  check_vk(vkCreateDescriptorPool(d, &dp, nullptr, &pool_), "vkCreateDescriptorPool");
-  VkDescriptorSetAllocateInfo da{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  da.descriptorPool = pool_;
-  da.descriptorSetCount = 1;
-  da.pSetLayouts = &palette_layout_;
-  check_vk(vkAllocateDescriptorSets(d, &da, &palette_set_), "vkAllocateDescriptorSets");
+  create_single_set(d, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, palette_layout_, pool_, palette_set_);
 
   const VkDescriptorSetLayout sets[2] = {palette_layout_, textures_.set_layout()};
   VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(DrawPush)};

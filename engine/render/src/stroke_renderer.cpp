@@ -213,29 +213,8 @@ void StrokeRenderer::Impl::create_objects() {
   compare_pipeline = make_pipeline(true, true);
   raw_pipeline = make_pipeline(false);
 
-  VkDescriptorPoolSize pool_size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2};
-  VkDescriptorPoolCreateInfo dp{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  dp.maxSets = 1;
-  dp.poolSizeCount = 1;
-  dp.pPoolSizes = &pool_size;
-  check_vk(vkCreateDescriptorPool(d, &dp, nullptr, &descriptor_pool), "vkCreateDescriptorPool");
-  VkDescriptorSetAllocateInfo da{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  da.descriptorPool = descriptor_pool;
-  da.descriptorSetCount = 1;
-  da.pSetLayouts = &set_layout;
-  check_vk(vkAllocateDescriptorSets(d, &da, &descriptor_set), "vkAllocateDescriptorSets");
-
-  VkCommandPoolCreateInfo cp{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-  cp.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-  cp.queueFamilyIndex = dev.queue_family;
-  check_vk(vkCreateCommandPool(d, &cp, nullptr, &command_pool), "vkCreateCommandPool");
-  VkCommandBufferAllocateInfo ca{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-  ca.commandPool = command_pool;
-  ca.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-  ca.commandBufferCount = 1;
-  check_vk(vkAllocateCommandBuffers(d, &ca, &cmd), "vkAllocateCommandBuffers");
-  VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  check_vk(vkCreateFence(d, &fi, nullptr, &fence), "vkCreateFence");
+  create_single_set(d, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2, set_layout, descriptor_pool, descriptor_set);
+  create_submit_objects(dev, command_pool, cmd, fence);
 }
 
 VkPipeline StrokeRenderer::Impl::make_pipeline(bool stroke, bool compares) {

@@ -227,17 +227,7 @@ void Swapchain::Impl::create_objects() {
   rp.pDependencies = deps;
   check_vk(vkCreateRenderPass(d, &rp, nullptr, &ui_pass), "vkCreateRenderPass (window)");
 
-  VkCommandPoolCreateInfo cp{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-  cp.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-  cp.queueFamilyIndex = dev.queue_family;
-  check_vk(vkCreateCommandPool(d, &cp, nullptr, &pool), "vkCreateCommandPool (window)");
-  VkCommandBufferAllocateInfo ca{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-  ca.commandPool = pool;
-  ca.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-  ca.commandBufferCount = 1;
-  check_vk(vkAllocateCommandBuffers(d, &ca, &cmd), "vkAllocateCommandBuffers (window)");
-  VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  check_vk(vkCreateFence(d, &fi, nullptr, &fence), "vkCreateFence (window)");
+  create_submit_objects(dev, pool, cmd, fence, " (window)");
   VkSemaphoreCreateInfo si{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
   check_vk(vkCreateSemaphore(d, &si, nullptr, &acquired), "vkCreateSemaphore");
 }

@@ -42,17 +42,7 @@ TextureCache::TextureCache(Device::Impl& dev, VkSamplerAddressMode address) : de
     si.maxLod = 0.f;
     check_vk(vkCreateSampler(d, &si, nullptr, &sampler_), "vkCreateSampler");
 
-    VkCommandPoolCreateInfo cp{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-    cp.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-    cp.queueFamilyIndex = dev_.queue_family;
-    check_vk(vkCreateCommandPool(d, &cp, nullptr, &command_pool_), "vkCreateCommandPool");
-    VkCommandBufferAllocateInfo ca{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-    ca.commandPool = command_pool_;
-    ca.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-    ca.commandBufferCount = 1;
-    check_vk(vkAllocateCommandBuffers(d, &ca, &cmd_), "vkAllocateCommandBuffers");
-    VkFenceCreateInfo fi{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-    check_vk(vkCreateFence(d, &fi, nullptr, &fence_), "vkCreateFence");
+    create_submit_objects(dev_, command_pool_, cmd_, fence_);
   } catch (...) {
     release();
     throw;
@@ -170,17 +160,7 @@ void TextureCache::upload(Entry& e, const Image& image) {
   check_vk(vkWaitForFences(d, 1, &fence_, VK_TRUE, UINT64_MAX), "vkWaitForFences");
   check_vk(vkResetFences(d, 1, &fence_), "vkResetFences");
 
-  VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1};
-  VkDescriptorPoolCreateInfo dp{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  dp.maxSets = 1;
-  dp.poolSizeCount = 1;
-  dp.pPoolSizes = &size;
-  check_vk(vkCreateDescriptorPool(d, &dp, nullptr, &e.pool), "vkCreateDescriptorPool");
-  VkDescriptorSetAllocateInfo da{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  da.descriptorPool = e.pool;
-  da.descriptorSetCount = 1;
-  da.pSetLayouts = &set_layout_;
-  check_vk(vkAllocateDescriptorSets(d, &da, &e.set), "vkAllocateDescriptorSets");
+  create_single_set(d, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, set_layout_, e.pool, e.set);
   VkDescriptorImageInfo info{sampler_, e.texture.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
   VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
   w.dstSet = e.set;
