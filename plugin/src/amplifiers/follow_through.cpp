@@ -22,8 +22,6 @@ namespace toonamp {
 void FollowThroughContext::resize(const LatticeGrid& grid) {
   const std::size_t n = std::size_t(grid.node_count());
   if (!shared_matcher) matcher.resize(grid.nx, grid.ny);
-  gx.assign(n, 0.f);
-  gy.assign(n, 0.f);
   alpha.assign(n, 0.f);
   kind.assign(n, 0.f);
   area.assign(n, 0.f);
