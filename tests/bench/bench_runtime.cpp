@@ -151,6 +151,23 @@ void BM_FollowThroughOnly_32x32(benchmark::State& state) {
 }
 BENCHMARK(BM_FollowThroughOnly_32x32);
 
+// Follow-through only over 1000 objects of 8×8 cells: the dynamics stage at 9×9 nodes, where
+// per-pass set-up and remainders weigh most.
+void BM_FollowThroughOnly_1000x8x8(benchmark::State& state) {
+  World world;
+  std::size_t nodes = 0;
+  for (int k = 0; k < 1000; ++k) {
+    ObjectDesc d = object({float(k % 40) * 90.f, float(k / 40) * 90.f}, 80.f, 8, k);
+    d.amplifiers = {};
+    d.amplifiers.follow_through.enabled = true;
+    ObjectId id;
+    if (!world.create_object(d, id).ok()) state.SkipWithError("create");
+    nodes += world.lattice(id).x.size();
+  }
+  run_steps(state, world, nodes);
+}
+BENCHMARK(BM_FollowThroughOnly_1000x8x8);
+
 std::vector<glm::vec2> random_points(const LatticeGrid& g, std::size_t n) {
   std::mt19937 rng(1);
   std::uniform_real_distribution<float> ux(g.origin.x, g.origin.x + g.cell_size * float(g.nx - 1));
