@@ -22,7 +22,9 @@ namespace toonamp {
 void FollowThroughContext::resize(const LatticeGrid& grid) {
   const std::size_t n = std::size_t(grid.node_count());
   if (!shared_matcher) matcher.resize(grid.nx, grid.ny);
-  alpha.assign(n, 0.f);
+  // Cells before the first (nx + 1 of them) and past the last: none thin, so a node reads its
+  // four cells without bounds checks.
+  stiffness.assign(n + std::size_t(grid.nx) + 1, 0.f);
   kind.assign(n, 0.f);
   area.assign(n, 0.f);
   cell_valid.assign(n, 0.f);
@@ -48,8 +50,9 @@ void ensure_anchor(const LatticeGrid& grid, std::span<NodeRole> roles) {
 namespace {
 
 // The solver's sink (shape_match_kernel.h): each node integrated in the loop that computes its
-// goal, then the never-NaN fix-up and the new cell areas (the next step's inversion guard).
-// kAlpha: per-node stiffness (some cell is thin), else `base`.
+// goal, and the new cell areas once their nodes are done (the next step's inversion guard).
+// kAlpha: some cell is thin; a node's α is base + (1 − base)·(the most its four cells ask for), the
+// same bits as the largest of their αs (rounding is monotonic).
 template <bool kAlpha>
 struct Integrate {
   float* __restrict px;
@@ -64,17 +67,22 @@ struct Integrate {
   const float* __restrict rx;
   const float* __restrict ry;
   const float* __restrict kind;
-  const float* __restrict alpha;
+  const float* __restrict stiff;  // per cell, guard-banded: stiff[-nx-1 .. n)
   const float* __restrict valid;
   std::size_t nx, ny;
-  float base, h, inv_h, keep, vmax, rest_area, thin, hard;
+  float base, soft, h, inv_h, keep, vmax, rest_area, thin, hard;
   int below_thin = 0, below_hard = 0;
 
   inline __attribute__((always_inline)) void node(std::size_t i, float gx, float gy) {
     // Every load up front (so the selects below are plain blends and the loop vectorises).
     const float xi = px[i], yi = py[i], txi = tx[i], tyi = ty[i], rxi = rx[i], ryi = ry[i];
     const float k = kind[i];
-    const float a = kAlpha ? alpha[i] : base;
+    float a = base;
+    if constexpr (kAlpha) {
+      const float s0 = stiff[i] > stiff[i - 1] ? stiff[i] : stiff[i - 1];
+      const float s1 = stiff[i - nx] > stiff[i - nx - 1] ? stiff[i - nx] : stiff[i - nx - 1];
+      a = base + soft * (s0 > s1 ? s0 : s1);
+    }
     // Passive: pulled toward the goal; the velocity relative to the target's is damped.
     const float rvx = (txi - ltx[i]) * inv_h, rvy = (tyi - lty[i]) * inv_h;
     float pvx = rvx + (vx[i] + a * (gx - xi) * inv_h - rvx) * keep;
@@ -85,30 +93,23 @@ struct Integrate {
     // Rigid: on the target. Stationary: at rest.
     const bool rigid = k == 1.f, kin = k != 0.f;
     const float kx = rigid ? txi : rxi, ky = rigid ? tyi : ryi;
-    px[i] = kin ? kx : pxn;
-    py[i] = kin ? ky : pyn;
-    vx[i] = kin ? (kx - xi) * inv_h : pvx;
-    vy[i] = kin ? (ky - yi) * inv_h : pvy;
+    const float nxi = kin ? kx : pxn, nyi = kin ? ky : pyn;
+    const float nvx = kin ? (kx - xi) * inv_h : pvx, nvy = kin ? (ky - yi) * inv_h : pvy;
+    // Never NaN: a non-finite result snaps to the target, at rest.
+    const bool ok = std::fabs(nxi) + std::fabs(nyi) + std::fabs(nvx) + std::fabs(nvy) < 1e30f;
+    px[i] = ok ? nxi : txi;
+    py[i] = ok ? nyi : tyi;
+    vx[i] = ok ? nvx : 0.f;
+    vy[i] = ok ? nvy : 0.f;
     ltx[i] = txi;
     lty[i] = tyi;
   }
 
-  inline __attribute__((always_inline)) void done() {
-    // Never NaN: a non-finite result snaps to the target, at rest. (Its own loop: one loop with
-    // every select is too much for the vectoriser's if-conversion.)
-    const std::size_t n = nx * ny;
-    TOONAMP_IVDEP for (std::size_t i = 0; i < n; ++i) {
-      const float xi = px[i], yi = py[i], vxi = vx[i], vyi = vy[i], txi = tx[i], tyi = ty[i];
-      const bool ok = std::fabs(xi) + std::fabs(yi) + std::fabs(vxi) + std::fabs(vyi) < 1e30f;
-      px[i] = ok ? xi : txi;
-      py[i] = ok ? yi : tyi;
-      vx[i] = ok ? vxi : 0.f;
-      vy[i] = ok ? vyi : 0.f;
-    }
-    // The new cell areas: this step's inversion check, and the next step's guard.
-    const std::size_t cells = n - nx - 1;
+  // The new cell areas: this step's inversion check, and the next step's guard.
+  std::size_t cell_count() const { return nx * ny - nx - 1; }
+  inline __attribute__((always_inline)) void cells(std::size_t lo, std::size_t hi) {
     int t = 0, hd = 0;
-    TOONAMP_IVDEP for (std::size_t i = 0; i < cells; ++i) {
+    TOONAMP_IVDEP for (std::size_t i = lo; i < hi; ++i) {
       const float ar = 0.5f * ((px[i + nx + 1] - px[i]) * (py[i + nx] - py[i + 1]) -
                                (py[i + nx + 1] - py[i]) * (px[i + nx] - px[i + 1]));
       const float v = valid[i] > 0.f ? ar : rest_area;
@@ -116,8 +117,8 @@ struct Integrate {
       t += v > thin ? 0 : 1;  // NaN counts
       hd += v > hard ? 0 : 1;
     }
-    below_thin = t;
-    below_hard = hd;
+    below_thin += t;
+    below_hard += hd;
   }
 };
 
@@ -168,17 +169,16 @@ TOONAMP_CLONES int step(const FollowThroughSettings& settings, const SolverSetti
     ctx.thin_cells = below_thin;
   }
   const bool stiffen = ctx.thin_cells > 0 && guard > 0.f;
-  float* __restrict alpha = ctx.alpha.data();
+  // What each thin cell asks of its nodes: 1 − area/thin in [0, 1] (a NaN area: nothing, −∞: all);
+  // the cells past the last valid one stay 0.
+  float* __restrict stiff = ctx.stiffness.data() + nx + 1;
   if (stiffen) {
-    std::fill(alpha, alpha + n, base);
-    for (int j = 0; j + 1 < grid.ny; ++j)
-      for (int i = 0; i + 1 < grid.nx; ++i) {
-        const std::size_t c = std::size_t(grid.index(i, j));
-        if (!(area[c] < thin)) continue;
-        const float t = std::isfinite(area[c]) ? std::clamp(area[c] / thin, 0.f, 1.f) : 0.f;
-        const float a = base + (1.f - base) * (1.f - t);
-        for (std::size_t k : {c, c + 1, c + nx, c + nx + 1}) alpha[k] = std::max(alpha[k], a);
-      }
+    const std::size_t cells = n - nx - 1;
+    TOONAMP_IVDEP for (std::size_t c = 0; c < cells; ++c) {
+      const float ar = area[c], q = ar / thin;
+      const float t = q < 0.f ? 0.f : (q > 1.f ? 1.f : q);
+      stiff[c] = ar < thin ? 1.f - t : 0.f;
+    }
   }
 
   float* __restrict kind = ctx.kind.data();
@@ -203,9 +203,9 @@ TOONAMP_CLONES int step(const FollowThroughSettings& settings, const SolverSetti
   sink.ltx = ctx.last_tx.data(), sink.lty = ctx.last_ty.data(), sink.area = area;                        \
   sink.tx = nodes.tx.data(), sink.ty = nodes.ty.data();                                                   \
   sink.rx = nodes.rest_x.data(), sink.ry = nodes.rest_y.data();                                           \
-  sink.kind = kind, sink.alpha = alpha, sink.valid = valid;                                               \
+  sink.kind = kind, sink.stiff = stiff, sink.valid = valid;                                               \
   sink.nx = nx, sink.ny = std::size_t(grid.ny);                                                           \
-  sink.base = base, sink.h = h, sink.inv_h = 1.f / h, sink.keep = keep, sink.vmax = vmax;                 \
+  sink.base = base, sink.soft = 1.f - base, sink.h = h, sink.inv_h = 1.f / h, sink.keep = keep, sink.vmax = vmax;                 \
   sink.rest_area = rest_area, sink.thin = thin, sink.hard = hard;                                         \
   integrate_w(w, buffers, nodes.tx.data(), nodes.ty.data(), sink);                                           \
   ctx.thin_cells = sink.below_thin;                                                                       \

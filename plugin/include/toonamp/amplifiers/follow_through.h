@@ -27,15 +27,15 @@ struct LatticeNodes {
   std::span<const NodeRole> roles;        // effective roles of this step
 };
 
-// Scratch sized at creation: the solver's buffers, per-node stiffness (the goals are computed
-// inside the solver's last pass, node by node, and kept nowhere).
+// Scratch sized at creation: the solver's buffers, per-cell stiffness of the inversion guard (the
+// goals are computed inside the solver's last pass, node by node, and kept nowhere).
 struct FollowThroughContext {
   ShapeMatcher matcher;
   // Where set (before resize()), the solver's scratch to use instead of `matcher`, shared by
   // every lattice of its size that is stepped one at a time: each step() writes all of it before
   // reading it, so objects need not each keep their own copy (46 KB at 16×16) warm in the cache.
   ShapeMatcher* shared_matcher = nullptr;
-  std::vector<float> alpha, kind, area, cell_valid;
+  std::vector<float> stiffness, kind, area, cell_valid;  // stiffness: nx + 1 guard cells first
   std::vector<float> last_tx, last_ty;  // the targets of the previous step (the frame's velocity)
   bool primed = false;         // false: last_tx/ty are stale (first step, or just enabled)
   bool roles_changed = true;   // set when the roles given to step() differ from the last ones
