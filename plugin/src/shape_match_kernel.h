@@ -109,8 +109,8 @@ inline __attribute__((always_inline)) void shape_add(ShapeTerms& v, const ShapeT
 }
 
 // The x pass of the six terms, straight from the node arrays (the terms of a node are computed
-// once per neighbour instead of stored and reloaded: six fewer arrays through the cache). Inside
-// [W, n − W) only: the node arrays have no guard band.
+// once per neighbour instead of stored and reloaded: six fewer arrays through the cache; for
+// w = 1). Inside [W, n − W) only: the node arrays have no guard band.
 template <int W>
 inline __attribute__((always_inline)) void shape_xterms(const ShapeBuffers& b, const ShapeNodes& p, std::size_t lo,
                                                         std::size_t hi) {
@@ -162,7 +162,7 @@ inline __attribute__((always_inline)) void shape_xterms_range(const ShapeBuffers
   if (c < hi) shape_xterms_edge<W>(b, p, c, hi);
 }
 
-// Small lattices (all in L1 anyway): the terms stored, then their x pass; fewer instructions.
+// The terms stored, then their x pass: fewer instructions, more memory (small lattices, w > 1).
 inline __attribute__((always_inline)) void shape_centre(const ShapeBuffers& b, const ShapeNodes& p, std::size_t lo,
                                                         std::size_t hi) {
   const float* __restrict ix = p.x;
@@ -319,10 +319,19 @@ inline __attribute__((always_inline)) void shape_goals(const ShapeBuffers& b, co
     if (cells > 0) sink.cells(0, cells);
     return;
   }
-  std::size_t h2 = 0, h3 = 0, h4 = 0, h5 = 0, h6 = 0;
-  for (; h2 + kChunk < n; h2 += kChunk) {
-    shape_xterms_range<W>(b, p, h2, h2 + kChunk);
-    std::size_t t = shape_behind(h2 + kChunk, W * nx);
+  // The x pass of the terms: from the node arrays for w = 1; for wider regions each term would be
+  // computed 2w + 1 times, so they are stored first (one chunk ahead) and read back.
+  std::size_t h1 = 0, h2 = 0, h3 = 0, h4 = 0, h5 = 0, h6 = 0;
+  for (; h1 + kChunk < n; h1 += kChunk) {
+    std::size_t t = h1 + kChunk;
+    if constexpr (W == 1) {
+      shape_xterms_range<W>(b, p, h2, t), h2 = t;
+    } else {
+      shape_centre(b, p, h1, t);
+      t = shape_behind(t, W);
+      if (t > h2) shape_xsums6<W>(b, h2, t), h2 = t;
+    }
+    t = shape_behind(h2, W * nx);
     if (t > h3) shape_rotations<W>(b, h3, t), h3 = t;
     t = shape_behind(h3, W);
     if (t > h4) shape_xsums4<W>(b, h4, t), h4 = t;
@@ -331,7 +340,12 @@ inline __attribute__((always_inline)) void shape_goals(const ShapeBuffers& b, co
     t = std::min(shape_behind(h5, nx + 1), cells);
     if (t > h6) sink.cells(h6, t), h6 = t;
   }
-  shape_xterms_range<W>(b, p, h2, n);
+  if constexpr (W == 1) {
+    shape_xterms_range<W>(b, p, h2, n);
+  } else {
+    shape_centre(b, p, h1, n);
+    shape_xsums6<W>(b, h2, n);
+  }
   shape_rotations<W>(b, h3, n);
   shape_xsums4<W>(b, h4, n);
   shape_goal_pass<W>(b, p, sink, h5, n);
