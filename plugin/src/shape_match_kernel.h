@@ -1,14 +1,14 @@
 #pragma once
 // Internal: the shape-matching kernel (see solver.cpp for the maths) with a sink for the goals.
 //
-// Four flat passes over structure-of-arrays floats: the x pass of the six region sums (centred
-// p, q and their products, computed from the node arrays); the y pass and each region's rotation and translation; the x pass of those
-// four; the y pass and each node's goal, handed to sink.node(i, gx, gy) as it is computed, so
-// follow-through integrates a node in the same loop (no goal arrays, no extra pass). Then
-// sink.cells(lo, hi) over the cells whose nodes are done (follow-through's new areas). Zero guard
-// bands (the y passes need no bounds checks) and 0/1 column masks (the x passes need none) keep
-// every pass a plain vectorised loop. Include only from files compiled
-// with the hot-loop options (simd.h).
+// Flat passes over structure-of-arrays floats: centred p, q and their products; the x pass of the
+// six region sums (for w = 1 on big lattices one pass, the terms computed from the node arrays);
+// the y pass and each region's rotation and translation; the x pass of those four; the y pass and
+// each node's goal, handed to sink.node(i, gx, gy) as it is computed, so follow-through integrates
+// a node in the same loop (no goal arrays, no extra pass). Then sink.cells(lo, hi) over the cells
+// whose nodes are done (follow-through's new areas). Zero guard bands (the y passes need no bounds
+// checks) and 0/1 column masks (the x passes need none) keep every pass a plain vectorised loop.
+// Include only from files compiled with the hot-loop options (simd.h).
 
 #include <algorithm>
 #include <cstddef>
@@ -301,8 +301,8 @@ inline std::size_t shape_behind(std::size_t ahead, std::size_t lag) {
 // four nodes have all been fed, to sink.cells(lo, hi) in order, up to sink.cell_count(). The sink
 // may write x and y at the node it is given.
 // Big lattices run the passes over chunks of kChunk indices, each pass lagging behind the one it
-// reads: every pass then finds its input in L1 (at 33×33 the 27 arrays are ~118 KB; the window
-// here is ~25 KB). Each element is computed as in whole-lattice passes: the same bits.
+// reads: every pass then finds its input in L1 (at 33×33 the scratch arrays are ~100 KB, the
+// window a few chunks of each). Each element is computed as in whole-lattice passes: the same bits.
 template <int W, class Sink>
 inline __attribute__((always_inline)) void shape_goals(const ShapeBuffers& b, const float* x, const float* y,
                                                        const float* qx, const float* qy, Sink& sink) {

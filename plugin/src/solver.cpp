@@ -7,8 +7,8 @@
 // (separable: a pass along x, then along y). The goal of node i averages the predictions of the
 // regions containing it: g_i = (Σ_r R_r q_i + Σ_r (p̄_r − R_r q̄_r)) / |{r}|, again box sums.
 //
-// Hot loop: shape_match_kernel.h, four flat passes over structure-of-arrays floats (in lagging
-// chunks on big lattices).
+// Hot loop: shape_match_kernel.h, flat passes over structure-of-arrays floats (in lagging chunks
+// on big lattices).
 // Before any #include, so inline helpers from headers get the same options (else GCC will not
 // inline them into the hot loops). See simd.h.
 #if defined(__GNUC__) && !defined(__clang__)
