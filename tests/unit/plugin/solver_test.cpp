@@ -1,7 +1,9 @@
 // The shape-matching solver against analytic cases: the polar decomposition recovers a pure
-// rotation exactly; a rigidly moved reference is reproduced; a damped passive region decays.
+// rotation exactly; a rigidly moved reference is reproduced; a big lattice's goals match a naive
+// solve; a damped passive region decays.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -47,6 +49,62 @@ TEST(Solver, GoalsReproduceARigidMotionOfTheReference) {
       EXPECT_NEAR(gy[k], y[k], 2e-3f);
     }
   }
+}
+
+// The kernel against the maths done naively in double precision (each region's fit, each node's
+// average of its regions' predictions) on lattices big enough for the chunked passes (> 320
+// nodes), with a non-rigid shape: every chunk boundary and both lattice ends are checked.
+TEST(Solver, GoalsOfABigLatticeMatchANaiveSolve) {
+  for (const glm::vec2 size : {glm::vec2(400.f, 400.f), glm::vec2(400.f, 230.f)})
+    for (int w = 1; w <= kMaxRegionHalfWidth; ++w) {
+      const LatticeGrid g = make_lattice_grid({-50.f, 20.f}, size, {.resolution = 40});
+      const std::size_t n = std::size_t(g.node_count());
+      ASSERT_GT(n, 320u);
+      std::vector<float> qx(n), qy(n), x(n), y(n), gx(n), gy(n);
+      for (int j = 0; j < g.ny; ++j)
+        for (int i = 0; i < g.nx; ++i) {
+          const std::size_t k = std::size_t(g.index(i, j));
+          const glm::vec2 q = g.rest(i, j);
+          qx[k] = q.x, qy[k] = q.y;
+          x[k] = q.x + 6.f * std::sin(0.31f * float(j) + 0.1f * float(i)) + 0.02f * float(i * j);
+          y[k] = q.y + 5.f * std::cos(0.23f * float(i)) - 0.03f * float(j * j);
+        }
+      ShapeMatcher m;
+      m.resize(g.nx, g.ny);
+      m.goals(w, x, y, qx, qy, gx, gy);
+      // Each region's rotation (c, s) and translation t, so that its prediction of node k is R·q_k + t.
+      std::vector<double> rc(n), rs(n), rtx(n), rty(n);
+      const auto box = [&](int i, int j, auto&& f) {
+        for (int b = std::max(j - w, 0); b <= std::min(j + w, g.ny - 1); ++b)
+          for (int a = std::max(i - w, 0); a <= std::min(i + w, g.nx - 1); ++a) f(std::size_t(g.index(a, b)));
+      };
+      for (int j = 0; j < g.ny; ++j)
+        for (int i = 0; i < g.nx; ++i) {
+          double cnt = 0, px = 0, py = 0, sx = 0, sy = 0;
+          box(i, j, [&](std::size_t k) { cnt += 1, px += x[k], py += y[k], sx += qx[k], sy += qy[k]; });
+          px /= cnt, py /= cnt, sx /= cnt, sy /= cnt;
+          double a = 0, b = 0;
+          box(i, j, [&](std::size_t k) {
+            const double ux = x[k] - px, uy = y[k] - py, vx = qx[k] - sx, vy = qy[k] - sy;
+            a += ux * vx + uy * vy, b += uy * vx - ux * vy;
+          });
+          const double r = std::sqrt(a * a + b * b);
+          const std::size_t k = std::size_t(g.index(i, j));
+          rc[k] = a / r, rs[k] = b / r;
+          rtx[k] = px - (rc[k] * sx - rs[k] * sy), rty[k] = py - (rs[k] * sx + rc[k] * sy);
+        }
+      for (int j = 0; j < g.ny; ++j)
+        for (int i = 0; i < g.nx; ++i) {
+          const std::size_t k = std::size_t(g.index(i, j));
+          double cnt = 0, ex = 0, ey = 0;
+          box(i, j, [&](std::size_t r) {
+            cnt += 1;
+            ex += rc[r] * qx[k] - rs[r] * qy[k] + rtx[r], ey += rs[r] * qx[k] + rc[r] * qy[k] + rty[r];
+          });
+          EXPECT_NEAR(gx[k], ex / cnt, 2e-3) << "w=" << w << " ny=" << g.ny << " node " << k;
+          EXPECT_NEAR(gy[k], ey / cnt, 2e-3) << "w=" << w << " ny=" << g.ny << " node " << k;
+        }
+    }
 }
 
 TEST(Solver, GoalsPullADisplacedNodeBack) {
