@@ -19,11 +19,13 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
-# Warnings on and clean; deterministic floating point (no fused multiply-add contraction).
+# Warnings on and clean; deterministic floating point (no fused multiply-add contraction). No
+# errno from maths functions: nothing reads it, and it keeps std::sqrt out of vector loops (the
+# results are the same: IEEE square roots are correctly rounded scalar or vector).
 add_library(toonamp_warnings INTERFACE)
 target_compile_options(toonamp_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-missing-field-initializers)
 add_library(toonamp_determinism INTERFACE)
-target_compile_options(toonamp_determinism INTERFACE -ffp-contract=off)
+target_compile_options(toonamp_determinism INTERFACE -ffp-contract=off -fno-math-errno)
 
 add_subdirectory(third_party)
 add_subdirectory(plugin)

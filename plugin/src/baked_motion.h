@@ -5,6 +5,7 @@
 
 #include <glm/vec2.hpp>
 
+#include "numeric.h"
 #include "toonamp/motion.h"
 #include "toonamp/status.h"
 
@@ -32,11 +33,29 @@ struct BakedMotion {
 // kInvalidArgument naming the sample on a non-finite value.
 Status bake_motion(const Motion& motion, glm::vec2 centre0, BakedMotion& out);
 
-// The rigid frame at parameter u ∈ [0,1] (clamped). O(1).
-Rigid2 frame_at(const BakedMotion& m, float u);
+// The rigid frame at parameter u ∈ [0,1] (clamped). O(1). (Inline: arcs and the time warp ask
+// for many path points per step.)
+inline Rigid2 frame_at(const BakedMotion& m, float u) {
+  switch (m.kind) {
+    case MotionKind::kTranslation: return {0.f, lerp_table(m.offset, u)};
+    case MotionKind::kRotation: return about_pivot(lerp_table(m.angle, u), m.pivot);
+    default: return {};
+  }
+}
 // The centre at parameter u; outside [0,1] a closed path wraps, an open one continues along its
 // end tangent. O(1).
-glm::vec2 centre_at(const BakedMotion& m, float u);
+inline glm::vec2 centre_at(const BakedMotion& m, float u) {
+  if (!std::isfinite(u)) u = 0.f;
+  if (u >= 0.f && u <= 1.f) return apply(frame_at(m, u), m.centre0);
+  if (m.closed) {
+    u -= std::floor(u);
+    return apply(frame_at(m, u), m.centre0);
+  }
+  const float end = u < 0.f ? 0.f : 1.f;
+  const glm::vec2 c = apply(frame_at(m, end), m.centre0);
+  const glm::vec2 t = m.end_tangent[u < 0.f ? 0 : 1];
+  return c + (u - end) * m.length * t;
+}
 // Unit direction of the centre's motion at u, or `fallback` where it does not move. O(1).
 glm::vec2 tangent_at(const BakedMotion& m, float u, glm::vec2 fallback);
 

@@ -54,8 +54,9 @@ void projection_range(const LatticeGrid& grid, const GoalColumns& g, glm::vec2 t
     lo = std::min(lo, a);
     hi = std::max(hi, a);
   };
+  // Along a column the goal is linear in the row, so the side columns reach their extremes in
+  // the first and last rows: those two rows are the whole boundary's range.
   for (int c = 0; c < grid.nx; ++c) scan(c, 0), scan(c, grid.ny - 1);
-  for (int r = 0; r < grid.ny; ++r) scan(0, r), scan(grid.nx - 1, r);
 }
 
 namespace {

@@ -158,6 +158,56 @@ TOONAMP_CLONES int count_thin_cells(const LatticeGrid& g, const float* __restric
   return thin;
 }
 
+TOONAMP_CLONES int first_unfolded_halving(const LatticeGrid& g, float c, float s, const float* __restrict x,
+                                           const float* __restrict y, const float* __restrict valid,
+                                           float min_ratio) {
+  const std::size_t n = std::size_t(g.node_count()), nx = std::size_t(g.nx);
+  if (n <= nx + 1) return 0;
+  const std::size_t cells = n - nx - 1;
+  const float h = g.cell_size, rest = h * h;
+  const float c0 = rest - min_ratio * rest;  // the area's margin at λ = 0
+  // The rest cell's diagonals (h, h) and (−h, h), turned.
+  const float d1bx = h * (c - s), d1by = h * (s + c), d2bx = -h * (c + s), d2by = h * (c - s);
+  // The smallest margin at each λ, over 16 lanes of cells (a plain `m = min(m, v)` reduction does
+  // not vectorise without fast-math).
+  float m[kHalvingsEstimated][16];
+  for (auto& row : m)
+    for (float& v : row) v = 1.f;
+  const auto margins = [&](std::size_t i, float* out) __attribute__((always_inline)) {
+    // area(λ) − limit = c0 + λ·(a1 + λ·a2), with e the diagonals' change from rest to the targets.
+    const float d1ex = (x[i + nx + 1] - x[i]) - d1bx, d1ey = (y[i + nx + 1] - y[i]) - d1by;
+    const float d2ex = (x[i + nx] - x[i + 1]) - d2bx, d2ey = (y[i + nx] - y[i + 1]) - d2by;
+    const float a1 = 0.5f * ((d1bx * d2ey - d1by * d2ex) + (d1ex * d2by - d1ey * d2bx));
+    const float a2 = 0.5f * (d1ex * d2ey - d1ey * d2ex);
+    const bool ok = valid[i] > 0.f;
+    float lambda = 1.f;
+    for (int k = 0; k < kHalvingsEstimated; ++k) {
+      lambda *= 0.5f;
+      const float q = c0 + lambda * (a1 + lambda * a2);
+      out[k] = ok ? (q > 0.f ? q : -1.f) : 1.f;  // NaN fails
+    }
+  };
+  std::size_t i = 0;
+  for (; i + 16 <= cells; i += 16) {
+    TOONAMP_IVDEP for (int l = 0; l < 16; ++l) {
+      float q[kHalvingsEstimated];
+      margins(i + std::size_t(l), q);
+      for (int k = 0; k < kHalvingsEstimated; ++k) m[k][l] = q[k] < m[k][l] ? q[k] : m[k][l];
+    }
+  }
+  for (; i < cells; ++i) {
+    float q[kHalvingsEstimated];
+    margins(i, q);
+    for (int k = 0; k < kHalvingsEstimated; ++k) m[k][0] = q[k] < m[k][0] ? q[k] : m[k][0];
+  }
+  for (int k = 0; k < kHalvingsEstimated; ++k) {
+    bool all = true;
+    for (float v : m[k]) all = all && v > 0.f;
+    if (all) return k;
+  }
+  return kHalvingsEstimated;
+}
+
 }  // namespace toonamp::detail
 
 #if defined(__GNUC__) && !defined(__clang__)

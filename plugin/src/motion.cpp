@@ -10,20 +10,6 @@
 
 namespace toonamp {
 
-glm::vec2 apply(const Rigid2& t, glm::vec2 p) { return rotate(t, p) + t.translation; }
-
-glm::vec2 rotate(const Rigid2& t, glm::vec2 d) {
-  // Most frames do not turn (translations, the identity): no cos/sin for them. (Same value up to
-  // the sign of a zero: cos 0 = 1 and sin 0 = 0 exactly.)
-  if (t.angle == 0.f) return d;
-  const float c = std::cos(t.angle), s = std::sin(t.angle);
-  return {c * d.x - s * d.y, s * d.x + c * d.y};
-}
-
-Rigid2 compose(const Rigid2& a, const Rigid2& b) {
-  return {a.angle + b.angle, rotate(a, b.translation) + a.translation};
-}
-
 Rigid2 inverse(const Rigid2& t) {
   const Rigid2 r{-t.angle, {0.f, 0.f}};
   return {-t.angle, -rotate(r, t.translation)};
@@ -178,27 +164,6 @@ Status bake_motion(const Motion& motion, glm::vec2 centre0, BakedMotion& out) {
   m.end_tangent[1] = tangent_at(m, 1.f, glm::vec2(0.f));
   out = m;
   return {};
-}
-
-Rigid2 frame_at(const BakedMotion& m, float u) {
-  switch (m.kind) {
-    case MotionKind::kTranslation: return {0.f, lerp_table(m.offset, u)};
-    case MotionKind::kRotation: return about_pivot(lerp_table(m.angle, u), m.pivot);
-    default: return {};
-  }
-}
-
-glm::vec2 centre_at(const BakedMotion& m, float u) {
-  if (!std::isfinite(u)) u = 0.f;
-  if (u >= 0.f && u <= 1.f) return apply(frame_at(m, u), m.centre0);
-  if (m.closed) {
-    u -= std::floor(u);
-    return apply(frame_at(m, u), m.centre0);
-  }
-  const float end = u < 0.f ? 0.f : 1.f;
-  const glm::vec2 c = apply(frame_at(m, end), m.centre0);
-  const glm::vec2 t = m.end_tangent[u < 0.f ? 0 : 1];
-  return c + (u - end) * m.length * t;
 }
 
 glm::vec2 tangent_at(const BakedMotion& m, float u, glm::vec2 fallback) {

@@ -29,7 +29,7 @@ template <typename T, std::size_t N>
 T lerp_table(const std::array<T, N>& t, float x) {
   x = clamp01(x);
   const float f = x * float(N - 1);
-  const std::size_t i = std::min(std::size_t(f), N - 2);
+  const std::size_t i = std::size_t(std::min(int(f), int(N) - 2));  // f ∈ [0, N−1]: a 32-bit convert
   const float w = f - float(i);
   return t[i] + w * (t[i + 1] - t[i]);
 }

@@ -65,7 +65,7 @@ struct Object {
   StagingContext staging;
 
   // State.
-  std::vector<float> x, y, vx, vy, prev_x, prev_y, tx, ty, ax, ay;
+  std::vector<float> x, y, vx, vy, prev_x, prev_y, tx, ty;
   double phase = 0.0;  // loop phase τ ∈ [0,1)
   float u = 0.f;       // arc-length parameter of the last step
   Rigid2 lock{};       // secondary motion: the parent node's frame
@@ -131,6 +131,13 @@ class RecordedPath final : public CentrePath {
     const float l = o_.baked.length;
     return apply(pre_, detail::centre_at(o_.baked, l > 1e-4f ? u_ + sigma / l : u_));
   }
+  void along(int first, float step, std::span<glm::vec2> out) const override {
+    const float l = o_.baked.length;
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      const float sigma = float(first + int(k)) * step;
+      out[k] = apply(pre_, detail::centre_at(o_.baked, l > 1e-4f ? u_ + sigma / l : u_));
+    }
+  }
   glm::vec2 at_time(float dt) const override {
     double tau = o_.phase + double(dt) / double(o_.baked.period);
     tau = o_.baked.closed ? tau - std::floor(tau) : std::clamp(tau, 0.0, 1.0);
@@ -195,17 +202,17 @@ TOONAMP_CLONES void take_targets(const float* __restrict tx, const float* __rest
   }
 }
 
-// t = b + λ·(a − b) with b the rest shape carried by `frame` (the goal-shape guard's blend).
+// t = b + λ·(t − b) in place, with b the rest shape carried by `frame` (the goal-shape guard's
+// blend).
 TOONAMP_CLONES void blend_toward_rest(const Rigid2& frame, float lambda, const float* __restrict rx,
-                                      const float* __restrict ry, const float* __restrict ax,
-                                      const float* __restrict ay, float* __restrict tx, float* __restrict ty,
+                                      const float* __restrict ry, float* __restrict tx, float* __restrict ty,
                                       std::size_t n) {
   const detail::Transform place(frame);
   const float c = place.c, s = place.s, ox = place.t.x, oy = place.t.y;
   for (std::size_t i = 0; i < n; ++i) {
     const float bx = c * rx[i] - s * ry[i] + ox, by = s * rx[i] + c * ry[i] + oy;
-    tx[i] = bx + lambda * (ax[i] - bx);
-    ty[i] = by + lambda * (ay[i] - by);
+    tx[i] = bx + lambda * (tx[i] - bx);
+    ty[i] = by + lambda * (ty[i] - by);
   }
 }
 
@@ -450,14 +457,18 @@ void World::Impl::guard_targets(Object& o, const Rigid2& frame) {
   if (detail::count_thin_cells(o.grid, o.tx.data(), o.ty.data(), o.cell_valid.data(), kMinTargetRatio) == 0)
     return;
   ++stats.guard_events;
-  const std::size_t n = o.n();
-  std::copy(o.tx.begin(), o.tx.end(), o.ax.begin());
-  std::copy(o.ty.begin(), o.ty.end(), o.ay.begin());
-  float lambda = 1.f;
+  // Bending λ = ½, ¼, … 2⁻¹¹, then 0 (the rest shape). Each cell's area is quadratic in λ, so one
+  // pass tells which of the first halvings unfold every cell: start there, and check (the
+  // estimate's rounding is not the lattice's). Each blend is relative to the last one.
+  const detail::Transform place(frame);
+  const int skip = detail::first_unfolded_halving(o.grid, place.c, place.s, o.tx.data(), o.ty.data(),
+                                                  o.cell_valid.data(), kMinTargetRatio);
+  float lambda = 1.f, applied = 1.f;
   for (int attempt = 0; attempt < 12; ++attempt) {
     lambda = attempt == 11 ? 0.f : lambda * 0.5f;
-    blend_toward_rest(frame, lambda, o.rest_x.data(), o.rest_y.data(), o.ax.data(), o.ay.data(), o.tx.data(),
-                      o.ty.data(), n);
+    if (attempt < skip) continue;
+    blend_toward_rest(frame, lambda / applied, o.rest_x.data(), o.rest_y.data(), o.tx.data(), o.ty.data(), o.n());
+    applied = lambda;
     if (detail::count_thin_cells(o.grid, o.tx.data(), o.ty.data(), o.cell_valid.data(), kMinTargetRatio) == 0)
       return;
   }
@@ -613,7 +624,7 @@ Status World::create_object(const ObjectDesc& desc, ObjectId& out) {
   o->roles_eff.assign(n, NodeRole::kPassive);
   for (auto* v : {&o->x, &o->prev_x, &o->out_x}) *v = o->rest_x;
   for (auto* v : {&o->y, &o->prev_y, &o->out_y}) *v = o->rest_y;
-  for (auto* v : {&o->vx, &o->vy, &o->tx, &o->ty, &o->ax, &o->ay}) v->assign(n, 0.f);
+  for (auto* v : {&o->vx, &o->vy, &o->tx, &o->ty}) v->assign(n, 0.f);
   o->follow.shared_matcher = impl_->matcher_for(g);
   o->follow.resize(g);
   o->coeffs.assign(std::size_t(g.cell_count()) * 8, 0.f);

@@ -3,6 +3,7 @@
 // or rotation in a loop; game mode ("driven") takes a transform the game sets every frame.
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -18,12 +19,21 @@ struct Rigid2 {
   friend bool operator==(const Rigid2&, const Rigid2&) = default;
 };
 
+// Applies only the rotation of t to a direction d. O(1). (Inline: the step calls these per
+// column and per path sample.)
+inline glm::vec2 rotate(const Rigid2& t, glm::vec2 d) {
+  // Most frames do not turn (translations, the identity): no cos/sin for them. (Same value up to
+  // the sign of a zero: cos 0 = 1 and sin 0 = 0 exactly.)
+  if (t.angle == 0.f) return d;
+  const float c = std::cos(t.angle), s = std::sin(t.angle);
+  return {c * d.x - s * d.y, s * d.x + c * d.y};
+}
 // Applies t to point p. O(1).
-glm::vec2 apply(const Rigid2& t, glm::vec2 p);
-// Applies only the rotation of t to a direction d. O(1).
-glm::vec2 rotate(const Rigid2& t, glm::vec2 d);
+inline glm::vec2 apply(const Rigid2& t, glm::vec2 p) { return rotate(t, p) + t.translation; }
 // a ∘ b: first b, then a. O(1).
-Rigid2 compose(const Rigid2& a, const Rigid2& b);
+inline Rigid2 compose(const Rigid2& a, const Rigid2& b) {
+  return {a.angle + b.angle, rotate(a, b.translation) + a.translation};
+}
 // The inverse transform. O(1).
 Rigid2 inverse(const Rigid2& t);
 // The transform that rotates by `angle` about `pivot`, then translates by `translation`.

@@ -3,6 +3,9 @@
 // an object's centre. The world answers from the baked recording or, for a driven object, from
 // the recent history the game's transforms left.
 
+#include <cstddef>
+#include <span>
+
 #include <glm/vec2.hpp>
 
 namespace toonamp {
@@ -16,6 +19,11 @@ class CentrePath {
   virtual glm::vec2 at_arc(float sigma) const = 0;
   // Where the centre is dt seconds from now (negative: earlier). O(1).
   virtual glm::vec2 at_time(float dt) const = 0;
+  // at_arc(float(first + k) · step) for k = 0 … out.size() − 1 (arcs asks one point per lattice
+  // column: one call instead of one virtual call each).
+  virtual void along(int first, float step, std::span<glm::vec2> out) const {
+    for (std::size_t k = 0; k < out.size(); ++k) out[k] = at_arc(float(first + int(k)) * step);
+  }
 };
 
 }  // namespace toonamp

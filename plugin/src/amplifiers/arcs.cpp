@@ -32,11 +32,9 @@ void add_columns(const ArcsSettings& settings, const LatticeGrid& grid, const Ri
   // The line of action laid on the path: one point per column.
   const int mid = grid.nx / 2, row = grid.line_of_action_row();
   glm::vec2 curve[kMaxLatticeSide];
-  for (int c = 0; c < grid.nx; ++c) {
-    glm::vec2 p = path.at_arc(lead * float(c - mid) * grid.cell_size);
-    if (!detail::finite(p)) p = apply(frame, grid.rest(c, row));
-    curve[c] = p;
-  }
+  path.along(-mid, lead * grid.cell_size, std::span(curve, std::size_t(grid.nx)));
+  for (int c = 0; c < grid.nx; ++c)
+    if (!detail::finite(curve[c])) curve[c] = apply(frame, grid.rest(c, row));
   const std::span<const glm::vec2> line(curve, std::size_t(grid.nx));
   const glm::vec2 fallback = detail::safe_normalize(lead * tangent, row_dir);
   // Each node: its column's path point plus its rest distance from the line of action along the
@@ -45,7 +43,11 @@ void add_columns(const ArcsSettings& settings, const LatticeGrid& grid, const Ri
   const detail::Transform place(frame);
   const glm::vec2 down = place.rotate({0.f, grid.cell_size});
   for (int c = 0; c < grid.nx; ++c) {
-    const glm::vec2 t = detail::curve_tangent(line, c, fallback);
+    // curve_tangent's common case inline (the central difference); it handles the rest.
+    const glm::vec2 d = curve[c + 1 < grid.nx ? c + 1 : c] - curve[c > 0 ? c - 1 : 0];
+    const float l2 = d.x * d.x + d.y * d.y;
+    const glm::vec2 t = grid.nx >= 2 && l2 > 1e-20f && l2 < 3.4e38f ? d / std::sqrt(l2)
+                                                                      : detail::curve_tangent(line, c, fallback);
     const glm::vec2 at = curve[c] - place(grid.rest(c, row));
     const glm::vec2 step = grid.cell_size * glm::vec2(-t.y, t.x) - down;
     g.px[c] += k * at.x, g.py[c] += k * at.y;
