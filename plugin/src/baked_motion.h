@@ -35,7 +35,7 @@ Status bake_motion(const Motion& motion, glm::vec2 centre0, BakedMotion& out);
 
 // The rigid frame at parameter u ∈ [0,1] (clamped). O(1). (Inline: arcs and the time warp ask
 // for many path points per step.)
-inline Rigid2 frame_at(const BakedMotion& m, float u) {
+inline __attribute__((always_inline)) Rigid2 frame_at(const BakedMotion& m, float u) {
   switch (m.kind) {
     case MotionKind::kTranslation: return {0.f, lerp_table(m.offset, u)};
     case MotionKind::kRotation: return about_pivot(lerp_table(m.angle, u), m.pivot);
@@ -44,7 +44,7 @@ inline Rigid2 frame_at(const BakedMotion& m, float u) {
 }
 // The centre at parameter u; outside [0,1] a closed path wraps, an open one continues along its
 // end tangent. O(1).
-inline glm::vec2 centre_at(const BakedMotion& m, float u) {
+inline __attribute__((always_inline)) glm::vec2 centre_at(const BakedMotion& m, float u) {
   if (!std::isfinite(u)) u = 0.f;
   if (u >= 0.f && u <= 1.f) return apply(frame_at(m, u), m.centre0);
   if (m.closed) {

@@ -21,10 +21,14 @@
 
 namespace toonamp::detail {
 
+// Columns beyond nx up to a multiple of kGoalBlock are zero: fill_goal computes whole blocks.
+inline constexpr int kGoalBlock = 16;
+inline constexpr int kGoalColumnsCapacity = (kMaxLatticeSide + kGoalBlock - 1) / kGoalBlock * kGoalBlock;
+
 struct GoalColumns {
   int nx = 0;
-  float px[kMaxLatticeSide], py[kMaxLatticeSide];  // the line-of-action node of column c
-  float qx[kMaxLatticeSide], qy[kMaxLatticeSide];  // one row further down
+  float px[kGoalColumnsCapacity], py[kGoalColumnsCapacity];  // the line-of-action node of column c
+  float qx[kGoalColumnsCapacity], qy[kGoalColumnsCapacity];  // one row further down
   void clear(int columns);
 };
 

@@ -160,7 +160,8 @@ TOONAMP_CLONES int count_thin_cells(const LatticeGrid& g, const float* __restric
 
 TOONAMP_CLONES int first_unfolded_halving(const LatticeGrid& g, float c, float s, const float* __restrict x,
                                            const float* __restrict y, const float* __restrict valid,
-                                           float min_ratio) {
+                                           float min_ratio, bool& sure) {
+  sure = false;
   const std::size_t n = std::size_t(g.node_count()), nx = std::size_t(g.nx);
   if (n <= nx + 1) return 0;
   const std::size_t cells = n - nx - 1;
@@ -201,9 +202,12 @@ TOONAMP_CLONES int first_unfolded_halving(const LatticeGrid& g, float c, float s
     for (int k = 0; k < kHalvingsEstimated; ++k) m[k][0] = q[k] < m[k][0] ? q[k] : m[k][0];
   }
   for (int k = 0; k < kHalvingsEstimated; ++k) {
-    bool all = true;
-    for (float v : m[k]) all = all && v > 0.f;
-    if (all) return k;
+    float least = 1.f;
+    for (float v : m[k]) least = v < least ? v : least;
+    if (least > 0.f) {
+      sure = least > 0.01f * rest;
+      return k;
+    }
   }
   return kHalvingsEstimated;
 }

@@ -241,6 +241,29 @@ bool finite_frame(const Rigid2& f) {
   return std::isfinite(f.angle) && std::isfinite(f.translation.x) && std::isfinite(f.translation.y);
 }
 
+// Asks the cache for what the next object's step reads while this one steps: a thousand small
+// objects do not fit in L2, and each is a dozen short arrays the hardware prefetcher cannot
+// foresee. Touches nothing; a hint only.
+void prefetch_state(const Object& o) {
+  const auto lines = [](const void* p, std::size_t bytes) {
+    const char* c = static_cast<const char*>(p);
+    for (std::size_t k = 0; k < bytes; k += 64) __builtin_prefetch(c + k, 1, 3);
+  };
+  const std::size_t bytes = o.n() * sizeof(float);
+  for (const std::vector<float>* v : {&o.x, &o.y, &o.vx, &o.vy, &o.prev_x, &o.prev_y, &o.tx, &o.ty, &o.rest_x,
+                                      &o.rest_y, &o.cell_valid, &o.follow.kind, &o.follow.area, &o.follow.last_tx,
+                                      &o.follow.last_ty, &o.follow.cell_valid})
+    if (v->size() * sizeof(float) >= bytes) lines(v->data(), bytes);
+  // The object's own fields the step reads first, and the path table around where it is.
+  for (const void* p : {static_cast<const void*>(&o), static_cast<const void*>(&o.amps),
+                        static_cast<const void*>(&o.grid), static_cast<const void*>(&o.baked),
+                        static_cast<const void*>(&o.follow), static_cast<const void*>(&o.staging),
+                        static_cast<const void*>(&o.phase)})
+    lines(p, 128);
+  const std::size_t at = std::size_t(std::clamp(o.u, 0.f, 1.f) * float(BakedMotion::kSamples - 1));
+  lines(o.baked.offset.data() + (at >= 8 ? at - 8 : 0), 16 * sizeof(glm::vec2));
+}
+
 // Moves the dynamic state rigidly by `d` (a loop that jumps back to its start).
 void shift_state(Object& o, const Rigid2& d) {
   const float c = std::cos(d.angle), s = std::sin(d.angle);
@@ -458,18 +481,20 @@ void World::Impl::guard_targets(Object& o, const Rigid2& frame) {
     return;
   ++stats.guard_events;
   // Bending λ = ½, ¼, … 2⁻¹¹, then 0 (the rest shape). Each cell's area is quadratic in λ, so one
-  // pass tells which of the first halvings unfold every cell: start there, and check (the
-  // estimate's rounding is not the lattice's). Each blend is relative to the last one.
+  // pass tells which of the first halvings unfold every cell: start there, and count again unless
+  // the margin is clear. Each blend is relative to the last one.
   const detail::Transform place(frame);
+  bool sure = false;
   const int skip = detail::first_unfolded_halving(o.grid, place.c, place.s, o.tx.data(), o.ty.data(),
-                                                  o.cell_valid.data(), kMinTargetRatio);
+                                                  o.cell_valid.data(), kMinTargetRatio, sure);
   float lambda = 1.f, applied = 1.f;
   for (int attempt = 0; attempt < 12; ++attempt) {
     lambda = attempt == 11 ? 0.f : lambda * 0.5f;
     if (attempt < skip) continue;
     blend_toward_rest(frame, lambda / applied, o.rest_x.data(), o.rest_y.data(), o.tx.data(), o.ty.data(), o.n());
     applied = lambda;
-    if (detail::count_thin_cells(o.grid, o.tx.data(), o.ty.data(), o.cell_valid.data(), kMinTargetRatio) == 0)
+    if ((attempt == skip && sure) ||
+        detail::count_thin_cells(o.grid, o.tx.data(), o.ty.data(), o.cell_valid.data(), kMinTargetRatio) == 0)
       return;
   }
 }
@@ -859,8 +884,11 @@ void World::step(float dt) {
   if (due > steps) w.stats.dropped_steps += std::uint64_t(due - steps);
   for (int s = 0; s < steps; ++s) {
     const float driven_t = float(s + 1) / float(steps);
-    for (const ObjectId id : w.order)
-      if (Object* o = w.get(id)) w.step_object(*o, float(h), driven_t);
+    for (std::size_t k = 0; k < w.order.size(); ++k) {
+      if (k + 1 < w.order.size())
+        if (const Object* next = w.get(w.order[k + 1])) prefetch_state(*next);
+      if (Object* o = w.get(w.order[k])) w.step_object(*o, float(h), driven_t);
+    }
     ++w.stats.internal_steps;
   }
   const double sim = double(w.stats.internal_steps) * h;

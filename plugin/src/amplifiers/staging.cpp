@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "../numeric.h"
 
@@ -55,6 +56,7 @@ void prepare(const LatticeGrid& g, std::span<const std::uint8_t> solid, StagingC
     }
   ctx.scratch.assign(ctx.boundary.size(), 0);
   ctx.key.assign(ctx.boundary.size(), 0.f);
+  ctx.order.assign(ctx.boundary.size(), 0);
   ctx.source.assign(kMaxTrails, -1);
   ctx.slot_width.assign(kMaxTrails, 0.f);
   ctx.slot_offset.assign(kMaxTrails, 0.f);
@@ -104,12 +106,17 @@ void record(const StagingSettings& settings, const LatticeGrid& g, std::span<con
         ctx.key[m] = x[node] * across.x + y[node] * across.y;
         ctx.scratch[m++] = int(k);
       }
-    // Insertion sort by key (m is a lattice perimeter: small; no allocation).
-    for (std::size_t a = 1; a < m; ++a)
-      for (std::size_t b = a; b > 0 && ctx.key[b] < ctx.key[b - 1]; --b) {
-        std::swap(ctx.key[b], ctx.key[b - 1]);
-        std::swap(ctx.scratch[b], ctx.scratch[b - 1]);
-      }
+    // Sort by key, ties in candidate order (as a stable sort would): the key's bits made to order
+    // as integers, above the candidate's index. No allocation.
+    for (std::size_t a = 0; a < m; ++a) {
+      std::uint32_t u;
+      const float k = ctx.key[a] + 0.f;  // −0 → +0: equal keys stay ties
+      std::memcpy(&u, &k, sizeof u);
+      u = (u & 0x80000000u) ? ~u : (u | 0x80000000u);
+      ctx.order[a] = (std::uint64_t(u) << 32) | std::uint32_t(ctx.scratch[a]);
+    }
+    std::sort(ctx.order.begin(), ctx.order.begin() + std::ptrdiff_t(m));
+    for (std::size_t a = 0; a < m; ++a) ctx.scratch[a] = int(ctx.order[a] & 0xffffffffu);
     ctx.rng = settings.seed * 2654435761u + ctx.selections * 40503u + 1u;
     if (ctx.rng == 0) ctx.rng = 1;
     for (int s = 0; s < kMaxTrails; ++s) {
@@ -143,7 +150,14 @@ void record(const StagingSettings& settings, const LatticeGrid& g, std::span<con
 }
 
 void shift(StagingContext& ctx, const Rigid2& delta) {
-  for (glm::vec2& p : ctx.history) p = apply(delta, p);
+  // Only what collect() can still read: each slot's recorded points.
+  const detail::Transform move(delta);
+  const int cap = ctx.capacity;
+  for (std::size_t s = 0; s < ctx.count.size() && cap > 0; ++s)
+    for (int k = 0; k < ctx.count[s]; ++k) {
+      glm::vec2& p = ctx.history[s * std::size_t(cap) + std::size_t((ctx.head - k + cap) % cap)];
+      p = move(p);
+    }
 }
 
 int collect(const StagingSettings& settings, const StagingContext& ctx, glm::vec2 tangent,

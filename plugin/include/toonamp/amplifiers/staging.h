@@ -41,6 +41,7 @@ struct StagingContext {
   std::vector<glm::vec2> normal;      // their outward normals at rest
   std::vector<int> scratch;           // candidate list while choosing (sized at prepare)
   std::vector<float> key;             // candidates' positions across the motion
+  std::vector<std::uint64_t> order;   // sort keys while choosing (sized at prepare)
   std::vector<int> source;            // per trail slot: node, −1 unused
   std::vector<float> slot_width, slot_offset, slot_length;  // jitter per slot
   std::vector<glm::vec2> history;     // kMaxTrails × capacity positions, ring per slot
