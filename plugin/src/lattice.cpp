@@ -173,7 +173,7 @@ TOONAMP_CLONES int first_unfolded_halving(const LatticeGrid& g, float c, float s
   // not vectorise without fast-math).
   float m[kHalvingsEstimated][16];
   for (auto& row : m)
-    for (float& v : row) v = 1.f;
+    for (float& v : row) v = 1e30f;
   const auto margins = [&](std::size_t i, float* out) __attribute__((always_inline)) {
     // area(λ) − limit = c0 + λ·(a1 + λ·a2), with e the diagonals' change from rest to the targets.
     const float d1ex = (x[i + nx + 1] - x[i]) - d1bx, d1ey = (y[i + nx + 1] - y[i]) - d1by;
@@ -185,7 +185,7 @@ TOONAMP_CLONES int first_unfolded_halving(const LatticeGrid& g, float c, float s
     for (int k = 0; k < kHalvingsEstimated; ++k) {
       lambda *= 0.5f;
       const float q = c0 + lambda * (a1 + lambda * a2);
-      out[k] = ok ? (q > 0.f ? q : -1.f) : 1.f;  // NaN fails
+      out[k] = ok ? (q > 0.f ? q : -1.f) : 1e30f;  // NaN fails
     }
   };
   std::size_t i = 0;
@@ -202,7 +202,7 @@ TOONAMP_CLONES int first_unfolded_halving(const LatticeGrid& g, float c, float s
     for (int k = 0; k < kHalvingsEstimated; ++k) m[k][0] = q[k] < m[k][0] ? q[k] : m[k][0];
   }
   for (int k = 0; k < kHalvingsEstimated; ++k) {
-    float least = 1.f;
+    float least = 1e30f;
     for (float v : m[k]) least = v < least ? v : least;
     if (least > 0.f) {
       sure = least > 0.01f * rest;
