@@ -26,7 +26,7 @@ inline float clamp01(float x) { return std::isfinite(x) ? std::clamp(x, 0.f, 1.f
 
 // Linear lookup in a table sampled evenly over [0,1]; x is clamped.
 template <typename T, std::size_t N>
-T lerp_table(const std::array<T, N>& t, float x) {
+inline __attribute__((always_inline)) T lerp_table(const std::array<T, N>& t, float x) {
   x = clamp01(x);
   const float f = x * float(N - 1);
   const std::size_t i = std::size_t(std::min(int(f), int(N) - 2));  // f ∈ [0, N−1]: a 32-bit convert

@@ -48,7 +48,8 @@ struct Object {
   // Built once (runtime data).
   LatticeGrid grid;
   float size = 1.f;  // longer side of the object's box, px
-  std::vector<float> rest_x, rest_y, cell_valid;
+  std::vector<float> rest_x, rest_y;
+  const float* cell_valid = nullptr;  // 1 where a node is a cell's top-left corner (shared per size)
   std::vector<NodeRole> roles, roles_eff;
   bool roles_dirty = true;           // roles_eff must be rebuilt (painting, switches)
   bool roles_arcs = false, roles_follow = false;  // what roles_eff was built for
@@ -241,29 +242,6 @@ bool finite_frame(const Rigid2& f) {
   return std::isfinite(f.angle) && std::isfinite(f.translation.x) && std::isfinite(f.translation.y);
 }
 
-// Asks the cache for what the next object's step reads while this one steps: a thousand small
-// objects do not fit in L2, and each is a dozen short arrays the hardware prefetcher cannot
-// foresee. Touches nothing; a hint only.
-void prefetch_state(const Object& o) {
-  const auto lines = [](const void* p, std::size_t bytes) {
-    const char* c = static_cast<const char*>(p);
-    for (std::size_t k = 0; k < bytes; k += 64) __builtin_prefetch(c + k, 1, 3);
-  };
-  const std::size_t bytes = o.n() * sizeof(float);
-  for (const std::vector<float>* v : {&o.x, &o.y, &o.vx, &o.vy, &o.prev_x, &o.prev_y, &o.tx, &o.ty, &o.rest_x,
-                                      &o.rest_y, &o.cell_valid, &o.follow.kind, &o.follow.area, &o.follow.last_tx,
-                                      &o.follow.last_ty, &o.follow.cell_valid})
-    if (v->size() * sizeof(float) >= bytes) lines(v->data(), bytes);
-  // The object's own fields the step reads first, and the path table around where it is.
-  for (const void* p : {static_cast<const void*>(&o), static_cast<const void*>(&o.amps),
-                        static_cast<const void*>(&o.grid), static_cast<const void*>(&o.baked),
-                        static_cast<const void*>(&o.follow), static_cast<const void*>(&o.staging),
-                        static_cast<const void*>(&o.phase)})
-    lines(p, 128);
-  const std::size_t at = std::size_t(std::clamp(o.u, 0.f, 1.f) * float(BakedMotion::kSamples - 1));
-  lines(o.baked.offset.data() + (at >= 8 ? at - 8 : 0), 16 * sizeof(glm::vec2));
-}
-
 // Moves the dynamic state rigidly by `d` (a loop that jumps back to its start).
 void shift_state(Object& o, const Rigid2& d) {
   const float c = std::cos(d.angle), s = std::sin(d.angle);
@@ -291,6 +269,19 @@ struct World::Impl {
   // 100 objects share one set of buffers that stays in the cache instead of 100 cold ones.
   std::vector<std::unique_ptr<ShapeMatcher>> matchers;
 
+  // Which nodes are a cell's top-left corner, one table per lattice size (read every step: shared,
+  // it stays in the cache).
+  std::vector<std::pair<std::pair<int, int>, std::unique_ptr<std::vector<float>>>> valid_tables;
+  const float* cell_valid_for(const LatticeGrid& g) {
+    for (const auto& [size, t] : valid_tables)
+      if (size == std::pair(g.nx, g.ny)) return t->data();
+    auto t = std::make_unique<std::vector<float>>(std::size_t(g.node_count()), 0.f);
+    for (int j = 0; j + 1 < g.ny; ++j)
+      for (int i = 0; i + 1 < g.nx; ++i) (*t)[std::size_t(g.index(i, j))] = 1.f;
+    valid_tables.emplace_back(std::pair(g.nx, g.ny), std::move(t));
+    return valid_tables.back().second->data();
+  }
+
   ShapeMatcher* matcher_for(const LatticeGrid& g) {
     for (const auto& m : matchers)
       if (m->nx() == g.nx && m->ny() == g.ny) return m.get();
@@ -308,7 +299,9 @@ struct World::Impl {
   float h() const { return settings.fixed_dt; }
 
   void rebuild_order();
-  void step_object(Object& o, float h, float driven_t);
+  // keep_previous: copy the state before this step to prev_x/prev_y (the outputs interpolate
+  // from it when a step() call ends between two internal steps).
+  void step_object(Object& o, float h, float driven_t, bool keep_previous);
   void guard_targets(Object& o, const Rigid2& frame);
   void guard_lattice(Object& o, const Rigid2& frame);
   void write_outputs(Object& o, float alpha);
@@ -328,11 +321,13 @@ struct World::Impl {
 // ---------------------------------------------------------------------------------------------
 // The per-step flow of one object.
 
-void World::Impl::step_object(Object& o, float h, float driven_t) {
+void World::Impl::step_object(Object& o, float h, float driven_t, bool keep_previous) {
   const std::size_t n = o.n();
   const AmplifierSettings& amps = o.amps;
-  std::copy(o.x.begin(), o.x.end(), o.prev_x.begin());
-  std::copy(o.y.begin(), o.y.end(), o.prev_y.begin());
+  if (keep_previous) {
+    std::copy(o.x.begin(), o.x.end(), o.prev_x.begin());
+    std::copy(o.y.begin(), o.y.end(), o.prev_y.begin());
+  }
 
   // 1. Inputs: the game's transform for this sub-step (driven), the parent's lock.
   if (o.driven()) o.driven_now = lerp_frame(o.driven_from, o.driven_to, driven_t);
@@ -477,7 +472,7 @@ void World::Impl::step_object(Object& o, float h, float driven_t) {
 // path, a pose drawn back on itself), its bending is reduced until no cell is thinner than
 // kMinTargetRatio. The rigid frame of the rest shape is always valid.
 void World::Impl::guard_targets(Object& o, const Rigid2& frame) {
-  if (detail::count_thin_cells(o.grid, o.tx.data(), o.ty.data(), o.cell_valid.data(), kMinTargetRatio) == 0)
+  if (detail::count_thin_cells(o.grid, o.tx.data(), o.ty.data(), o.cell_valid, kMinTargetRatio) == 0)
     return;
   ++stats.guard_events;
   // Bending λ = ½, ¼, … 2⁻¹¹, then 0 (the rest shape). Each cell's area is quadratic in λ, so one
@@ -486,7 +481,7 @@ void World::Impl::guard_targets(Object& o, const Rigid2& frame) {
   const detail::Transform place(frame);
   bool sure = false;
   const int skip = detail::first_unfolded_halving(o.grid, place.c, place.s, o.tx.data(), o.ty.data(),
-                                                  o.cell_valid.data(), kMinTargetRatio, sure);
+                                                  o.cell_valid, kMinTargetRatio, sure);
   float lambda = 1.f, applied = 1.f;
   for (int attempt = 0; attempt < 12; ++attempt) {
     lambda = attempt == 11 ? 0.f : lambda * 0.5f;
@@ -494,7 +489,7 @@ void World::Impl::guard_targets(Object& o, const Rigid2& frame) {
     blend_toward_rest(frame, lambda / applied, o.rest_x.data(), o.rest_y.data(), o.tx.data(), o.ty.data(), o.n());
     applied = lambda;
     if ((attempt == skip && sure) ||
-        detail::count_thin_cells(o.grid, o.tx.data(), o.ty.data(), o.cell_valid.data(), kMinTargetRatio) == 0)
+        detail::count_thin_cells(o.grid, o.tx.data(), o.ty.data(), o.cell_valid, kMinTargetRatio) == 0)
       return;
   }
 }
@@ -505,7 +500,7 @@ void World::Impl::guard_targets(Object& o, const Rigid2& frame) {
 // rest shape (stationary nodes give way for that step).
 void World::Impl::guard_lattice(Object& o, const Rigid2& frame) {
   const auto thin = [&] {
-    return detail::count_thin_cells(o.grid, o.x.data(), o.y.data(), o.cell_valid.data(), kMinCellAreaRatio);
+    return detail::count_thin_cells(o.grid, o.x.data(), o.y.data(), o.cell_valid, kMinCellAreaRatio);
   };
   if (thin() == 0) return;
   ++stats.guard_events;
@@ -531,13 +526,18 @@ void World::Impl::guard_lattice(Object& o, const Rigid2& frame) {
 // embedding, the line of action, the trails.
 void World::Impl::write_outputs(Object& o, float alpha) {
   const std::size_t n = o.n();
-  for (std::size_t i = 0; i < n; ++i) {
-    o.out_x[i] = o.prev_x[i] + alpha * (o.x[i] - o.prev_x[i]);
-    o.out_y[i] = o.prev_y[i] + alpha * (o.y[i] - o.prev_y[i]);
+  if (alpha >= 1.f) {  // at a step: prev_x/prev_y may be older (see World::step)
+    std::copy(o.x.begin(), o.x.end(), o.out_x.begin());
+    std::copy(o.y.begin(), o.y.end(), o.out_y.begin());
+  } else {
+    for (std::size_t i = 0; i < n; ++i) {
+      o.out_x[i] = o.prev_x[i] + alpha * (o.x[i] - o.prev_x[i]);
+      o.out_y[i] = o.prev_y[i] + alpha * (o.y[i] - o.prev_y[i]);
+    }
   }
   // Interpolating two valid lattices can fold a cell that turned fast (a spike, a driven jump):
   // then show the newest state as it is.
-  if (alpha < 1.f && detail::count_thin_cells(o.grid, o.out_x.data(), o.out_y.data(), o.cell_valid.data(), 0.f)) {
+  if (alpha < 1.f && detail::count_thin_cells(o.grid, o.out_x.data(), o.out_y.data(), o.cell_valid, 0.f)) {
     std::copy(o.x.begin(), o.x.end(), o.out_x.begin());
     std::copy(o.y.begin(), o.y.end(), o.out_y.begin());
   }
@@ -637,13 +637,12 @@ Status World::create_object(const ObjectDesc& desc, ObjectId& out) {
 
   o->rest_x.resize(n);
   o->rest_y.resize(n);
-  o->cell_valid.assign(n, 0.f);
+  o->cell_valid = impl_->cell_valid_for(g);
   for (int j = 0; j < g.ny; ++j)
     for (int i = 0; i < g.nx; ++i) {
       const glm::vec2 p = g.rest(i, j);
       o->rest_x[std::size_t(g.index(i, j))] = p.x;
       o->rest_y[std::size_t(g.index(i, j))] = p.y;
-      if (i + 1 < g.nx && j + 1 < g.ny) o->cell_valid[std::size_t(g.index(i, j))] = 1.f;
     }
   o->roles.assign(n, NodeRole::kPassive);
   o->roles_eff.assign(n, NodeRole::kPassive);
@@ -882,17 +881,18 @@ void World::step(float dt) {
   due = std::max(due, 0LL);
   const int steps = int(std::min<long long>(due, w.settings.max_substeps));
   if (due > steps) w.stats.dropped_steps += std::uint64_t(due - steps);
+  // Where this call will end: between two internal steps (alpha < 1), the outputs need the state
+  // before the last one; at a step (alpha = 1) they are the state itself, and so until the next
+  // step, since the clock only moves on.
+  const double sim = double(w.stats.internal_steps + std::uint64_t(steps)) * h;
+  if (due > steps) w.clock = sim;  // the excess time is dropped
+  const bool between = 1.0 - (sim - w.clock) / h < 1.0;
   for (int s = 0; s < steps; ++s) {
     const float driven_t = float(s + 1) / float(steps);
-    for (std::size_t k = 0; k < w.order.size(); ++k) {
-      if (k + 1 < w.order.size())
-        if (const Object* next = w.get(w.order[k + 1])) prefetch_state(*next);
-      if (Object* o = w.get(w.order[k])) w.step_object(*o, float(h), driven_t);
-    }
+    for (const ObjectId id : w.order)
+      if (Object* o = w.get(id)) w.step_object(*o, float(h), driven_t, between && s + 1 == steps);
     ++w.stats.internal_steps;
   }
-  const double sim = double(w.stats.internal_steps) * h;
-  if (due > steps) w.clock = sim;  // the excess time is dropped
   if (steps > 0)
     for (const ObjectId id : w.order)
       if (Object* o = w.get(id)) o->driven_from = o->driven_to;

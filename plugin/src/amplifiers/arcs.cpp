@@ -42,16 +42,32 @@ void add_columns(const ArcsSettings& settings, const LatticeGrid& grid, const Ri
   // at the line of action k·(path point − rigid place), one row down k·(h·normal − rigid row step).
   const detail::Transform place(frame);
   const glm::vec2 down = place.rotate({0.f, grid.cell_size});
-  for (int c = 0; c < grid.nx; ++c) {
-    // curve_tangent's common case inline (the central difference); it handles the rest.
-    const glm::vec2 d = curve[c + 1 < grid.nx ? c + 1 : c] - curve[c > 0 ? c - 1 : 0];
-    const float l2 = d.x * d.x + d.y * d.y;
-    const glm::vec2 t = grid.nx >= 2 && l2 > 1e-20f && l2 < 3.4e38f ? d / std::sqrt(l2)
-                                                                      : detail::curve_tangent(line, c, fallback);
+  // Tangents by central differences (curve_tangent's common case, in a loop that vectorises);
+  // curve_tangent itself where that difference collapses.
+  const int nx = grid.nx;
+  float ux[kMaxLatticeSide], uy[kMaxLatticeSide];
+  bool collapsed = nx < 2;
+  for (int c = 0; c < nx; ++c) {
+    const int a = c > 0 ? c - 1 : 0, b = c + 1 < nx ? c + 1 : nx - 1;
+    const float dx = curve[b].x - curve[a].x, dy = curve[b].y - curve[a].y;
+    const float l2 = dx * dx + dy * dy;
+    const bool ok = l2 > 1e-20f && l2 < 3.4e38f;
+    const float r = std::sqrt(ok ? l2 : 1.f);
+    ux[c] = ok ? dx / r : 0.f;
+    uy[c] = ok ? dy / r : 0.f;
+    collapsed = collapsed || !ok;
+  }
+  if (collapsed)
+    for (int c = 0; c < nx; ++c)
+      if (ux[c] == 0.f && uy[c] == 0.f) {
+        const glm::vec2 t = detail::curve_tangent(line, c, fallback);
+        ux[c] = t.x, uy[c] = t.y;
+      }
+  for (int c = 0; c < nx; ++c) {
     const glm::vec2 at = curve[c] - place(grid.rest(c, row));
-    const glm::vec2 step = grid.cell_size * glm::vec2(-t.y, t.x) - down;
+    const float stepx = grid.cell_size * -uy[c] - down.x, stepy = grid.cell_size * ux[c] - down.y;
     g.px[c] += k * at.x, g.py[c] += k * at.y;
-    g.qx[c] += k * step.x, g.qy[c] += k * step.y;
+    g.qx[c] += k * stepx, g.qy[c] += k * stepy;
   }
 }
 

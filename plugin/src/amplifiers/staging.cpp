@@ -26,6 +26,10 @@ float next(std::uint32_t& s) {
 }
 
 int clamp_density(const StagingSettings& s) { return std::clamp(s.density, 1, kMaxTrails); }
+
+// The history is time-major: one step's points of every slot side by side, so a step writes one
+// cache line instead of one per trail.
+std::size_t slot_at(int time, int slot) { return std::size_t(time) * std::size_t(kMaxTrails) + std::size_t(slot); }
 int clamp_length(const StagingSettings& s) { return std::clamp(s.length, 2, kMaxTrailLength); }
 
 }  // namespace
@@ -141,7 +145,7 @@ void record(const StagingSettings& settings, const LatticeGrid& g, std::span<con
   for (int s = 0; s < density; ++s) {
     const int src = ctx.source[std::size_t(s)];
     if (src < 0) continue;
-    ctx.history[std::size_t(s) * std::size_t(ctx.capacity) + std::size_t(ctx.head)] =
+    ctx.history[slot_at(ctx.head, s)] =
         glm::vec2(x[std::size_t(src)], y[std::size_t(src)]);
     ctx.count[std::size_t(s)] = std::min(ctx.count[std::size_t(s)] + 1, ctx.capacity);
   }
@@ -155,7 +159,7 @@ void shift(StagingContext& ctx, const Rigid2& delta) {
   const int cap = ctx.capacity;
   for (std::size_t s = 0; s < ctx.count.size() && cap > 0; ++s)
     for (int k = 0; k < ctx.count[s]; ++k) {
-      glm::vec2& p = ctx.history[s * std::size_t(cap) + std::size_t((ctx.head - k + cap) % cap)];
+      glm::vec2& p = ctx.history[slot_at((ctx.head - k + cap) % cap, int(s))];
       p = move(p);
     }
 }
@@ -179,7 +183,7 @@ int collect(const StagingSettings& settings, const StagingContext& ctx, glm::vec
     const glm::vec2 off = ctx.slot_offset[std::size_t(s)] * across;
     for (int k = 0; k < len; ++k) {
       const int at = (ctx.head - k + ctx.capacity) % ctx.capacity;
-      points[used + std::size_t(k)] = ctx.history[std::size_t(s) * std::size_t(ctx.capacity) + std::size_t(at)] + off;
+      points[used + std::size_t(k)] = ctx.history[slot_at(at, s)] + off;
     }
     trails[std::size_t(written++)] = Trail{points.subspan(used, std::size_t(len)), width * ctx.slot_width[std::size_t(s)]};
     used += std::size_t(len);

@@ -44,7 +44,8 @@ struct StagingContext {
   std::vector<std::uint64_t> order;   // sort keys while choosing (sized at prepare)
   std::vector<int> source;            // per trail slot: node, −1 unused
   std::vector<float> slot_width, slot_offset, slot_length;  // jitter per slot
-  std::vector<glm::vec2> history;     // kMaxTrails × capacity positions, ring per slot
+  std::vector<glm::vec2> history;     // capacity × kMaxTrails positions: a ring of steps, each
+                                      // holding every slot's point
   std::vector<int> count;             // per slot: points recorded
   int capacity = 0, head = 0;
   glm::vec2 chosen_for{0.f};          // motion direction the sources were chosen for
