@@ -22,10 +22,14 @@ endfunction()
 
 file(GLOB_RECURSE PLUGIN_TEST_SOURCES CONFIGURE_DEPENDS unit/plugin/*.cpp)
 toonamp_gtest(toonamp-unit "${PLUGIN_TEST_SOURCES}" "toonamp::toonamp" plugin)
+if(TARGET toonamp-unit)  # white-box tests of the step's internal kernels (plugin/src)
+  target_include_directories(toonamp-unit PRIVATE ${PROJECT_SOURCE_DIR}/plugin/src)
+endif()
 if(TOONAMP_SANITIZE_TESTS AND PLUGIN_TEST_SOURCES)
   # The same tests against the same sources built with ASan + UBSan; test names get an "asan." prefix.
   add_executable(toonamp-unit-asan ${PLUGIN_TEST_SOURCES})
   target_link_libraries(toonamp-unit-asan PRIVATE toonamp_asan tp::gtest tp::gtest_main toonamp_test_paths toonamp_warnings)
+  target_include_directories(toonamp-unit-asan PRIVATE ${PROJECT_SOURCE_DIR}/plugin/src)
   gtest_discover_tests(toonamp-unit-asan DISCOVERY_TIMEOUT 120 TEST_PREFIX "asan." PROPERTIES LABELS plugin-asan
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 endif()

@@ -1,0 +1,105 @@
+// The goal-shape guard's one-pass estimate (lattice_kernels.h) against doing what it replaces:
+// blending toward the rest shape at each halving and counting thin cells.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "lattice_kernels.h"
+#include "toonamp/lattice.h"
+
+namespace {
+
+using namespace toonamp;
+
+struct Case {
+  LatticeGrid grid;
+  std::vector<float> valid, rx, ry, tx, ty;  // rest shape turned by `angle` and moved; targets
+  float c = 1.f, s = 0.f;
+};
+
+// A lattice bent and pinched at random, some of it folded; the rest shape carried by a rigid frame.
+Case random_case(std::mt19937& rng) {
+  std::uniform_int_distribution<int> cells(2, 20);
+  std::uniform_real_distribution<float> u(-1.f, 1.f);
+  Case k;
+  const float size = 50.f + 150.f * (u(rng) + 1.f);
+  k.grid = make_lattice_grid({0.f, 0.f}, {size, size * (0.5f + 0.5f * (u(rng) + 1.f))},
+                             {.resolution = cells(rng), .margin = 0.f});
+  const LatticeGrid& g = k.grid;
+  const float angle = 3.f * u(rng);
+  k.c = std::cos(angle), k.s = std::sin(angle);
+  const float ox = 500.f * u(rng), oy = 500.f * u(rng);
+  const float bend = 2.f * u(rng), pinch = 1.5f * u(rng), noise = g.cell_size * 0.6f * (u(rng) + 1.f);
+  const std::size_t n = std::size_t(g.node_count());
+  k.valid.assign(n, 0.f), k.rx.resize(n), k.ry.resize(n), k.tx.resize(n), k.ty.resize(n);
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      const std::size_t at = std::size_t(g.index(i, j));
+      if (i + 1 < g.nx && j + 1 < g.ny) k.valid[at] = 1.f;
+      const glm::vec2 p = g.rest(i, j);
+      k.rx[at] = p.x, k.ry[at] = p.y;
+      // In the rest frame: a bend (rows curl about a circle), a pinch toward the middle row, noise.
+      const float fx = p.x / size - 0.5f, fy = p.y / size - 0.5f;
+      const float qx = p.x + bend * size * fy * fy * std::sin(3.f * fx) + noise * u(rng);
+      const float qy = p.y * (1.f - pinch * std::cos(4.f * fx)) + noise * u(rng);
+      k.tx[at] = k.c * qx - k.s * qy + ox, k.ty[at] = k.s * qx + k.c * qy + oy;
+      k.rx[at] = k.c * p.x - k.s * p.y + ox, k.ry[at] = k.s * p.x + k.c * p.y + oy;
+    }
+  return k;
+}
+
+// Thin cells of the blend toward rest at halving h (λ = 2^−(h+1)).
+int thin_at(const Case& k, int h, float min_ratio) {
+  const std::size_t n = k.tx.size();
+  std::vector<float> x(n), y(n);
+  const float lambda = std::ldexp(1.f, -(h + 1));
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = k.rx[i] + lambda * (k.tx[i] - k.rx[i]);
+    y[i] = k.ry[i] + lambda * (k.ty[i] - k.ry[i]);
+  }
+  return detail::count_thin_cells(k.grid, x.data(), y.data(), k.valid.data(), min_ratio);
+}
+
+// The first halving whose blend has no thin cell, by blending and counting.
+int brute_force(const Case& k, float min_ratio) {
+  for (int h = 0; h < detail::kHalvingsEstimated; ++h)
+    if (thin_at(k, h, min_ratio) == 0) return h;
+  return detail::kHalvingsEstimated;
+}
+
+TEST(FoldGuard, OnePassEstimateFindsTheHalvingThatBlendingAndCountingFinds) {
+  std::mt19937 rng(7);
+  int agree = 0, folded = 0, sure = 0;
+  constexpr int kCases = 3000;
+  for (int t = 0; t < kCases; ++t) {
+    const Case k = random_case(rng);
+    bool is_sure = false;
+    const int estimate =
+        detail::first_unfolded_halving(k.grid, k.c, k.s, k.tx.data(), k.ty.data(), k.valid.data(), 0.05f, is_sure);
+    const int brute = brute_force(k, 0.05f);
+    folded += detail::count_thin_cells(k.grid, k.tx.data(), k.ty.data(), k.valid.data(), 0.05f) > 0;
+    agree += estimate == brute;
+    if (is_sure) {
+      ++sure;
+      // "Sure" must never be wrong: the blend at that halving really has no thin cell.
+      ASSERT_EQ(thin_at(k, estimate, 0.05f), 0) << "case " << t;
+    }
+  }
+  EXPECT_GT(folded, kCases / 4);  // the cases exercise the guard
+  EXPECT_GT(sure, kCases / 4);
+  EXPECT_GE(agree, kCases * 999 / 1000) << "the estimate differs from blending and counting too often";
+}
+
+TEST(FoldGuard, NaNTargetsNeverPassTheEstimate) {
+  std::mt19937 rng(3);
+  Case k = random_case(rng);
+  k.tx[k.tx.size() / 2] = std::nanf("");
+  bool sure = true;
+  EXPECT_EQ(detail::first_unfolded_halving(k.grid, k.c, k.s, k.tx.data(), k.ty.data(), k.valid.data(), 0.05f, sure),
+            detail::kHalvingsEstimated);
+  EXPECT_FALSE(sure);
+}
+
+}  // namespace
