@@ -127,6 +127,7 @@ double phase_for(const Object& o, float u) {
 // The centre's path for arcs and the time warp, from the recording.
 class RecordedPath final : public CentrePath {
  public:
+  // u: where the object is now, timing_at(o, phase).u.
   RecordedPath(const Object& o, float u, const Rigid2& pre) : o_(o), u_(u), pre_(pre) {}
   glm::vec2 at_arc(float sigma) const override {
     const float l = o_.baked.length;
@@ -140,6 +141,7 @@ class RecordedPath final : public CentrePath {
     }
   }
   glm::vec2 at_time(float dt) const override {
+    if (dt == 0.f) return apply(pre_, detail::centre_at(o_.baked, u_));  // u_ is timing_at(phase).u
     double tau = o_.phase + double(dt) / double(o_.baked.period);
     tau = o_.baked.closed ? tau - std::floor(tau) : std::clamp(tau, 0.0, 1.0);
     return apply(pre_, detail::centre_at(o_.baked, timing_at(o_, float(tau)).u));
