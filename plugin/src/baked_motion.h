@@ -13,20 +13,21 @@ namespace toonamp::detail {
 
 struct BakedMotion {
   static constexpr int kSamples = 257;
+  // (The scalars first, together: the step reads all of them and only a few table entries.)
   MotionKind kind = MotionKind::kNone;
   float period = 1.f;
   glm::vec2 pivot{0.f};
-  glm::vec2 centre0{0.f};                   // the lattice centre at rest
-  std::array<glm::vec2, kSamples> offset{};  // translation vs u (uniform in arc length)
-  std::array<float, kSamples> angle{};       // rotation vs u (uniform in |Δangle|)
+  glm::vec2 centre0{0.f};                    // the lattice centre at rest
   float length = 0.f;                        // centre path length, px
   float turn = 0.f;                          // rotation: total |Δangle|
   bool closed = true;                        // end meets start: the loop wraps smoothly
-  TimingTable recorded = uniform_timing();   // the performer's timing
   glm::vec2 start_direction{1.f, 0.f};       // centre motion direction at u = 0
   float start_turn = 0.f;                    // rotation: sign of the first turn (+1/−1), 0 none
   glm::vec2 end_tangent[2] = {};             // tangent_at(0) and tangent_at(1) (fallback 0): where
                                              // an open path continues (centre_at beyond the ends)
+  std::array<glm::vec2, kSamples> offset{};  // translation vs u (uniform in arc length)
+  std::array<float, kSamples> angle{};       // rotation vs u (uniform in |Δangle|)
+  TimingTable recorded = uniform_timing();   // the performer's timing
 };
 
 // Builds `motion` for an object whose lattice centre rests at `centre0`. Fails with

@@ -38,10 +38,8 @@ struct Object {
   std::uint32_t generation = 0;
   bool alive = false;
 
-  // As given (authoring data).
-  std::vector<Stroke> strokes;
-  std::optional<SpriteDesc> sprite;
-  Motion motion;
+  // As given (authoring data; the strokes, sprite and motion at the end: the step does not read
+  // them).
   AmplifierSettings amps;
   SolverSettings solver;
 
@@ -58,9 +56,6 @@ struct Object {
   std::vector<std::size_t> stroke_offset;
   std::vector<glm::vec2> sprite_uv;
   std::vector<std::uint32_t> used_cells;  // cells the strokes and the sprite are embedded in
-  BakedMotion baked;
-  TimingTable slow_table = uniform_timing();
-  SquashStretchContext squash;
   FollowThroughContext follow;
   AnticipationContext anticipation;
   StagingContext staging;
@@ -96,6 +91,15 @@ struct Object {
   int trail_count = 0;
   bool outputs_stale = false;  // written lazily, on the first read after a step
   float output_alpha = 1.f;
+
+  // The tables (kilobytes each, a few entries read per step) after everything else, so the
+  // fields every step reads share few cache lines.
+  BakedMotion baked;
+  TimingTable slow_table = uniform_timing();
+  SquashStretchContext squash;
+  std::vector<Stroke> strokes;
+  std::optional<SpriteDesc> sprite;
+  Motion motion;
 
   bool recorded() const {
     return baked.kind == MotionKind::kTranslation || baked.kind == MotionKind::kRotation;
