@@ -289,8 +289,9 @@ inline __attribute__((always_inline)) void shape_goal_pass(const ShapeBuffers& b
 // behind the pass it reads, and one more chunk behind: reading what was just stored stalls on
 // loads that overlap stores still in flight.
 inline constexpr std::size_t kShapeChunk = 128;
-// Up to this many nodes (27 arrays of ~35 KB in all, in L1) the passes run flat, terms stored.
-inline constexpr std::size_t kShapeSmall = 320;
+// A lattice of one chunk runs the passes flat, terms stored: everything is in L1 there, and
+// storing the terms takes fewer instructions than the fused x pass.
+inline constexpr std::size_t kShapeSmall = kShapeChunk;
 inline std::size_t shape_behind(std::size_t ahead, std::size_t lag) {
   return ahead > lag + kShapeChunk ? (ahead - lag - kShapeChunk) & ~std::size_t(15) : 0;
 }

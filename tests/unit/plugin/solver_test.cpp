@@ -52,14 +52,14 @@ TEST(Solver, GoalsReproduceARigidMotionOfTheReference) {
 }
 
 // The kernel against the maths done naively in double precision (each region's fit, each node's
-// average of its regions' predictions) on lattices big enough for the chunked passes (> 320
+// average of its regions' predictions) on lattices big enough for the chunked passes (> 128
 // nodes), with a non-rigid shape: every chunk boundary and both lattice ends are checked.
 TEST(Solver, GoalsOfABigLatticeMatchANaiveSolve) {
   for (const glm::vec2 size : {glm::vec2(400.f, 400.f), glm::vec2(400.f, 230.f)})
     for (int w = 1; w <= kMaxRegionHalfWidth; ++w) {
       const LatticeGrid g = make_lattice_grid({-50.f, 20.f}, size, {.resolution = 40});
       const std::size_t n = std::size_t(g.node_count());
-      ASSERT_GT(n, 320u);
+      ASSERT_GT(n, 2 * 128u);
       std::vector<float> qx(n), qy(n), x(n), y(n), gx(n), gy(n);
       for (int j = 0; j < g.ny; ++j)
         for (int i = 0; i < g.nx; ++i) {
