@@ -158,7 +158,7 @@ TOONAMP_CLONES int count_thin_cells(const LatticeGrid& g, const float* __restric
   return thin;
 }
 
-TOONAMP_CLONES int first_unfolded_halving(const LatticeGrid& g, float c, float s, const float* __restrict x,
+TOONAMP_CLONES int first_unfolded_blend(const LatticeGrid& g, float c, float s, const float* __restrict x,
                                            const float* __restrict y, const float* __restrict valid,
                                            float min_ratio, bool& sure) {
   sure = false;
@@ -171,7 +171,7 @@ TOONAMP_CLONES int first_unfolded_halving(const LatticeGrid& g, float c, float s
   const float d1bx = h * (c - s), d1by = h * (s + c), d2bx = -h * (c + s), d2by = h * (c - s);
   // The smallest margin at each λ, over 16 lanes of cells (a plain `m = min(m, v)` reduction does
   // not vectorise without fast-math).
-  float m[kHalvingsEstimated][16];
+  float m[kBlendsEstimated][16];
   for (auto& row : m)
     for (float& v : row) v = 1e30f;
   const auto margins = [&](std::size_t i, float* out) __attribute__((always_inline)) {
@@ -181,9 +181,9 @@ TOONAMP_CLONES int first_unfolded_halving(const LatticeGrid& g, float c, float s
     const float a1 = 0.5f * ((d1bx * d2ey - d1by * d2ex) + (d1ex * d2by - d1ey * d2bx));
     const float a2 = 0.5f * (d1ex * d2ey - d1ey * d2ex);
     const bool ok = valid[i] > 0.f;
-    float lambda = 1.f;
-    for (int k = 0; k < kHalvingsEstimated; ++k) {
-      lambda *= 0.5f;
+    float lambda = 2.f;
+    for (int k = 0; k < kBlendsEstimated; ++k) {
+      lambda *= 0.5f;  // 1, ½, ¼, …
       const float q = c0 + lambda * (a1 + lambda * a2);
       out[k] = ok ? (q > 0.f ? q : -1.f) : 1e30f;  // NaN fails
     }
@@ -191,17 +191,17 @@ TOONAMP_CLONES int first_unfolded_halving(const LatticeGrid& g, float c, float s
   std::size_t i = 0;
   for (; i + 16 <= cells; i += 16) {
     TOONAMP_IVDEP for (int l = 0; l < 16; ++l) {
-      float q[kHalvingsEstimated];
+      float q[kBlendsEstimated];
       margins(i + std::size_t(l), q);
-      for (int k = 0; k < kHalvingsEstimated; ++k) m[k][l] = q[k] < m[k][l] ? q[k] : m[k][l];
+      for (int k = 0; k < kBlendsEstimated; ++k) m[k][l] = q[k] < m[k][l] ? q[k] : m[k][l];
     }
   }
   for (; i < cells; ++i) {
-    float q[kHalvingsEstimated];
+    float q[kBlendsEstimated];
     margins(i, q);
-    for (int k = 0; k < kHalvingsEstimated; ++k) m[k][0] = q[k] < m[k][0] ? q[k] : m[k][0];
+    for (int k = 0; k < kBlendsEstimated; ++k) m[k][0] = q[k] < m[k][0] ? q[k] : m[k][0];
   }
-  for (int k = 0; k < kHalvingsEstimated; ++k) {
+  for (int k = 0; k < kBlendsEstimated; ++k) {
     float least = 1e30f;
     for (float v : m[k]) least = v < least ? v : least;
     if (least > 0.f) {
@@ -209,7 +209,7 @@ TOONAMP_CLONES int first_unfolded_halving(const LatticeGrid& g, float c, float s
       return k;
     }
   }
-  return kHalvingsEstimated;
+  return kBlendsEstimated;
 }
 
 }  // namespace toonamp::detail

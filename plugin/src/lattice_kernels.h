@@ -11,13 +11,13 @@ int count_thin_cells(const LatticeGrid& g, const float* x, const float* y, const
                      float min_ratio);
 
 // The goal-shape guard's estimate: for targets t and the rest shape b carried by a rotation
-// (c, s), the first k < kHalvingsEstimated for which every valid cell of b + λ·(t − b), λ = 2^−(k+1),
-// has an area above min_ratio · rest area, or kHalvingsEstimated. A cell's area is quadratic in λ,
-// so one pass answers for every λ. Its rounding is not the blended lattice's: `sure` says the
-// smallest margin at that λ is over 1 % of the rest area, which rounding cannot undo; otherwise
-// callers check. O(nodes).
-inline constexpr int kHalvingsEstimated = 4;
-int first_unfolded_halving(const LatticeGrid& g, float c, float s, const float* x, const float* y, const float* valid,
-                           float min_ratio, bool& sure);
+// (c, s), the first k < kBlendsEstimated for which every valid cell of b + λ·(t − b), λ = 2^−k
+// (t itself, then its halvings), has an area above min_ratio · rest area, or kBlendsEstimated. A
+// cell's area is quadratic in λ, so one pass answers for every λ. Its rounding is not the blended
+// lattice's: `sure` says the smallest margin at that λ is over 1 % of the rest area, which
+// rounding cannot undo; otherwise callers count. O(nodes).
+inline constexpr int kBlendsEstimated = 5;
+int first_unfolded_blend(const LatticeGrid& g, float c, float s, const float* x, const float* y, const float* valid,
+                         float min_ratio, bool& sure);
 
 }  // namespace toonamp::detail

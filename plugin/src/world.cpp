@@ -69,6 +69,7 @@ struct Object {
   glm::vec2 centre{0.f}, centre_prev{0.f};
   float speed = 0.f;
   bool stepped = false;
+  bool goal_folded = false;  // the goal-shape guard had to blend last step
 
   // Driven mode.
   Rigid2 driven_from{}, driven_to{}, driven_now{};
@@ -478,19 +479,29 @@ void World::Impl::step_object(Object& o, float h, float driven_t, bool keep_prev
 // path, a pose drawn back on itself), its bending is reduced until no cell is thinner than
 // kMinTargetRatio. The rigid frame of the rest shape is always valid.
 void World::Impl::guard_targets(Object& o, const Rigid2& frame) {
-  if (detail::count_thin_cells(o.grid, o.tx.data(), o.ty.data(), o.cell_valid, kMinTargetRatio) == 0)
+  // A goal that did not fold last step seldom folds now: count first, the cheap check. One that
+  // did goes straight to the estimate, which also answers for the goal itself (λ = 1).
+  if (!o.goal_folded &&
+      detail::count_thin_cells(o.grid, o.tx.data(), o.ty.data(), o.cell_valid, kMinTargetRatio) == 0)
     return;
-  ++stats.guard_events;
-  // Bending λ = ½, ¼, … 2⁻¹¹, then 0 (the rest shape). Each cell's area is quadratic in λ, so one
-  // pass tells which of the first halvings unfold every cell: start there, and count again unless
-  // the margin is clear. Each blend is relative to the last one.
+  // Bending λ = 1, ½, ¼, … 2⁻¹¹, then 0 (the rest shape). Each cell's area is quadratic in λ, so
+  // one pass tells which of the first blends unfold every cell: start there, and count again
+  // unless the margin is clear. Each blend is relative to the last one.
   const detail::Transform place(frame);
   bool sure = false;
-  const int skip = detail::first_unfolded_halving(o.grid, place.c, place.s, o.tx.data(), o.ty.data(),
-                                                  o.cell_valid, kMinTargetRatio, sure);
+  const int skip = detail::first_unfolded_blend(o.grid, place.c, place.s, o.tx.data(), o.ty.data(), o.cell_valid,
+                                                kMinTargetRatio, sure);
+  // (Coming from the count, the goal folds: then λ = 1 is not an answer even if estimated so.)
+  if (skip == 0 && o.goal_folded &&
+      (sure || detail::count_thin_cells(o.grid, o.tx.data(), o.ty.data(), o.cell_valid, kMinTargetRatio) == 0)) {
+    o.goal_folded = false;
+    return;
+  }
+  ++stats.guard_events;
+  o.goal_folded = true;
   float lambda = 1.f, applied = 1.f;
-  for (int attempt = 0; attempt < 12; ++attempt) {
-    lambda = attempt == 11 ? 0.f : lambda * 0.5f;
+  for (int attempt = 1; attempt <= 12; ++attempt) {
+    lambda = attempt == 12 ? 0.f : lambda * 0.5f;
     if (attempt < skip) continue;
     blend_toward_rest(frame, lambda / applied, o.rest_x.data(), o.rest_y.data(), o.tx.data(), o.ty.data(), o.n());
     applied = lambda;

@@ -50,11 +50,11 @@ Case random_case(std::mt19937& rng) {
   return k;
 }
 
-// Thin cells of the blend toward rest at halving h (λ = 2^−(h+1)).
+// Thin cells of the blend toward rest at λ = 2^−h (h = 0: the targets themselves).
 int thin_at(const Case& k, int h, float min_ratio) {
   const std::size_t n = k.tx.size();
   std::vector<float> x(n), y(n);
-  const float lambda = std::ldexp(1.f, -(h + 1));
+  const float lambda = std::ldexp(1.f, -h);
   for (std::size_t i = 0; i < n; ++i) {
     x[i] = k.rx[i] + lambda * (k.tx[i] - k.rx[i]);
     y[i] = k.ry[i] + lambda * (k.ty[i] - k.ry[i]);
@@ -62,14 +62,14 @@ int thin_at(const Case& k, int h, float min_ratio) {
   return detail::count_thin_cells(k.grid, x.data(), y.data(), k.valid.data(), min_ratio);
 }
 
-// The first halving whose blend has no thin cell, by blending and counting.
+// The first λ = 2^−h whose blend has no thin cell, by blending and counting.
 int brute_force(const Case& k, float min_ratio) {
-  for (int h = 0; h < detail::kHalvingsEstimated; ++h)
+  for (int h = 0; h < detail::kBlendsEstimated; ++h)
     if (thin_at(k, h, min_ratio) == 0) return h;
-  return detail::kHalvingsEstimated;
+  return detail::kBlendsEstimated;
 }
 
-TEST(FoldGuard, OnePassEstimateFindsTheHalvingThatBlendingAndCountingFinds) {
+TEST(FoldGuard, OnePassEstimateFindsTheBlendThatBlendingAndCountingFinds) {
   std::mt19937 rng(7);
   int agree = 0, folded = 0, sure = 0;
   constexpr int kCases = 3000;
@@ -77,7 +77,7 @@ TEST(FoldGuard, OnePassEstimateFindsTheHalvingThatBlendingAndCountingFinds) {
     const Case k = random_case(rng);
     bool is_sure = false;
     const int estimate =
-        detail::first_unfolded_halving(k.grid, k.c, k.s, k.tx.data(), k.ty.data(), k.valid.data(), 0.05f, is_sure);
+        detail::first_unfolded_blend(k.grid, k.c, k.s, k.tx.data(), k.ty.data(), k.valid.data(), 0.05f, is_sure);
     const int brute = brute_force(k, 0.05f);
     folded += detail::count_thin_cells(k.grid, k.tx.data(), k.ty.data(), k.valid.data(), 0.05f) > 0;
     agree += estimate == brute;
@@ -97,8 +97,8 @@ TEST(FoldGuard, NaNTargetsNeverPassTheEstimate) {
   Case k = random_case(rng);
   k.tx[k.tx.size() / 2] = std::nanf("");
   bool sure = true;
-  EXPECT_EQ(detail::first_unfolded_halving(k.grid, k.c, k.s, k.tx.data(), k.ty.data(), k.valid.data(), 0.05f, sure),
-            detail::kHalvingsEstimated);
+  EXPECT_EQ(detail::first_unfolded_blend(k.grid, k.c, k.s, k.tx.data(), k.ty.data(), k.valid.data(), 0.05f, sure),
+            detail::kBlendsEstimated);
   EXPECT_FALSE(sure);
 }
 
