@@ -178,14 +178,17 @@ TOONAMP_CLONES int first_unfolded_blend(const LatticeGrid& g, float c, float s, 
     // area(λ) − limit = c0 + λ·(a1 + λ·a2), with e the diagonals' change from rest to the targets.
     const float d1ex = (x[i + nx + 1] - x[i]) - d1bx, d1ey = (y[i + nx + 1] - y[i]) - d1by;
     const float d2ex = (x[i + nx] - x[i + 1]) - d2bx, d2ey = (y[i + nx] - y[i + 1]) - d2by;
-    const float a1 = 0.5f * ((d1bx * d2ey - d1by * d2ex) + (d1ex * d2by - d1ey * d2bx));
-    const float a2 = 0.5f * (d1ex * d2ey - d1ey * d2ex);
-    const bool ok = valid[i] > 0.f;
+    float a1 = 0.5f * ((d1bx * d2ey - d1by * d2ex) + (d1ex * d2by - d1ey * d2bx));
+    float a2 = 0.5f * (d1ex * d2ey - d1ey * d2ex);
+    // Once per cell rather than per λ: a cell that is no cell always passes (its margin stays
+    // c0), a NaN always fails.
+    const bool ok = valid[i] > 0.f, nan = !(a1 == a1) || !(a2 == a2);
+    a1 = ok ? (nan ? -1e30f : a1) : 0.f;
+    a2 = ok && !nan ? a2 : 0.f;
     float lambda = 2.f;
     for (int k = 0; k < kBlendsEstimated; ++k) {
       lambda *= 0.5f;  // 1, ½, ¼, …
-      const float q = c0 + lambda * (a1 + lambda * a2);
-      out[k] = ok ? (q > 0.f ? q : -1.f) : 1e30f;  // NaN fails
+      out[k] = c0 + lambda * (a1 + lambda * a2);
     }
   };
   std::size_t i = 0;
