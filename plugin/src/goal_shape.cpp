@@ -13,17 +13,12 @@
 
 namespace toonamp::detail {
 
-namespace {
-int padded(int columns) { return (columns + kGoalBlock - 1) / kGoalBlock * kGoalBlock; }
-}  // namespace
-
 void GoalColumns::clear(int columns) {
   nx = columns;
-  const int all = padded(columns);
-  std::fill(px, px + all, 0.f);
-  std::fill(py, py + all, 0.f);
-  std::fill(qx, qx + all, 0.f);
-  std::fill(qy, qy + all, 0.f);
+  std::fill(px, px + columns, 0.f);
+  std::fill(py, py + columns, 0.f);
+  std::fill(qx, qx + columns, 0.f);
+  std::fill(qy, qy + columns, 0.f);
 }
 
 void rigid_columns(const LatticeGrid& grid, const Rigid2& frame, GoalColumns& g) {
@@ -35,7 +30,6 @@ void rigid_columns(const LatticeGrid& grid, const Rigid2& frame, GoalColumns& g)
     const glm::vec2 p = place(grid.rest(c, row));
     g.px[c] = p.x, g.py[c] = p.y, g.qx[c] = down.x, g.qy[c] = down.y;
   }
-  for (int c = grid.nx; c < padded(grid.nx); ++c) g.px[c] = g.py[c] = g.qx[c] = g.qy[c] = 0.f;
 }
 
 void add_columns_to(const LatticeGrid& grid, const GoalColumns& g, std::span<float> tx, std::span<float> ty) {
@@ -97,30 +91,37 @@ inline __attribute__((always_inline)) void fill(const LatticeGrid& grid, const G
   const float* __restrict py = g.py;
   const float* __restrict qx = g.qx;
   const float* __restrict qy = g.qy;
-  // Whole blocks of kGoalBlock columns (no remainder loops): a row's extra lanes spill into the
-  // next rows, which are written after it; rows whose spill would pass the end are written exactly.
-  const std::size_t blocks = (nx + kGoalBlock - 1) / kGoalBlock, n = nx * std::size_t(grid.ny);
-  for (int r = 0; r < grid.ny; ++r) {
-    const float d = float(r - row);
-    float* __restrict x = tx + std::size_t(r) * nx;
-    float* __restrict y = ty + std::size_t(r) * nx;
-    const std::size_t whole = blocks * std::size_t(kGoalBlock);
-    const std::size_t end = std::size_t(r) * nx + whole <= n ? whole : nx;
-    if (end % std::size_t(kGoalBlock) == 0) {
-      for (std::size_t k = 0; k < end; k += std::size_t(kGoalBlock))
-        TOONAMP_IVDEP for (std::size_t l = 0; l < std::size_t(kGoalBlock); ++l) {
-          float a = px[k + l] + d * qx[k + l], b = py[k + l] + d * qy[k + l];
-          stage<kWarp, kSquash, kLock>(w, cx, cy, m00, m01, m11, lc, ls, ltx, lty, a, b);
-          x[k + l] = a;
-          y[k + l] = b;
-        }
-      continue;
+  const std::size_t n = nx * std::size_t(grid.ny);
+  if (nx < std::size_t(kGoalBlock) / 2 || n < std::size_t(kGoalBlock)) {  // (a block would span > 3 rows)
+    for (int r = 0; r < grid.ny; ++r) {
+      const float d = float(r - row);
+      TOONAMP_IVDEP for (std::size_t c = 0; c < nx; ++c) {
+        float a = px[c] + d * qx[c], b = py[c] + d * qy[c];
+        stage<kWarp, kSquash, kLock>(w, cx, cy, m00, m01, m11, lc, ls, ltx, lty, a, b);
+        tx[std::size_t(r) * nx + c] = a;
+        ty[std::size_t(r) * nx + c] = b;
+      }
     }
-    TOONAMP_IVDEP for (std::size_t c = 0; c < end; ++c) {
-      float a = px[c] + d * qx[c], b = py[c] + d * qy[c];
+    return;
+  }
+  // Flat blocks of kGoalBlock nodes, no remainder loops: a block starting at column c0 of row r
+  // reads columns c0 … c0 + 15 (fill_goal repeated the first ones after the last) and its lanes
+  // past the row's end are one or two rows further down. The last block overlaps the one before
+  // (it writes the same values again). The same arithmetic per node as row by row.
+  const float nxf = float(nx), nx2f = 2.f * float(nx);
+  for (std::size_t b0 = 0; b0 < n; b0 += std::size_t(kGoalBlock)) {
+    const std::size_t start = b0 + std::size_t(kGoalBlock) <= n ? b0 : n - std::size_t(kGoalBlock);
+    const std::size_t r = start / nx, c0 = start - r * nx;
+    const float d0 = float(int(r) - row), c0f = float(c0);
+    float* __restrict x = tx + start;
+    float* __restrict y = ty + start;
+    TOONAMP_IVDEP for (std::size_t l = 0; l < std::size_t(kGoalBlock); ++l) {
+      const float k = c0f + float(int(l));
+      const float d = d0 + ((k >= nxf ? 1.f : 0.f) + (k >= nx2f ? 1.f : 0.f));
+      float a = px[c0 + l] + d * qx[c0 + l], b = py[c0 + l] + d * qy[c0 + l];
       stage<kWarp, kSquash, kLock>(w, cx, cy, m00, m01, m11, lc, ls, ltx, lty, a, b);
-      x[c] = a;
-      y[c] = b;
+      x[l] = a;
+      y[l] = b;
     }
   }
 }
@@ -141,8 +142,12 @@ inline __attribute__((always_inline)) void fill_squash(const LatticeGrid& grid, 
 
 }  // namespace
 
-TOONAMP_CLONES void fill_goal(const LatticeGrid& grid, const GoalColumns& g, const NodeStages& stages, float* tx,
+TOONAMP_CLONES void fill_goal(const LatticeGrid& grid, GoalColumns& g, const NodeStages& stages, float* tx,
                               float* ty) {
+  for (int j = 0; j < kGoalBlock; ++j) {  // the first columns again after the last (see fill)
+    const int c = j < grid.nx ? j : j - grid.nx;
+    g.px[grid.nx + j] = g.px[c], g.py[grid.nx + j] = g.py[c], g.qx[grid.nx + j] = g.qx[c], g.qy[grid.nx + j] = g.qy[c];
+  }
   if (stages.warp) fill_squash<true>(grid, g, stages, tx, ty);
   else fill_squash<false>(grid, g, stages, tx, ty);
 }

@@ -21,9 +21,10 @@
 
 namespace toonamp::detail {
 
-// Columns beyond nx up to a multiple of kGoalBlock are zero: fill_goal computes whole blocks.
+// fill_goal computes blocks of kGoalBlock nodes that may run into the next rows: it repeats the
+// first columns after column nx − 1 for them.
 inline constexpr int kGoalBlock = 16;
-inline constexpr int kGoalColumnsCapacity = (kMaxLatticeSide + kGoalBlock - 1) / kGoalBlock * kGoalBlock;
+inline constexpr int kGoalColumnsCapacity = kMaxLatticeSide + kGoalBlock;
 
 struct GoalColumns {
   int nx = 0;
@@ -92,6 +93,7 @@ struct NodeStages {
 void projection_range(const LatticeGrid& grid, const GoalColumns& g, glm::vec2 tangent, float& lo, float& hi);
 
 // t(c, r) = the stages applied to p_c + (r − row)·q_c. O(nodes).
-void fill_goal(const LatticeGrid& grid, const GoalColumns& g, const NodeStages& stages, float* tx, float* ty);
+// Writes g's columns nx … nx + kGoalBlock − 1 (the first ones repeated).
+void fill_goal(const LatticeGrid& grid, GoalColumns& g, const NodeStages& stages, float* tx, float* ty);
 
 }  // namespace toonamp::detail

@@ -249,6 +249,35 @@ bool finite_frame(const Rigid2& f) {
   return std::isfinite(f.angle) && std::isfinite(f.translation.x) && std::isfinite(f.translation.y);
 }
 
+// Cache hints while one object steps: with many objects each table lookup of a step (timing,
+// path, profile) is a miss to memory, and each depends on the one before (phase → u → path), so
+// they cannot overlap by themselves. Two objects ahead the fields these addresses come from, one
+// object ahead the table entries (its fields are in by then). Hints only.
+void prefetch_fields(const Object& o) {
+  for (const void* p : {static_cast<const void*>(&o.amps), static_cast<const void*>(&o.grid),
+                        static_cast<const void*>(&o.phase), static_cast<const void*>(&o.baked),
+                        static_cast<const void*>(&o.slow_table), static_cast<const void*>(&o.squash)})
+    __builtin_prefetch(p, 0, 3);
+}
+void prefetch_tables(const Object& o, float h) {
+  // The cache lines of `table` (entries of `size` bytes sampled over [0, 1]) within `reach`
+  // entries of parameter `at`.
+  const auto around = [](const void* table, std::size_t size, int samples, double at, int reach) {
+    const int i = std::clamp(int(at * double(samples - 1)), 0, samples - 1);
+    const char* base = static_cast<const char*>(table);
+    for (int k = std::max(i - reach, 0); k <= std::min(i + reach, samples - 1); k += int(64 / size))
+      __builtin_prefetch(base + std::size_t(k) * size, 0, 3);
+  };
+  if (!o.recorded()) return;
+  const double phase = o.phase + double(h) / double(o.baked.period);
+  around(o.timing().u_of_tau.data(), sizeof(float), TimingTable::kSamples, phase - std::floor(phase), 16);
+  // The path around where the object is (arcs reaches half the lattice's width either way).
+  const float reach = o.baked.length > 1e-4f ? 0.5f * float(o.grid.nx) * o.grid.cell_size / o.baked.length : 0.f;
+  const int entries = int(std::min(reach, 1.f) * float(BakedMotion::kSamples - 1)) + 8;
+  around(o.baked.offset.data(), sizeof(glm::vec2), BakedMotion::kSamples, double(o.u), entries);
+  around(o.squash.table.values.data(), sizeof(float), ProfileTable::kSamples, double(o.u), 16);
+}
+
 // Moves the dynamic state rigidly by `d` (a loop that jumps back to its start).
 void shift_state(Object& o, const Rigid2& d) {
   const float c = std::cos(d.angle), s = std::sin(d.angle);
@@ -906,8 +935,13 @@ void World::step(float dt) {
   const bool between = 1.0 - (sim - w.clock) / h < 1.0;
   for (int s = 0; s < steps; ++s) {
     const float driven_t = float(s + 1) / float(steps);
-    for (const ObjectId id : w.order)
-      if (Object* o = w.get(id)) w.step_object(*o, float(h), driven_t, between && s + 1 == steps);
+    for (std::size_t k = 0; k < w.order.size(); ++k) {
+      if (k + 2 < w.order.size())
+        if (const Object* later = w.get(w.order[k + 2])) prefetch_fields(*later);
+      if (k + 1 < w.order.size())
+        if (const Object* next = w.get(w.order[k + 1])) prefetch_tables(*next, float(h));
+      if (Object* o = w.get(w.order[k])) w.step_object(*o, float(h), driven_t, between && s + 1 == steps);
+    }
     ++w.stats.internal_steps;
   }
   if (steps > 0)
