@@ -258,6 +258,8 @@ void prefetch_fields(const Object& o) {
                         static_cast<const void*>(&o.phase), static_cast<const void*>(&o.baked),
                         static_cast<const void*>(&o.slow_table), static_cast<const void*>(&o.squash)})
     __builtin_prefetch(p, 0, 3);
+  const char* staging = reinterpret_cast<const char*>(&o.staging);  // all of it: its sizes sit last
+  for (std::size_t b = 0; b < sizeof(StagingContext); b += 64) __builtin_prefetch(staging + b, 0, 3);
 }
 void prefetch_tables(const Object& o, float h) {
   // The cache lines of `table` (entries of `size` bytes sampled over [0, 1]) within `reach`
@@ -268,6 +270,13 @@ void prefetch_tables(const Object& o, float h) {
     for (int k = std::max(i - reach, 0); k <= std::min(i + reach, samples - 1); k += int(64 / size))
       __builtin_prefetch(base + std::size_t(k) * size, 0, 3);
   };
+  // Staging writes one line of its history per step, and its per-trail counts.
+  const StagingContext& st = o.staging;
+  if (st.capacity > 0 && !st.history.empty()) {
+    __builtin_prefetch(&st.history[std::size_t((st.head + 1) % st.capacity) * std::size_t(kMaxTrails)], 1, 3);
+    __builtin_prefetch(st.count.data(), 1, 3);
+    __builtin_prefetch(st.source.data(), 0, 3);
+  }
   if (!o.recorded()) return;
   const double phase = o.phase + double(h) / double(o.baked.period);
   around(o.timing().u_of_tau.data(), sizeof(float), TimingTable::kSamples, phase - std::floor(phase), 16);
