@@ -35,6 +35,23 @@ Channel channel_of(const ChannelCurves& c, int channel) {
   return c.layout[j].channels[channel - c.first_channel[j]];
 }
 
+// `loose`'s frames replaced by the exaggeration (C) played with the feet locked, as the runtime
+// plays it.
+Clip foot_locked(const Skeleton& skeleton, const ExaggeratedClip& e, float C, const FootLock& lock, Clip loose) {
+  FootLockState state = make_foot_lock_state(skeleton);
+  Pose pose = rest_pose(skeleton);
+  for (int f = 0; f < loose.frame_count; ++f) {
+    const double t = f * loose.frame_time;
+    sample(e, C, t, pose);
+    apply_foot_lock(skeleton, lock, t, pose, state);
+    for (int j = 0; j < skeleton.size(); ++j) {
+      loose.rotation(f, j) = pose.rotations[j];
+      loose.translation(f, j) = pose.translations[j];
+    }
+  }
+  return loose;
+}
+
 // On real, jittery mocap the extremes are the beats of the motion, not the noise: no channel
 // has more than 8 a second (jitter would give one every frame or two, i.e. 15-60 a second).
 TEST(ExaggerateMocap, ExtremaAreRobustOnEveryClip) {
@@ -110,18 +127,7 @@ TEST(ExaggerateMocap, FootLockCutsSkateOnEveryClip) {
     const float C = 15.f;
     const ExaggeratedClip e = prepare_exaggeration(b.skeleton, clip, &b.curves);
     const Clip loose = bake(e, C);
-    Clip locked = loose;
-    FootLockState state = make_foot_lock_state(b.skeleton);
-    Pose pose = rest_pose(b.skeleton);
-    for (int f = 0; f < clip.frame_count; ++f) {
-      const double t = f * clip.frame_time;
-      sample(e, C, t, pose);
-      apply_foot_lock(b.skeleton, lock, t, pose, state);
-      for (int j = 0; j < b.skeleton.size(); ++j) {
-        locked.rotation(f, j) = pose.rotations[j];
-        locked.translation(f, j) = pose.translations[j];
-      }
-    }
+    const Clip locked = foot_locked(b.skeleton, e, C, lock, loose);
     ASSERT_TRUE(validate(b.skeleton, locked).empty()) << validate(b.skeleton, locked);
     size_t contacts = 0;
     for (const LockedFoot& foot : lock.feet) contacts += foot.contacts.size();
@@ -158,16 +164,7 @@ TEST(ExaggerateMocap, FeetTogetherShrinksTheirSeparationByTheAmount) {
     FootLock lock = prepare_foot_lock(b.skeleton, clip, legs);
     const auto locked_with = [&](float amount) {
       lock.settings.feet_together = amount;  // live: no new preparation
-      Clip out = loose;
-      FootLockState state = make_foot_lock_state(b.skeleton);
-      Pose pose = rest_pose(b.skeleton);
-      for (int f = 0; f < clip.frame_count; ++f) {
-        const double t = f * clip.frame_time;
-        sample(e, C, t, pose);
-        apply_foot_lock(b.skeleton, lock, t, pose, state);
-        for (int j = 0; j < b.skeleton.size(); ++j) out.rotation(f, j) = pose.rotations[j];
-      }
-      return out;
+      return foot_locked(b.skeleton, e, C, lock, loose);
     };
     const Clip apart = locked_with(0.f);
     const double skate_loose = foot_skate(b.skeleton, loose, lock);
