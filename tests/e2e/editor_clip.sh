@@ -61,13 +61,7 @@ eval "$(xdotool getwindowgeometry --shell "$WID")"
 OX=$X; OY=$Y
 
 shot() {  # shot NAME: F12, the window as $TMP/NAME.png
-  local before
-  before=$(grep -c '^screenshot: ' "$TMP/editor.log" || true)
-  key F12
-  for _ in $(seq 50); do
-    [ "$(grep -c '^screenshot: ' "$TMP/editor.log" || true)" -gt "$before" ] && break
-    sleep 0.1
-  done
+  key_then_line F12 screenshot
   cp "$TMP/shot.png" "$TMP/$1.png"
 }
 # The right half of the canvas (the amplified character) differs between two screenshots.

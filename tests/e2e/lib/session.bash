@@ -80,14 +80,17 @@ key() {  # key CHORD..., e.g. key ctrl+s
     sleep 0.3
   done
 }
-layout() {  # prints the editor's layout JSON (F11)
+key_then_line() {  # key_then_line KEY WORD: presses KEY, waits (5 s at most) for a new "WORD: " log line
   local before
-  before=$(grep -c '^layout: ' "$TMP/editor.log" || true)
-  key F11
+  before=$(grep -c "^$2: " "$TMP/editor.log" || true)
+  key "$1"
   for _ in $(seq 50); do
-    [ "$(grep -c '^layout: ' "$TMP/editor.log" || true)" -gt "$before" ] && break
+    [ "$(grep -c "^$2: " "$TMP/editor.log" || true)" -gt "$before" ] && break
     sleep 0.1
   done
+}
+layout() {  # prints the editor's layout JSON (F11)
+  key_then_line F11 layout
   grep '^layout: ' "$TMP/editor.log" | tail -1 | sed 's/^layout: //'
 }
 jget() { python3 -c "import json,sys; d=json.loads(sys.argv[1]); print($2)" "$1"; }
