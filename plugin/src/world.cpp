@@ -297,6 +297,13 @@ void shift_state(Object& o, const Rigid2& d) {
     const float vx = o.vx[i], vy = o.vy[i];
     o.vx[i] = c * vx - s * vy, o.vy[i] = s * vx + c * vy;
   }
+  // The last targets too: follow-through's frame velocity (targets minus last targets) must not
+  // see the jump.
+  if (o.follow.primed)
+    for (std::size_t i = 0; i < o.n(); ++i) {
+      const glm::vec2 t = move({o.follow.last_tx[i], o.follow.last_ty[i]});
+      o.follow.last_tx[i] = t.x, o.follow.last_ty[i] = t.y;
+    }
   o.centre_prev = apply(d, o.centre_prev);
   staging::shift(o.staging, d);
 }

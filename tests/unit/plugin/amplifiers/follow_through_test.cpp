@@ -116,6 +116,41 @@ TEST(FollowThrough, StationaryNodesStayAndNothingInverts) {
   EXPECT_GT(worst, 0.f) << "no inverted cell";
 }
 
+// An open loop (a path that does not end where it starts) jumps back to its start; the lattice is
+// carried along, so at a steady speed the jump must not disturb the passive region: its shape
+// changes across the wrap no more than between any two steps before it.
+TEST(FollowThrough, AnOpenLoopsJumpBackDoesNotKickThePassiveRegion) {
+  ObjectDesc d = bar();
+  d.motion = test::translation({{0.f, 0.f}, {400.f, 0.f}}, 1.f);  // 400 px/s, 1 s, open
+  World w;
+  ObjectId id;
+  ASSERT_TRUE(w.create_object(d, id).ok());
+  const float h = w.settings().fixed_dt;
+  const auto shape = [&] {  // the nodes relative to the middle one
+    const LatticeView v = w.lattice(id);
+    const std::size_t mid = std::size_t(v.grid.index(v.grid.nx / 2, v.grid.ny / 2));
+    std::vector<glm::vec2> s;
+    for (std::size_t i = 0; i < v.x.size(); ++i) s.push_back({v.x[i] - v.x[mid], v.y[i] - v.y[mid]});
+    return s;
+  };
+  const int steps_per_loop = int(std::lround(1.f / h));
+  std::vector<glm::vec2> last;
+  float steady = 0.f, wrap = 0.f;
+  for (int k = 1; k <= 2 * steps_per_loop; ++k) {
+    w.step(h);
+    const std::vector<glm::vec2> now = shape();
+    if (!last.empty() && k > steps_per_loop / 2) {
+      float change = 0.f;
+      for (std::size_t i = 0; i < now.size(); ++i) change = std::max(change, glm::length(now[i] - last[i]));
+      const int in_loop = k % steps_per_loop;
+      if (in_loop >= 0 && in_loop <= 3) wrap = std::max(wrap, change);  // the wrap and just after
+      else if (k < steps_per_loop) steady = std::max(steady, change);
+    }
+    last = now;
+  }
+  EXPECT_LT(wrap, steady + 0.5f) << "the jump back kicked the passive nodes (steady " << steady << " px/step)";
+}
+
 TEST(FollowThrough, WithoutRigidPaintTheCentreAnchors) {
   LatticeGrid g = make_lattice_grid({0.f, 0.f}, {10.f, 10.f}, {});
   std::vector<NodeRole> roles(std::size_t(g.node_count()), NodeRole::kPassive);
