@@ -21,6 +21,8 @@ constexpr std::uint32_t kMagic = 0x46546C67;      // "glTF"
 constexpr std::uint32_t kChunkJson = 0x4E4F534A;  // "JSON"
 constexpr std::uint32_t kChunkBin = 0x004E4942;   // "BIN\0"
 constexpr std::int64_t kMaxIndex = std::numeric_limits<std::int32_t>::max();
+constexpr double kMaxClipSeconds = 3600.0;          // key times beyond an hour are refused
+constexpr std::int64_t kMaxClipSamples = 1 << 24;  // frames × joints of a resampled clip (~450 MB)
 
 std::uint32_t read_u32(std::string_view b, size_t at) {
   std::uint32_t v;
@@ -681,6 +683,10 @@ class Reader {
         else if (interp == "CUBICSPLINE") c.interpolation = 2;
         else fail_at(file_, *sj.find("interpolation"), "interpolation '" + interp + "' is not LINEAR, STEP or CUBICSPLINE");
         c.times = floats(index(*in, "sampler.input", accessors_.size()), 1, "sampler.input (key times)");
+        for (size_t k = 0; k < c.times.size(); ++k)
+          if (std::fabs(c.times[k]) > kMaxClipSeconds)  // (floats() refused non-finite ones)
+            fail_at(file_, *in, "key time " + std::to_string(k) + " is " + number_text(c.times[k]) +
+                                    " s; key times must be within " + number_text(kMaxClipSeconds) + " s");
         for (size_t k = 1; k < c.times.size(); ++k)
           if (c.times[k] < c.times[k - 1]) fail_at(file_, *in, "key times must not decrease (key " + std::to_string(k) + ")");
         if (node < 0) {  // a channel for an extension's target: checked, not kept
@@ -707,6 +713,12 @@ class Reader {
         anim.duration = std::max(anim.duration, static_cast<double>(c.times.back()));
         kept.push_back(std::move(c));
       }
+      // The clip is resampled at the frame rate: bounded, so a small file cannot ask for gigabytes.
+      const double frames = anim.duration * (options_.frame_rate > 0.0 ? options_.frame_rate : 60.0) + 1.0;
+      if (frames * double(std::max<size_t>(out_.skeleton.size(), 1)) > double(kMaxClipSamples))
+        fail_at(file_, aj, "animation '" + anim.name + "' lasts " + number_text(anim.duration) + " s: " +
+                               number_text(std::floor(frames)) + " frames of " + std::to_string(out_.skeleton.size()) +
+                               " joints exceed the " + std::to_string(kMaxClipSamples) + " joint samples a clip may hold");
       anim.clip = resample(kept, anim.duration);
       out_.animations.push_back(std::move(anim));
     }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -237,9 +238,9 @@ std::string base64(const std::string& bytes) {
 // A root that grows from scale 1 to 2 over a second, and under it a three-vertex mesh with two
 // morph targets whose weights go from (0, 0) to (1, 0.5) (the mesh's default weights are
 // (0.25, 0)).
-std::string scaled_and_morphed_gltf() {
+std::string scaled_and_morphed_gltf(float last_key = 1.f) {
   const std::vector<float> data = {
-      0, 1,                                  // key times
+      0, last_key,                           // key times
       1, 1, 1, 2, 2, 2,                      // root scale
       0, 0, 1, 0.5f,                         // morph weights, two per key
       0, 0, 0, 1, 0, 0, 0, 1, 0,             // positions
@@ -304,6 +305,29 @@ TEST(GltfChannels, ScaleAndMorphWeightsAreKeptSampledAndAct) {
   // A clip that animates neither carries neither.
   EXPECT_TRUE(g.animations[1].clip.scales.empty());
   EXPECT_EQ(g.animations[1].clip.weight_count, 0);
+}
+
+// A key time far out (found by the fuzzer: 4 bytes asked for a 90 GB resampled clip) or not a
+// number is refused with where and why, before anything is allocated for it.
+TEST(GltfChannels, KeyTimesAreBoundedSoAClipCannotAskForGigabytes) {
+  const auto message = [](float last_key) {
+    try {
+      parse_gltf(scaled_and_morphed_gltf(last_key), "grow.gltf", ".");
+    } catch (const ParseError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message(3000.f), "no error");  // 50 minutes of 2 joints: fine
+  for (float key : {1e7f, -1e7f}) {
+    const std::string m = message(key);
+    EXPECT_NE(m.find("grow.gltf:7:53: key time 1 is"), std::string::npos) << m;  // the sampler's input
+    EXPECT_NE(m.find("key time 1 is"), std::string::npos) << m;
+    EXPECT_NE(m.find("within 3600 s"), std::string::npos) << m;
+  }
+  for (float key : {std::numeric_limits<float>::infinity(), std::numeric_limits<float>::quiet_NaN()})
+    EXPECT_NE(message(key).find("grow.gltf:4:16: sampler.input (key times) holds a value that is not finite"),
+              std::string::npos);
 }
 
 TEST(GltfChannels, SharedCharactersKeepScaleAndMorphWeights) {
