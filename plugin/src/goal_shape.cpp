@@ -109,9 +109,13 @@ inline __attribute__((always_inline)) void fill(const LatticeGrid& grid, const G
   // past the row's end are one or two rows further down. The last block overlaps the one before
   // (it writes the same values again). The same arithmetic per node as row by row.
   const float nxf = float(nx), nx2f = 2.f * float(nx);
+  std::size_t r = 0, c0 = 0;  // where the block starts (kept by steps: a division per block costs more)
   for (std::size_t b0 = 0; b0 < n; b0 += std::size_t(kGoalBlock)) {
-    const std::size_t start = b0 + std::size_t(kGoalBlock) <= n ? b0 : n - std::size_t(kGoalBlock);
-    const std::size_t r = start / nx, c0 = start - r * nx;
+    std::size_t start = b0;
+    if (b0 + std::size_t(kGoalBlock) > n) {  // the last block: moved back to end at n
+      start = n - std::size_t(kGoalBlock);
+      r = start / nx, c0 = start - r * nx;
+    }
     const float d0 = float(int(r) - row), c0f = float(c0);
     float* __restrict x = tx + start;
     float* __restrict y = ty + start;
@@ -123,6 +127,7 @@ inline __attribute__((always_inline)) void fill(const LatticeGrid& grid, const G
       x[l] = a;
       y[l] = b;
     }
+    for (c0 += std::size_t(kGoalBlock); c0 >= nx; c0 -= nx) ++r;
   }
 }
 

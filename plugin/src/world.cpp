@@ -15,7 +15,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <iterator>
 #include <memory>
+#include <memory_resource>
+#include <new>
+#include <span>
 #include <string>
 
 #include "baked_motion.h"
@@ -24,6 +29,10 @@
 #include "numeric.h"
 #include "simd.h"
 #include "toonamp/embedding.h"
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 
 namespace toonamp {
@@ -34,7 +43,51 @@ using detail::BakedMotion;
 constexpr float kMinTargetRatio = 0.05f; // the goal shape never asks for a cell thinner than this
 constexpr int kHistory = 64;             // driven objects: centre positions remembered
 
+// Memory in 2 MB chunks that the kernel may back with huge pages (a hint; without it, plain
+// pages): a world of a thousand small objects otherwise spreads their state over thousands of
+// 4 KB pages, and most first touches in a step are TLB misses.
+class HugeChunks final : public std::pmr::memory_resource {
+  static constexpr std::size_t kChunk = std::size_t(2) << 20;
+  void* do_allocate(std::size_t bytes, std::size_t align) override {
+    const std::size_t size = (bytes + kChunk - 1) / kChunk * kChunk;
+    void* p = std::aligned_alloc(std::max(align, kChunk), size);
+    if (!p) throw std::bad_alloc();
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    madvise(p, size, MADV_HUGEPAGE);
+#endif
+    return p;
+  }
+  void do_deallocate(void* p, std::size_t, std::size_t) override { std::free(p); }
+  bool do_is_equal(const std::pmr::memory_resource& o) const noexcept override { return this == &o; }
+};
+
+// Floats from a memory resource (the world's pool), 64-byte aligned; freed with their owner.
+class FloatBlock {
+ public:
+  FloatBlock() = default;
+  FloatBlock(const FloatBlock&) = delete;
+  FloatBlock& operator=(const FloatBlock&) = delete;
+  ~FloatBlock() { release(); }
+  float* reset(std::pmr::memory_resource* from, std::size_t n) {
+    release();
+    from_ = from, bytes_ = n * sizeof(float);
+    data_ = static_cast<float*>(from->allocate(bytes_, 64));
+    std::fill(data_, data_ + n, 0.f);
+    return data_;
+  }
+
+ private:
+  void release() {
+    if (data_) from_->deallocate(data_, bytes_, 64);
+    data_ = nullptr;
+  }
+  std::pmr::memory_resource* from_ = nullptr;
+  float* data_ = nullptr;
+  std::size_t bytes_ = 0;
+};
+
 struct Object {
+  explicit Object(std::pmr::memory_resource* memory) : staging(memory) {}
   std::uint32_t generation = 0;
   bool alive = false;
 
@@ -46,7 +99,11 @@ struct Object {
   // Built once (runtime data).
   LatticeGrid grid;
   float size = 1.f;  // longer side of the object's box, px
-  std::vector<float> rest_x, rest_y;
+  // The node arrays, in one 64-byte aligned block (each array padded to whole cache lines), in
+  // the order a step first reads them: with many small objects memory streams one block per
+  // object rather than a dozen scattered arrays, and full vectors load from one line.
+  FloatBlock node_block;
+  std::span<float> tx, ty, x, y, vx, vy, rest_x, rest_y, prev_x, prev_y, out_x, out_y;
   const float* cell_valid = nullptr;  // 1 where a node is a cell's top-left corner (shared per size)
   std::vector<NodeRole> roles, roles_eff;
   bool roles_dirty = true;           // roles_eff must be rebuilt (painting, switches)
@@ -60,8 +117,7 @@ struct Object {
   AnticipationContext anticipation;
   StagingContext staging;
 
-  // State.
-  std::vector<float> x, y, vx, vy, prev_x, prev_y, tx, ty;
+  // State (the node arrays above).
   double phase = 0.0;  // loop phase τ ∈ [0,1)
   float u = 0.f;       // arc-length parameter of the last step
   Rigid2 lock{};       // secondary motion: the parent node's frame
@@ -85,8 +141,7 @@ struct Object {
   // Scratch.
   std::vector<float> coeffs;
 
-  // Outputs.
-  std::vector<float> out_x, out_y;
+  // Outputs (out_x, out_y above).
   std::vector<glm::vec2> stroke_out, sprite_out, line_out, path_out, trail_points;
   std::vector<Trail> trails_out;
   int trail_count = 0;
@@ -310,9 +365,27 @@ void shift_state(Object& o, const Rigid2& d) {
 
 }  // namespace
 
+// Objects live in the world's pool (see HugeChunks), and so do their node arrays.
+struct ObjectDelete {
+  std::pmr::memory_resource* from = nullptr;
+  void operator()(Object* o) const {
+    o->~Object();
+    from->deallocate(o, sizeof(Object), alignof(Object));
+  }
+};
+using ObjectPtr = std::unique_ptr<Object, ObjectDelete>;
+
 struct World::Impl {
+  // Before the objects: destroyed after them.
+  HugeChunks huge;
+  std::pmr::monotonic_buffer_resource chunks{std::size_t(2) << 20, &huge};
+  std::pmr::unsynchronized_pool_resource pool{{0, 64 * 1024}, &chunks};
+  ObjectPtr new_object() {
+    return ObjectPtr(new (pool.allocate(sizeof(Object), alignof(Object))) Object(&pool), ObjectDelete{&pool});
+  }
+
   WorldSettings settings;
-  std::vector<std::unique_ptr<Object>> slots;
+  std::vector<ObjectPtr> slots;
   std::vector<std::uint32_t> free_slots;
   std::vector<ObjectId> order;  // parents before children
   double clock = 0.0;
@@ -686,7 +759,7 @@ Status World::create_object(const ObjectDesc& desc, ObjectId& out) {
   if (!detail::finite(lo) || !detail::finite(hi) || glm::length(hi - lo) > 1e7f)
     return {StatusCode::kInvalidArgument, "ObjectDesc: the strokes' box is too large (over 1e7 px)"};
 
-  auto o = std::make_unique<Object>();
+  auto o = impl_->new_object();
   o->strokes = desc.strokes;
   o->sprite = desc.sprite;
   o->motion = desc.motion;
@@ -697,8 +770,14 @@ Status World::create_object(const ObjectDesc& desc, ObjectId& out) {
   const std::size_t n = std::size_t(g.node_count());
   if (Status s = detail::bake_motion(desc.motion, g.centre(), o->baked); !s) return s;
 
-  o->rest_x.resize(n);
-  o->rest_y.resize(n);
+  {
+    constexpr std::size_t kLine = 64 / sizeof(float);
+    const std::size_t stride = (n + kLine - 1) / kLine * kLine;
+    float* base = o->node_block.reset(&impl_->pool, 12 * stride);
+    std::span<float>* arrays[] = {&o->tx, &o->ty, &o->x, &o->y, &o->vx, &o->vy,
+                                  &o->rest_x, &o->rest_y, &o->prev_x, &o->prev_y, &o->out_x, &o->out_y};
+    for (std::size_t k = 0; k < std::size(arrays); ++k) *arrays[k] = {base + k * stride, n};
+  }
   o->cell_valid = impl_->cell_valid_for(g);
   for (int j = 0; j < g.ny; ++j)
     for (int i = 0; i < g.nx; ++i) {
@@ -708,9 +787,8 @@ Status World::create_object(const ObjectDesc& desc, ObjectId& out) {
     }
   o->roles.assign(n, NodeRole::kPassive);
   o->roles_eff.assign(n, NodeRole::kPassive);
-  for (auto* v : {&o->x, &o->prev_x, &o->out_x}) *v = o->rest_x;
-  for (auto* v : {&o->y, &o->prev_y, &o->out_y}) *v = o->rest_y;
-  for (auto* v : {&o->vx, &o->vy, &o->tx, &o->ty}) v->assign(n, 0.f);
+  for (auto* v : {&o->x, &o->prev_x, &o->out_x}) std::copy(o->rest_x.begin(), o->rest_x.end(), v->begin());
+  for (auto* v : {&o->y, &o->prev_y, &o->out_y}) std::copy(o->rest_y.begin(), o->rest_y.end(), v->begin());
   o->follow.shared_matcher = impl_->matcher_for(g);
   o->follow.resize(g);
   o->coeffs.assign(std::size_t(g.cell_count()) * 8, 0.f);
@@ -806,7 +884,7 @@ Status World::destroy_object(ObjectId id) {
   o->alive = false;
   // Free its memory now; keep the slot's generation.
   const std::uint32_t gen = o->generation;
-  impl_->slots[id.index] = std::make_unique<Object>();
+  impl_->slots[id.index] = impl_->new_object();
   impl_->slots[id.index]->generation = gen;
   impl_->free_slots.push_back(id.index);
   for (auto& s : impl_->slots)

@@ -5,6 +5,7 @@
 // jittered by a seeded generator (deterministic).
 
 #include <cstdint>
+#include <memory_resource>
 #include <span>
 #include <vector>
 
@@ -35,18 +36,22 @@ struct Trail {
   float width = 0.f;
 };
 
-// Per-object state: candidate source nodes (solid boundary) and the ring buffers.
+// Per-object state: candidate source nodes (solid boundary) and the ring buffers. Its arrays come
+// from `memory` (the world keeps every object's state in its own pool).
 struct StagingContext {
-  std::vector<int> boundary;          // solid boundary nodes
-  std::vector<glm::vec2> normal;      // their outward normals at rest
-  std::vector<int> scratch;           // candidate list while choosing (sized at prepare)
-  std::vector<float> key;             // candidates' positions across the motion
-  std::vector<std::uint64_t> order;   // sort keys while choosing (sized at prepare)
-  std::vector<int> source;            // per trail slot: node, −1 unused
-  std::vector<float> slot_width, slot_offset, slot_length;  // jitter per slot
-  std::vector<glm::vec2> history;     // capacity × kMaxTrails positions: a ring of steps, each
-                                      // holding every slot's point
-  std::vector<int> count;             // per slot: points recorded
+  explicit StagingContext(std::pmr::memory_resource* memory = std::pmr::get_default_resource())
+      : boundary(memory), normal(memory), scratch(memory), key(memory), order(memory), source(memory),
+        slot_width(memory), slot_offset(memory), slot_length(memory), history(memory), count(memory) {}
+  std::pmr::vector<int> boundary;          // solid boundary nodes
+  std::pmr::vector<glm::vec2> normal;      // their outward normals at rest
+  std::pmr::vector<int> scratch;           // candidate list while choosing (sized at prepare)
+  std::pmr::vector<float> key;             // candidates' positions across the motion
+  std::pmr::vector<std::uint64_t> order;   // sort keys while choosing (sized at prepare)
+  std::pmr::vector<int> source;            // per trail slot: node, −1 unused
+  std::pmr::vector<float> slot_width, slot_offset, slot_length;  // jitter per slot
+  std::pmr::vector<glm::vec2> history;     // capacity × kMaxTrails positions: a ring of steps, each
+                                           // holding every slot's point
+  std::pmr::vector<int> count;             // per slot: points recorded
   int capacity = 0, head = 0;
   glm::vec2 chosen_for{0.f};          // motion direction the sources were chosen for
   std::uint32_t rng = 1, selections = 0, chosen_seed = 0;
