@@ -62,20 +62,22 @@ inline __attribute__((always_inline)) float shape_inverse_sqrt(float x) {
 template <int W>
 inline __attribute__((always_inline)) float shape_xsum(const float* __restrict in, const ShapeBuffers& b,
                                                        std::size_t i) {
+  // (in − k)[i], not in[i − k]: i − k wraps below index 0 (where the guard band is) to a huge
+  // offset, which is undefined behaviour even though the address comes out the same.
   float v = in[i];
-  if constexpr (W >= 1) v += b.s[kMaskPlus1][i] * in[i + 1] + b.s[kMaskMinus1][i] * in[i - 1];
-  if constexpr (W >= 2) v += b.s[kMaskPlus2][i] * in[i + 2] + b.s[kMaskMinus2][i] * in[i - 2];
-  if constexpr (W >= 3) v += b.s[kMaskPlus3][i] * in[i + 3] + b.s[kMaskMinus3][i] * in[i - 3];
+  if constexpr (W >= 1) v += b.s[kMaskPlus1][i] * in[i + 1] + b.s[kMaskMinus1][i] * (in - 1)[i];
+  if constexpr (W >= 2) v += b.s[kMaskPlus2][i] * in[i + 2] + b.s[kMaskMinus2][i] * (in - 2)[i];
+  if constexpr (W >= 3) v += b.s[kMaskPlus3][i] * in[i + 3] + b.s[kMaskMinus3][i] * (in - 3)[i];
   return v;
 }
 
 // y pass: Σ_{|k|≤W} in[i + k·nx]; rows beyond the lattice read the zero guard band.
 template <int W>
 inline __attribute__((always_inline)) float shape_ysum(const float* __restrict in, std::size_t i, std::size_t nx) {
-  float v = in[i];
-  if constexpr (W >= 1) v += in[i + nx] + in[i - nx];
-  if constexpr (W >= 2) v += in[i + 2 * nx] + in[i - 2 * nx];
-  if constexpr (W >= 3) v += in[i + 3 * nx] + in[i - 3 * nx];
+  float v = in[i];  // (in − k·nx)[i]: see shape_xsum
+  if constexpr (W >= 1) v += in[i + nx] + (in - nx)[i];
+  if constexpr (W >= 2) v += in[i + 2 * nx] + (in - 2 * nx)[i];
+  if constexpr (W >= 3) v += in[i + 3 * nx] + (in - 3 * nx)[i];
   return v;
 }
 

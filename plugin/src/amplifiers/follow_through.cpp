@@ -79,8 +79,12 @@ struct Integrate {
     const float k = kind[i];
     float a = base;
     if constexpr (kAlpha) {
-      const float s0 = stiff[i] > stiff[i - 1] ? stiff[i] : stiff[i - 1];
-      const float s1 = stiff[i - nx] > stiff[i - nx - 1] ? stiff[i - nx] : stiff[i - nx - 1];
+      // (stiff − k)[i], not stiff[i − k]: i − k wraps below 0 (into the guard cells): undefined.
+      const float* __restrict w = stiff - 1;
+      const float* __restrict n = stiff - nx;
+      const float* __restrict nw = stiff - nx - 1;
+      const float s0 = stiff[i] > w[i] ? stiff[i] : w[i];
+      const float s1 = n[i] > nw[i] ? n[i] : nw[i];
       a = base + soft * (s0 > s1 ? s0 : s1);
     }
     // Passive: pulled toward the goal; the velocity relative to the target's is damped.
