@@ -309,12 +309,14 @@ bool finite_frame(const Rigid2& f) {
 // they cannot overlap by themselves. Two objects ahead the fields these addresses come from, one
 // object ahead the table entries (its fields are in by then). Hints only.
 void prefetch_fields(const Object& o) {
-  for (const void* p : {static_cast<const void*>(&o.amps), static_cast<const void*>(&o.grid),
-                        static_cast<const void*>(&o.phase), static_cast<const void*>(&o.baked),
-                        static_cast<const void*>(&o.slow_table), static_cast<const void*>(&o.squash)})
+  // Every field before the outputs (settings, grid, node spans, the amplifiers' contexts, the
+  // state: some of each is read in every step), then the tables' first lines.
+  const char* b = reinterpret_cast<const char*>(&o);
+  const char* e = reinterpret_cast<const char*>(&o.stroke_out);
+  for (; b < e; b += 64) __builtin_prefetch(b, 0, 3);
+  for (const void* p : {static_cast<const void*>(&o.baked), static_cast<const void*>(&o.slow_table),
+                        static_cast<const void*>(&o.squash)})
     __builtin_prefetch(p, 0, 3);
-  const char* staging = reinterpret_cast<const char*>(&o.staging);  // all of it: its sizes sit last
-  for (std::size_t b = 0; b < sizeof(StagingContext); b += 64) __builtin_prefetch(staging + b, 0, 3);
 }
 void prefetch_tables(const Object& o, float h) {
   // The cache lines of `table` (entries of `size` bytes sampled over [0, 1]) within `reach`
@@ -1030,8 +1032,9 @@ void World::step(float dt) {
   for (int s = 0; s < steps; ++s) {
     const float driven_t = float(s + 1) / float(steps);
     for (std::size_t k = 0; k < w.order.size(); ++k) {
+      // (The slot's pointer unchecked: get() would read the object, the very miss to hide.)
       if (k + 2 < w.order.size())
-        if (const Object* later = w.get(w.order[k + 2])) prefetch_fields(*later);
+        if (const Object* later = w.slots[w.order[k + 2].index].get()) prefetch_fields(*later);
       if (k + 1 < w.order.size())
         if (const Object* next = w.get(w.order[k + 1])) prefetch_tables(*next, float(h));
       if (Object* o = w.get(w.order[k])) w.step_object(*o, float(h), driven_t, between && s + 1 == steps);
