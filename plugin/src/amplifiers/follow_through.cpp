@@ -14,7 +14,9 @@
 #include "../simd.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 
 namespace toonamp {
@@ -26,7 +28,6 @@ void FollowThroughContext::resize(const LatticeGrid& grid) {
   // four cells without bounds checks.
   stiffness.assign(n + std::size_t(grid.nx) + 1, 0.f);
   kind.assign(n, 0.f);
-  area.assign(n, 0.f);
   cell_valid.assign(n, 0.f);
   last_tx.assign(n, 0.f);
   last_ty.assign(n, 0.f);
@@ -49,8 +50,43 @@ void ensure_anchor(const LatticeGrid& grid, std::span<NodeRole> roles) {
 
 namespace {
 
+// What a cell of area `ar` asks of its nodes: 1 − ar/thin in [0, 1] below `thin` (a NaN area:
+// nothing, −∞: all), else 0.
+inline __attribute__((always_inline)) float cell_stiffness(float ar, float thin) {
+  const float q = ar / thin;
+  const float t = q < 0.f ? 0.f : (q > 1.f ? 1.f : q);
+  return ar < thin ? 1.f - t : 0.f;
+}
+
+// The cells [lo, hi) of positions (x, y): how many are at or below `thin` and `hard` (NaN counts),
+// added to *t and *hd, and into out[i] each one's stiffness (kStiffness) or area. A cell is the
+// quad of nodes i, i + 1, i + nx, i + nx + 1; where valid[i] is 0 (the last column) it is no cell
+// and counts as rest_area. (The area is stored even where nothing needs it: without the store,
+// GCC turns the select on `valid` into a branch and the loop stays scalar.)
+template <bool kStiffness>
+inline __attribute__((always_inline)) void scan_cells(const float* __restrict x, const float* __restrict y,
+                                                      const float* __restrict valid, float* __restrict out,
+                                                      std::size_t nx, std::size_t lo, std::size_t hi,
+                                                      float rest_area, float thin, float hard, int* t, int* hd) {
+  int below_thin = 0, below_hard = 0;
+  TOONAMP_IVDEP for (std::size_t i = lo; i < hi; ++i) {
+    const float ar = 0.5f * ((x[i + nx + 1] - x[i]) * (y[i + nx] - y[i + 1]) -
+                             (y[i + nx + 1] - y[i]) * (x[i + nx] - x[i + 1]));
+    const float v = valid[i] > 0.f ? ar : rest_area;
+    out[i] = kStiffness ? cell_stiffness(v, thin) : v;
+    below_thin += v > thin ? 0 : 1;
+    below_hard += v > hard ? 0 : 1;
+  }
+  *t += below_thin;
+  *hd += below_hard;
+}
+
 // The solver's sink (shape_match_kernel.h): each node integrated in the loop that computes its
-// goal, and the new cell areas once their nodes are done (the next step's inversion guard).
+// goal, and the new cell areas once their nodes are done: this step's inversion check and the
+// next step's count of thin cells. With kAlpha also the next step's stiffness, written over this
+// step's (a cell's stiffness is read only by its own four nodes, all done by then); without, the
+// areas go there (the next step turns them into stiffness if it needs it, which is rare: the
+// division would cost more than the rest of the cell).
 // kAlpha: some cell is thin; a node's α is base + (1 − base)·(the most its four cells ask for), the
 // same bits as the largest of their αs (rounding is monotonic).
 template <bool kAlpha>
@@ -61,17 +97,17 @@ struct Integrate {
   float* __restrict vy;
   float* __restrict ltx;
   float* __restrict lty;
-  float* __restrict area;
   const float* __restrict tx;
   const float* __restrict ty;
   const float* __restrict rx;
   const float* __restrict ry;
   const float* __restrict kind;
-  const float* __restrict stiff;  // per cell, guard-banded: stiff[-nx-1 .. n)
+  float* __restrict stiff;  // per cell, guard-banded: stiff[-nx-1 .. n)
   const float* __restrict valid;
   std::size_t nx, ny;
   float base, soft, h, inv_h, keep, vmax, rest_area, thin, hard;
   int below_thin = 0, below_hard = 0;
+  static constexpr bool kStiffness = kAlpha;  // cells() writes the next step's stiffness
 
   inline __attribute__((always_inline)) void node(std::size_t i, float gx, float gy) {
     // Every load up front (so the selects below are plain blends and the loop vectorises).
@@ -109,20 +145,9 @@ struct Integrate {
     lty[i] = tyi;
   }
 
-  // The new cell areas: this step's inversion check, and the next step's guard.
   std::size_t cell_count() const { return nx * ny - nx - 1; }
   inline __attribute__((always_inline)) void cells(std::size_t lo, std::size_t hi) {
-    int t = 0, hd = 0;
-    TOONAMP_IVDEP for (std::size_t i = lo; i < hi; ++i) {
-      const float ar = 0.5f * ((px[i + nx + 1] - px[i]) * (py[i + nx] - py[i + 1]) -
-                               (py[i + nx + 1] - py[i]) * (px[i + nx] - px[i + 1]));
-      const float v = valid[i] > 0.f ? ar : rest_area;
-      area[i] = v;
-      t += v > thin ? 0 : 1;  // NaN counts
-      hd += v > hard ? 0 : 1;
-    }
-    below_thin += t;
-    below_hard += hd;
+    scan_cells<kAlpha>(px, py, valid, stiff, nx, lo, hi, rest_area, thin, hard, &below_thin, &below_hard);
   }
 };
 
@@ -149,40 +174,28 @@ TOONAMP_CLONES int step(const FollowThroughSettings& settings, const SolverSetti
   const float guard =
       std::isfinite(solver.inversion_guard) ? std::clamp(solver.inversion_guard, 0.f, 0.95f) : 0.3f;
 
-  // Inversion guard: the cell areas of the current positions (kept from the end of the last step
-  // when nothing moved the nodes since), then, only if some cell is thin, stiffness for its nodes.
-  // The cells of the last column are not cells and are masked to "fine".
-  float* __restrict area = ctx.area.data();
+  // Inversion guard: the number of thin cells and, only if there are any, the stiffness of each
+  // cell, both of the current positions. The end of the last step left the count, and in
+  // `stiffness` the stiffness if it was stiffening, else the areas. Both are computed afresh where
+  // something moved the nodes since (the world's guard replaced cells that were too thin: the same
+  // cells are thin now) or the threshold changed. The cells of the last column are not cells:
+  // masked to "fine"; the cells past the last valid one stay 0.
   const float* __restrict valid = ctx.cell_valid.data();
   const float rest_area = grid.cell_size * grid.cell_size;
   const float thin = guard * rest_area;
   const float hard = kMinCellAreaRatio * rest_area;
-  if (!ctx.areas_valid) {
-    const float* __restrict x = nodes.x.data();
-    const float* __restrict y = nodes.y.data();
-    const std::size_t cells = n - nx - 1;
-    int below_thin = 0;
-    TOONAMP_IVDEP
-    for (std::size_t i = 0; i < cells; ++i) {
-      const float a = 0.5f * ((x[i + nx + 1] - x[i]) * (y[i + nx] - y[i + 1]) -
-                              (y[i + nx + 1] - y[i]) * (x[i + nx] - x[i + 1]));
-      const float v = valid[i] > 0.f ? a : rest_area;
-      area[i] = v;
-      below_thin += v > thin ? 0 : 1;  // NaN counts
-    }
+  float* __restrict stiff = ctx.stiffness.data() + nx + 1;
+  const std::size_t cells = n - nx - 1;
+  if (!ctx.areas_valid || std::bit_cast<std::uint32_t>(ctx.stiffness_thin) != std::bit_cast<std::uint32_t>(thin)) {
+    int below_thin = 0, below_hard = 0;
+    scan_cells<true>(nodes.x.data(), nodes.y.data(), valid, stiff, nx, 0, cells, rest_area, thin, hard,
+                     &below_thin, &below_hard);
     ctx.thin_cells = below_thin;
+    ctx.stiffness_valid = true;
   }
   const bool stiffen = ctx.thin_cells > 0 && guard > 0.f;
-  // What each thin cell asks of its nodes: 1 − area/thin in [0, 1] (a NaN area: nothing, −∞: all);
-  // the cells past the last valid one stay 0.
-  float* __restrict stiff = ctx.stiffness.data() + nx + 1;
-  if (stiffen) {
-    const std::size_t cells = n - nx - 1;
-    TOONAMP_IVDEP for (std::size_t c = 0; c < cells; ++c) {
-      const float ar = area[c], q = ar / thin;
-      const float t = q < 0.f ? 0.f : (q > 1.f ? 1.f : q);
-      stiff[c] = ar < thin ? 1.f - t : 0.f;
-    }
+  if (stiffen && !ctx.stiffness_valid) {
+    TOONAMP_IVDEP for (std::size_t c = 0; c < cells; ++c) stiff[c] = cell_stiffness(stiff[c], thin);
   }
 
   float* __restrict kind = ctx.kind.data();
@@ -204,7 +217,7 @@ TOONAMP_CLONES int step(const FollowThroughSettings& settings, const SolverSetti
   // (A macro, not a lambda: a lambda's body would be compiled for the baseline target only.)
 #define TOONAMP_INTEGRATE(sink)                                                                          \
   sink.px = nodes.x.data(), sink.py = nodes.y.data(), sink.vx = nodes.vx.data(), sink.vy = nodes.vy.data(); \
-  sink.ltx = ctx.last_tx.data(), sink.lty = ctx.last_ty.data(), sink.area = area;                        \
+  sink.ltx = ctx.last_tx.data(), sink.lty = ctx.last_ty.data();                                          \
   sink.tx = nodes.tx.data(), sink.ty = nodes.ty.data();                                                   \
   sink.rx = nodes.rest_x.data(), sink.ry = nodes.rest_y.data();                                           \
   sink.kind = kind, sink.stiff = stiff, sink.valid = valid;                                               \
@@ -213,9 +226,10 @@ TOONAMP_CLONES int step(const FollowThroughSettings& settings, const SolverSetti
   sink.rest_area = rest_area, sink.thin = thin, sink.hard = hard;                                         \
   integrate_w(w, buffers, nodes.tx.data(), nodes.ty.data(), sink);                                           \
   ctx.thin_cells = sink.below_thin;                                                                       \
+  ctx.stiffness_thin = thin;                                                                              \
+  ctx.stiffness_valid = sink.kStiffness;                                                                  \
   ctx.areas_valid = true;                                                                                 \
   return sink.below_hard;
-  // The new areas: this step's inversion check, and the next step's guard.
   if (stiffen) {
     Integrate<true> sink;
     TOONAMP_INTEGRATE(sink)

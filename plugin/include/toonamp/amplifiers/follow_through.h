@@ -35,12 +35,17 @@ struct FollowThroughContext {
   // every lattice of its size that is stepped one at a time: each step() writes all of it before
   // reading it, so objects need not each keep their own copy (46 KB at 16×16) warm in the cache.
   ShapeMatcher* shared_matcher = nullptr;
-  std::vector<float> stiffness, kind, area, cell_valid;  // stiffness: nx + 1 guard cells first
+  // stiffness: what each cell asks of its nodes (the inversion guard), nx + 1 guard cells first;
+  // each step writes it for the next from the cell areas it computes anyway (the areas themselves
+  // where it was not stiffening).
+  std::vector<float> stiffness, kind, cell_valid;
   std::vector<float> last_tx, last_ty;  // the targets of the previous step (the frame's velocity)
   bool primed = false;         // false: last_tx/ty are stale (first step, or just enabled)
   bool roles_changed = true;   // set when the roles given to step() differ from the last ones
-  bool areas_valid = false;    // `area` holds the cell areas of the current positions
-  int thin_cells = 0;          // how many of them are below the inversion guard's threshold
+  bool areas_valid = false;    // `thin_cells` (and `stiffness`) are those of the current positions
+  bool stiffness_valid = false;  // `stiffness` holds stiffness (else the cell areas)
+  int thin_cells = 0;          // how many cells are at or below the inversion guard's threshold
+  float stiffness_thin = 0.f;  // the threshold (cell area) both were computed for
   // Sizes everything for `grid`. Allocates; call at creation.
   void resize(const LatticeGrid& grid);
 };

@@ -2,6 +2,7 @@
 // it stops, settles; rigid nodes follow exactly; stationary nodes stay; no inverted cell.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "../scene_helpers.h"
@@ -149,6 +150,56 @@ TEST(FollowThrough, AnOpenLoopsJumpBackDoesNotKickThePassiveRegion) {
     last = now;
   }
   EXPECT_LT(wrap, steady + 0.5f) << "the jump back kicked the passive nodes (steady " << steady << " px/step)";
+}
+
+// The inversion guard's state kept from one step to the next (the count of thin cells, the
+// stiffness or the areas the last step wrote) gives the same bits as computing it afresh from the
+// positions: while cells grow thin at a constant threshold, while they stay thin, and after the
+// threshold changes. The targets squash the lattice to 40 % of its width over 20 steps.
+TEST(FollowThrough, KeptGuardStateMatchesAFreshOne) {
+  for (const int resolution : {6, 20}) {  // one chunk of the solver's passes, and several
+    const LatticeGrid g = make_lattice_grid({0.f, 0.f}, {100.f, 100.f}, {.resolution = resolution, .margin = 0.f});
+    const std::size_t n = std::size_t(g.node_count());
+    std::vector<float> rx(n), ry(n), tx(n), ty(n);
+    std::vector<NodeRole> roles(n, NodeRole::kPassive);
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) {
+        const std::size_t k = std::size_t(g.index(i, j));
+        rx[k] = g.rest(i, j).x, ry[k] = g.rest(i, j).y;
+        if (i == 0) roles[k] = NodeRole::kRigid;
+      }
+    struct State {
+      std::vector<float> x, y, vx, vy;
+      FollowThroughContext ctx;
+    };
+    State a{rx, ry, std::vector<float>(n, 0.f), std::vector<float>(n, 0.f), {}};
+    a.ctx.resize(g);
+    const FollowThroughSettings settings{.enabled = true, .strength = 0.3f};
+    const auto step = [&](State& s, float guard) {
+      SolverSettings solver;
+      solver.inversion_guard = guard;
+      return follow_through::step(settings, solver, g, 100.f, 1.f / 120.f,
+                                  LatticeNodes{s.x, s.y, s.vx, s.vy, tx, ty, rx, ry, roles}, s.ctx);
+    };
+    const auto same = [](const State& p, const State& q) {
+      return p.x == q.x && p.y == q.y && p.vx == q.vx && p.vy == q.vy;  // no NaN: == is bitwise here
+    };
+    int stiffened = 0;
+    for (int k = 0; k < 60; ++k) {
+      const float squash = 1.f - 0.6f * std::min(float(k) / 20.f, 1.f);
+      for (std::size_t i = 0; i < n; ++i) tx[i] = squash * rx[i] + 0.5f * float(k), ty[i] = ry[i];
+      const float guard = k < 30 ? 0.6f : std::array{0.9f, 0.3f, 0.6f, 0.f}[std::size_t(k / 4 % 4)];
+      State fresh = a, soft = a;
+      fresh.ctx.areas_valid = false;  // as after the world moved the nodes
+      const int bad = step(a, guard);
+      ASSERT_EQ(step(fresh, guard), bad) << "resolution " << resolution << " step " << k;
+      ASSERT_TRUE(same(a, fresh)) << "resolution " << resolution << " step " << k << " guard " << guard;
+      step(soft, 0.f);
+      stiffened += !same(a, soft);
+    }
+    EXPECT_GE(stiffened, 10) << "the guard should have stiffened many steps (resolution " << resolution << ")";
+    EXPECT_LE(stiffened, 50) << "and not all of them";
+  }
 }
 
 TEST(FollowThrough, WithoutRigidPaintTheCentreAnchors) {
