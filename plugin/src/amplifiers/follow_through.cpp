@@ -20,13 +20,18 @@
 
 
 namespace toonamp {
+namespace {
+// The guard cells before the first of `stiffness`: nx + 1 or more, whole cache lines (so the first
+// cell starts one).
+std::size_t stiffness_guard(std::size_t nx) { return (nx + 16) & ~std::size_t(15); }
+}  // namespace
 
 void FollowThroughContext::resize(const LatticeGrid& grid) {
   const std::size_t n = std::size_t(grid.node_count());
   if (!shared_matcher) matcher.resize(grid.nx, grid.ny);
-  // Cells before the first (nx + 1 of them) and past the last: none thin, so a node reads its
-  // four cells without bounds checks.
-  stiffness.assign(n + std::size_t(grid.nx) + 1, 0.f);
+  // Cells before the first (at least nx + 1 of them) and past the last: none thin, so a node
+  // reads its four cells without bounds checks.
+  stiffness.assign(n + stiffness_guard(std::size_t(grid.nx)), 0.f);
   kind.assign(n, 0.f);
   cell_valid.assign(n, 0.f);
   last_tx.assign(n, 0.f);
@@ -184,7 +189,7 @@ TOONAMP_CLONES int step(const FollowThroughSettings& settings, const SolverSetti
   const float rest_area = grid.cell_size * grid.cell_size;
   const float thin = guard * rest_area;
   const float hard = kMinCellAreaRatio * rest_area;
-  float* __restrict stiff = ctx.stiffness.data() + nx + 1;
+  float* __restrict stiff = ctx.stiffness.data() + stiffness_guard(nx);
   const std::size_t cells = n - nx - 1;
   if (!ctx.areas_valid || std::bit_cast<std::uint32_t>(ctx.stiffness_thin) != std::bit_cast<std::uint32_t>(thin)) {
     int below_thin = 0, below_hard = 0;

@@ -4,6 +4,8 @@
 // shape-matching goals with stiffness = strength, so they lag when motion starts, overshoot when
 // it stops (overlapping action), then settle.
 
+#include <cstddef>
+#include <new>
 #include <span>
 #include <vector>
 
@@ -17,6 +19,23 @@ struct FollowThroughSettings {
   float strength = 0.4f;  // stiffness: fraction of the way to the goal per internal step, (0, 1]
   friend bool operator==(const FollowThroughSettings&, const FollowThroughSettings&) = default;
 };
+
+// Allocates on Align-byte boundaries (the dynamics' arrays: whole cache lines per vector load).
+template <class T, std::size_t Align>
+struct AlignedAllocator {
+  using value_type = T;
+  template <class U>
+  struct rebind {
+    using other = AlignedAllocator<U, Align>;
+  };
+  AlignedAllocator() = default;
+  template <class U>
+  AlignedAllocator(const AlignedAllocator<U, Align>&) noexcept {}
+  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(Align))); }
+  void deallocate(T* p, std::size_t) noexcept { ::operator delete(p, std::align_val_t(Align)); }
+  friend bool operator==(const AlignedAllocator&, const AlignedAllocator&) = default;
+};
+using AlignedFloats = std::vector<float, AlignedAllocator<float, 64>>;
 
 // The node arrays the dynamics stage reads and writes (all nx·ny long).
 struct LatticeNodes {
@@ -35,11 +54,11 @@ struct FollowThroughContext {
   // every lattice of its size that is stepped one at a time: each step() writes all of it before
   // reading it, so objects need not each keep their own copy (46 KB at 16×16) warm in the cache.
   ShapeMatcher* shared_matcher = nullptr;
-  // stiffness: what each cell asks of its nodes (the inversion guard), nx + 1 guard cells first;
-  // each step writes it for the next from the cell areas it computes anyway (the areas themselves
-  // where it was not stiffening).
-  std::vector<float> stiffness, kind, cell_valid;
-  std::vector<float> last_tx, last_ty;  // the targets of the previous step (the frame's velocity)
+  // stiffness: what each cell asks of its nodes (the inversion guard), after guard cells (at
+  // least nx + 1, a whole number of cache lines); each step writes it for the next from the cell
+  // areas it computes anyway (the areas themselves where it was not stiffening).
+  AlignedFloats stiffness, kind, cell_valid;
+  AlignedFloats last_tx, last_ty;  // the targets of the previous step (the frame's velocity)
   bool primed = false;         // false: last_tx/ty are stale (first step, or just enabled)
   bool roles_changed = true;   // set when the roles given to step() differ from the last ones
   bool areas_valid = false;    // `thin_cells` (and `stiffness`) are those of the current positions
