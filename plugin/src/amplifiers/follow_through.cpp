@@ -132,8 +132,9 @@ struct Integrate {
     const float rvx = (txi - ltx[i]) * inv_h, rvy = (tyi - lty[i]) * inv_h;
     float pvx = rvx + (vx[i] + a * (gx - xi) * inv_h - rvx) * keep;
     float pvy = rvy + (vy[i] + a * (gy - yi) * inv_h - rvy) * keep;
-    pvx = pvx > vmax ? vmax : (pvx < -vmax ? -vmax : pvx);
-    pvy = pvy > vmax ? vmax : (pvy < -vmax ? -vmax : pvy);
+    // (As max then min: one instruction each; the same bits as the nested selects, NaN included.)
+    pvx = std::min(std::max(pvx, -vmax), vmax);
+    pvy = std::min(std::max(pvy, -vmax), vmax);
     const float pxn = xi + h * pvx, pyn = yi + h * pvy;
     // Rigid: on the target. Stationary: at rest.
     const bool rigid = k == 1.f, kin = k != 0.f;
