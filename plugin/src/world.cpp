@@ -87,7 +87,7 @@ class FloatBlock {
 };
 
 struct Object {
-  explicit Object(std::pmr::memory_resource* memory) : staging(memory) {}
+  explicit Object(std::pmr::memory_resource* memory) : follow(memory), staging(memory) {}
   std::uint32_t generation = 0;
   bool alive = false;
 
@@ -792,6 +792,7 @@ Status World::create_object(const ObjectDesc& desc, ObjectId& out) {
   for (auto* v : {&o->x, &o->prev_x, &o->out_x}) std::copy(o->rest_x.begin(), o->rest_x.end(), v->begin());
   for (auto* v : {&o->y, &o->prev_y, &o->out_y}) std::copy(o->rest_y.begin(), o->rest_y.end(), v->begin());
   o->follow.shared_matcher = impl_->matcher_for(g);
+  o->follow.shared_cell_valid = o->cell_valid;
   o->follow.resize(g);
   o->coeffs.assign(std::size_t(g.cell_count()) * 8, 0.f);
   o->line_out.resize(std::size_t(g.nx));

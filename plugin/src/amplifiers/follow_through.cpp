@@ -33,10 +33,11 @@ void FollowThroughContext::resize(const LatticeGrid& grid) {
   // reads its four cells without bounds checks.
   stiffness.assign(n + stiffness_guard(std::size_t(grid.nx)), 0.f);
   kind.assign(n, 0.f);
-  cell_valid.assign(n, 0.f);
   last_tx.assign(n, 0.f);
   last_ty.assign(n, 0.f);
   primed = false;
+  if (shared_cell_valid) return;
+  cell_valid.assign(n, 0.f);
   for (int j = 0; j + 1 < grid.ny; ++j)
     for (int i = 0; i + 1 < grid.nx; ++i) cell_valid[std::size_t(grid.index(i, j))] = 1.f;
 }
@@ -186,7 +187,7 @@ TOONAMP_CLONES int step(const FollowThroughSettings& settings, const SolverSetti
   // something moved the nodes since (the world's guard replaced cells that were too thin: the same
   // cells are thin now) or the threshold changed. The cells of the last column are not cells:
   // masked to "fine"; the cells past the last valid one stay 0.
-  const float* __restrict valid = ctx.cell_valid.data();
+  const float* __restrict valid = ctx.shared_cell_valid ? ctx.shared_cell_valid : ctx.cell_valid.data();
   const float rest_area = grid.cell_size * grid.cell_size;
   const float thin = guard * rest_area;
   const float hard = kMinCellAreaRatio * rest_area;

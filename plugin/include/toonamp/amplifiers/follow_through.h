@@ -5,7 +5,7 @@
 // it stops (overlapping action), then settle.
 
 #include <cstddef>
-#include <new>
+#include <memory_resource>
 #include <span>
 #include <vector>
 
@@ -20,7 +20,8 @@ struct FollowThroughSettings {
   friend bool operator==(const FollowThroughSettings&, const FollowThroughSettings&) = default;
 };
 
-// Allocates on Align-byte boundaries (the dynamics' arrays: whole cache lines per vector load).
+// Allocates from `memory` on Align-byte boundaries (the dynamics' arrays: whole cache lines per
+// vector load; the world passes its own pool).
 template <class T, std::size_t Align>
 struct AlignedAllocator {
   using value_type = T;
@@ -28,12 +29,14 @@ struct AlignedAllocator {
   struct rebind {
     using other = AlignedAllocator<U, Align>;
   };
+  std::pmr::memory_resource* memory = std::pmr::get_default_resource();
   AlignedAllocator() = default;
+  explicit AlignedAllocator(std::pmr::memory_resource* m) noexcept : memory(m) {}
   template <class U>
-  AlignedAllocator(const AlignedAllocator<U, Align>&) noexcept {}
-  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(Align))); }
-  void deallocate(T* p, std::size_t) noexcept { ::operator delete(p, std::align_val_t(Align)); }
-  friend bool operator==(const AlignedAllocator&, const AlignedAllocator&) = default;
+  AlignedAllocator(const AlignedAllocator<U, Align>& o) noexcept : memory(o.memory) {}
+  T* allocate(std::size_t n) { return static_cast<T*>(memory->allocate(n * sizeof(T), Align)); }
+  void deallocate(T* p, std::size_t n) noexcept { memory->deallocate(p, n * sizeof(T), Align); }
+  friend bool operator==(const AlignedAllocator& a, const AlignedAllocator& b) { return a.memory == b.memory; }
 };
 using AlignedFloats = std::vector<float, AlignedAllocator<float, 64>>;
 
@@ -49,6 +52,12 @@ struct LatticeNodes {
 // Scratch sized at creation: the solver's buffers, per-cell stiffness of the inversion guard (the
 // goals are computed inside the solver's last pass, node by node, and kept nowhere).
 struct FollowThroughContext {
+  // The arrays come from `memory` (the world keeps every object's state in its own pool).
+  FollowThroughContext() = default;
+  explicit FollowThroughContext(std::pmr::memory_resource* memory)
+      : stiffness(AlignedAllocator<float, 64>(memory)), kind(AlignedAllocator<float, 64>(memory)),
+        cell_valid(AlignedAllocator<float, 64>(memory)), last_tx(AlignedAllocator<float, 64>(memory)),
+        last_ty(AlignedAllocator<float, 64>(memory)) {}
   ShapeMatcher matcher;
   // Where set (before resize()), the solver's scratch to use instead of `matcher`, shared by
   // every lattice of its size that is stepped one at a time: each step() writes all of it before
@@ -57,7 +66,9 @@ struct FollowThroughContext {
   // stiffness: what each cell asks of its nodes (the inversion guard), after guard cells (at
   // least nx + 1, a whole number of cache lines); each step writes it for the next from the cell
   // areas it computes anyway (the areas themselves where it was not stiffening).
-  AlignedFloats stiffness, kind, cell_valid;
+  AlignedFloats stiffness, kind, cell_valid;  // cell_valid: 1 where a node is a cell's top-left corner
+  // Where set (before resize()), the cell_valid table to read instead (one per lattice size).
+  const float* shared_cell_valid = nullptr;
   AlignedFloats last_tx, last_ty;  // the targets of the previous step (the frame's velocity)
   bool primed = false;         // false: last_tx/ty are stale (first step, or just enabled)
   bool roles_changed = true;   // set when the roles given to step() differ from the last ones

@@ -39,7 +39,8 @@ struct Trail {
 // Per-object state: candidate source nodes (solid boundary) and the ring buffers. Its arrays come
 // from `memory` (the world keeps every object's state in its own pool).
 struct StagingContext {
-  explicit StagingContext(std::pmr::memory_resource* memory = std::pmr::get_default_resource())
+  StagingContext() = default;
+  explicit StagingContext(std::pmr::memory_resource* memory)
       : boundary(memory), normal(memory), scratch(memory), key(memory), order(memory), source(memory),
         slot_width(memory), slot_offset(memory), slot_length(memory), history(memory), count(memory) {}
   std::pmr::vector<int> boundary;          // solid boundary nodes
