@@ -11,14 +11,12 @@
 #include <string_view>
 
 #include "toonamp/io/bvh.h"
+#include "broken_promise.h"
 #include "toonamp/io/error.h"
 #include "toonamp/skeleton/channels.h"
 
 namespace {
-[[noreturn]] void broken(const char* what, const std::string& detail) {
-  std::fprintf(stderr, "BVH reader broke its promise: %s: %s\n", what, detail.c_str());
-  std::abort();
-}
+[[noreturn]] void broken(const char* what, const std::string& detail) { toonamp::fuzz::broken("BVH", what, detail); }
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

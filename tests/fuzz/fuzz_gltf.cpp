@@ -11,15 +11,13 @@
 #include <string_view>
 #include <vector>
 
+#include "broken_promise.h"
 #include "toonamp/io/error.h"
 #include "toonamp/io/gltf.h"
 #include "toonamp/skeleton/pose.h"
 
 namespace {
-[[noreturn]] void broken(const char* what, const std::string& detail) {
-  std::fprintf(stderr, "glTF reader broke its promise: %s: %s\n", what, detail.c_str());
-  std::abort();
-}
+[[noreturn]] void broken(const char* what, const std::string& detail) { toonamp::fuzz::broken("glTF", what, detail); }
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

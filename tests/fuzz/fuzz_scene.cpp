@@ -13,15 +13,13 @@
 #include <string>
 #include <vector>
 
+#include "broken_promise.h"
 #include "toonamp/io/error.h"
 #include "toonamp/io/scene.h"
 #include "toonamp/toonamp.h"
 
 namespace {
-[[noreturn]] void broken(const char* what, const std::string& detail) {
-  std::fprintf(stderr, "scene reader broke its promise: %s: %s\n", what, detail.c_str());
-  std::abort();
-}
+[[noreturn]] void broken(const char* what, const std::string& detail) { toonamp::fuzz::broken("scene", what, detail); }
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
