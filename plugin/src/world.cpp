@@ -61,33 +61,9 @@ class HugeChunks final : public std::pmr::memory_resource {
   bool do_is_equal(const std::pmr::memory_resource& o) const noexcept override { return this == &o; }
 };
 
-// Floats from a memory resource (the world's pool), 64-byte aligned; freed with their owner.
-class FloatBlock {
- public:
-  FloatBlock() = default;
-  FloatBlock(const FloatBlock&) = delete;
-  FloatBlock& operator=(const FloatBlock&) = delete;
-  ~FloatBlock() { release(); }
-  float* reset(std::pmr::memory_resource* from, std::size_t n) {
-    release();
-    from_ = from, bytes_ = n * sizeof(float);
-    data_ = static_cast<float*>(from->allocate(bytes_, 64));
-    std::fill(data_, data_ + n, 0.f);
-    return data_;
-  }
-
- private:
-  void release() {
-    if (data_) from_->deallocate(data_, bytes_, 64);
-    data_ = nullptr;
-  }
-  std::pmr::memory_resource* from_ = nullptr;
-  float* data_ = nullptr;
-  std::size_t bytes_ = 0;
-};
-
 struct Object {
-  explicit Object(std::pmr::memory_resource* memory) : follow(memory), staging(memory) {}
+  explicit Object(std::pmr::memory_resource* memory)
+      : node_block(AlignedAllocator<float, 64>(memory)), follow(memory), staging(memory) {}
   std::uint32_t generation = 0;
   bool alive = false;
 
@@ -102,7 +78,7 @@ struct Object {
   // The node arrays, in one 64-byte aligned block (each array padded to whole cache lines), in
   // the order a step first reads them: with many small objects memory streams one block per
   // object rather than a dozen scattered arrays, and full vectors load from one line.
-  FloatBlock node_block;
+  AlignedFloats node_block;  // (from the world's pool, as follow-through's arrays)
   std::span<float> tx, ty, x, y, vx, vy, rest_x, rest_y, prev_x, prev_y, out_x, out_y;
   const float* cell_valid = nullptr;  // 1 where a node is a cell's top-left corner (shared per size)
   std::vector<NodeRole> roles, roles_eff;
@@ -775,7 +751,8 @@ Status World::create_object(const ObjectDesc& desc, ObjectId& out) {
   {
     constexpr std::size_t kLine = 64 / sizeof(float);
     const std::size_t stride = (n + kLine - 1) / kLine * kLine;
-    float* base = o->node_block.reset(&impl_->pool, 12 * stride);
+    o->node_block.assign(12 * stride, 0.f);
+    float* base = o->node_block.data();
     std::span<float>* arrays[] = {&o->tx, &o->ty, &o->x, &o->y, &o->vx, &o->vy,
                                   &o->rest_x, &o->rest_y, &o->prev_x, &o->prev_y, &o->out_x, &o->out_y};
     for (std::size_t k = 0; k < std::size(arrays); ++k) *arrays[k] = {base + k * stride, n};
