@@ -189,28 +189,19 @@ inline __attribute__((always_inline)) void shape_centre(const ShapeBuffers& b, c
   }
 }
 
+// The x pass of N consecutive slots from `in` into N consecutive slots from `out`, one array at a
+// time (each loop names its two arrays as restrict pointers, which lets GCC vectorise it).
+template <int W, int In, int Out, int N>
+inline __attribute__((always_inline)) void shape_xsums(const ShapeBuffers& b, std::size_t lo, std::size_t hi) {
+  for (int k = 0; k < N; ++k) {
+    const float* __restrict in = b.s[In + k];
+    float* __restrict out = b.s[Out + k];
+    TOONAMP_IVDEP for (std::size_t i = lo; i < hi; ++i) out[i] = shape_xsum<W>(in, b, i);
+  }
+}
 template <int W>
 inline __attribute__((always_inline)) void shape_xsums6(const ShapeBuffers& b, std::size_t lo, std::size_t hi) {
-  const float* __restrict px = b.s[kPx];
-  const float* __restrict py = b.s[kPy];
-  const float* __restrict pqx = b.s[kQx];
-  const float* __restrict pqy = b.s[kQy];
-  const float* __restrict dot = b.s[kDot];
-  const float* __restrict crs = b.s[kCross];
-  float* __restrict xpx = b.s[kXPx];
-  float* __restrict xpy = b.s[kXPy];
-  float* __restrict xqx = b.s[kXQx];
-  float* __restrict xqy = b.s[kXQy];
-  float* __restrict xdot = b.s[kXDot];
-  float* __restrict xcrs = b.s[kXCross];
-  TOONAMP_IVDEP for (std::size_t i = lo; i < hi; ++i) {
-    xpx[i] = shape_xsum<W>(px, b, i);
-    xpy[i] = shape_xsum<W>(py, b, i);
-    xqx[i] = shape_xsum<W>(pqx, b, i);
-    xqy[i] = shape_xsum<W>(pqy, b, i);
-    xdot[i] = shape_xsum<W>(dot, b, i);
-    xcrs[i] = shape_xsum<W>(crs, b, i);
-  }
+  shape_xsums<W, kPx, kXPx, 6>(b, lo, hi);
 }
 
 template <int W>
@@ -250,20 +241,7 @@ inline __attribute__((always_inline)) void shape_rotations(const ShapeBuffers& b
 
 template <int W>
 inline __attribute__((always_inline)) void shape_xsums4(const ShapeBuffers& b, std::size_t lo, std::size_t hi) {
-  const float* __restrict rc = b.s[kC];
-  const float* __restrict rs = b.s[kS];
-  const float* __restrict rtx = b.s[kTx];
-  const float* __restrict rty = b.s[kTy];
-  float* __restrict xc = b.s[kXC];
-  float* __restrict xs = b.s[kXS];
-  float* __restrict xtx = b.s[kXTx];
-  float* __restrict xty = b.s[kXTy];
-  TOONAMP_IVDEP for (std::size_t i = lo; i < hi; ++i) {
-    xc[i] = shape_xsum<W>(rc, b, i);
-    xs[i] = shape_xsum<W>(rs, b, i);
-    xtx[i] = shape_xsum<W>(rtx, b, i);
-    xty[i] = shape_xsum<W>(rty, b, i);
-  }
+  shape_xsums<W, kC, kXC, 4>(b, lo, hi);
 }
 
 template <int W, class Sink>
