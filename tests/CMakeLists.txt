@@ -140,4 +140,7 @@ if(BENCH_SOURCES)
     list(APPEND bench_libs toonamp::render toonamp::io)
   endif()
   target_link_libraries(toonamp-bench PRIVATE ${bench_libs})
+  # bench_kernel.cpp times the solver's internal passes (white-box, like toonamp-unit's kernel tests).
+  target_include_directories(toonamp-bench PRIVATE ${PROJECT_SOURCE_DIR}/plugin/src)
+  set_source_files_properties(bench/bench_kernel.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno")
 endif()
