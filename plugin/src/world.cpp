@@ -311,8 +311,12 @@ void prefetch_tables(const Object& o, float h) {
     __builtin_prefetch(st.source.data(), 0, 3);
   }
   if (!o.recorded()) return;
-  const double phase = o.phase + double(h) / double(o.baked.period);
-  around(o.timing().u_of_tau.data(), sizeof(float), TimingTable::kSamples, phase - std::floor(phase), 16);
+  // The timing table where the next step reads it: at the phase as anticipation maps it (its lead
+  // moves the lookup up to a fifth of the table away from the phase itself).
+  double phase = o.phase + double(h) / double(o.baked.period);
+  phase -= std::floor(phase);
+  const float tau = anticipation::timing(o.amps.anticipation, float(phase)).tau_action;
+  around(o.timing().u_of_tau.data(), sizeof(float), TimingTable::kSamples, double(tau), 16);
   // The path around where the object is (arcs reaches half the lattice's width either way).
   const float reach = o.baked.length > 1e-4f ? 0.5f * float(o.grid.nx) * o.grid.cell_size / o.baked.length : 0.f;
   const int entries = int(std::min(reach, 1.f) * float(BakedMotion::kSamples - 1)) + 8;
@@ -1007,24 +1011,32 @@ void World::step(float dt) {
   const double sim = double(w.stats.internal_steps + std::uint64_t(steps)) * h;
   if (due > steps) w.clock = sim;  // the excess time is dropped
   const bool between = 1.0 - (sim - w.clock) / h < 1.0;
+  const float alpha = float(std::clamp(1.0 - (sim - w.clock) / h, 0.0, 1.0));
+  // After its last internal step an object's outputs are due and its driven transform is reached:
+  // marked there, while the object is in the cache, rather than in two more passes over them all.
+  const auto done = [alpha](Object& o) {
+    o.outputs_stale = true;
+    o.output_alpha = o.stepped ? alpha : 1.f;
+  };
   for (int s = 0; s < steps; ++s) {
     const float driven_t = float(s + 1) / float(steps);
+    const bool last = s + 1 == steps;
     for (std::size_t k = 0; k < w.order.size(); ++k) {
       // (The slot's pointer unchecked: get() would read the object, the very miss to hide.)
       if (k + 2 < w.order.size())
         if (const Object* later = w.slots[w.order[k + 2].index].get()) prefetch_fields(*later);
       if (k + 1 < w.order.size())
         if (const Object* next = w.get(w.order[k + 1])) prefetch_tables(*next, float(h));
-      if (Object* o = w.get(w.order[k])) w.step_object(*o, float(h), driven_t, between && s + 1 == steps);
+      if (Object* o = w.get(w.order[k])) {
+        w.step_object(*o, float(h), driven_t, between && last);
+        if (last) o->driven_from = o->driven_to, done(*o);
+      }
     }
     ++w.stats.internal_steps;
   }
-  if (steps > 0)
+  if (steps == 0)
     for (const ObjectId id : w.order)
-      if (Object* o = w.get(id)) o->driven_from = o->driven_to;
-  const float alpha = float(std::clamp(1.0 - (sim - w.clock) / h, 0.0, 1.0));
-  for (const ObjectId id : w.order)
-    if (Object* o = w.get(id)) o->outputs_stale = true, o->output_alpha = o->stepped ? alpha : 1.f;
+      if (Object* o = w.get(id)) done(*o);
 }
 
 std::size_t World::stroke_count(ObjectId id) const {
