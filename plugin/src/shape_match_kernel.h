@@ -265,6 +265,18 @@ inline __attribute__((always_inline)) void shape_goal_pass(const ShapeBuffers& b
   }
 }
 
+// The plain sink: goals into two arrays (ShapeMatcher::goals, the kernel's benchmarks).
+struct ShapeGoalArrays {
+  float* __restrict gx;
+  float* __restrict gy;
+  inline __attribute__((always_inline)) void node(std::size_t i, float x, float y) {
+    gx[i] = x;
+    gy[i] = y;
+  }
+  std::size_t cell_count() const { return 0; }
+  void cells(std::size_t, std::size_t) {}
+};
+
 // Chunked passes (shape_goals): a pass runs up to a multiple of 16 (whole vectors) `lag` indices
 // behind the pass it reads, and one more chunk behind: reading what was just stored stalls on
 // loads that overlap stores still in flight.

@@ -38,30 +38,19 @@ glm::vec2 polar_rotation(float a00, float a01, float a10, float a11) {
 
 namespace {
 
-struct GoalSink {
-  float* __restrict gx;
-  float* __restrict gy;
-  inline __attribute__((always_inline)) void node(std::size_t i, float x, float y) {
-    gx[i] = x;
-    gy[i] = y;
-  }
-  std::size_t cell_count() const { return 0; }
-  void cells(std::size_t, std::size_t) {}
-};
-
 TOONAMP_CLONES void goals_w1(const detail::ShapeBuffers& b, const float* x, const float* y, const float* qx,
                              const float* qy, float* gx, float* gy) {
-  GoalSink sink{gx, gy};
+  detail::ShapeGoalArrays sink{gx, gy};
   detail::shape_goals<1>(b, x, y, qx, qy, sink);
 }
 TOONAMP_CLONES void goals_w2(const detail::ShapeBuffers& b, const float* x, const float* y, const float* qx,
                              const float* qy, float* gx, float* gy) {
-  GoalSink sink{gx, gy};
+  detail::ShapeGoalArrays sink{gx, gy};
   detail::shape_goals<2>(b, x, y, qx, qy, sink);
 }
 TOONAMP_CLONES void goals_w3(const detail::ShapeBuffers& b, const float* x, const float* y, const float* qx,
                              const float* qy, float* gx, float* gy) {
-  GoalSink sink{gx, gy};
+  detail::ShapeGoalArrays sink{gx, gy};
   detail::shape_goals<3>(b, x, y, qx, qy, sink);
 }
 

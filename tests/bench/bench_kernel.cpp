@@ -21,18 +21,6 @@ namespace {
 using namespace toonamp;
 using namespace toonamp::detail;
 
-// Goals into two arrays (the library's GoalSink).
-struct Goals {
-  float* __restrict gx;
-  float* __restrict gy;
-  inline __attribute__((always_inline)) void node(std::size_t i, float x, float y) {
-    gx[i] = x;
-    gy[i] = y;
-  }
-  std::size_t cell_count() const { return 0; }
-  void cells(std::size_t, std::size_t) {}
-};
-
 // One n×n lattice: reference on a 10 px grid, positions bent off it.
 struct Lattice {
   std::size_t nx, n;
@@ -57,7 +45,7 @@ struct Lattice {
 };
 
 TOONAMP_CLONES __attribute__((noinline)) void all_passes(Lattice& l) {
-  Goals g{l.gx.data(), l.gy.data()};
+  ShapeGoalArrays g{l.gx.data(), l.gy.data()};
   shape_goals<1>(l.b, l.x.data(), l.y.data(), l.qx.data(), l.qy.data(), g);
 }
 TOONAMP_CLONES __attribute__((noinline)) void centre_pass(Lattice& l) { shape_centre(l.b, l.nodes(), 0, l.n); }
@@ -66,7 +54,7 @@ TOONAMP_CLONES __attribute__((noinline)) void xterms_pass(Lattice& l) { shape_xt
 TOONAMP_CLONES __attribute__((noinline)) void rotations_pass(Lattice& l) { shape_rotations<1>(l.b, 0, l.n); }
 TOONAMP_CLONES __attribute__((noinline)) void xsums4_pass(Lattice& l) { shape_xsums4<1>(l.b, 0, l.n); }
 TOONAMP_CLONES __attribute__((noinline)) void goal_pass(Lattice& l) {
-  Goals g{l.gx.data(), l.gy.data()};
+  ShapeGoalArrays g{l.gx.data(), l.gy.data()};
   shape_goal_pass<1>(l.b, l.nodes(), g, 0, l.n);
 }
 
