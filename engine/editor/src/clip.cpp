@@ -73,6 +73,11 @@ bool commit_clip(State& s, ClipDocument candidate, const std::string& what) {
 std::string clip_sidecar_path(const std::string& scene_path) { return scene_path + ".clip.json"; }
 
 void write_clip_sidecar(const std::string& scene_path, const ClipDocument& clip) {
+  if (clip.path.empty()) {  // no clip: no stale sidecar either
+    std::error_code ec;
+    std::filesystem::remove(clip_sidecar_path(scene_path), ec);
+    return;
+  }
   io::Json j = io::Json::make_object();
   j.add("toonamp_clip", io::Json::make_number(1));
   j.add("path", io::Json::make_string(clip.path));

@@ -274,12 +274,7 @@ bool Editor::save(const std::string& file, std::string& error) {
   try {
     io::save_scene(file, out);
     // The clip rides beside the scene (io::Scene has no place for it); none: no stale sidecar.
-    if (!s.clip.path.empty()) {
-      detail::write_clip_sidecar(file, s.clip);
-    } else {
-      std::error_code ec;
-      std::filesystem::remove(detail::clip_sidecar_path(file), ec);
-    }
+    detail::write_clip_sidecar(file, s.clip);
   } catch (const std::exception& e) {
     error = e.what();
     s.status = "save failed: " + error;
@@ -343,12 +338,7 @@ bool Editor::autosave_now(std::string& error) {
     if (s.path.empty()) absolutize_sprites(out, detail::scene_dir_of(s));
     io::write_file_atomic(file, io::to_scene_json(out));
     // The clip's settings beside it, as save() does (opening the autosave brings them back).
-    if (!s.clip.path.empty()) {
-      detail::write_clip_sidecar(file, s.clip);
-    } else {
-      std::error_code ec;
-      std::filesystem::remove(detail::clip_sidecar_path(file), ec);
-    }
+    detail::write_clip_sidecar(file, s.clip);
   } catch (const std::exception& e) {
     error = e.what();
     s.status = "autosave failed: " + error;

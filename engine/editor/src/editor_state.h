@@ -144,8 +144,9 @@ bool sync_clip(State& s, const ClipDocument& target, std::string& error);
 bool commit_clip(State& s, ClipDocument candidate, const std::string& what);
 // The clip sidecar saved beside a scene file: <scene>.clip.json.
 std::string clip_sidecar_path(const std::string& scene_path);
-// Writes / reads the sidecar ({"toonamp_clip": 1, ...}). read returns nullopt when there is none;
-// throws io::ParseError (file:line:column) for a bad one.
+// Writes / reads the sidecar ({"toonamp_clip": 1, ...}); with no clip (empty path) write removes
+// any sidecar instead. read returns nullopt when there is none; throws io::ParseError
+// (file:line:column) for a bad one.
 void write_clip_sidecar(const std::string& scene_path, const ClipDocument& clip);
 std::optional<ClipDocument> read_clip_sidecar(const std::string& scene_path);
 
