@@ -46,8 +46,10 @@ ClipCharacters make_clip_characters(const scene::ClipSource& source, std::vector
   }
   std::vector<render::SkinnedModel> second = models;
   if (generated) second.front().base_color = {0.42f, 0.66f, 0.96f, 1.f};
-  return ClipCharacters{render::SkinnedCharacter(source.skeleton, std::move(models)),
-                        render::SkinnedCharacter(source.skeleton, std::move(second)), generated, root};
+  // Both follow the clip's morph weights (a glTF's expressions), laid out as its morph tracks.
+  return ClipCharacters{render::SkinnedCharacter(source.skeleton, std::move(models), source.clip.morph_tracks),
+                        render::SkinnedCharacter(source.skeleton, std::move(second), source.clip.morph_tracks),
+                        generated, root};
 }
 
 ClipExtent measure_clip(ClipCharacters& c, scene::AmplifiedClip& clip) {
@@ -56,6 +58,7 @@ ClipExtent measure_clip(ClipCharacters& c, scene::AmplifiedClip& clip) {
   const Clip& original = clip.source().clip;
   const double duration = std::max(original.duration(), clip.duration());
   Pose pose = rest_pose(skeleton);
+  size_weights(original, pose);  // the morph weights too (the amplified clip keeps their layout)
   for (int i = 0; i < 64; ++i) {
     const double t = duration * i / 63.0;
     clip.original_at(t, pose);
@@ -138,6 +141,7 @@ ClipFrames render_clip_frames(render::StrokeRenderer& renderer, scene::Amplified
   const int last = only_phase >= 0.0 ? first + 1 : out.frame_count;
   out.images.reserve(static_cast<std::size_t>(last - first));
   Pose pose = rest_pose(clip.source().skeleton);
+  size_weights(original, pose);
   for (int i = first; i < last; ++i) {
     const double t = i * step;
     clip.original_at(t, pose);

@@ -32,6 +32,7 @@ void ClipPreview::ensure_characters(const editor::Editor::ClipView& v) {
   source_version_ = v.source_version;
   settings_version_ = 0;
   pose_ = rest_pose(v.source->skeleton);
+  size_weights(v.source->clip, pose_);  // the clip's morph weights reach the characters
 }
 
 void ClipPreview::frame_camera(const editor::Editor::ClipView& v, glm::vec2 origin, glm::vec2 size) {

@@ -1,6 +1,6 @@
 // Skeleton throughput (docs/PERFORMANCE.md, "Skeletons").
 //
-//   build/bin/toonamp-bench --benchmark_filter='Exaggerated|Skinning|SpringChain'
+//   build/bin/toonamp-bench --benchmark_filter='Exaggerated|Skinning|MorphTargets|SpringChain'
 //
 // Counters are per element of work, per frame, on one core:
 //  - ExaggeratedForward/J: sampling an exaggerated clip (rotation vectors about the median,
@@ -9,6 +9,9 @@
 //  - ExaggeratedRandomAccess/J: the same at random times over a 60 s clip (cold keys).
 //  - Skinning/V: linear blend skinning of V vertices, 4 influences, position + normal,
 //    ns_per_vertex (ozz: 4.6).
+//  - MorphTargets/V/T: apply_morph_targets on V vertices with T targets (positions and normals)
+//    all at non-zero weights, what a character pays per frame and morphed mesh before skinning
+//    (render::SkinnedCharacter::set_pose), ns_per_vertex.
 //  - SpringChain/B: spring follow-through on 8-bone chains, B bones in all, 60 fps,
 //    120 Hz internal step, ns_per_bone (Spine 4.2 physics: 107-156 ns per constraint).
 
@@ -129,6 +132,35 @@ void Skinning(benchmark::State& state) {
   per(state, "ns_per_vertex", vertices);
 }
 BENCHMARK(Skinning)->Arg(10000)->Arg(100000);
+
+void MorphTargets(benchmark::State& state) {
+  const int vertices = static_cast<int>(state.range(0)), targets = static_cast<int>(state.range(1));
+  SkinnedMesh mesh;
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<float> u(-1.f, 1.f);
+  for (int v = 0; v < vertices; ++v) {
+    mesh.positions.emplace_back(u(rng), u(rng), u(rng));
+    mesh.normals.push_back(glm::normalize(glm::vec3(u(rng), u(rng), u(rng)) + glm::vec3(0, 0, 2)));
+  }
+  mesh.targets.resize(static_cast<std::size_t>(targets));
+  for (MorphTarget& t : mesh.targets)
+    for (int v = 0; v < vertices; ++v) {
+      t.positions.emplace_back(0.1f * u(rng), 0.1f * u(rng), 0.1f * u(rng));
+      t.normals.emplace_back(0.1f * u(rng), 0.1f * u(rng), 0.1f * u(rng));
+    }
+  std::vector<float> weights(static_cast<std::size_t>(targets), 0.5f);
+  std::vector<glm::vec3> p(vertices), n(vertices);
+  int frame = 0;
+  for (auto _ : state) {
+    weights[0] = 0.25f + 0.001f * float(++frame % 500);  // changing, as a playing clip's
+    apply_morph_targets(mesh, weights, p, n);
+    benchmark::DoNotOptimize(p.data());
+    benchmark::DoNotOptimize(n.data());
+    benchmark::ClobberMemory();
+  }
+  per(state, "ns_per_vertex", vertices);
+}
+BENCHMARK(MorphTargets)->Args({10000, 1})->Args({10000, 3})->Args({100000, 3});
 
 void SpringChain(benchmark::State& state) {
   const int bones = static_cast<int>(state.range(0));

@@ -94,6 +94,17 @@ if [ -f "$fox" ]; then
     echo "FAIL Fox: $(cat "$tmp/stderr")"; failures=$((failures + 1))
   fi
 fi
+# Morph targets: the box's clip (tests/fixtures/gltf/morph_box.gltf, written by skin_test.cpp's
+# morphing_box_gltf) takes its blend shape from weight 0 to 1 and is posed alike at both ends,
+# so its first and last frames differ by the morph alone.
+box="$src/tests/fixtures/gltf/morph_box.gltf"
+if "$cli" clip "$box" --out "$tmp/box0.png" --phase 0 --size 160x80 >/dev/null 2>"$tmp/stderr" &&
+   "$cli" clip "$box" --out "$tmp/box1.png" --phase 1 --size 160x80 >/dev/null 2>>"$tmp/stderr" &&
+   [ -s "$tmp/box0.png" ] && [ ! -s "$tmp/stderr" ] && ! cmp -s "$tmp/box0.png" "$tmp/box1.png"; then
+  echo "ok   a glTF's animated morph targets are drawn"
+else
+  echo "FAIL morph targets: the first and last frames are the same: $(cat "$tmp/stderr")"; failures=$((failures + 1))
+fi
 # On a terminal (script(1) gives one) the bake shows a progress bar, ended before the result.
 if command -v script >/dev/null; then
   TOONAMP_PROGRESS=1 script -qec "'$cli' bake '$walk' -o '$tmp/tty.bvh'" /dev/null >"$tmp/tty.out" 2>&1

@@ -256,6 +256,7 @@ std::vector<SkinnedModel> read_gltf_models(const std::string& path, const io::Gl
     SkinnedModel m;
     m.name = gm.name;
     m.mesh = gm.mesh;
+    m.node = gm.joint;
     if (m.mesh.normals.size() != m.mesh.positions.size()) m.mesh.normals = smooth_normals(m.mesh.positions, m.mesh.indices);
     if (gm.skin >= 0 && std::size_t(gm.skin) < gltf.skins.size() && !m.mesh.joints.empty()) {
       m.binding = gltf.skins[std::size_t(gm.skin)].binding;

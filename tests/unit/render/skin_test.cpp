@@ -1,24 +1,31 @@
 // GPU linear blend skinning (render/skinned.h) against the CPU reference toonamp::skin(): the
 // silhouette the GPU draws is the one the CPU-skinned triangles cover, pixel for pixel but for
 // the edge rule, for a generated cartoon body and for CesiumMan (four influences per vertex,
-// when the shared data is there). Also: depth testing among meshes, meshes under strokes and
-// over sprites, the camera, bad meshes refused.
+// when the shared data is there). Morph targets: a glTF authored here whose clip animates a
+// blend shape is drawn morphed (the silhouette of apply_morph_targets + skin), drawn as before
+// at weight 0, and follows the amplified clip's time. Also: depth testing among meshes, meshes
+// under strokes and over sprites, the camera, bad meshes refused.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "../plugin/support/counting_allocator.h"
 #include "render_test_util.h"
 #include "toonamp/io/gltf.h"
 #include "toonamp/render/error.h"
 #include "toonamp/render/skinned_character.h"
 #include "toonamp/render/stroke_renderer.h"
+#include "toonamp/scene/clip.h"
 #include "toonamp/skeleton/clip.h"
+#include "toonamp/skeleton/time_shift.h"
 
 namespace toonamp::render {
 namespace {
@@ -36,13 +43,15 @@ struct Mask {
   std::vector<std::uint8_t> covered, unsure;
 };
 
+// `binds` (when given): each model's bind pose to skin instead of its mesh's (a morphed one).
 Mask cpu_mask(const SkinnedCharacter& character, const Camera& camera, std::uint32_t w, std::uint32_t h,
-              std::span<const std::vector<glm::mat4>> palettes) {
+              std::span<const std::vector<glm::mat4>> palettes, std::span<const std::vector<glm::vec3>> binds = {}) {
   Mask m{std::vector<std::uint8_t>(std::size_t(w) * h, 0), std::vector<std::uint8_t>(std::size_t(w) * h, 0)};
   for (std::size_t k = 0; k < character.models().size(); ++k) {
     const SkinnedMesh& mesh = character.models()[k].mesh;
     std::vector<glm::vec3> skinned(mesh.positions.size());
-    skin(mesh, palettes[k], skinned, {});
+    skin(mesh, binds.empty() ? std::span<const glm::vec3>(mesh.positions) : std::span<const glm::vec3>(binds[k]), {},
+         palettes[k], skinned, {});
     std::vector<glm::vec2> px(skinned.size());
     for (std::size_t i = 0; i < skinned.size(); ++i) px[i] = glm::vec2(camera.project(skinned[i]));
     for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
@@ -175,6 +184,298 @@ TEST_F(SkinTest, GpuSkinningMatchesTheCpuReferenceOnCesiumMan) {
   sample(gltf.animations[0].clip, 0.6, pose);
   sample(gltf.animations[0].clip, 0.0, other);
   expect_gpu_matches_cpu(character, pose, other);
+}
+
+// ---- morph targets
+
+std::string base64(const std::string& bytes) {
+  static const char* a = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    std::uint32_t v = std::uint32_t(static_cast<unsigned char>(bytes[i])) << 16;
+    if (i + 1 < bytes.size()) v |= std::uint32_t(static_cast<unsigned char>(bytes[i + 1])) << 8;
+    if (i + 2 < bytes.size()) v |= static_cast<unsigned char>(bytes[i + 2]);
+    out += a[(v >> 18) & 63];
+    out += a[(v >> 12) & 63];
+    out += i + 1 < bytes.size() ? a[(v >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? a[v & 63] : '=';
+  }
+  return out;
+}
+
+// The head's rest rotation (30 degrees about +Z) and the blend shape's offset of the box's top.
+constexpr float kHeadTurn = 0.5235988f;
+const glm::vec3 kStretch{0.6f, 0.8f, 0.f};
+
+// A box 0.6 wide and 1.5 tall skinned to two joints: its bottom to "hips" (at the origin), its
+// top to "head" (at y = 1, turned 30 degrees about +Z, so the skinned top leans). One morph
+// target moves the four top vertices by kStretch in bind space. The clip "stretch" (1 s, 5 keys)
+// bobs the hips up and down (extremes for a time shift) and, when `animate_weights`, takes the
+// weight from 0 to 1 linearly; the mesh's default weight is `default_weight`.
+std::string morphing_box_gltf(bool animate_weights, float default_weight) {
+  std::string bin;
+  auto put = [&bin](const void* p, std::size_t n) { bin.append(static_cast<const char*>(p), n); };
+  struct View {
+    std::size_t offset, length;
+  };
+  std::vector<View> views;
+  auto floats = [&](std::initializer_list<float> f) {
+    views.push_back({bin.size(), f.size() * 4});
+    for (float v : f) put(&v, 4);
+  };
+  std::vector<float> pos, target;
+  std::vector<std::uint16_t> joints;
+  std::vector<float> weights;
+  for (int v = 0; v < 8; ++v) {  // v = x | y << 1 | z << 2
+    const bool top = (v & 2) != 0;
+    pos.insert(pos.end(), {(v & 1) ? 0.3f : -0.3f, top ? 1.5f : 0.f, (v & 4) ? 0.3f : -0.3f});
+    const glm::vec3 d = top ? kStretch : glm::vec3(0.f);
+    target.insert(target.end(), {d.x, d.y, d.z});
+    joints.insert(joints.end(), {std::uint16_t(top ? 1 : 0), 0, 0, 0});
+    weights.insert(weights.end(), {1.f, 0.f, 0.f, 0.f});
+  }
+  const std::uint32_t indices[36] = {0, 2, 6, 0, 6, 4, 1, 5, 7, 1, 7, 3, 0, 4, 5, 0, 5, 1,
+                                     2, 3, 7, 2, 7, 6, 0, 1, 3, 0, 3, 2, 4, 6, 7, 4, 7, 5};
+  auto block = [&](const void* p, std::size_t n) {
+    views.push_back({bin.size(), n});
+    put(p, n);
+  };
+  block(pos.data(), pos.size() * 4);              // 0 POSITION
+  block(joints.data(), joints.size() * 2);        // 1 JOINTS_0
+  block(weights.data(), weights.size() * 4);      // 2 WEIGHTS_0
+  block(indices, sizeof indices);                 // 3 indices
+  block(target.data(), target.size() * 4);        // 4 target POSITION
+  glm::mat4 ib[2] = {glm::mat4(1.f), glm::mat4(1.f)};
+  ib[1][3] = glm::vec4(0.f, -1.f, 0.f, 1.f);      // the head is bound at y = 1
+  block(ib, sizeof ib);                           // 5 inverse bind matrices
+  floats({0.f, 0.25f, 0.5f, 0.75f, 1.f});         // 6 key times
+  floats({0.f, 0.25f, 0.5f, 0.75f, 1.f});         // 7 morph weight per key
+  floats({0, 0, 0, 0, 2.f, 0, 0, 0, 0, 0, 2.f, 0, 0, 0, 0});  // 8 hips translation per key (2 > the extremes' prominence)
+  struct Accessor {
+    int view, component, count;
+    const char* type;
+  };
+  const Accessor accessors[] = {{0, 5126, 8, "VEC3"},  {1, 5123, 8, "VEC4"},   {2, 5126, 8, "VEC4"},
+                                {3, 5125, 36, "SCALAR"}, {4, 5126, 8, "VEC3"}, {5, 5126, 2, "MAT4"},
+                                {6, 5126, 5, "SCALAR"},  {7, 5126, 5, "SCALAR"}, {8, 5126, 5, "VEC3"}};
+  std::string v, a;
+  for (std::size_t i = 0; i < views.size(); ++i)
+    v += std::string(i ? "," : "") + R"({"buffer":0,"byteOffset":)" + std::to_string(views[i].offset) +
+         R"(,"byteLength":)" + std::to_string(views[i].length) + "}";
+  for (std::size_t i = 0; i < std::size(accessors); ++i)
+    a += std::string(i ? "," : "") + R"({"bufferView":)" + std::to_string(accessors[i].view) +
+         R"(,"componentType":)" + std::to_string(accessors[i].component) + R"(,"count":)" +
+         std::to_string(accessors[i].count) + R"(,"type":")" + accessors[i].type + "\"}";
+  const std::string weight_channel = animate_weights ? R"(,{"sampler":1,"target":{"node":2,"path":"weights"}})" : "";
+  return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0,2]}],
+  "buffers":[{"byteLength":)" + std::to_string(bin.size()) + R"(,"uri":"data:application/octet-stream;base64,)" +
+         base64(bin) + R"("}],
+  "bufferViews":[)" + v + R"(],
+  "accessors":[)" + a + R"(],
+  "nodes":[{"name":"hips","children":[1]},
+           {"name":"head","translation":[0,1,0],"rotation":[0,0,)" + std::to_string(std::sin(kHeadTurn / 2)) + "," +
+         std::to_string(std::cos(kHeadTurn / 2)) + R"(]},
+           {"name":"box","mesh":0,"skin":0}],
+  "skins":[{"joints":[0,1],"inverseBindMatrices":5}],
+  "meshes":[{"primitives":[{"attributes":{"POSITION":0,"JOINTS_0":1,"WEIGHTS_0":2},"indices":3,
+             "targets":[{"POSITION":4}]}],"weights":[)" + std::to_string(default_weight) + R"(]}],
+  "animations":[{"name":"stretch","samplers":[{"input":6,"output":8},{"input":6,"output":7}],
+    "channels":[{"sampler":0,"target":{"node":0,"path":"translation"}})" + weight_channel + "]}]}";
+}
+
+// The glTF above as a file (read_gltf_models and load_clip read files).
+std::string write_morphing_box(const std::string& name, bool animate_weights, float default_weight) {
+  const auto path = std::filesystem::temp_directory_path() / name;
+  std::ofstream(path, std::ios::binary) << morphing_box_gltf(animate_weights, default_weight);
+  return path.string();
+}
+
+// The character's draws, flat red, through `camera`.
+Image render_red(const SkinnedCharacter& character, const Camera& camera, std::uint32_t w, std::uint32_t h) {
+  std::vector<SkinnedDraw> draws(character.draws().begin(), character.draws().end());
+  for (SkinnedDraw& d : draws) {
+    d.base_color = {1.f, 0.f, 0.f, 1.f};
+    d.texture = nullptr;
+  }
+  StrokeRenderer r(test_device());
+  return r.render(white(w, h), {}, MeshScene{camera, draws}, {});
+}
+
+// The CPU reference of a posed character: each model's bind pose morphed by `weights` (one
+// span per model) and its palette.
+struct Reference {
+  std::vector<std::vector<glm::vec3>> binds;
+  std::vector<std::vector<glm::mat4>> palettes;
+  Bounds bounds;
+};
+Reference reference(const SkinnedCharacter& character, std::span<const std::span<const float>> weights) {
+  Reference r;
+  for (std::size_t k = 0; k < character.models().size(); ++k) {
+    const SkinnedModel& m = character.models()[k];
+    std::vector<glm::vec3> p(m.mesh.positions.size()), n(m.mesh.normals.size()), skinned(p.size());
+    apply_morph_targets(m.mesh, weights[k], p, n);
+    r.palettes.emplace_back();
+    model_palette(m, character.world(), r.palettes.back());
+    skin(m.mesh, p, {}, r.palettes.back(), skinned, {});
+    for (const glm::vec3& q : skinned) r.bounds.add(q);
+    r.binds.push_back(std::move(p));
+  }
+  return r;
+}
+
+TEST_F(SkinTest, MorphTargetsTheClipAnimatesAreDrawnAsTheCpuMorphsAndSkinsThem) {
+  const std::string path = write_morphing_box("toonamp_morph_box.gltf", true, 0.f);
+  // The CLI's test (tests/cli/clip.sh) draws the same file.
+  std::ifstream fixture(std::string(TOONAMP_SOURCE_DIR) + "/tests/fixtures/gltf/morph_box.gltf", std::ios::binary);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(fixture), {}), morphing_box_gltf(true, 0.f))
+      << "tests/fixtures/gltf/morph_box.gltf is not morphing_box_gltf(true, 0): write it again";
+  const io::Gltf g = io::read_gltf(path);
+  ASSERT_EQ(g.animations.size(), 1u);
+  const Clip& clip = g.animations[0].clip;
+  ASSERT_EQ(clip.morph_tracks.size(), 1u);
+  SkinnedCharacter character(g.skeleton, read_gltf_models(path, g), clip.morph_tracks);
+  ASSERT_EQ(character.models().size(), 1u);
+  const SkinnedModel& model = character.models()[0];
+  ASSERT_EQ(model.mesh.targets.size(), 1u);
+  EXPECT_EQ(model.node, clip.morph_tracks[0].joint);
+  // The same box without its blend shape: what was drawn before morph targets were.
+  std::vector<SkinnedModel> stripped = read_gltf_models(path, g);
+  stripped[0].mesh.targets.clear();
+  stripped[0].mesh.target_weights.clear();
+  SkinnedCharacter plain(g.skeleton, std::move(stripped));
+
+  Pose pose = rest_pose(g.skeleton);
+  size_weights(clip, pose);
+  // One camera for every frame, framing the box at weight 0 and 1.
+  Bounds frame;
+  for (double t : {0.0, 1.0}) {
+    sample(clip, t, pose);
+    character.set_pose(pose);
+    character.add_to(frame);
+  }
+  const std::uint32_t W = 200, H = 240;
+  const Camera camera = side_view(frame, W, H);
+
+  Bounds rest;
+  for (double t : {0.0, 0.5, 1.0}) {
+    SCOPED_TRACE(t);
+    sample(clip, t, pose);
+    character.set_pose(pose);
+    const std::span<const float> w = weights_for(clip, pose, model.node);
+    ASSERT_EQ(w.size(), 1u);
+    EXPECT_NEAR(w[0], float(t), 1e-6f);
+    const std::span<const float> per_model[1] = {w};
+    const Reference ref = reference(character, per_model);
+    // The CPU bounds are the morphed and skinned vertices'.
+    Bounds b;
+    character.add_to(b);
+    EXPECT_EQ(b.min, ref.bounds.min);
+    EXPECT_EQ(b.max, ref.bounds.max);
+    if (t == 0.0) rest = b;
+    // The blend shape lifts the top by the head's turn of kStretch (the morph is in bind space).
+    const float lift = kStretch.x * std::sin(kHeadTurn) + kStretch.y * std::cos(kHeadTurn);
+    EXPECT_NEAR(b.max.y - rest.max.y, float(t) * lift, 1e-4f);
+    EXPECT_NEAR(b.min.y, rest.min.y, 1e-6f);
+
+    const Image img = render_red(character, camera, W, H);
+    const Agreement same = compare(img, cpu_mask(character, camera, W, H, ref.palettes, ref.binds));
+    ASSERT_GT(same.covered, 3000);
+    EXPECT_LE(same.disagree, 2) << "GPU and the CPU's morph + skin differ on " << same.disagree << " of "
+                                << same.covered << " pixels";
+    plain.set_pose(pose);
+    const Image before = render_red(plain, camera, W, H);
+    if (t == 0.0) {
+      // Weight 0: the mesh's own bind pose is drawn, the very image as without morph targets.
+      EXPECT_EQ(character.draws()[0].positions.data(), model.mesh.positions.data());
+      EXPECT_EQ(character.draws()[0].normals.data(), model.mesh.normals.data());
+      EXPECT_EQ(img.rgba, before.rgba);
+    } else {
+      EXPECT_NE(character.draws()[0].positions.data(), model.mesh.positions.data());
+      // The unmorphed box's silhouette is not what was drawn: the test sees the morph.
+      const Agreement unmorphed = compare(img, cpu_mask(character, camera, W, H, ref.palettes));
+      EXPECT_GT(unmorphed.disagree, int(t * 800)) << unmorphed.disagree;
+      EXPECT_GT(test::compare_images(img, before, 0).over_tolerance, std::uint64_t(t * 800));
+    }
+  }
+}
+
+TEST_F(SkinTest, AMeshsDefaultMorphWeightsAreDrawnWhereTheClipDoesNotAnimateThem) {
+  const std::string path = write_morphing_box("toonamp_morph_default.gltf", false, 0.5f);
+  const io::Gltf g = io::read_gltf(path);
+  const Clip& clip = g.animations[0].clip;
+  EXPECT_EQ(clip.weight_count, 0);
+  SkinnedCharacter character(g.skeleton, read_gltf_models(path, g), clip.morph_tracks);
+  ASSERT_EQ(character.models()[0].mesh.target_weights, std::vector<float>{0.5f});
+  Pose pose = rest_pose(g.skeleton);
+  size_weights(clip, pose);
+  sample(clip, 0.25, pose);
+  character.set_pose(pose);
+  const std::span<const float> per_model[1] = {character.models()[0].mesh.target_weights};
+  const Reference ref = reference(character, per_model);
+  ASSERT_EQ(character.draws()[0].positions.size(), ref.binds[0].size());
+  for (std::size_t v = 0; v < ref.binds[0].size(); ++v) EXPECT_EQ(character.draws()[0].positions[v], ref.binds[0][v]);
+  Bounds b;
+  character.add_to(b);
+  const std::uint32_t W = 200, H = 240;
+  const Camera camera = side_view(b, W, H);
+  const Image img = render_red(character, camera, W, H);
+  const Agreement same = compare(img, cpu_mask(character, camera, W, H, ref.palettes, ref.binds));
+  ASSERT_GT(same.covered, 3000);
+  EXPECT_LE(same.disagree, 2);
+  EXPECT_GT(compare(img, cpu_mask(character, camera, W, H, ref.palettes)).disagree, 400);
+}
+
+// The clip pipeline the CLI and the editor pose characters with: the amplified pose carries the
+// morph weights at the time shift's source time (the joints' time), not the output time; and
+// posing frame after frame allocates nothing once the character exists.
+TEST_F(SkinTest, MorphWeightsFollowTheAmplifiedClipsTimeAndAllocateNothingPerFrame) {
+  const std::string path = write_morphing_box("toonamp_morph_pipeline.gltf", true, 0.f);
+  const scene::ClipSource source = scene::load_clip(path);
+  scene::ClipSettings settings;
+  settings.exaggerate = 20.f;
+  settings.time_shift = 0.6f;
+  scene::AmplifiedClip clip(source, settings);
+  TimeShiftSettings ts;
+  ts.amount = settings.time_shift;
+  const TimeShift shift = prepare_time_shift(source.skeleton, source.clip, ts);
+  SkinnedCharacter character(source.skeleton, read_gltf_models(path, *source.gltf), source.clip.morph_tracks);
+  const int node = character.models()[0].node;
+  Pose pose = rest_pose(source.skeleton), expected = pose;
+  size_weights(source.clip, pose);
+  size_weights(source.clip, expected);
+  double largest_shift = 0.0;
+  for (int i = 0; i <= 20; ++i) {
+    const double t = clip.duration() * i / 20.0, s = source_time(shift, t);
+    largest_shift = std::max(largest_shift, std::abs(s - t));
+    clip.pose_at(t, pose);
+    sample(source.clip, s, expected);
+    ASSERT_EQ(pose.weights.size(), 1u);
+    EXPECT_NEAR(pose.weights[0], expected.weights[0], 1e-5f) << "t " << t;
+    character.set_pose(pose);
+    const std::span<const float> per_model[1] = {weights_for(source.clip, pose, node)};
+    const Reference ref = reference(character, per_model);
+    Bounds b;
+    character.add_to(b);
+    EXPECT_EQ(b.max, ref.bounds.max) << "t " << t;
+  }
+  EXPECT_GT(largest_shift, 0.02) << "the test needs a time shift that moves the clip's time";
+
+  Bounds b;
+  clip.pose_at(0.3, pose);
+  character.set_pose(pose);
+  character.add_to(b);
+  toonamp::test::AllocationWindow window;
+  for (int i = 0; i < 100; ++i) {
+    // Weights on, off (t = 0) and unchanged (a paused clip) in turn.
+    const double t = i % 3 == 0 ? 0.0 : clip.duration() * (i % 50) / 50.0;
+    clip.pose_at(t, pose);
+    character.set_pose(pose);
+    character.add_to(b);
+    clip.original_at(t, pose);
+    character.set_pose(pose);
+    character.set_pose(pose);
+  }
+  EXPECT_EQ(window.allocations(), 0u);
 }
 
 // A flat square at depth z in a camera that maps world x, y to pixels and z to depth.

@@ -22,8 +22,8 @@ namespace toonamp::render {
 
 // One mesh to draw this frame. Nothing is owned; everything must outlive the render call.
 struct SkinnedDraw {
-  std::span<const glm::vec3> positions;  // bind pose
-  std::span<const glm::vec3> normals;    // one per position (see smooth_normals)
+  std::span<const glm::vec3> positions;  // bind pose (morphed, when morph targets are on)
+  std::span<const glm::vec3> normals;    // one per position (see smooth_normals); morphed likewise
   std::span<const glm::vec2> uvs;        // one per position, or empty (no texture)
   std::span<const std::array<std::uint16_t, 4>> joints;  // palette indices
   std::span<const glm::vec4> weights;    // summing to 1

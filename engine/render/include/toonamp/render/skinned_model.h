@@ -18,6 +18,8 @@ struct SkinnedModel {
   SkinnedMesh mesh;             // bind positions, normals (always filled), joints, weights, indices
   std::vector<glm::vec2> uvs;   // empty without a texture
   SkinBinding binding;          // palette -> skeleton joints, inverse bind matrices
+  int node = -1;                // skeleton joint of the glTF node with the mesh (its morph weights'
+                                // MorphTrack::joint); -1 for a generated body
   Color base_color{0.85f, 0.85f, 0.85f, 1.f};
   Image texture;                // width 0: none
 };
