@@ -40,6 +40,8 @@ namespace {
 
 using detail::BakedMotion;
 
+// Rounds of releasing a thin cell's free nodes before the whole lattice takes its goal shape.
+constexpr int kReleaseRounds = 8;
 constexpr float kMinTargetRatio = 0.05f; // the goal shape never asks for a cell thinner than this
 constexpr int kHistory = 64;             // driven objects: centre positions remembered
 
@@ -612,9 +614,10 @@ void World::Impl::guard_targets(Object& o, const Rigid2& frame) {
 }
 
 // The hard inversion guarantee (DESIGN.md §2: "must never produce NaN", no inverted cell): if the
-// dynamics left a cell thinner than kMinCellAreaRatio, its free nodes go to their targets; if that is
-// not enough, the whole lattice takes the goal shape; as a last resort the rigid frame of the
-// rest shape (stationary nodes give way for that step).
+// dynamics left a cell thinner than kMinCellAreaRatio, its free nodes go to their targets, again
+// for the cells that this thins in turn (a few rounds: the fix stays local); if that is not
+// enough, the whole lattice takes the goal shape; as a last resort the rigid frame of the rest
+// shape (stationary nodes give way for that step).
 void World::Impl::guard_lattice(Object& o, const Rigid2& frame) {
   const auto thin = [&] {
     return detail::count_thin_cells(o.grid, o.x.data(), o.y.data(), o.cell_valid, kMinCellAreaRatio);
@@ -624,9 +627,11 @@ void World::Impl::guard_lattice(Object& o, const Rigid2& frame) {
   const std::size_t n = o.n();
   const float limit = kMinCellAreaRatio * o.grid.cell_size * o.grid.cell_size;
   // (Follow-through's kind array holds the roles as 0 passive, 1 rigid, 2 stationary.)
-  release_thin_cells(o.grid, limit, o.follow.kind.data(), o.tx.data(), o.ty.data(), o.x.data(), o.y.data(),
-                     o.vx.data(), o.vy.data());
-  if (thin() == 0) return;
+  for (int round = 0; round < kReleaseRounds; ++round) {
+    release_thin_cells(o.grid, limit, o.follow.kind.data(), o.tx.data(), o.ty.data(), o.x.data(), o.y.data(),
+                       o.vx.data(), o.vy.data());
+    if (thin() == 0) return;
+  }
   for (std::size_t i = 0; i < n; ++i) o.x[i] = o.tx[i], o.y[i] = o.ty[i], o.vx[i] = o.vy[i] = 0.f;
   if (thin() == 0) return;
   const detail::Transform place(frame);

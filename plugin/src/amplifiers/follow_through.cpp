@@ -1,7 +1,8 @@
 // Follow-through: the dynamics stage (DESIGN.md §3.3). Passive nodes are pulled toward their
 // shape-matching goals (Müller et al. 2005, eq. 3: v += α(g − x)/h, x += h·v), rigid nodes are
 // kinematic, stationary nodes stay at rest. The inversion guard ("making the grid stiffer when it
-// is close to being inverted", paper "IMPLEMENTATION") raises α toward 1 in thin cells.
+// is close to being inverted", paper "IMPLEMENTATION") raises α toward 1 and damps the motion
+// relative to the targets in cells that are thin or, at their nodes' velocities, soon will be.
 // Before any #include, so inline helpers from headers get the same options (else GCC will not
 // inline them into the hot loops). See simd.h.
 #if defined(__GNUC__) && !defined(__clang__)
@@ -24,6 +25,12 @@ namespace {
 // The guard cells before the first of `stiffness`: nx + 1 or more, whole cache lines (so the first
 // cell starts one).
 std::size_t stiffness_guard(std::size_t nx) { return (nx + 16) & ~std::size_t(15); }
+
+// How far ahead the guard looks, in internal steps: a soft region that stops against a rigid one
+// (a rider on a cart that turns back, a jelly landing) closes a cell in two or three steps, faster
+// than a guard on the present area alone can react (samples: the cart's rider and the bird folded a
+// cell every loop without it).
+constexpr float kGuardLookAhead = 3.f;
 }  // namespace
 
 void FollowThroughContext::resize(const LatticeGrid& grid) {
@@ -64,24 +71,37 @@ inline __attribute__((always_inline)) float cell_stiffness(float ar, float thin)
   return ar < thin ? 1.f - t : 0.f;
 }
 
-// The cells [lo, hi) of positions (x, y): how many are at or below `thin` and `hard` (NaN counts),
-// added to *t and *hd, and into out[i] each one's stiffness (kStiffness) or area. A cell is the
-// quad of nodes i, i + 1, i + nx, i + nx + 1; where valid[i] is 0 (the last column) it is no cell
-// and counts as rest_area. (The area is stored even where nothing needs it: without the store,
-// GCC turns the select on `valid` into a branch and the loop stays scalar.)
+// The cells [lo, hi) of positions (x, y) moving at (vx, vy): into out[i] each one's stiffness
+// (kStiffness) or area as the guard sees it, the smaller of its area now and `ahead` seconds on at
+// these velocities; added to *t how many of those are at or below `thin`, to *hd how many areas now
+// are at or below `hard` (NaN counts). A cell is the quad of nodes i, i + 1, i + nx, i + nx + 1;
+// where valid[i] is 0 (the last column) it is no cell and counts as rest_area. (The area is stored
+// even where nothing needs it: without the store, GCC turns the select on `valid` into a branch
+// and the loop stays scalar.)
 template <bool kStiffness>
 inline __attribute__((always_inline)) void scan_cells(const float* __restrict x, const float* __restrict y,
-                                                      const float* __restrict valid, float* __restrict out,
-                                                      std::size_t nx, std::size_t lo, std::size_t hi,
-                                                      float rest_area, float thin, float hard, int* t, int* hd) {
+                                                      const float* __restrict vx, const float* __restrict vy,
+                                                      float ahead, const float* __restrict valid,
+                                                      float* __restrict out, std::size_t nx, std::size_t lo,
+                                                      std::size_t hi, float rest_area, float thin, float hard,
+                                                      int* t, int* hd) {
   int below_thin = 0, below_hard = 0;
+  const float ahead2 = ahead * ahead;
   TOONAMP_IVDEP for (std::size_t i = lo; i < hi; ++i) {
-    const float ar = 0.5f * ((x[i + nx + 1] - x[i]) * (y[i + nx] - y[i + 1]) -
-                             (y[i + nx + 1] - y[i]) * (x[i + nx] - x[i + 1]));
-    const float v = valid[i] > 0.f ? ar : rest_area;
+    // The diagonals of the positions (d) and of the velocities (e): the area `ahead` on is
+    // ½(d1 + a·e1) × (d2 + a·e2), a quadratic in a.
+    const float d1x = x[i + nx + 1] - x[i], d1y = y[i + nx + 1] - y[i];
+    const float d2x = x[i + nx] - x[i + 1], d2y = y[i + nx] - y[i + 1];
+    const float e1x = vx[i + nx + 1] - vx[i], e1y = vy[i + nx + 1] - vy[i];
+    const float e2x = vx[i + nx] - vx[i + 1], e2y = vy[i + nx] - vy[i + 1];
+    const float ar = 0.5f * (d1x * d2y - d1y * d2x);
+    const float soon = ar + 0.5f * (ahead * ((d1x * e2y - d1y * e2x) + (e1x * d2y - e1y * d2x)) +
+                                    ahead2 * (e1x * e2y - e1y * e2x));
+    const float now = valid[i] > 0.f ? ar : rest_area, later = valid[i] > 0.f ? soon : rest_area;
+    const float v = later < now ? later : now;
     out[i] = kStiffness ? cell_stiffness(v, thin) : v;
     below_thin += v > thin ? 0 : 1;
-    below_hard += v > hard ? 0 : 1;
+    below_hard += now > hard ? 0 : 1;
   }
   *t += below_thin;
   *hd += below_hard;
@@ -94,7 +114,8 @@ inline __attribute__((always_inline)) void scan_cells(const float* __restrict x,
 // areas go there (the next step turns them into stiffness if it needs it, which is rare: the
 // division would cost more than the rest of the cell).
 // kAlpha: some cell is thin; a node's α is base + (1 − base)·(the most its four cells ask for), the
-// same bits as the largest of their αs (rounding is monotonic).
+// same bits as the largest of their αs (rounding is monotonic), and that much of its velocity
+// relative to the targets is damped away: α → 1 alone keeps the momentum that is closing the cell.
 template <bool kAlpha>
 struct Integrate {
   float* __restrict px;
@@ -111,7 +132,7 @@ struct Integrate {
   float* __restrict stiff;  // per cell, guard-banded: stiff[-nx-1 .. n)
   const float* __restrict valid;
   std::size_t nx, ny;
-  float base, soft, h, inv_h, keep, vmax, rest_area, thin, hard;
+  float base, soft, h, inv_h, keep, vmax, rest_area, thin, hard, ahead;
   int below_thin = 0, below_hard = 0;
   static constexpr bool kStiffness = kAlpha;  // cells() writes the next step's stiffness
 
@@ -119,7 +140,7 @@ struct Integrate {
     // Every load up front (so the selects below are plain blends and the loop vectorises).
     const float xi = px[i], yi = py[i], txi = tx[i], tyi = ty[i], rxi = rx[i], ryi = ry[i];
     const float k = kind[i];
-    float a = base;
+    float a = base, most = 0.f;
     if constexpr (kAlpha) {
       // (stiff − k)[i], not stiff[i − k]: i − k wraps below 0 (into the guard cells): undefined.
       const float* __restrict w = stiff - 1;
@@ -127,12 +148,17 @@ struct Integrate {
       const float* __restrict nw = stiff - nx - 1;
       const float s0 = stiff[i] > w[i] ? stiff[i] : w[i];
       const float s1 = n[i] > nw[i] ? n[i] : nw[i];
-      a = base + soft * (s0 > s1 ? s0 : s1);
+      most = s0 > s1 ? s0 : s1;
+      a = base + soft * most;
     }
     // Passive: pulled toward the goal; the velocity relative to the target's is damped.
     const float rvx = (txi - ltx[i]) * inv_h, rvy = (tyi - lty[i]) * inv_h;
     float pvx = rvx + (vx[i] + a * (gx - xi) * inv_h - rvx) * keep;
     float pvy = rvy + (vy[i] + a * (gy - yi) * inv_h - rvy) * keep;
+    if constexpr (kAlpha) {
+      pvx -= (vx[i] - rvx) * (keep * most * most);
+      pvy -= (vy[i] - rvy) * (keep * most * most);
+    }
     // (As max then min: one instruction each; the same bits as the nested selects, NaN included.)
     pvx = std::min(std::max(pvx, -vmax), vmax);
     pvy = std::min(std::max(pvy, -vmax), vmax);
@@ -154,7 +180,8 @@ struct Integrate {
 
   std::size_t cell_count() const { return nx * ny - nx - 1; }
   inline __attribute__((always_inline)) void cells(std::size_t lo, std::size_t hi) {
-    scan_cells<kAlpha>(px, py, valid, stiff, nx, lo, hi, rest_area, thin, hard, &below_thin, &below_hard);
+    scan_cells<kAlpha>(px, py, vx, vy, ahead, valid, stiff, nx, lo, hi, rest_area, thin, hard, &below_thin,
+                       &below_hard);
   }
 };
 
@@ -195,8 +222,8 @@ TOONAMP_CLONES int step(const FollowThroughSettings& settings, const SolverSetti
   const std::size_t cells = n - nx - 1;
   if (!ctx.areas_valid || std::bit_cast<std::uint32_t>(ctx.stiffness_thin) != std::bit_cast<std::uint32_t>(thin)) {
     int below_thin = 0, below_hard = 0;
-    scan_cells<true>(nodes.x.data(), nodes.y.data(), valid, stiff, nx, 0, cells, rest_area, thin, hard,
-                     &below_thin, &below_hard);
+    scan_cells<true>(nodes.x.data(), nodes.y.data(), nodes.vx.data(), nodes.vy.data(), kGuardLookAhead * h, valid,
+                     stiff, nx, 0, cells, rest_area, thin, hard, &below_thin, &below_hard);
     ctx.thin_cells = below_thin;
     ctx.stiffness_valid = true;
   }
@@ -230,7 +257,7 @@ TOONAMP_CLONES int step(const FollowThroughSettings& settings, const SolverSetti
   sink.kind = kind, sink.stiff = stiff, sink.valid = valid;                                               \
   sink.nx = nx, sink.ny = std::size_t(grid.ny);                                                           \
   sink.base = base, sink.soft = 1.f - base, sink.h = h, sink.inv_h = 1.f / h, sink.keep = keep, sink.vmax = vmax;                 \
-  sink.rest_area = rest_area, sink.thin = thin, sink.hard = hard;                                         \
+  sink.rest_area = rest_area, sink.thin = thin, sink.hard = hard, sink.ahead = kGuardLookAhead * h;       \
   integrate_w(w, buffers, nodes.tx.data(), nodes.ty.data(), sink);                                           \
   ctx.thin_cells = sink.below_thin;                                                                       \
   ctx.stiffness_thin = thin;                                                                              \

@@ -72,9 +72,9 @@ struct FollowThroughContext {
   AlignedFloats last_tx, last_ty;  // the targets of the previous step (the frame's velocity)
   bool primed = false;         // false: last_tx/ty are stale (first step, or just enabled)
   bool roles_changed = true;   // set when the roles given to step() differ from the last ones
-  bool areas_valid = false;    // `thin_cells` (and `stiffness`) are those of the current positions
+  bool areas_valid = false;    // `thin_cells` (and `stiffness`) are those of the current positions and velocities
   bool stiffness_valid = false;  // `stiffness` holds stiffness (else the cell areas)
-  int thin_cells = 0;          // how many cells are at or below the inversion guard's threshold
+  int thin_cells = 0;          // how many cells are, or soon will be, at or below the guard's threshold
   float stiffness_thin = 0.f;  // the threshold (cell area) both were computed for
   // Sizes everything for `grid`. Allocates; call at creation.
   void resize(const LatticeGrid& grid);
@@ -93,9 +93,10 @@ void ensure_anchor(const LatticeGrid& grid, std::span<NodeRole> roles);
 
 // One internal step of length h (seconds): shape-matching goals against the targets, passive
 // nodes integrated (Müller 2005: v += α(g − x)/h, x += h·v; damping acts on the velocity relative
-// to the targets' own motion, so it calms the wobble without dragging the object) with α raised toward 1 in
-// cells near inversion (inversion guard), rigid nodes placed on their targets, stationary nodes
-// on their rest positions. Speeds are clamped to solver.max_speed · object_size; a non-finite
+// to the targets' own motion, so it calms the wobble without dragging the object). Inversion
+// guard: in cells that are thin, or will be within a few steps at their nodes' velocities, α is
+// raised toward 1 and the velocity relative to the targets damped as much. Rigid nodes are placed
+// on their targets, stationary nodes on their rest positions. Speeds are clamped to solver.max_speed · object_size; a non-finite
 // result is replaced by the target. Returns the number of cells left at or below
 // kMinCellAreaRatio of their rest area (0 almost always). O(nodes · w), no allocation.
 int step(const FollowThroughSettings& settings, const SolverSettings& solver,

@@ -117,6 +117,47 @@ TEST(FollowThrough, StationaryNodesStayAndNothingInverts) {
   EXPECT_GT(worst, 0.f) << "no inverted cell";
 }
 
+// A soft body around a rigid core that turns back at full speed (400 px/s, no easing: a rider on
+// a cart that reverses, a jelly that lands) closes the cells beside the core in two or three
+// steps. The inversion guard must see that coming and stiffen them in time: no cell ever needs
+// the world's lattice guard (which snaps nodes to their targets), at the default stiffness and at
+// a soft one. (Before the guard looked ahead and damped that motion: 43 and 33 guard events.)
+TEST(FollowThrough, AnAbruptTurnBackNeedsNoLatticeGuard) {
+  for (const float strength : {0.4f, 0.1f}) {
+    World w;
+    ObjectDesc d;
+    for (int k = 0; k <= 8; ++k) {
+      Stroke s;
+      for (int i = 0; i <= 12; ++i) s.points.push_back({{-60.f + 10.f * float(i), -40.f + 10.f * float(k)}, 2.f});
+      d.strokes.push_back(s);
+    }
+    d.lattice.resolution = 12;
+    d.motion.kind = MotionKind::kTranslation;
+    d.motion.translation = {{0.f, {0.f, 0.f}}, {0.5f, {200.f, 0.f}}, {1.f, {0.f, 0.f}}};
+    d.amplifiers.follow_through.enabled = true;
+    d.amplifiers.follow_through.strength = strength;
+    ObjectId id;
+    ASSERT_TRUE(w.create_object(d, id).ok());
+    const LatticeGrid g = w.lattice(id).grid;
+    const float band = 0.6f * g.cell_size, cx = g.centre().x;
+    ASSERT_TRUE(w.paint_roles(id, std::vector<glm::vec2>{{cx - band, -1e4f}, {cx + band, -1e4f}, {cx + band, 1e4f},
+                                                         {cx - band, 1e4f}},
+                              NodeRole::kRigid).ok());
+    float worst = 1.f, swing = 0.f;
+    const int tip = g.index(0, g.line_of_action_row()), core = g.index(g.nx / 2, g.line_of_action_row());
+    for (int k = 0; k < 480; ++k) {  // four turns back
+      w.step(1.f / 120.f);
+      const LatticeView v = w.lattice(id);
+      worst = std::min(worst, test::min_ratio(v));
+      const float offset = v.x[std::size_t(tip)] - v.x[std::size_t(core)] - (v.rest_x[std::size_t(tip)] - v.rest_x[std::size_t(core)]);
+      swing = std::max(swing, std::fabs(offset));
+    }
+    EXPECT_EQ(w.stats().guard_events, 0u) << "strength " << strength;
+    EXPECT_GT(worst, kMinCellAreaRatio) << "strength " << strength;
+    EXPECT_GT(swing, 0.5f * g.cell_size) << "the soft sides still swing (strength " << strength << ")";
+  }
+}
+
 // An open loop (a path that does not end where it starts) jumps back to its start; the lattice is
 // carried along, so at a steady speed the jump must not disturb the passive region: its shape
 // changes across the wrap no more than between any two steps before it.
