@@ -16,6 +16,7 @@
 #include "toonamp/skeleton/clip.h"
 #include "toonamp/skeleton/pose.h"
 #include "toonamp/skeleton/skinning.h"
+#include "base64.h"
 
 namespace toonamp::io {
 namespace {
@@ -220,21 +221,6 @@ TEST(GltfMalformed, TruncatedOrMutatedNeverCrashes) {
 
 // ---- scale and morph-weight channels
 
-std::string base64(const std::string& bytes) {
-  static const char* a = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (size_t i = 0; i < bytes.size(); i += 3) {
-    std::uint32_t v = static_cast<unsigned char>(bytes[i]) << 16;
-    if (i + 1 < bytes.size()) v |= static_cast<unsigned char>(bytes[i + 1]) << 8;
-    if (i + 2 < bytes.size()) v |= static_cast<unsigned char>(bytes[i + 2]);
-    out += a[(v >> 18) & 63];
-    out += a[(v >> 12) & 63];
-    out += i + 1 < bytes.size() ? a[(v >> 6) & 63] : '=';
-    out += i + 2 < bytes.size() ? a[v & 63] : '=';
-  }
-  return out;
-}
-
 // A root that grows from scale 1 to 2 over a second, and under it a three-vertex mesh with two
 // morph targets whose weights go from (0, 0) to (1, 0.5) (the mesh's default weights are
 // (0.25, 0)).
@@ -259,7 +245,7 @@ std::string scaled_and_morphed_gltf(float last_key = 1.f) {
                  R"(,"componentType":5126,"count":)" + std::to_string(counts[i]) + R"(,"type":")" + types[i] + "\"}";
   }
   return R"({"asset":{"version":"2.0"},
-  "buffers":[{"byteLength":156,"uri":"data:application/octet-stream;base64,)" + base64(bytes) + R"("}],
+  "buffers":[{"byteLength":156,"uri":"data:application/octet-stream;base64,)" + test::base64(bytes) + R"("}],
   "bufferViews":[)" + views + R"(],
   "accessors":[)" + accessors + R"(],
   "nodes":[{"name":"root","children":[1]},{"name":"body","mesh":0,"translation":[0,1,0]}],

@@ -19,6 +19,7 @@
 
 #include "../plugin/support/counting_allocator.h"
 #include "render_test_util.h"
+#include "base64.h"
 #include "toonamp/io/gltf.h"
 #include "toonamp/render/error.h"
 #include "toonamp/render/skinned_character.h"
@@ -188,21 +189,6 @@ TEST_F(SkinTest, GpuSkinningMatchesTheCpuReferenceOnCesiumMan) {
 
 // ---- morph targets
 
-std::string base64(const std::string& bytes) {
-  static const char* a = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (std::size_t i = 0; i < bytes.size(); i += 3) {
-    std::uint32_t v = std::uint32_t(static_cast<unsigned char>(bytes[i])) << 16;
-    if (i + 1 < bytes.size()) v |= std::uint32_t(static_cast<unsigned char>(bytes[i + 1])) << 8;
-    if (i + 2 < bytes.size()) v |= static_cast<unsigned char>(bytes[i + 2]);
-    out += a[(v >> 18) & 63];
-    out += a[(v >> 12) & 63];
-    out += i + 1 < bytes.size() ? a[(v >> 6) & 63] : '=';
-    out += i + 2 < bytes.size() ? a[v & 63] : '=';
-  }
-  return out;
-}
-
 // The head's rest rotation (30 degrees about +Z) and the blend shape's offset of the box's top.
 constexpr float kHeadTurn = 0.5235988f;
 const glm::vec3 kStretch{0.6f, 0.8f, 0.f};
@@ -269,7 +255,7 @@ std::string morphing_box_gltf(bool animate_weights, float default_weight) {
   const std::string weight_channel = animate_weights ? R"(,{"sampler":1,"target":{"node":2,"path":"weights"}})" : "";
   return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0,2]}],
   "buffers":[{"byteLength":)" + std::to_string(bin.size()) + R"(,"uri":"data:application/octet-stream;base64,)" +
-         base64(bin) + R"("}],
+         toonamp::test::base64(bin) + R"("}],
   "bufferViews":[)" + v + R"(],
   "accessors":[)" + a + R"(],
   "nodes":[{"name":"hips","children":[1]},
