@@ -5,7 +5,9 @@
 // it stops (overlapping action), then settle.
 
 #include <cstddef>
+#include <cstdint>
 #include <memory_resource>
+#include <new>
 #include <span>
 #include <vector>
 
@@ -21,9 +23,12 @@ struct FollowThroughSettings {
 };
 
 // Allocates from `memory` on Align-byte boundaries (the dynamics' arrays: whole cache lines per
-// vector load; the world passes its own pool).
+// vector load; the world passes its own pool). It asks for Align more bytes and aligns by hand,
+// keeping the offset in the byte before the block: a pool resource may hand back a block less
+// aligned than asked (libstdc++ 12's pools do, for some sizes of 72-96 bytes at 64).
 template <class T, std::size_t Align>
 struct AlignedAllocator {
+  static_assert(Align >= alignof(std::max_align_t) && Align <= 256 && (Align & (Align - 1)) == 0);
   using value_type = T;
   template <class U>
   struct rebind {
@@ -34,8 +39,18 @@ struct AlignedAllocator {
   explicit AlignedAllocator(std::pmr::memory_resource* m) noexcept : memory(m) {}
   template <class U>
   AlignedAllocator(const AlignedAllocator<U, Align>& o) noexcept : memory(o.memory) {}
-  T* allocate(std::size_t n) { return static_cast<T*>(memory->allocate(n * sizeof(T), Align)); }
-  void deallocate(T* p, std::size_t n) noexcept { memory->deallocate(p, n * sizeof(T), Align); }
+  T* allocate(std::size_t n) {
+    if (n > (std::size_t(-1) - Align) / sizeof(T)) throw std::bad_array_new_length();
+    auto* raw = static_cast<unsigned char*>(memory->allocate(n * sizeof(T) + Align, alignof(std::max_align_t)));
+    const std::size_t offset = Align - reinterpret_cast<std::uintptr_t>(raw) % Align;  // 1 … Align
+    raw[offset - 1] = static_cast<unsigned char>(offset - 1);
+    return reinterpret_cast<T*>(raw + offset);
+  }
+  void deallocate(T* p, std::size_t n) noexcept {
+    auto* block = reinterpret_cast<unsigned char*>(p);
+    const std::size_t offset = std::size_t(block[-1]) + 1;
+    memory->deallocate(block - offset, n * sizeof(T) + Align, alignof(std::max_align_t));
+  }
   friend bool operator==(const AlignedAllocator& a, const AlignedAllocator& b) { return a.memory == b.memory; }
 };
 using AlignedFloats = std::vector<float, AlignedAllocator<float, 64>>;
