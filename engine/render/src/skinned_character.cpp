@@ -23,12 +23,10 @@ SkinnedCharacter::SkinnedCharacter(Skeleton skeleton, std::vector<SkinnedModel> 
 }
 
 std::span<const float> SkinnedCharacter::morph_weights(std::size_t model, const Pose& local) const {
+  // The pose's weights for the model's node, else the mesh's defaults (no track animates it).
   const SkinnedModel& m = models_[model];
-  for (const MorphTrack& t : morph_tracks_)
-    if (t.joint == m.node && t.first >= 0 && t.count >= 0 &&
-        local.weights.size() >= static_cast<std::size_t>(t.first) + static_cast<std::size_t>(t.count))
-      return std::span<const float>(local.weights).subspan(static_cast<std::size_t>(t.first), static_cast<std::size_t>(t.count));
-  return m.mesh.target_weights;
+  const std::span<const float> animated = weights_for(morph_tracks_, local, m.node);
+  return animated.empty() ? std::span<const float>(m.mesh.target_weights) : animated;
 }
 
 void SkinnedCharacter::morph(std::size_t i, const Pose& local) {

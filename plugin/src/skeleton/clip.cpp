@@ -65,8 +65,13 @@ void sample_scales_and_weights(std::span<const glm::vec3> scales, int n, std::sp
 }
 
 std::span<const float> weights_for(const Clip& clip, const Pose& pose, int joint) {
-  for (const MorphTrack& t : clip.morph_tracks)
-    if (t.joint == joint && pose.weights.size() >= static_cast<size_t>(t.first + t.count))
+  return weights_for(clip.morph_tracks, pose, joint);
+}
+
+std::span<const float> weights_for(std::span<const MorphTrack> tracks, const Pose& pose, int joint) {
+  for (const MorphTrack& t : tracks)
+    if (t.joint == joint && t.first >= 0 && t.count >= 0 &&
+        pose.weights.size() >= static_cast<size_t>(t.first) + static_cast<size_t>(t.count))
       return std::span<const float>(pose.weights).subspan(static_cast<size_t>(t.first), static_cast<size_t>(t.count));
   return {};
 }

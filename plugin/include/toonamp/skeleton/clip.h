@@ -70,6 +70,8 @@ void sample(const Clip& clip, double time, Pose& out, Wrap wrap = Wrap::clamp);
 // Takes a clip, a pose sampled from it and a joint; returns the morph weights of the mesh that
 // joint carries (empty when the clip animates none for it). Costs O(morph tracks).
 std::span<const float> weights_for(const Clip& clip, const Pose& pose, int joint);
+// The same for a pose laid out by `tracks` (a clip's morph_tracks, kept without the clip).
+std::span<const float> weights_for(std::span<const MorphTrack> tracks, const Pose& pose, int joint);
 
 // Takes a clip and a pose; sizes pose.weights for the clip's morph weights (zeros). Allocates
 // once; call it before the per-frame sampling.
