@@ -6,6 +6,7 @@
 #include <string>
 
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
 
 namespace toonamp {
 namespace {
@@ -66,6 +67,10 @@ Status paint_roles(const LatticeGrid& grid, std::span<const glm::vec2> polygon, 
       return {StatusCode::kInvalidArgument, "paint_roles: polygon point " + std::to_string(i) + " is not finite"};
   if (roles.size() != std::size_t(grid.node_count()))
     return {StatusCode::kInvalidArgument, "paint_roles: roles span does not match the lattice"};
+  // A node on the outline counts as inside: the crossing rule alone takes a left edge and leaves a
+  // right one, so a box drawn through a column of nodes on each side painted one of them only
+  // (the sprite sample's rigid base: its jelly squashed lopsided).
+  const float on_edge = 1e-3f * grid.cell_size;
   for (int j = 0; j < grid.ny; ++j)
     for (int i = 0; i < grid.nx; ++i) {
       const glm::vec2 p = grid.rest(i, j);
@@ -75,6 +80,13 @@ Status paint_roles(const LatticeGrid& grid, std::span<const glm::vec2> polygon, 
         if ((pa.y > p.y) != (pb.y > p.y) &&
             p.x < (pb.x - pa.x) * (p.y - pa.y) / (pb.y - pa.y) + pa.x)
           inside = !inside;
+        const glm::vec2 e = pb - pa;
+        const float len2 = glm::dot(e, e);
+        const float s = len2 > 0.f ? std::clamp(glm::dot(p - pa, e) / len2, 0.f, 1.f) : 0.f;
+        if (glm::length(p - (pa + s * e)) <= on_edge) {
+          inside = true;
+          break;
+        }
       }
       if (inside) roles[std::size_t(grid.index(i, j))] = role;
     }
@@ -213,6 +225,48 @@ TOONAMP_CLONES int first_unfolded_blend(const LatticeGrid& g, float c, float s, 
     }
   }
   return kBlendsEstimated;
+}
+
+// Part of the way, not to the targets: that popped the landing jelly's squash (sample `sprite`)
+// back by nearly two cells in one step. Every cell judged on the positions as they came, then
+// every node moved by the most its cells ask: cell by cell in order, a node shared by two thin
+// cells went where the first one sent it, so a mirrored lattice came out lopsided. (Rare: no need
+// to vectorise.)
+void release_thin_cells(const LatticeGrid& g, float limit, float want, const float* __restrict kind,
+                        const float* __restrict tx, const float* __restrict ty, float* __restrict x,
+                        float* __restrict y, float* __restrict vx, float* __restrict vy, float* __restrict t) {
+  const std::size_t nx = std::size_t(g.nx), n = std::size_t(g.node_count());
+  std::fill(t, t + n, 0.f);
+  for (std::size_t j = 0; j + 1 < std::size_t(g.ny); ++j)
+    for (std::size_t i = j * nx; i < j * nx + nx - 1; ++i) {
+      const std::size_t k[4] = {i, i + 1, i + nx, i + nx + 1};
+      const auto area = [&](float f) {  // the free corners moved by f toward their targets
+        float px[4], py[4];
+        for (int c = 0; c < 4; ++c) {
+          const float m = kind[k[c]] == 0.f ? f : 0.f;
+          px[c] = x[k[c]] + m * (tx[k[c]] - x[k[c]]);
+          py[c] = y[k[c]] + m * (ty[k[c]] - y[k[c]]);
+        }
+        return 0.5f * ((px[3] - px[0]) * (py[2] - py[1]) - (py[3] - py[0]) * (px[2] - px[1]));
+      };
+      if (area(0.f) > limit) continue;
+      float f = 1.f;
+      for (int s = 1; s < 16; ++s)
+        if (area(float(s) / 16.f) >= want) {
+          f = float(s) / 16.f;
+          break;
+        }
+      for (std::size_t c : k) t[c] = std::max(t[c], f);
+    }
+  for (std::size_t c = 0; c < n; ++c) {
+    if (kind[c] != 0.f || t[c] == 0.f) continue;
+    if (t[c] < 1.f) {
+      x[c] += t[c] * (tx[c] - x[c]), y[c] += t[c] * (ty[c] - y[c]);
+      vx[c] *= 1.f - t[c], vy[c] *= 1.f - t[c];
+    } else {  // (exactly, so that a NaN node comes back)
+      x[c] = tx[c], y[c] = ty[c], vx[c] = vy[c] = 0.f;
+    }
+  }
 }
 
 }  // namespace toonamp::detail

@@ -257,23 +257,6 @@ TOONAMP_CLONES void blend_toward_rest(const Rigid2& frame, float lambda, const f
   }
 }
 
-// The lattice guard's first resort: cell by cell in order, the free nodes of a cell at or below
-// `limit` go to their targets, at rest (so a later cell sees the nodes an earlier one released).
-// `kind` is 0 for a passive node.
-void release_thin_cells(const LatticeGrid& g, float limit, const float* __restrict kind, const float* __restrict tx,
-                        const float* __restrict ty, float* __restrict x, float* __restrict y, float* __restrict vx,
-                        float* __restrict vy) {
-  const std::size_t nx = std::size_t(g.nx);
-  for (std::size_t j = 0; j + 1 < std::size_t(g.ny); ++j)
-    for (std::size_t i = j * nx; i < j * nx + nx - 1; ++i) {
-      const float a = 0.5f * ((x[i + nx + 1] - x[i]) * (y[i + nx] - y[i + 1]) -
-                              (y[i + nx + 1] - y[i]) * (x[i + nx] - x[i + 1]));
-      if (a > limit) continue;
-      for (std::size_t k : {i, i + 1, i + nx, i + nx + 1})
-        if (kind[k] == 0.f) x[k] = tx[k], y[k] = ty[k], vx[k] = vy[k] = 0.f;
-    }
-}
-
 Rigid2 lerp_frame(const Rigid2& a, const Rigid2& b, float t) {
   return {a.angle + t * (b.angle - a.angle), a.translation + t * (b.translation - a.translation)};
 }
@@ -390,6 +373,9 @@ struct World::Impl {
     valid_tables.emplace_back(std::pair(g.nx, g.ny), std::move(t));
     return valid_tables.back().second->data();
   }
+
+  // The lattice guard's per-node scratch, as long as the largest lattice (grown at creation).
+  std::vector<float> release_scratch;
 
   ShapeMatcher* matcher_for(const LatticeGrid& g) {
     for (const auto& m : matchers)
@@ -626,10 +612,11 @@ void World::Impl::guard_lattice(Object& o, const Rigid2& frame) {
   ++stats.guard_events;
   const std::size_t n = o.n();
   const float limit = kMinCellAreaRatio * o.grid.cell_size * o.grid.cell_size;
+  const float want = 0.5f * (kMinCellAreaRatio + kMinTargetRatio) * o.grid.cell_size * o.grid.cell_size;
   // (Follow-through's kind array holds the roles as 0 passive, 1 rigid, 2 stationary.)
   for (int round = 0; round < kReleaseRounds; ++round) {
-    release_thin_cells(o.grid, limit, o.follow.kind.data(), o.tx.data(), o.ty.data(), o.x.data(), o.y.data(),
-                       o.vx.data(), o.vy.data());
+    detail::release_thin_cells(o.grid, limit, want, o.follow.kind.data(), o.tx.data(), o.ty.data(), o.x.data(), o.y.data(),
+                       o.vx.data(), o.vy.data(), release_scratch.data());
     if (thin() == 0) return;
   }
   for (std::size_t i = 0; i < n; ++i) o.x[i] = o.tx[i], o.y[i] = o.ty[i], o.vx[i] = o.vy[i] = 0.f;
@@ -778,6 +765,7 @@ Status World::create_object(const ObjectDesc& desc, ObjectId& out) {
   for (auto* v : {&o->x, &o->prev_x, &o->out_x}) std::copy(o->rest_x.begin(), o->rest_x.end(), v->begin());
   for (auto* v : {&o->y, &o->prev_y, &o->out_y}) std::copy(o->rest_y.begin(), o->rest_y.end(), v->begin());
   o->follow.shared_matcher = impl_->matcher_for(g);
+  if (impl_->release_scratch.size() < n) impl_->release_scratch.resize(n);
   o->follow.shared_cell_valid = o->cell_valid;
   o->follow.resize(g);
   o->coeffs.assign(std::size_t(g.cell_count()) * 8, 0.f);

@@ -57,8 +57,8 @@ struct RoleMask {
   float pixel_size = 1.f;
 };
 
-// Sets `role` on every node of `grid` whose rest position lies inside `polygon` (even-odd rule,
-// canvas pixels; a brush stroke's outline or a lasso). Fails on fewer than 3 points or a
+// Sets `role` on every node of `grid` whose rest position lies inside `polygon` or on its outline
+// (even-odd rule, canvas pixels; a brush stroke's outline or a lasso). Fails on fewer than 3 points or a
 // non-finite point. O(nodes · points), no allocation.
 Status paint_roles(const LatticeGrid& grid, std::span<const glm::vec2> polygon, NodeRole role,
                    std::span<NodeRole> roles);

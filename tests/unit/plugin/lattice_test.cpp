@@ -39,6 +39,25 @@ TEST(Lattice, DegenerateBoxesStillGetAGrid) {
   EXPECT_LE(huge.nx, kMaxLatticeSide);
 }
 
+// A box drawn through nodes (its sides on the node columns 1 and 3, its top on row 1) paints the
+// nodes on its outline too, on every side alike: the crossing rule alone painted the left side and
+// not the right, and the sprite sample's jelly, standing on such a base, squashed lopsided.
+TEST(Lattice, APolygonPaintsTheNodesOnItsOutlineOnEverySide) {
+  const LatticeGrid g = make_lattice_grid({0.f, 0.f}, {40.f, 40.f}, {.resolution = 4, .margin = 0.f});
+  ASSERT_EQ(g.nx, 5);
+  std::vector<NodeRole> roles(std::size_t(g.node_count()), NodeRole::kPassive);
+  const float h = g.cell_size;
+  const glm::vec2 o = g.origin;
+  ASSERT_TRUE(paint_roles(g, std::vector<glm::vec2>{o + h * glm::vec2(1.f, 1.f), o + h * glm::vec2(3.f, 1.f),
+                                                    o + h * glm::vec2(3.f, 3.5f), o + h * glm::vec2(1.f, 3.5f)},
+                          NodeRole::kRigid, roles).ok());
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i)
+      EXPECT_EQ(roles[std::size_t(g.index(i, j))], i >= 1 && i <= 3 && j >= 1 && j <= 3 ? NodeRole::kRigid
+                                                                                        : NodeRole::kPassive)
+          << "node " << i << ", " << j;
+}
+
 TEST(Lattice, PaintingWithAPolygonAndAMask) {
   const LatticeGrid g = make_lattice_grid({0.f, 0.f}, {40.f, 40.f}, {.resolution = 4, .margin = 0.f});
   ASSERT_EQ(g.nx, 5);
