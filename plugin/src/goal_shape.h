@@ -8,6 +8,7 @@
 // secondary-motion lock — in that order. The amplifiers' own span functions (arcs::apply,
 // anticipation::shape, ...) are the same code run on their own.
 
+#include <algorithm>
 #include <span>
 
 #include <glm/vec2.hpp>
@@ -64,7 +65,7 @@ bool prepare(const TimeWarpSettings& settings, glm::vec2 tangent, const CentrePa
              Warp& out);
 inline void warp(const Warp& w, float& x, float& y) {
   float b = (w.hi - (x * w.tangent.x + y * w.tangent.y)) * w.inv;  // 0 at the front, 1 at the back
-  b = b < 0.f ? 0.f : (b > 1.f ? 1.f : b);
+  b = std::min(std::max(b, 0.f), 1.f);  // (max then min: one instruction each, the same bits as selects)
   x += b * (w.B.x + b * w.C.x);
   y += b * (w.B.y + b * w.C.y);
 }
