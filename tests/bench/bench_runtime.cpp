@@ -168,6 +168,41 @@ void BM_FollowThroughOnly_1000x8x8(benchmark::State& state) {
 }
 BENCHMARK(BM_FollowThroughOnly_1000x8x8);
 
+// What each amplifier costs: the lattice step with every amplifier on but one (the label says
+// which; "none" = all on), for one 32×32 object and for 1000 objects of 8×8 (args: cells, which).
+// The difference to the all-on step is what that amplifier adds; leaving out arcs, slow-in/out or
+// squash & stretch also leaves out the time warp, which needs all three.
+void BM_LatticeStep_AllBut(benchmark::State& state) {
+  static constexpr const char* kNames[] = {"none",         "slow_in_out",  "squash_stretch", "follow_through",
+                                           "arcs",         "secondary",    "anticipation",   "staging",
+                                           "time_warp"};
+  const int cells = int(state.range(0)), which = int(state.range(1));
+  const int count = cells == 32 ? 1 : 1000;
+  const float size = cells == 32 ? 320.f : 80.f;
+  World world;
+  std::size_t nodes = 0;
+  for (int k = 0; k < count; ++k) {
+    ObjectDesc d = object({float(k % 40) * (size + 10.f), float(k / 40) * (size + 10.f)}, size, cells, k);
+    AmplifierSettings& a = d.amplifiers;
+    bool* off[] = {nullptr,
+                   &a.slow_in_out.enabled,
+                   &a.squash_stretch.enabled,
+                   &a.follow_through.enabled,
+                   &a.arcs.enabled,
+                   &a.secondary_motion.enabled,
+                   &a.anticipation.enabled,
+                   &a.staging.enabled,
+                   &a.time_warp.enabled};
+    if (off[which]) *off[which] = false;
+    ObjectId id;
+    if (!world.create_object(d, id).ok()) state.SkipWithError("create");
+    nodes += world.lattice(id).x.size();
+  }
+  state.SetLabel(kNames[which]);
+  run_steps(state, world, nodes);
+}
+BENCHMARK(BM_LatticeStep_AllBut)->ArgsProduct({{32, 8}, benchmark::CreateDenseRange(0, 8, 1)});
+
 std::vector<glm::vec2> random_points(const LatticeGrid& g, std::size_t n) {
   std::mt19937 rng(1);
   std::uniform_real_distribution<float> ux(g.origin.x, g.origin.x + g.cell_size * float(g.nx - 1));
