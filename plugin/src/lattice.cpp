@@ -227,32 +227,44 @@ TOONAMP_CLONES int first_unfolded_blend(const LatticeGrid& g, float c, float s, 
   return kBlendsEstimated;
 }
 
-// Part of the way, not to the targets: that popped the landing jelly's squash (sample `sprite`)
-// back by nearly two cells in one step. Every cell judged on the positions as they came, then
-// every node moved by the most its cells ask: cell by cell in order, a node shared by two thin
-// cells went where the first one sent it, so a mirrored lattice came out lopsided. (Rare: no need
-// to vectorise.)
-void release_thin_cells(const LatticeGrid& g, float limit, float want, const float* __restrict kind,
+// Part of the way first, not to the targets: that popped the landing jelly's squash (sample
+// `sprite`) back by nearly two cells in one step. Every cell judged on the positions as they
+// came, then every node moved by the most its cells ask: cell by cell in order, a node shared by
+// two thin cells went where the first one sent it, so a mirrored lattice came out lopsided. To
+// the targets, in order (each cell sees what the one before moved), for what that does not
+// repair: a goal that jumps (arcs turning the row round) thins cells faster than part of the way
+// can follow. (Rare: no need to vectorise.)
+void release_thin_cells(const LatticeGrid& g, Release how, float limit, float want, const float* __restrict kind,
                         const float* __restrict tx, const float* __restrict ty, float* __restrict x,
                         float* __restrict y, float* __restrict vx, float* __restrict vy, float* __restrict t) {
   const std::size_t nx = std::size_t(g.nx), n = std::size_t(g.node_count());
+  const auto area = [&](const std::size_t* k, float f) {  // the free corners moved by f toward their targets
+    float px[4], py[4];
+    for (int c = 0; c < 4; ++c) {
+      const float m = kind[k[c]] == 0.f ? f : 0.f;
+      px[c] = x[k[c]] + m * (tx[k[c]] - x[k[c]]);
+      py[c] = y[k[c]] + m * (ty[k[c]] - y[k[c]]);
+    }
+    return 0.5f * ((px[3] - px[0]) * (py[2] - py[1]) - (py[3] - py[0]) * (px[2] - px[1]));
+  };
+  if (how == Release::kToTargets) {
+    for (std::size_t j = 0; j + 1 < std::size_t(g.ny); ++j)
+      for (std::size_t i = j * nx; i < j * nx + nx - 1; ++i) {
+        const std::size_t k[4] = {i, i + 1, i + nx, i + nx + 1};
+        if (area(k, 0.f) > limit) continue;
+        for (std::size_t c : k)
+          if (kind[c] == 0.f) x[c] = tx[c], y[c] = ty[c], vx[c] = vy[c] = 0.f;
+      }
+    return;
+  }
   std::fill(t, t + n, 0.f);
   for (std::size_t j = 0; j + 1 < std::size_t(g.ny); ++j)
     for (std::size_t i = j * nx; i < j * nx + nx - 1; ++i) {
       const std::size_t k[4] = {i, i + 1, i + nx, i + nx + 1};
-      const auto area = [&](float f) {  // the free corners moved by f toward their targets
-        float px[4], py[4];
-        for (int c = 0; c < 4; ++c) {
-          const float m = kind[k[c]] == 0.f ? f : 0.f;
-          px[c] = x[k[c]] + m * (tx[k[c]] - x[k[c]]);
-          py[c] = y[k[c]] + m * (ty[k[c]] - y[k[c]]);
-        }
-        return 0.5f * ((px[3] - px[0]) * (py[2] - py[1]) - (py[3] - py[0]) * (px[2] - px[1]));
-      };
-      if (area(0.f) > limit) continue;
+      if (area(k, 0.f) > limit) continue;
       float f = 1.f;
       for (int s = 1; s < 16; ++s)
-        if (area(float(s) / 16.f) >= want) {
+        if (area(k, float(s) / 16.f) >= want) {
           f = float(s) / 16.f;
           break;
         }

@@ -20,12 +20,15 @@ inline constexpr int kBlendsEstimated = 5;
 int first_unfolded_blend(const LatticeGrid& g, float c, float s, const float* x, const float* y, const float* valid,
                          float min_ratio, bool& sure);
 
-// The lattice guard's local repair: the free nodes (kind 0) of each cell whose area is not above
-// `limit` move toward their targets (tx, ty) by the first sixteenth that takes the cell to `want`
-// (all the way if none does; a node of several such cells by the most of theirs), and lose that
-// fraction of their velocity. Independent of the order of the cells. `scratch`: nx·ny floats.
+// The lattice guard's repair of the cells whose area is not above `limit`, by their free nodes
+// (kind 0), toward their targets (tx, ty):
+// - kPartOfTheWay: each such cell asks for the first sixteenth of the way that takes it to `want`
+//   (all of it if none does); a node moves by the most its cells ask and loses that fraction of
+//   its velocity. Independent of the order of the cells. `scratch`: nx·ny floats.
+// - kToTargets: cell by cell in order, the free nodes go to their targets, at rest.
 // O(nodes).
-void release_thin_cells(const LatticeGrid& g, float limit, float want, const float* kind, const float* tx,
-                        const float* ty, float* x, float* y, float* vx, float* vy, float* scratch);
+enum class Release { kPartOfTheWay, kToTargets };
+void release_thin_cells(const LatticeGrid& g, Release how, float limit, float want, const float* kind,
+                        const float* tx, const float* ty, float* x, float* y, float* vx, float* vy, float* scratch);
 
 }  // namespace toonamp::detail

@@ -40,8 +40,11 @@ namespace {
 
 using detail::BakedMotion;
 
-// Rounds of releasing a thin cell's free nodes before the whole lattice takes its goal shape.
-constexpr int kReleaseRounds = 8;
+// Rounds of releasing a thin cell's free nodes before the whole lattice takes its goal shape: the
+// first part of the way (a squeeze, as when a jelly lands: no pop), the others to the targets (a
+// goal that jumped). The benchmark's 1000 small objects on a tight path need up to 16 (with 8, 17
+// whole-lattice snaps in 270 steps).
+constexpr int kReleaseRounds = 16;
 constexpr float kMinTargetRatio = 0.05f; // the goal shape never asks for a cell thinner than this
 constexpr int kHistory = 64;             // driven objects: centre positions remembered
 
@@ -615,8 +618,9 @@ void World::Impl::guard_lattice(Object& o, const Rigid2& frame) {
   const float want = 0.5f * (kMinCellAreaRatio + kMinTargetRatio) * o.grid.cell_size * o.grid.cell_size;
   // (Follow-through's kind array holds the roles as 0 passive, 1 rigid, 2 stationary.)
   for (int round = 0; round < kReleaseRounds; ++round) {
-    detail::release_thin_cells(o.grid, limit, want, o.follow.kind.data(), o.tx.data(), o.ty.data(), o.x.data(), o.y.data(),
-                       o.vx.data(), o.vy.data(), release_scratch.data());
+    const auto how = round == 0 ? detail::Release::kPartOfTheWay : detail::Release::kToTargets;
+    detail::release_thin_cells(o.grid, how, limit, want, o.follow.kind.data(), o.tx.data(), o.ty.data(), o.x.data(),
+                               o.y.data(), o.vx.data(), o.vy.data(), release_scratch.data());
     if (thin() == 0) return;
   }
   for (std::size_t i = 0; i < n; ++i) o.x[i] = o.tx[i], o.y[i] = o.ty[i], o.vx[i] = o.vy[i] = 0.f;

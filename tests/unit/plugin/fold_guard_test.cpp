@@ -127,7 +127,7 @@ TEST(FoldGuard, AThinCellsFreeNodesMoveOnlyPartOfTheWayBack) {
   const float before = cell_area(2, 2);
   ASSERT_LE(before, limit) << "the case is a thin cell";
   const float dx0 = x[free] - tx[free], dy0 = y[free] - ty[free];
-  detail::release_thin_cells(g, limit, want, kind.data(), tx.data(), ty.data(), x.data(), y.data(), vx.data(),
+  detail::release_thin_cells(g, detail::Release::kPartOfTheWay, limit, want, kind.data(), tx.data(), ty.data(), x.data(), y.data(), vx.data(),
                              vy.data(), scratch.data());
   for (int j = 0; j + 1 < g.ny; ++j)
     for (int i = 0; i + 1 < g.nx; ++i) EXPECT_GT(cell_area(i, j), limit) << "cell " << i << ", " << j;
@@ -141,7 +141,7 @@ TEST(FoldGuard, AThinCellsFreeNodesMoveOnlyPartOfTheWayBack) {
     }
 
   x[free] = std::nanf("");
-  detail::release_thin_cells(g, limit, want, kind.data(), tx.data(), ty.data(), x.data(), y.data(), vx.data(),
+  detail::release_thin_cells(g, detail::Release::kPartOfTheWay, limit, want, kind.data(), tx.data(), ty.data(), x.data(), y.data(), vx.data(),
                              vy.data(), scratch.data());
   EXPECT_EQ(x[free], tx[free]);
   EXPECT_EQ(y[free], ty[free]);
@@ -166,7 +166,7 @@ TEST(FoldGuard, TheRepairOfThinCellsKeepsAMirroredLatticeMirrored) {
     const std::size_t k = std::size_t(g.index(i, 2));
     kind[k] = 0.f, y[k] += 0.99f * h, vy[k] = 300.f;
   }
-  detail::release_thin_cells(g, limit, want, kind.data(), tx.data(), ty.data(), x.data(), y.data(), vx.data(),
+  detail::release_thin_cells(g, detail::Release::kPartOfTheWay, limit, want, kind.data(), tx.data(), ty.data(), x.data(), y.data(), vx.data(),
                              vy.data(), scratch.data());
   const float cx = g.centre().x;
   for (int j = 0; j < g.ny; ++j)
