@@ -233,11 +233,28 @@ TOONAMP_CLONES int first_unfolded_blend(const LatticeGrid& g, float c, float s, 
 // two thin cells went where the first one sent it, so a mirrored lattice came out lopsided. To
 // the targets, in order (each cell sees what the one before moved), for what that does not
 // repair: a goal that jumps (arcs turning the row round) thins cells faster than part of the way
-// can follow. (Rare: no need to vectorise.)
-void release_thin_cells(const LatticeGrid& g, Release how, float limit, float want, const float* __restrict kind,
-                        const float* __restrict tx, const float* __restrict ty, float* __restrict x,
-                        float* __restrict y, float* __restrict vx, float* __restrict vy, float* __restrict t) {
+// can follow. The areas come from one vectorised pass; only thin cells, and the cells after one
+// whose nodes moved, are looked at again. (Objects of the frame benchmark repair ~30 lattices a
+// frame, some in 10 or more rounds.)
+TOONAMP_CLONES int release_thin_cells(const LatticeGrid& g, Release how, float limit, float want,
+                                       const float* __restrict valid, const float* __restrict kind,
+                                       const float* __restrict tx, const float* __restrict ty, float* __restrict x,
+                                       float* __restrict y, float* __restrict vx, float* __restrict vy,
+                                       float* __restrict scratch) {
   const std::size_t nx = std::size_t(g.nx), n = std::size_t(g.node_count());
+  if (n <= nx + 1) return 0;
+  const std::size_t cells = n - nx - 1;
+  float* __restrict ar = scratch;      // per cell: its area, or −1 to look again
+  float* __restrict t = scratch + n;   // per node: how far it moves (part of the way)
+  int thin = 0;
+  TOONAMP_IVDEP for (std::size_t i = 0; i < cells; ++i) {
+    const float a = 0.5f * ((x[i + nx + 1] - x[i]) * (y[i + nx] - y[i + 1]) -
+                            (y[i + nx + 1] - y[i]) * (x[i + nx] - x[i + 1]));
+    const float v = valid[i] > 0.f ? (a == a ? a : -1.f) : 1e30f;  // (a NaN area is thin)
+    ar[i] = v;
+    thin += v > limit ? 0 : 1;
+  }
+  if (thin == 0) return 0;
   const auto area = [&](const std::size_t* k, float f) {  // the free corners moved by f toward their targets
     float px[4], py[4];
     for (int c = 0; c < 4; ++c) {
@@ -248,28 +265,29 @@ void release_thin_cells(const LatticeGrid& g, Release how, float limit, float wa
     return 0.5f * ((px[3] - px[0]) * (py[2] - py[1]) - (py[3] - py[0]) * (px[2] - px[1]));
   };
   if (how == Release::kToTargets) {
-    for (std::size_t j = 0; j + 1 < std::size_t(g.ny); ++j)
-      for (std::size_t i = j * nx; i < j * nx + nx - 1; ++i) {
-        const std::size_t k[4] = {i, i + 1, i + nx, i + nx + 1};
-        if (area(k, 0.f) > limit) continue;
-        for (std::size_t c : k)
-          if (kind[c] == 0.f) x[c] = tx[c], y[c] = ty[c], vx[c] = vy[c] = 0.f;
-      }
-    return;
+    for (std::size_t i = 0; i < cells; ++i) {
+      if (ar[i] > limit) continue;
+      const std::size_t k[4] = {i, i + 1, i + nx, i + nx + 1};
+      if (ar[i] < 0.f && area(k, 0.f) > limit) continue;  // looked at again: fine after all
+      for (std::size_t c : k)
+        if (kind[c] == 0.f) x[c] = tx[c], y[c] = ty[c], vx[c] = vy[c] = 0.f;
+      for (std::size_t c : {i + 1, i + nx - 1, i + nx, i + nx + 1})  // the later cells on those nodes
+        if (c < cells && ar[c] < 1e30f) ar[c] = -1.f;
+    }
+    return thin;
   }
   std::fill(t, t + n, 0.f);
-  for (std::size_t j = 0; j + 1 < std::size_t(g.ny); ++j)
-    for (std::size_t i = j * nx; i < j * nx + nx - 1; ++i) {
-      const std::size_t k[4] = {i, i + 1, i + nx, i + nx + 1};
-      if (area(k, 0.f) > limit) continue;
-      float f = 1.f;
-      for (int s = 1; s < 16; ++s)
-        if (area(k, float(s) / 16.f) >= want) {
-          f = float(s) / 16.f;
-          break;
-        }
-      for (std::size_t c : k) t[c] = std::max(t[c], f);
-    }
+  for (std::size_t i = 0; i < cells; ++i) {
+    if (ar[i] > limit) continue;
+    const std::size_t k[4] = {i, i + 1, i + nx, i + nx + 1};
+    float f = 1.f;
+    for (int s = 1; s < 16; ++s)
+      if (area(k, float(s) / 16.f) >= want) {
+        f = float(s) / 16.f;
+        break;
+      }
+    for (std::size_t c : k) t[c] = std::max(t[c], f);
+  }
   for (std::size_t c = 0; c < n; ++c) {
     if (kind[c] != 0.f || t[c] == 0.f) continue;
     if (t[c] < 1.f) {
@@ -279,6 +297,7 @@ void release_thin_cells(const LatticeGrid& g, Release how, float limit, float wa
       x[c] = tx[c], y[c] = ty[c], vx[c] = vy[c] = 0.f;
     }
   }
+  return thin;
 }
 
 }  // namespace toonamp::detail

@@ -24,11 +24,13 @@ int first_unfolded_blend(const LatticeGrid& g, float c, float s, const float* x,
 // (kind 0), toward their targets (tx, ty):
 // - kPartOfTheWay: each such cell asks for the first sixteenth of the way that takes it to `want`
 //   (all of it if none does); a node moves by the most its cells ask and loses that fraction of
-//   its velocity. Independent of the order of the cells. `scratch`: nx·ny floats.
+//   its velocity. Independent of the order of the cells.
 // - kToTargets: cell by cell in order, the free nodes go to their targets, at rest.
-// O(nodes).
+// `valid` as for count_thin_cells; `scratch`: 2·nx·ny floats. Returns how many cells were thin
+// (before the repair; 0: nothing was done). O(nodes).
 enum class Release { kPartOfTheWay, kToTargets };
-void release_thin_cells(const LatticeGrid& g, Release how, float limit, float want, const float* kind,
-                        const float* tx, const float* ty, float* x, float* y, float* vx, float* vy, float* scratch);
+int release_thin_cells(const LatticeGrid& g, Release how, float limit, float want, const float* valid,
+                        const float* kind, const float* tx, const float* ty, float* x, float* y, float* vx,
+                        float* vy, float* scratch);
 
 }  // namespace toonamp::detail

@@ -377,7 +377,7 @@ struct World::Impl {
     return valid_tables.back().second->data();
   }
 
-  // The lattice guard's per-node scratch, as long as the largest lattice (grown at creation).
+  // The lattice guard's scratch, two floats per node of the largest lattice (grown at creation).
   std::vector<float> release_scratch;
 
   ShapeMatcher* matcher_for(const LatticeGrid& g) {
@@ -617,12 +617,14 @@ void World::Impl::guard_lattice(Object& o, const Rigid2& frame) {
   const float limit = kMinCellAreaRatio * o.grid.cell_size * o.grid.cell_size;
   const float want = 0.5f * (kMinCellAreaRatio + kMinTargetRatio) * o.grid.cell_size * o.grid.cell_size;
   // (Follow-through's kind array holds the roles as 0 passive, 1 rigid, 2 stationary.)
-  for (int round = 0; round < kReleaseRounds; ++round) {
+  for (int round = 0; round < kReleaseRounds; ++round) {  // (a round that finds no thin cell is done)
     const auto how = round == 0 ? detail::Release::kPartOfTheWay : detail::Release::kToTargets;
-    detail::release_thin_cells(o.grid, how, limit, want, o.follow.kind.data(), o.tx.data(), o.ty.data(), o.x.data(),
-                               o.y.data(), o.vx.data(), o.vy.data(), release_scratch.data());
-    if (thin() == 0) return;
+    if (detail::release_thin_cells(o.grid, how, limit, want, o.cell_valid, o.follow.kind.data(), o.tx.data(),
+                                   o.ty.data(), o.x.data(), o.y.data(), o.vx.data(), o.vy.data(),
+                                   release_scratch.data()) == 0)
+      return;
   }
+  if (thin() == 0) return;
   for (std::size_t i = 0; i < n; ++i) o.x[i] = o.tx[i], o.y[i] = o.ty[i], o.vx[i] = o.vy[i] = 0.f;
   if (thin() == 0) return;
   const detail::Transform place(frame);
@@ -769,7 +771,7 @@ Status World::create_object(const ObjectDesc& desc, ObjectId& out) {
   for (auto* v : {&o->x, &o->prev_x, &o->out_x}) std::copy(o->rest_x.begin(), o->rest_x.end(), v->begin());
   for (auto* v : {&o->y, &o->prev_y, &o->out_y}) std::copy(o->rest_y.begin(), o->rest_y.end(), v->begin());
   o->follow.shared_matcher = impl_->matcher_for(g);
-  if (impl_->release_scratch.size() < n) impl_->release_scratch.resize(n);
+  if (impl_->release_scratch.size() < 2 * n) impl_->release_scratch.resize(2 * n);
   o->follow.shared_cell_valid = o->cell_valid;
   o->follow.resize(g);
   o->coeffs.assign(std::size_t(g.cell_count()) * 8, 0.f);

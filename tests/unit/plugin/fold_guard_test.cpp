@@ -108,11 +108,12 @@ TEST(FoldGuard, NaNTargetsNeverPassTheEstimate) {
 TEST(FoldGuard, AThinCellsFreeNodesMoveOnlyPartOfTheWayBack) {
   const LatticeGrid g = make_lattice_grid({0.f, 0.f}, {40.f, 40.f}, {.resolution = 4, .margin = 0.f});
   const std::size_t n = std::size_t(g.node_count());
-  std::vector<float> tx(n), ty(n), kind(n, 1.f), vx(n, 0.f), vy(n, 0.f), scratch(n);
+  std::vector<float> tx(n), ty(n), kind(n, 1.f), vx(n, 0.f), vy(n, 0.f), scratch(2 * n), valid(n, 0.f);
   for (int j = 0; j < g.ny; ++j)
     for (int i = 0; i < g.nx; ++i) {
       const glm::vec2 r = g.rest(i, j);
       tx[std::size_t(g.index(i, j))] = r.x, ty[std::size_t(g.index(i, j))] = r.y;
+      if (i + 1 < g.nx && j + 1 < g.ny) valid[std::size_t(g.index(i, j))] = 1.f;
     }
   const float h = g.cell_size, rest = h * h, limit = 0.02f * rest, want = 0.035f * rest;
   const std::size_t free = std::size_t(g.index(2, 2));  // the middle node, the only free one
@@ -127,7 +128,7 @@ TEST(FoldGuard, AThinCellsFreeNodesMoveOnlyPartOfTheWayBack) {
   const float before = cell_area(2, 2);
   ASSERT_LE(before, limit) << "the case is a thin cell";
   const float dx0 = x[free] - tx[free], dy0 = y[free] - ty[free];
-  detail::release_thin_cells(g, detail::Release::kPartOfTheWay, limit, want, kind.data(), tx.data(), ty.data(), x.data(), y.data(), vx.data(),
+  detail::release_thin_cells(g, detail::Release::kPartOfTheWay, limit, want, valid.data(), kind.data(), tx.data(), ty.data(), x.data(), y.data(), vx.data(),
                              vy.data(), scratch.data());
   for (int j = 0; j + 1 < g.ny; ++j)
     for (int i = 0; i + 1 < g.nx; ++i) EXPECT_GT(cell_area(i, j), limit) << "cell " << i << ", " << j;
@@ -141,7 +142,7 @@ TEST(FoldGuard, AThinCellsFreeNodesMoveOnlyPartOfTheWayBack) {
     }
 
   x[free] = std::nanf("");
-  detail::release_thin_cells(g, detail::Release::kPartOfTheWay, limit, want, kind.data(), tx.data(), ty.data(), x.data(), y.data(), vx.data(),
+  detail::release_thin_cells(g, detail::Release::kPartOfTheWay, limit, want, valid.data(), kind.data(), tx.data(), ty.data(), x.data(), y.data(), vx.data(),
                              vy.data(), scratch.data());
   EXPECT_EQ(x[free], tx[free]);
   EXPECT_EQ(y[free], ty[free]);
@@ -154,11 +155,12 @@ TEST(FoldGuard, AThinCellsFreeNodesMoveOnlyPartOfTheWayBack) {
 TEST(FoldGuard, TheRepairOfThinCellsKeepsAMirroredLatticeMirrored) {
   const LatticeGrid g = make_lattice_grid({0.f, 0.f}, {40.f, 40.f}, {.resolution = 4, .margin = 0.f});
   const std::size_t n = std::size_t(g.node_count());
-  std::vector<float> tx(n), ty(n), kind(n, 1.f), vx(n, 0.f), vy(n, 0.f), scratch(n);
+  std::vector<float> tx(n), ty(n), kind(n, 1.f), vx(n, 0.f), vy(n, 0.f), scratch(2 * n), valid(n, 0.f);
   for (int j = 0; j < g.ny; ++j)
     for (int i = 0; i < g.nx; ++i) {
       const glm::vec2 r = g.rest(i, j);
       tx[std::size_t(g.index(i, j))] = r.x, ty[std::size_t(g.index(i, j))] = r.y;
+      if (i + 1 < g.nx && j + 1 < g.ny) valid[std::size_t(g.index(i, j))] = 1.f;
     }
   const float h = g.cell_size, rest = h * h, limit = 0.02f * rest, want = 0.035f * rest;
   std::vector<float> x = tx, y = ty;
@@ -166,7 +168,7 @@ TEST(FoldGuard, TheRepairOfThinCellsKeepsAMirroredLatticeMirrored) {
     const std::size_t k = std::size_t(g.index(i, 2));
     kind[k] = 0.f, y[k] += 0.99f * h, vy[k] = 300.f;
   }
-  detail::release_thin_cells(g, detail::Release::kPartOfTheWay, limit, want, kind.data(), tx.data(), ty.data(), x.data(), y.data(), vx.data(),
+  detail::release_thin_cells(g, detail::Release::kPartOfTheWay, limit, want, valid.data(), kind.data(), tx.data(), ty.data(), x.data(), y.data(), vx.data(),
                              vy.data(), scratch.data());
   const float cx = g.centre().x;
   for (int j = 0; j < g.ny; ++j)
