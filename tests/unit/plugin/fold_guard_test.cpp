@@ -102,87 +102,85 @@ TEST(FoldGuard, NaNTargetsNeverPassTheEstimate) {
   EXPECT_FALSE(sure);
 }
 
+// A 4×4-cell lattice at rest, every node kinematic (kind 1) until a test frees some: the lattice
+// guard's repair (release_thin_cells) and what it reads.
+struct Repair {
+  LatticeGrid g = make_lattice_grid({0.f, 0.f}, {40.f, 40.f}, {.resolution = 4, .margin = 0.f});
+  std::size_t n = std::size_t(g.node_count());
+  std::vector<float> tx = std::vector<float>(n), ty = std::vector<float>(n), kind = std::vector<float>(n, 1.f),
+                     vx = std::vector<float>(n, 0.f), vy = std::vector<float>(n, 0.f),
+                     scratch = std::vector<float>(2 * n), valid = std::vector<float>(n, 0.f), x, y;
+  float h = g.cell_size, limit = 0.02f * h * h, want = 0.035f * h * h;
+  Repair() {
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) {
+        const glm::vec2 r = g.rest(i, j);
+        tx[std::size_t(g.index(i, j))] = r.x, ty[std::size_t(g.index(i, j))] = r.y;
+        if (i + 1 < g.nx && j + 1 < g.ny) valid[std::size_t(g.index(i, j))] = 1.f;
+      }
+    x = tx, y = ty;
+  }
+  void release() {
+    detail::release_thin_cells(g, detail::Release::kPartOfTheWay, limit, want, valid.data(), kind.data(), tx.data(),
+                               ty.data(), x.data(), y.data(), vx.data(), vy.data(), scratch.data());
+  }
+  float cell_area(int i, int j) const {
+    const std::size_t a = std::size_t(g.index(i, j)), b = a + 1, c = a + std::size_t(g.nx), d = c + 1;
+    return 0.5f * ((x[d] - x[a]) * (y[c] - y[b]) - (y[d] - y[a]) * (x[c] - x[b]));
+  }
+  void expect_no_thin_cell() const {
+    for (int j = 0; j + 1 < g.ny; ++j)
+      for (int i = 0; i + 1 < g.nx; ++i) EXPECT_GT(cell_area(i, j), limit) << "cell " << i << ", " << j;
+  }
+};
+
 // The lattice guard's local repair, on a cell squashed flat the way the landing jelly's are (a
 // free node driven down past its rigid neighbours): the free nodes go only part of the way back,
 // the cell comes out above the limit, and a NaN node still comes back to its target.
 TEST(FoldGuard, AThinCellsFreeNodesMoveOnlyPartOfTheWayBack) {
-  const LatticeGrid g = make_lattice_grid({0.f, 0.f}, {40.f, 40.f}, {.resolution = 4, .margin = 0.f});
-  const std::size_t n = std::size_t(g.node_count());
-  std::vector<float> tx(n), ty(n), kind(n, 1.f), vx(n, 0.f), vy(n, 0.f), scratch(2 * n), valid(n, 0.f);
-  for (int j = 0; j < g.ny; ++j)
-    for (int i = 0; i < g.nx; ++i) {
-      const glm::vec2 r = g.rest(i, j);
-      tx[std::size_t(g.index(i, j))] = r.x, ty[std::size_t(g.index(i, j))] = r.y;
-      if (i + 1 < g.nx && j + 1 < g.ny) valid[std::size_t(g.index(i, j))] = 1.f;
-    }
-  const float h = g.cell_size, rest = h * h, limit = 0.02f * rest, want = 0.035f * rest;
-  const std::size_t free = std::size_t(g.index(2, 2));  // the middle node, the only free one
-  kind[free] = 0.f;
-  std::vector<float> x = tx, y = ty;
-  x[free] += 0.99f * h, y[free] += 0.99f * h;  // toward the far corner of its cell: 1 % of its area left
-  vx[free] = 400.f, vy[free] = 500.f;
-  const auto cell_area = [&](int i, int j) {
-    const std::size_t a = std::size_t(g.index(i, j)), b = a + 1, c = a + std::size_t(g.nx), d = c + 1;
-    return 0.5f * ((x[d] - x[a]) * (y[c] - y[b]) - (y[d] - y[a]) * (x[c] - x[b]));
-  };
-  const float before = cell_area(2, 2);
-  ASSERT_LE(before, limit) << "the case is a thin cell";
-  const float dx0 = x[free] - tx[free], dy0 = y[free] - ty[free];
-  detail::release_thin_cells(g, detail::Release::kPartOfTheWay, limit, want, valid.data(), kind.data(), tx.data(), ty.data(), x.data(), y.data(), vx.data(),
-                             vy.data(), scratch.data());
-  for (int j = 0; j + 1 < g.ny; ++j)
-    for (int i = 0; i + 1 < g.nx; ++i) EXPECT_GT(cell_area(i, j), limit) << "cell " << i << ", " << j;
-  const float left = std::hypot(x[free] - tx[free], y[free] - ty[free]) / std::hypot(dx0, dy0);
+  Repair r;
+  const std::size_t free = std::size_t(r.g.index(2, 2));  // the middle node, the only free one
+  r.kind[free] = 0.f;
+  r.x[free] += 0.99f * r.h, r.y[free] += 0.99f * r.h;  // toward the far corner of its cell: 1 % of its area left
+  r.vx[free] = 400.f, r.vy[free] = 500.f;
+  ASSERT_LE(r.cell_area(2, 2), r.limit) << "the case is a thin cell";
+  const float d0 = std::hypot(r.x[free] - r.tx[free], r.y[free] - r.ty[free]);
+  r.release();
+  r.expect_no_thin_cell();
+  const float left = std::hypot(r.x[free] - r.tx[free], r.y[free] - r.ty[free]) / d0;
   EXPECT_GT(left, 0.5f) << "the node keeps most of its squash (all the way back pops it)";
   EXPECT_LT(left, 1.f);
-  EXPECT_LT(std::fabs(vy[free]), 500.f) << "and loses some of its velocity";
-  for (std::size_t k = 0; k < n; ++k)
+  EXPECT_LT(std::fabs(r.vy[free]), 500.f) << "and loses some of its velocity";
+  for (std::size_t k = 0; k < r.n; ++k)
     if (k != free) {
-      EXPECT_TRUE(x[k] == tx[k] && y[k] == ty[k]) << "kinematic node " << k << " moved";
+      EXPECT_TRUE(r.x[k] == r.tx[k] && r.y[k] == r.ty[k]) << "kinematic node " << k << " moved";
     }
 
-  x[free] = std::nanf("");
-  detail::release_thin_cells(g, detail::Release::kPartOfTheWay, limit, want, valid.data(), kind.data(), tx.data(), ty.data(), x.data(), y.data(), vx.data(),
-                             vy.data(), scratch.data());
-  EXPECT_EQ(x[free], tx[free]);
-  EXPECT_EQ(y[free], ty[free]);
-  EXPECT_EQ(vx[free], 0.f);
+  r.x[free] = std::nanf("");
+  r.release();
+  EXPECT_EQ(r.x[free], r.tx[free]);
+  EXPECT_EQ(r.y[free], r.ty[free]);
+  EXPECT_EQ(r.vx[free], 0.f);
 }
 
 // Thin cells side by side that share free nodes: the repair must not depend on which cell comes
 // first, or a mirrored lattice comes out lopsided (cell by cell in order, the first cell's nodes
 // moved and the second cell, no longer thin, kept its other node where it was).
 TEST(FoldGuard, TheRepairOfThinCellsKeepsAMirroredLatticeMirrored) {
-  const LatticeGrid g = make_lattice_grid({0.f, 0.f}, {40.f, 40.f}, {.resolution = 4, .margin = 0.f});
-  const std::size_t n = std::size_t(g.node_count());
-  std::vector<float> tx(n), ty(n), kind(n, 1.f), vx(n, 0.f), vy(n, 0.f), scratch(2 * n), valid(n, 0.f);
-  for (int j = 0; j < g.ny; ++j)
-    for (int i = 0; i < g.nx; ++i) {
-      const glm::vec2 r = g.rest(i, j);
-      tx[std::size_t(g.index(i, j))] = r.x, ty[std::size_t(g.index(i, j))] = r.y;
-      if (i + 1 < g.nx && j + 1 < g.ny) valid[std::size_t(g.index(i, j))] = 1.f;
-    }
-  const float h = g.cell_size, rest = h * h, limit = 0.02f * rest, want = 0.035f * rest;
-  std::vector<float> x = tx, y = ty;
+  Repair r;
   for (int i = 1; i <= 3; ++i) {  // the middle row's inner nodes pushed almost onto the row below
-    const std::size_t k = std::size_t(g.index(i, 2));
-    kind[k] = 0.f, y[k] += 0.99f * h, vy[k] = 300.f;
+    const std::size_t k = std::size_t(r.g.index(i, 2));
+    r.kind[k] = 0.f, r.y[k] += 0.99f * r.h, r.vy[k] = 300.f;
   }
-  detail::release_thin_cells(g, detail::Release::kPartOfTheWay, limit, want, valid.data(), kind.data(), tx.data(), ty.data(), x.data(), y.data(), vx.data(),
-                             vy.data(), scratch.data());
-  const float cx = g.centre().x;
-  for (int j = 0; j < g.ny; ++j)
-    for (int i = 0; i < g.nx; ++i) {
-      const std::size_t a = std::size_t(g.index(i, j)), b = std::size_t(g.index(g.nx - 1 - i, j));
-      EXPECT_NEAR(x[a] - cx, cx - x[b], 1e-4f) << "node " << i << ", " << j;
-      EXPECT_NEAR(y[a], y[b], 1e-4f) << "node " << i << ", " << j;
+  r.release();
+  const float cx = r.g.centre().x;
+  for (int j = 0; j < r.g.ny; ++j)
+    for (int i = 0; i < r.g.nx; ++i) {
+      const std::size_t a = std::size_t(r.g.index(i, j)), b = std::size_t(r.g.index(r.g.nx - 1 - i, j));
+      EXPECT_NEAR(r.x[a] - cx, cx - r.x[b], 1e-4f) << "node " << i << ", " << j;
+      EXPECT_NEAR(r.y[a], r.y[b], 1e-4f) << "node " << i << ", " << j;
     }
-  for (int j = 0; j + 1 < g.ny; ++j)
-    for (int i = 0; i + 1 < g.nx; ++i) {
-      const std::size_t a = std::size_t(g.index(i, j)), b = a + 1, c = a + std::size_t(g.nx), d = c + 1;
-      EXPECT_GT(0.5f * ((x[d] - x[a]) * (y[c] - y[b]) - (y[d] - y[a]) * (x[c] - x[b])), limit)
-          << "cell " << i << ", " << j;
-    }
+  r.expect_no_thin_cell();
 }
 
 }  // namespace
