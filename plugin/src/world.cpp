@@ -589,6 +589,7 @@ void World::Impl::guard_targets(Object& o, const Rigid2& frame) {
     return;
   }
   ++stats.guard_events;
+  ++stats.goal_blends;
   o.goal_folded = true;
   float lambda = 1.f, applied = 1.f;
   for (int attempt = 1; attempt <= 12; ++attempt) {
@@ -613,6 +614,7 @@ void World::Impl::guard_lattice(Object& o, const Rigid2& frame) {
   };
   if (thin() == 0) return;
   ++stats.guard_events;
+  ++stats.lattice_repairs;
   const std::size_t n = o.n();
   const float limit = kMinCellAreaRatio * o.grid.cell_size * o.grid.cell_size;
   const float want = 0.5f * (kMinCellAreaRatio + kMinTargetRatio) * o.grid.cell_size * o.grid.cell_size;
@@ -625,6 +627,7 @@ void World::Impl::guard_lattice(Object& o, const Rigid2& frame) {
       return;
   }
   if (thin() == 0) return;
+  ++stats.lattice_snaps;
   for (std::size_t i = 0; i < n; ++i) o.x[i] = o.tx[i], o.y[i] = o.ty[i], o.vx[i] = o.vy[i] = 0.f;
   if (thin() == 0) return;
   const detail::Transform place(frame);

@@ -106,7 +106,11 @@ struct DebugDraw {
 struct StepStats {
   std::uint64_t internal_steps = 0;  // since creation of the world
   std::uint64_t dropped_steps = 0;   // internal steps skipped because of max_substeps
-  std::uint64_t guard_events = 0;    // times the inversion guard had to replace a solved lattice
+  std::uint64_t guard_events = 0;    // times a guard stepped in: goal_blends + lattice_repairs
+  std::uint64_t goal_blends = 0;     // an amplifier folded the goal shape: bent back toward rest
+  std::uint64_t lattice_repairs = 0; // the dynamics left a cell too thin: its free nodes moved
+  std::uint64_t lattice_snaps = 0;   // of those, the ones local moves could not fix: the whole
+                                     // lattice took its goal shape (a visible pop)
 };
 
 class World {

@@ -183,6 +183,42 @@ TEST(FollowThrough, AnAbruptTurnBackNeedsNoLatticeGuard) {
   }
 }
 
+// The benchmark's stress scene in small: 80 px objects with every amplifier on, bent round a
+// path tighter than they are, so cells close faster than the inversion guard stiffens them. The
+// lattice guard must repair them locally, never by snapping a whole lattice to its goal shape
+// (a pop of the whole object). Over these 300 steps the guard that sent nodes to their targets in
+// 8 rounds snapped 9 times, one that went part of the way in all of its 8 rounds 28 times.
+TEST(FollowThrough, SmallObjectsOnATightPathAreRepairedWithoutSnapping) {
+  World w;
+  for (int k = 0; k < 100; ++k) {
+    ObjectDesc d;
+    const glm::vec2 c{float(k % 10) * 90.f, float(k / 10) * 90.f};
+    for (int r = 0; r <= 6; ++r) {
+      Stroke s;
+      for (int i = 0; i <= 16; ++i) s.points.push_back({c + glm::vec2(-40.f + 5.f * float(i), -40.f + 80.f * float(r) / 6.f), 3.f});
+      d.strokes.push_back(s);
+    }
+    d.lattice.resolution = 8;
+    d.lattice.margin = 0.f;
+    d.motion.kind = MotionKind::kTranslation;
+    for (int i = 0; i <= 32; ++i) {
+      const float t = float(i) / 32.f;
+      d.motion.translation.push_back({2.f * t, c + glm::vec2(300.f * t, 60.f * std::sin(6.28318f * t + float(k)))});
+    }
+    AmplifierSettings& a = d.amplifiers;
+    a.slow_in_out.enabled = a.squash_stretch.enabled = a.follow_through.enabled = a.arcs.enabled = true;
+    a.secondary_motion.enabled = a.anticipation.enabled = a.staging.enabled = a.time_warp.enabled = true;
+    ObjectId id;
+    ASSERT_TRUE(w.create_object(d, id).ok());
+  }
+  for (int k = 0; k < 300; ++k) w.step(w.settings().fixed_dt);
+  const StepStats s = w.stats();
+  EXPECT_GT(s.lattice_repairs, 100u) << "the scene exercises the lattice guard";
+  EXPECT_EQ(s.lattice_snaps, 0u);
+  EXPECT_GT(s.goal_blends, 0u);
+  EXPECT_EQ(s.guard_events, s.goal_blends + s.lattice_repairs);
+}
+
 // An open loop (a path that does not end where it starts) jumps back to its start; the lattice is
 // carried along, so at a steady speed the jump must not disturb the passive region: its shape
 // changes across the wrap no more than between any two steps before it.
