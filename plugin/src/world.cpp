@@ -42,8 +42,8 @@ using detail::BakedMotion;
 
 // Rounds of releasing a thin cell's free nodes before the whole lattice takes its goal shape: the
 // first part of the way (a squeeze, as when a jelly lands: no pop), the others to the targets (a
-// goal that jumped). The benchmark's 1000 small objects on a tight path need up to 16 (with 8, 17
-// whole-lattice snaps in 270 steps).
+// goal that jumped). The benchmark's 1000 small objects on a tight path need up to 9 (with 8: 17
+// whole-lattice snaps in 270 steps); 16 leaves room.
 constexpr int kReleaseRounds = 16;
 constexpr float kMinTargetRatio = 0.05f; // the goal shape never asks for a cell thinner than this
 constexpr int kHistory = 64;             // driven objects: centre positions remembered
