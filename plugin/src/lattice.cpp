@@ -80,6 +80,9 @@ Status paint_roles(const LatticeGrid& grid, std::span<const glm::vec2> polygon, 
         if ((pa.y > p.y) != (pb.y > p.y) &&
             p.x < (pb.x - pa.x) * (p.y - pa.y) / (pb.y - pa.y) + pa.x)
           inside = !inside;
+        if (p.x < std::min(pa.x, pb.x) - on_edge || p.x > std::max(pa.x, pb.x) + on_edge ||
+            p.y < std::min(pa.y, pb.y) - on_edge || p.y > std::max(pa.y, pb.y) + on_edge)
+          continue;  // (far from this edge: the common case, without a division)
         const glm::vec2 e = pb - pa;
         const float len2 = glm::dot(e, e);
         const float s = len2 > 0.f ? std::clamp(glm::dot(p - pa, e) / len2, 0.f, 1.f) : 0.f;
