@@ -604,27 +604,26 @@ void World::Impl::guard_targets(Object& o, const Rigid2& frame) {
 }
 
 // The hard inversion guarantee (DESIGN.md §2: "must never produce NaN", no inverted cell): if the
-// dynamics left a cell thinner than kMinCellAreaRatio, its free nodes go to their targets, again
-// for the cells that this thins in turn (a few rounds: the fix stays local); if that is not
-// enough, the whole lattice takes the goal shape; as a last resort the rigid frame of the rest
-// shape (stationary nodes give way for that step).
+// dynamics left a cell thinner than kMinCellAreaRatio, its free nodes move toward their targets,
+// first part of the way, then in later rounds all of it for the cells still or newly thin (the
+// fix stays local); if that is not enough, the whole lattice takes the goal shape; as a last
+// resort the rigid frame of the rest shape (stationary nodes give way for that step).
 void World::Impl::guard_lattice(Object& o, const Rigid2& frame) {
   const auto thin = [&] {
     return detail::count_thin_cells(o.grid, o.x.data(), o.y.data(), o.cell_valid, kMinCellAreaRatio);
   };
-  if (thin() == 0) return;
-  ++stats.guard_events;
-  ++stats.lattice_repairs;
   const std::size_t n = o.n();
   const float limit = kMinCellAreaRatio * o.grid.cell_size * o.grid.cell_size;
   const float want = 0.5f * (kMinCellAreaRatio + kMinTargetRatio) * o.grid.cell_size * o.grid.cell_size;
+  // Each round counts the thin cells before it repairs them: the first round is also the check.
   // (Follow-through's kind array holds the roles as 0 passive, 1 rigid, 2 stationary.)
-  for (int round = 0; round < kReleaseRounds; ++round) {  // (a round that finds no thin cell is done)
+  for (int round = 0; round < kReleaseRounds; ++round) {
     const auto how = round == 0 ? detail::Release::kPartOfTheWay : detail::Release::kToTargets;
     if (detail::release_thin_cells(o.grid, how, limit, want, o.cell_valid, o.follow.kind.data(), o.tx.data(),
                                    o.ty.data(), o.x.data(), o.y.data(), o.vx.data(), o.vy.data(),
                                    release_scratch.data()) == 0)
       return;
+    if (round == 0) ++stats.guard_events, ++stats.lattice_repairs;
   }
   if (thin() == 0) return;
   ++stats.lattice_snaps;
