@@ -37,3 +37,7 @@ if(TOONAMP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+# Programs that use toonamp as a game would (plain C; LÖVE through LuaJIT's FFI).
+if(TOONAMP_BUILD_TESTS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/examples/CMakeLists.txt)
+  add_subdirectory(examples)
+endif()

@@ -144,3 +144,11 @@ if(BENCH_SOURCES)
   target_include_directories(toonamp-bench PRIVATE ${PROJECT_SOURCE_DIR}/plugin/src)
   set_source_files_properties(bench/bench_kernel.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno")
 endif()
+
+# Areas with their own test lists: the C API (c_api/), the ImGui widgets (imgui/), outside
+# projects that consume the installed or embedded library (consumer/).
+foreach(dir c_api imgui consumer)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
