@@ -1,7 +1,7 @@
-// `toonamp clip` and `toonamp bake`: joint-curve amplification of a BVH or glTF clip (DESIGN.md
-// §4), rendered as original | amplified side by side, or baked to BVH. The pipeline itself (load,
-// amplify, pose per frame, bake) is scene/clip.h, shared with the editor's Clip panel; the
-// drawing is clip_render.h.
+// `toonamp clip` and `toonamp bake`: joint-curve amplification of a BVH or glTF clip
+// (docs/ARCHITECTURE.md, Skeletons), rendered as original | amplified side by side, or baked to
+// BVH. The pipeline itself (load, amplify, pose per frame, bake) is scene/clip.h, shared with the
+// editor's Clip panel; the drawing is clip_render.h.
 
 #include "clip_command.h"
 

@@ -1,5 +1,5 @@
 #pragma once
-// Drawing a clip as original | amplified (DESIGN.md §4 Rendering), shared by the CLI's
+// Drawing a clip as original | amplified (docs/ARCHITECTURE.md, Skinning), shared by the CLI's
 // `toonamp clip` and the editor (its live viewport and its GIF export): the models (the glTF's
 // meshes, or a cartoon body generated for a BVH), a side-view camera that frames both
 // characters over the whole clip, and the strokes drawn over them (ground line, bones).

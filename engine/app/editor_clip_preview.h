@@ -1,5 +1,5 @@
 #pragma once
-// The editor's live clip preview (DESIGN.md §4 and §5): the original and the amplified character
+// The editor's live clip preview: the original and the amplified character
 // side by side (or one of them) in the canvas, posed every frame from the editor's prepared clip,
 // so every handle change shows on the next frame; and the clip's GIF export.
 

@@ -1,4 +1,4 @@
-// The editor's per-frame loop, top to bottom (DESIGN.md §5; the order editor.h asks for):
+// The editor's per-frame loop, top to bottom (the order editor.h asks for):
 //   poll GLFW (every event queued with its time) -> ImGui's GLFW backend -> ImGui::NewFrame ->
 //   canvas input (the events not aimed at a panel) -> update(dt) -> draw_ui() -> ImGui::Render ->
 //   strokes into the stroke renderer's target -> copy into the swapchain image -> ImGui on top

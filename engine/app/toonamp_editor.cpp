@@ -1,4 +1,4 @@
-// toonamp-editor: the editor (DESIGN.md §5) in a GLFW window drawn with Vulkan.
+// toonamp-editor: the editor (docs/ARCHITECTURE.md, Editor) in a GLFW window drawn with Vulkan.
 //
 // Exit codes: 0 done; 2 bad input (usage, a scene that does not open); 1 anything else (no
 // display, no Vulkan device, validation messages with TOONAMP_VALIDATION=1).

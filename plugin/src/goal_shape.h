@@ -1,5 +1,5 @@
 #pragma once
-// Internal: the goal shape in one pass (DESIGN.md §1 "goal shape").
+// Internal: the goal shape in one pass (docs/ARCHITECTURE.md, The per-frame flow).
 //
 // The rigid frame, anticipation's pose and arcs each move a lattice column along a straight line:
 // node (c, r) = p_c + (r − row)·q_c, with row the line of action. So those stages only add to

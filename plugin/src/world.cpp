@@ -1,4 +1,4 @@
-// The world and THE per-frame flow (DESIGN.md §1): for every object, each internal step runs
+// The world and THE per-frame flow (docs/ARCHITECTURE.md): for every object each internal step runs
 //
 //   inputs → timing → rigid frame → goal shape → dynamics → (bookkeeping)
 //
@@ -603,7 +603,7 @@ void World::Impl::guard_targets(Object& o, const Rigid2& frame) {
   }
 }
 
-// The hard inversion guarantee (DESIGN.md §2: "must never produce NaN", no inverted cell): if the
+// The hard inversion guarantee (never a NaN, never an inverted cell): if the
 // dynamics left a cell thinner than kMinCellAreaRatio, its free nodes move toward their targets,
 // first part of the way, then in later rounds all of it for the cells still or newly thin (the
 // fix stays local); if that is not enough, the whole lattice takes the goal shape; as a last

@@ -31,7 +31,7 @@ const char* type_name(VkPhysicalDeviceType type) {
   }
 }
 
-// Real GPUs first, software last (DESIGN.md §5: lavapipe only when there is no GPU).
+// Real GPUs first, software last (lavapipe only when there is no GPU).
 int type_rank(VkPhysicalDeviceType type) {
   switch (type) {
     case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 4;

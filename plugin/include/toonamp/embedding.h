@@ -1,6 +1,6 @@
 #pragma once
 // Embedding: every stroke point / sprite vertex remembers its lattice cell and bilinear weights
-// (DESIGN.md §2); the deformed position is the weighted sum of the cell's four nodes.
+// (docs/ARCHITECTURE.md); the deformed position is the weighted sum of the cell's four nodes.
 
 #include <cstdint>
 #include <span>

@@ -1,6 +1,6 @@
 #pragma once
 // The lattice: the object's bounding box (plus margin) discretised into a uniform square grid
-// (DESIGN.md §2; paper "IMPLEMENTATION", Fig. 16a). Each node has a role set by painting.
+// (docs/ARCHITECTURE.md; paper "IMPLEMENTATION", Fig. 16a). Each node has a role set by painting.
 
 #include <cstdint>
 #include <span>

@@ -1,6 +1,7 @@
 #pragma once
-// Motion: what moves an object (DESIGN.md §2). Illustration mode plays a recorded translation
-// or rotation in a loop; game mode ("driven") takes a transform the game sets every frame.
+// Motion: what moves an object (docs/ARCHITECTURE.md, Motion). Illustration mode plays a recorded
+// translation or rotation in a loop; game mode ("driven") takes a transform the game sets every
+// frame.
 
 #include <array>
 #include <cmath>

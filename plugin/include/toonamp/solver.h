@@ -1,5 +1,5 @@
 #pragma once
-// The shape-matching solver behind every deformation (DESIGN.md §2 "Solver"): lattice shape
+// The shape-matching solver behind every deformation (docs/ARCHITECTURE.md, Solver): lattice shape
 // matching (Müller et al. 2005) in the fast lattice form of Rivers & James (FastLSM, 2007).
 // One region per node over its (2w+1)² neighbours; each region's best rotation comes from the
 // closed-form 2×2 polar decomposition; a node's goal is the average of its regions' predictions.

@@ -1,6 +1,6 @@
 #pragma once
-// Status: how a toonamp call that can fail says what went wrong (DESIGN.md §6: a clear error
-// naming what and where, never a crash). Calls that cannot fail return nothing.
+// Status: how a toonamp call that can fail says what went wrong (docs/ARCHITECTURE.md, Errors: a
+// clear error naming what and where, never a crash). Calls that cannot fail return nothing.
 
 #include <string>
 #include <utility>

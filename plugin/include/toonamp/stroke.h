@@ -1,5 +1,5 @@
 #pragma once
-// Strokes: the vector data an illustration is made of (DESIGN.md §2).
+// Strokes: the vector data an illustration is made of (docs/ARCHITECTURE.md, Strokes).
 
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>

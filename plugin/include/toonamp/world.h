@@ -1,5 +1,5 @@
 #pragma once
-// World: the scene of animated objects and THE per-frame call, World::step(dt) (DESIGN.md §1-3).
+// World: the scene of animated objects and THE per-frame call, World::step(dt) (docs/API.md).
 //
 //   toonamp::World world;
 //   toonamp::ObjectDesc desc;

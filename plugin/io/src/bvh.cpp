@@ -1,5 +1,5 @@
 // BVH reader and writer. The reader is a hand-written lexer over the whole file in memory that
-// tracks line and column, so every error can say where it is (DESIGN.md §6).
+// tracks line and column, so every error can say where it is (docs/ARCHITECTURE.md, Errors).
 
 #include "toonamp/io/bvh.h"
 

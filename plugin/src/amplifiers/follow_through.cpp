@@ -1,10 +1,10 @@
-// Follow-through: the dynamics stage (DESIGN.md §3.3). Passive nodes are pulled toward their
-// shape-matching goals (Müller et al. 2005, eq. 3: v += α(g − x)/h, x += h·v), rigid nodes are
-// kinematic, stationary nodes stay at rest. The inversion guard ("making the grid stiffer when it
-// is close to being inverted", paper "IMPLEMENTATION") raises α toward 1 and damps the motion
-// relative to the targets in cells that are thin or, at their nodes' velocities, soon will be.
-// Before any #include, so inline helpers from headers get the same options (else GCC will not
-// inline them into the hot loops). See simd.h.
+// Follow-through: the dynamics stage (docs/ARCHITECTURE.md, Follow-through). Passive nodes are
+// pulled toward their shape-matching goals (Müller et al. 2005, eq. 3: v += α(g − x)/h, x += h·v),
+// rigid nodes are kinematic, stationary nodes stay at rest. The inversion guard ("making the grid
+// stiffer when it is close to being inverted", paper "IMPLEMENTATION") raises α toward 1 and damps
+// the motion relative to the targets in cells that are thin or, at their nodes' velocities, soon
+// will be. Before any #include, so inline helpers from headers get the same options (else GCC will
+// not inline them into the hot loops). See simd.h.
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC optimize("O3", "no-trapping-math")
 #endif

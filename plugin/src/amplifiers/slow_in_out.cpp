@@ -1,4 +1,4 @@
-// Slow-in / slow-out: the timing stage (DESIGN.md §3.1). Speed along the path is the profile;
+// Slow-in / slow-out: the timing stage (docs/ARCHITECTURE.md). Speed along the path is the profile;
 // integrating 1/speed over u gives the time each part of the path takes, normalised to one period.
 #include "toonamp/amplifiers/slow_in_out.h"
 

@@ -1,5 +1,5 @@
-// Staging: motion trails from the solid boundary facing away from the motion (DESIGN.md §3.7;
-// paper "IMPLEMENTATION", Fig. 18: solid cells, boundary grid points as sources, positions stored
+// Staging: motion trails from the solid boundary facing away from the motion
+// (paper "IMPLEMENTATION", Fig. 18: solid cells, boundary grid points as sources, positions stored
 // over time-frames; thickness, position and length randomised).
 // Before any #include (see simd.h): hot loops vectorised at any build type.
 #if defined(__GNUC__) && !defined(__clang__)

@@ -1,4 +1,4 @@
-// Time warp: the back of the object lives a little in the past (DESIGN.md §3.8). This is the one
+// Time warp: the back of the object lives a little in the past. This is the one
 // place that looks at other amplifiers' switches, as the paper prescribes: it applies only when
 // arcs, slow-in/out and squash & stretch are all on.
 // Before any #include (see simd.h): hot loops vectorised at any build type.

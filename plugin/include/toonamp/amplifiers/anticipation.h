@@ -1,9 +1,9 @@
 #pragma once
-// Anticipation (DESIGN.md §3.6; paper "Anticipation", Fig. 13, 17): before the main action the
-// object is pulled back against the motion direction, and its line of action is interpolated from
-// rest toward the sketched anticipation pose (resampled to the row's nodes), with strength =
-// adherence. Volume preserving: a longer pose stretches, a shorter one squashes. Works for
-// rotation too (pulled back against the turn), which the paper did not do.
+// Anticipation (docs/ARCHITECTURE.md, Anticipation; paper "Anticipation", Fig. 13, 17): before the
+// main action the object is pulled back against the motion direction, and its line of action is
+// interpolated from rest toward the sketched anticipation pose (resampled to the row's nodes), with
+// strength = adherence. Volume preserving: a longer pose stretches, a shorter one squashes. Works
+// for rotation too (pulled back against the turn), which the paper did not do.
 //
 // Recorded motion: the first `lead` of every loop is the anticipation; the action plays in the
 // rest of the period. Driven motion: World::anticipate(direction, duration) starts one.

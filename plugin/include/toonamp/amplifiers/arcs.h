@@ -1,8 +1,8 @@
 #pragma once
-// Arcs (DESIGN.md §3.4; paper "Arcs", Fig. 11, 16c): the line of action — the lattice's centred
-// horizontal row — becomes rigid and is laid along the motion path, trailing nodes at earlier
-// path positions; every other node keeps its distance from the line of action along the path's
-// normal, so the object bends along the path and keeps its area.
+// Arcs (docs/ARCHITECTURE.md, Arcs; paper "Arcs", Fig. 11, 16c): the line of action — the lattice's
+// centred horizontal row — becomes rigid and is laid along the motion path, trailing nodes at
+// earlier path positions; every other node keeps its distance from the line of action along the
+// path's normal, so the object bends along the path and keeps its area.
 
 #include <span>
 

@@ -1,8 +1,8 @@
 #pragma once
-// Follow-through (DESIGN.md §3.3; paper "Follow through", Fig. 12, 16b): rigid nodes follow the
-// motion exactly, stationary nodes stay where they rest, passive nodes are pulled toward their
-// shape-matching goals with stiffness = strength, so they lag when motion starts, overshoot when
-// it stops (overlapping action), then settle.
+// Follow-through (docs/ARCHITECTURE.md, Follow-through; paper "Follow through", Fig. 12, 16b):
+// rigid nodes follow the motion exactly, stationary nodes stay where they rest, passive nodes are
+// pulled toward their shape-matching goals with stiffness = strength, so they lag when motion
+// starts, overshoot when it stops (overlapping action), then settle.
 
 #include <cstddef>
 #include <cstdint>

@@ -1,5 +1,5 @@
 #pragma once
-// Secondary motion (DESIGN.md §3.5; paper "Secondary motion", Fig. 12h-j): a child object is
+// Secondary motion (docs/ARCHITECTURE.md; paper "Secondary motion", Fig. 12h-j): a child object is
 // locked to the position and orientation of the parent's lattice node nearest the child's centre;
 // its own follow-through then adds hierarchical lag. Links are made with World::set_parent,
 // which refuses a cycle with StatusCode::kCycle.

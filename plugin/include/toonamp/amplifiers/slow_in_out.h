@@ -1,5 +1,5 @@
 #pragma once
-// Slow-in / slow-out (DESIGN.md §3.1; paper "Slow-in and slow-out", Fig. 8, 15): the velocity
+// Slow-in / slow-out (docs/ARCHITECTURE.md; paper "Slow-in and slow-out", Fig. 8, 15): the velocity
 // along the path follows a profile (default bell), so the object eases out of the start and into
 // the end; the loop period does not change. Tapping the path adds extra slow points. Timing
 // only: no deformation.

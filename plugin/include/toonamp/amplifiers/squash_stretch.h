@@ -1,5 +1,5 @@
 #pragma once
-// Squash & stretch (DESIGN.md §3.2; paper "Squash and Stretch"): the goal shape is scaled by
+// Squash & stretch (docs/ARCHITECTURE.md; paper "Squash and Stretch"): the goal shape is scaled by
 // s = 1 + v along the true motion tangent and by 1/s across it (area-preserving), with
 // v = strength · profile(u), |v| ≤ 0.5. Above the profile's neutral line (0) stretches, below
 // squashes. The paper projected on the x and y axes and failed on diagonals; this does not.

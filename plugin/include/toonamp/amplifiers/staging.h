@@ -1,5 +1,5 @@
 #pragma once
-// Staging (DESIGN.md §3.7; paper "Staging", Fig. 14, 18): motion trails from solid boundary
+// Staging (docs/ARCHITECTURE.md; paper "Staging", Fig. 14, 18): motion trails from solid boundary
 // nodes facing away from the motion, recorded over the last `length` internal steps, shown while
 // the object moves faster than `threshold`; `density` trails with thickness, position and length
 // jittered by a seeded generator (deterministic).

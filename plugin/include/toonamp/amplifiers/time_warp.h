@@ -1,5 +1,5 @@
 #pragma once
-// Time warp (DESIGN.md §3.8; paper "IMPLEMENTATION", last paragraph): when arcs, slow-in/out
+// Time warp (docs/ARCHITECTURE.md; paper "IMPLEMENTATION", last paragraph): when arcs, slow-in/out
 // and squash & stretch are all on, nodes at the back (against the direction of motion) evaluate
 // the motion at an earlier time than the front, so the back reaches a path point after the front
 // does — a non-linear stretch that grows where the motion accelerates. This is the one documented

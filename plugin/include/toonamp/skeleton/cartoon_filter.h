@@ -1,7 +1,7 @@
 #pragma once
 // The Cartoon Animation Filter (Wang, Drucker, Agrawala, Cohen 2006): x* = x − A·(LoG ⊗ x),
 // which adds anticipation before and follow-through after every change of a curve — an
-// alternative to eq. (1) for any motion (DESIGN.md §4). Prepared as an ExaggeratedClip whose
+// alternative to eq. (1) for any motion. Prepared as an ExaggeratedClip whose
 // offset is −σ²·(G'' ⊗ x), so the amount A stays live: sample(filtered, A, t, pose).
 
 #include "toonamp/skeleton/exaggerate.h"

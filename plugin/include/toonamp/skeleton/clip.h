@@ -1,7 +1,7 @@
 #pragma once
-// Clip: a local pose per key, keys at a fixed frame rate (DESIGN.md §4). Runtime data built
-// from a BVH's channel curves or a glTF animation; sampled at any time with quaternion
-// interpolation.
+// Clip: a local pose per key, keys at a fixed frame rate (docs/ARCHITECTURE.md, Skeleton and clip).
+// Runtime data built from a BVH's channel curves or a glTF animation; sampled at any time with
+// quaternion interpolation.
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>

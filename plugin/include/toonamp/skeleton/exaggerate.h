@@ -1,6 +1,6 @@
 #pragma once
 // Exaggerate: push every peak and trough of the joint curves away from the curve's median
-// (paper eq. 1, DESIGN.md §4):   x' = x ± C·(x − m)/(M − m)   at each extreme, cubic in between.
+// (paper eq. 1):   x' = x ± C·(x − m)/(M − m)   at each extreme, cubic in between.
 //
 // Built once into offset curves, so the coefficient C stays live: sampling at any C costs the
 // same as sampling the original clip, with no re-bake (x'(t) = base(t) + C·offset(t)).

@@ -1,7 +1,7 @@
 #pragma once
 // Extremes of a joint curve — the peaks and troughs an animator would key — found robustly on
 // jittery motion capture: hysteresis with a prominence threshold relative to the curve's range,
-// so sensor noise smaller than the threshold never makes an extreme (DESIGN.md §4).
+// so sensor noise smaller than the threshold never makes an extreme.
 
 #include <span>
 #include <vector>

@@ -1,7 +1,7 @@
 #pragma once
 // Follow-through on joint chains (tails, ears, hair, antennae): each bone's tip is a damped
 // spring pulled towards where the animation puts it, so the chain lags when motion starts,
-// overshoots when it stops, then settles (DESIGN.md §3.3 and §4, pose amplifiers). Fixed
+// overshoots when it stops, then settles (docs/ARCHITECTURE.md, Pose amplifiers). Fixed
 // internal timestep with an accumulator: the result does not depend on the frame rate. A jump
 // of the chain's root farther than `teleport_distance` resets the chain instead of whipping it.
 

@@ -1,6 +1,6 @@
 #pragma once
 // Foot lock: while a foot bears weight it stays where it landed; two-bone IK on the leg keeps
-// it there and the lock blends in and out (paper §3.5, DESIGN.md §4). Contacts come from the
+// it there and the lock blends in and out (paper §3.5). Contacts come from the
 // original clip (the ankle near its local height minimum and slow), so they do not depend on
 // how strongly the clip is exaggerated, and the lock can follow a live C.
 
@@ -100,7 +100,7 @@ glm::vec3 locked_position(const FootLock& lock, const Contact& contact);
 double feet_lateral_separation(const Skeleton& skeleton, const Clip& clip, const FootLock& lock);
 
 // Foot skate: the summed horizontal travel of the ankle over consecutive frames that are both
-// inside contacts (the contacts of `lock`), for a clip. The test measure of DESIGN.md §4.
+// inside contacts (the contacts of `lock`), for a clip: what the foot lock's tests measure.
 double foot_skate(const Skeleton& skeleton, const Clip& clip, const FootLock& lock);
 
 }  // namespace toonamp

@@ -1,6 +1,6 @@
 #pragma once
-// Jump: the exaggeration of eq. (1) on the root's vertical translation (paper §3.3.2, DESIGN.md
-// §4). Apexes rise, landings dip, more than the extremes are kept as knots so the arc keeps its
+// Jump: the exaggeration of eq. (1) on the root's vertical translation (paper §3.3.2).
+// Apexes rise, landings dip, more than the extremes are kept as knots so the arc keeps its
 // shape, and each landing gets a small rebound (the bounce). C stays live: offset curve.
 
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// Skeleton: named joints with parents and rest offsets (DESIGN.md §4).
+// Skeleton: named joints with parents and rest offsets (docs/ARCHITECTURE.md, Skeleton and clip).
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>

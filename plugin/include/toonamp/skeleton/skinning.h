@@ -1,6 +1,6 @@
 #pragma once
 // Linear blend skinning, the CPU reference (the GPU path in engine/ must match it): each vertex
-// is moved by the weighted sum of up to four joint matrices (DESIGN.md §4).
+// is moved by the weighted sum of up to four joint matrices (docs/ARCHITECTURE.md, Skinning).
 
 #include <array>
 #include <cstdint>

@@ -1,7 +1,7 @@
 #pragma once
 // Style: per-joint coefficients learned from a neutral / stylised pair of the same skeleton,
 // aligned on foot cycles, then applied to another clip (paper §3.3.3 "exaggerated feminine
-// walk", DESIGN.md §4). Each rotation channel gets a gain (how much bigger the stylised swing
+// walk"). Each rotation channel gets a gain (how much bigger the stylised swing
 // is about its mean over a cycle) and a bias (how far its mean moves).
 
 #include <span>

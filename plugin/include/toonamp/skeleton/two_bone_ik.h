@@ -1,6 +1,6 @@
 #pragma once
 // Two-bone inverse kinematics with a pole (knee / elbow direction): the limb reaches a target
-// and bends towards the pole, bone lengths kept (DESIGN.md §4, foot lock).
+// and bends towards the pole, bone lengths kept (docs/ARCHITECTURE.md, Foot lock).
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat4x4.hpp>

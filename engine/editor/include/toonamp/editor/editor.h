@@ -17,7 +17,7 @@
 // Scene). Everything the panels do is also a public method here, so tests and scripts can drive
 // the editor without pixels.
 //
-// Clips (BVH / glTF, DESIGN.md §4, the second paper's §3.4 curve interface): open_clip loads one
+// Clips (BVH / glTF, the second paper's §3.4 curve interface): open_clip loads one
 // beside the scene; the Clip tab and the three-handle curve panel set its ClipSettings, which
 // are part of every undo step (Snapshot holds the scene and the clip) and are saved next to the
 // scene (<scene>.clip.json, see save()). The shell draws the clip in the canvas from clip_view().

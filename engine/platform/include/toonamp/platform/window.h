@@ -1,5 +1,5 @@
 #pragma once
-// The editor's window (DESIGN.md §1: "platform/: GLFW window + input; headless mode"): a GLFW
+// The editor's window (GLFW window and input; headless mode): a GLFW
 // window with no client API (Vulkan draws into it through render::Swapchain), its input as a
 // queue of timestamped events, and Dear ImGui's GLFW backend chained onto the same callbacks.
 //

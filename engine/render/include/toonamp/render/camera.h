@@ -1,5 +1,5 @@
 #pragma once
-// A camera for 3D content drawn with the strokes (skinned meshes, bones, DESIGN.md §4): it maps
+// A camera for 3D content drawn with the strokes (skinned meshes, bones): it maps
 // world points straight to frame pixels, so projected bones are ordinary strokes in pixels.
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 #pragma once
-// The Vulkan device everything in toonamp::render draws with (DESIGN.md §5).
+// The Vulkan device everything in toonamp::render draws with (docs/ARCHITECTURE.md, Renderer).
 //
 // Picking: a real GPU (discrete, then integrated, then virtual) when there is one, else a CPU
 // implementation (lavapipe). TOONAMP_DEVICE=<substring> picks by name instead. With

@@ -1,5 +1,5 @@
 #pragma once
-// Skinned meshes on the GPU (DESIGN.md §4 Rendering): linear blend skinning in the vertex shader
+// Skinned meshes on the GPU (docs/ARCHITECTURE.md): linear blend skinning in the vertex shader
 // with the joint matrices in a storage buffer, four influences per vertex, the skeleton code's
 // CPU reference (toonamp::skin, skeleton/skinning.h) being what it must match. Shaded with a soft
 // two-tone light, the glTF base colour times its base-colour texture; depth tested.

@@ -1,5 +1,5 @@
 #pragma once
-// Bones as tapered shapes (DESIGN.md §4 Rendering): each bone, parent joint to child joint, is a
+// Bones as tapered shapes (docs/ARCHITECTURE.md): each bone, parent joint to child joint, is a
 // stroke seen through the camera -- wide near the parent, swelling a little, thin at the child,
 // like the bones of an animation package -- plus the ground line the character stands on.
 

@@ -1,5 +1,6 @@
 #pragma once
-// Sprites (DESIGN.md §2): a PNG drawn on the object's lattice-deformed mesh, under the strokes.
+// Sprites (docs/ARCHITECTURE.md, Sprites): a PNG drawn on the object's lattice-deformed mesh, under
+// the strokes.
 
 #include <cstdint>
 #include <span>

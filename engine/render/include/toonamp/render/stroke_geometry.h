@@ -1,6 +1,6 @@
 #pragma once
-// CPU tessellation of strokes into the GPU's capsule quads (DESIGN.md §5: anti-aliased
-// variable-width ribbons with round joins and caps).
+// CPU tessellation of strokes into the GPU's capsule quads (anti-aliased variable-width
+// ribbons with round joins and caps).
 //
 // Shape model: a stroke is the union, over its segments, of the convex hull of the two discs
 // at the segment's ends (radius = width / 2): a "tapered capsule". Round joins and caps fall

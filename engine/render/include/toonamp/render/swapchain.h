@@ -1,6 +1,6 @@
 #pragma once
-// A window's swapchain: the editor's frames (DESIGN.md §5: "swapchain under GLFW for the
-// editor"). Each frame is the stroke canvas (drawn by a StrokeRenderer into its own target and
+// A window's swapchain: the editor's frames (a swapchain under GLFW for the
+// editor). Each frame is the stroke canvas (drawn by a StrokeRenderer into its own target and
 // blitted here) with Dear ImGui's draw data on top (its Vulkan backend, unmodified), presented
 // with FIFO (vsync) or, for benchmarks, without waiting for vsync.
 //

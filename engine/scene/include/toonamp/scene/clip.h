@@ -1,7 +1,8 @@
 #pragma once
 // The clip pipeline the CLI (`toonamp clip`, `toonamp bake`) and the editor's Clip panel share
-// (DESIGN.md §4): load a BVH or glTF clip -> prepare it once -> pose it at any time with the
-// settings live (C, mode, foot lock, time shift, cartoon filter), no re-bake when they change.
+// (docs/ARCHITECTURE.md, Skeletons): load a BVH or glTF clip -> prepare it once -> pose it at any
+// time with the settings live (C, mode, foot lock, time shift, cartoon filter), no re-bake when
+// they change.
 //
 // Amplified pose at output time t:  s = the time shift's source time of t (or t);
 //   pose = exaggerated clip at s (live C, paper or detail-preserving); jump: the root's height

@@ -13,7 +13,7 @@
 
 namespace toonamp::scene {
 
-// Debug overlays drawn over the animation (DESIGN.md §5).
+// Debug overlays drawn over the animation (docs/ARCHITECTURE.md, Renderer).
 struct Overlays {
   bool lattice = false;         // the deformed lattice, rigid nodes red, stationary blue
   bool path = false;            // the centre's recorded path

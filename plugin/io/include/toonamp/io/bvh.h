@@ -1,5 +1,5 @@
 #pragma once
-// BVH motion capture: read and write (DESIGN.md §4, issue 4 item 1).
+// BVH motion capture: read and write (docs/ARCHITECTURE.md, Skeleton and clip).
 //
 // Reads any rotation order per joint, 0 to 6 channels on any joint in any order (rotation
 // before position on the root included), End Sites, CRLF / LF / CR / mixed line endings,
