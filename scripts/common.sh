@@ -5,14 +5,15 @@ set -euo pipefail
 TOONAMP_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 TOONAMP_BUILD="${TOONAMP_BUILD:-$TOONAMP_ROOT/build}"
 
-# Every dependency is a Debian 12 package.
+# Every dependency is a Debian 12 package, installed without the packages they only recommend
+# (scripts/check-headers proves the list covers every system header the build includes, and
+# scripts/check-fresh-machine that the README's commands pass on a minimal Debian 12).
 TOONAMP_PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
-  libglm-dev libglfw3-dev libimgui-dev libpng-dev libgif-dev
-  nlohmann-json3-dev libtinygltf-dev
+  libglm-dev libglfw3-dev libxrandr-dev libimgui-dev libpng-dev libgif-dev
   libgtest-dev libbenchmark-dev libcairo2-dev
-  xvfb xauth xdotool x11-utils python3
+  xvfb xauth xdotool x11-utils python3 love
 )
 
 log() { printf '\033[1m[toonamp]\033[0m %s\n' "$*" >&2; }
@@ -44,9 +45,15 @@ ensure_packages() {
   as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 }
 
-build_toonamp() {
+configure_toonamp() {
   log "configuring in $TOONAMP_BUILD"
   cmake -S "$TOONAMP_ROOT" -B "$TOONAMP_BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
-  log "building ($(nproc) jobs)"
-  cmake --build "$TOONAMP_BUILD" -j "$(nproc)"
+}
+
+# build_toonamp [TARGET...]: builds the targets named (default: everything).
+build_toonamp() {
+  local targets=()
+  [ $# -gt 0 ] && targets=(--target "$@")
+  log "building ${*:-everything} ($(nproc) jobs)"
+  cmake --build "$TOONAMP_BUILD" -j "$(nproc)" "${targets[@]}"
 }

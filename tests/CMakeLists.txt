@@ -76,7 +76,8 @@ if(TOONAMP_BUILD_IO)
   option(TOONAMP_LIBFUZZER "Build the readers' libFuzzer targets with clang (tests/fuzz)" ON)
   if(TOONAMP_LIBFUZZER AND TOONAMP_CLANGXX)
     include(ExternalProject)
-    set(fuzz_args -DCMAKE_CXX_COMPILER=${TOONAMP_CLANGXX} -DCMAKE_BUILD_TYPE=RelWithDebInfo)
+    set(fuzz_args -DCMAKE_CXX_COMPILER=${TOONAMP_CLANGXX} -DCMAKE_BUILD_TYPE=RelWithDebInfo
+      -DTOONAMP_GENERATED_INCLUDE=${TOONAMP_GENERATED_INCLUDE})
     if(CMAKE_CXX_COMPILER_LAUNCHER)
       list(APPEND fuzz_args -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER})
     endif()
@@ -152,3 +153,13 @@ foreach(dir c_api imgui consumer)
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# scripts/check-headers (run by scripts/test after the build) must itself be able to fail: with
+# an install list that lacks GLM's package it names libglm-dev.
+find_program(TOONAMP_PYTHON3 python3)
+if(TOONAMP_PYTHON3 AND CMAKE_GENERATOR MATCHES "Ninja")
+  add_test(NAME build.header_check_names_a_missing_package
+    COMMAND ${TOONAMP_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check-headers ${PROJECT_BINARY_DIR} build-essential cmake)
+  set_tests_properties(build.header_check_names_a_missing_package PROPERTIES LABELS build
+    PASS_REGULAR_EXPRESSION "comes from 'libglm-dev', which the install list does not pull in")
+endif()

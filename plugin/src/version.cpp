@@ -2,6 +2,6 @@
 
 namespace toonamp {
 
-const char* version() { return "0.1.0"; }
+const char* version() { return TOONAMP_VERSION_STRING; }
 
 }  // namespace toonamp

@@ -13,6 +13,7 @@ add_library(toonamp_fuzz_readers STATIC ${SKELETON_SOURCES}
   ${ROOT}/plugin/io/src/bvh.cpp ${ROOT}/plugin/io/src/gltf.cpp ${ROOT}/plugin/io/src/json.cpp
   ${ROOT}/plugin/io/src/base64.cpp ${ROOT}/plugin/io/src/error.cpp)
 target_include_directories(toonamp_fuzz_readers PUBLIC ${ROOT}/plugin/include ${ROOT}/plugin/io/include
+  ${TOONAMP_GENERATED_INCLUDE}
   PRIVATE ${ROOT}/plugin/src ${ROOT}/plugin/io/src)
 target_compile_definitions(toonamp_fuzz_readers PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
 set(SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)

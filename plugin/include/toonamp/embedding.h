@@ -8,9 +8,10 @@
 
 #include <glm/vec2.hpp>
 
+#include "toonamp/export.h"
 #include "toonamp/lattice.h"
 
-namespace toonamp {
+namespace toonamp TOONAMP_VISIBLE {
 
 // Embedded points in structure-of-arrays form: cell index (i + j·(nx−1)) and the local
 // coordinates (fx, fy) ∈ [0,1]² inside it. Points outside the lattice are clamped onto it.

@@ -16,3 +16,12 @@
 #else
 #  define TOONAMP_API
 #endif
+
+// TOONAMP_VISIBLE marks a public header's `namespace toonamp TOONAMP_VISIBLE {`: what the C++ API
+// declares there is exported, what the sources declare in their own `namespace toonamp {` stays
+// inside the library. (A Windows DLL exports the C API only.)
+#if (defined(__GNUC__) || defined(__clang__)) && !defined(_WIN32)
+#  define TOONAMP_VISIBLE __attribute__((visibility("default")))
+#else
+#  define TOONAMP_VISIBLE
+#endif

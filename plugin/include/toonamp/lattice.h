@@ -8,9 +8,10 @@
 
 #include <glm/vec2.hpp>
 
+#include "toonamp/export.h"
 #include "toonamp/status.h"
 
-namespace toonamp {
+namespace toonamp TOONAMP_VISIBLE {
 
 // How the grid is sized. Node counts are always odd in both directions, so there is a centre
 // node and a centred horizontal row (the line of action).

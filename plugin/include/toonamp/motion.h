@@ -10,7 +10,9 @@
 
 #include <glm/vec2.hpp>
 
-namespace toonamp {
+#include "toonamp/export.h"
+
+namespace toonamp TOONAMP_VISIBLE {
 
 // A 2-D rigid transform x' = R(angle)·x + translation (angle in radians, counter-clockwise in
 // a y-up frame, i.e. clockwise on a y-down canvas).

@@ -8,7 +8,9 @@
 
 #include <glm/vec2.hpp>
 
-namespace toonamp {
+#include "toonamp/export.h"
+
+namespace toonamp TOONAMP_VISIBLE {
 
 class CentrePath {
  public:

@@ -8,9 +8,10 @@
 
 #include <glm/vec2.hpp>
 
+#include "toonamp/export.h"
 #include "toonamp/status.h"
 
-namespace toonamp {
+namespace toonamp TOONAMP_VISIBLE {
 
 // One knot of a profile: value at parameter u ∈ [0,1].
 struct ProfileKnot {

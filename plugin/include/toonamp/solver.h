@@ -10,7 +10,9 @@
 
 #include <glm/vec2.hpp>
 
-namespace toonamp {
+#include "toonamp/export.h"
+
+namespace toonamp TOONAMP_VISIBLE {
 
 inline constexpr int kMaxRegionHalfWidth = 3;
 

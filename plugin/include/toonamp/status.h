@@ -5,7 +5,9 @@
 #include <string>
 #include <utility>
 
-namespace toonamp {
+#include "toonamp/export.h"
+
+namespace toonamp TOONAMP_VISIBLE {
 
 enum class StatusCode {
   kOk = 0,

@@ -5,7 +5,9 @@
 #include <glm/vec4.hpp>
 #include <vector>
 
-namespace toonamp {
+#include "toonamp/export.h"
+
+namespace toonamp TOONAMP_VISIBLE {
 
 // Straight (non-premultiplied) RGBA in [0,1], sRGB-encoded like the PNG it ends up in.
 struct Color {

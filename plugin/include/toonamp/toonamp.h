@@ -1,5 +1,8 @@
 #pragma once
-// The whole public API of libtoonamp in one include.
+// The whole public C++ API of libtoonamp in one include: the 2D world and its amplifiers, the
+// skeletal runtime (skeletons, clips, exaggeration, foot lock, springs, skinning), errors and the
+// version. The readers and writers of files are toonamp::io's (toonamp/io/*.h); the C API is
+// toonamp/toonamp_c.h.
 
 #include "toonamp/amplifiers/anticipation.h"
 #include "toonamp/amplifiers/arcs.h"
@@ -14,7 +17,23 @@
 #include "toonamp/motion.h"
 #include "toonamp/path.h"
 #include "toonamp/profile.h"
+#include "toonamp/skeleton/cartoon_filter.h"
+#include "toonamp/skeleton/channels.h"
+#include "toonamp/skeleton/clip.h"
+#include "toonamp/skeleton/exaggerate.h"
+#include "toonamp/skeleton/extrema.h"
+#include "toonamp/skeleton/follow_through.h"
+#include "toonamp/skeleton/foot_lock.h"
+#include "toonamp/skeleton/jump.h"
+#include "toonamp/skeleton/pose.h"
+#include "toonamp/skeleton/rotation.h"
+#include "toonamp/skeleton/skeleton.h"
+#include "toonamp/skeleton/skinning.h"
+#include "toonamp/skeleton/style.h"
+#include "toonamp/skeleton/time_shift.h"
+#include "toonamp/skeleton/two_bone_ik.h"
 #include "toonamp/solver.h"
 #include "toonamp/status.h"
 #include "toonamp/stroke.h"
+#include "toonamp/version.h"
 #include "toonamp/world.h"

@@ -22,6 +22,7 @@
 
 #include <glm/vec2.hpp>
 
+#include "toonamp/export.h"
 #include "toonamp/amplifiers/anticipation.h"
 #include "toonamp/amplifiers/arcs.h"
 #include "toonamp/amplifiers/follow_through.h"
@@ -36,7 +37,7 @@
 #include "toonamp/status.h"
 #include "toonamp/stroke.h"
 
-namespace toonamp {
+namespace toonamp TOONAMP_VISIBLE {
 
 // A typed, generational handle: index + generation. A handle to a destroyed object stays invalid
 // even after its slot is reused. The zero handle never names an object.

@@ -13,10 +13,11 @@
 
 #include <glm/vec2.hpp>
 
+#include "toonamp/export.h"
 #include "toonamp/lattice.h"
 #include "toonamp/motion.h"
 
-namespace toonamp {
+namespace toonamp TOONAMP_VISIBLE {
 
 struct AnticipationSettings {
   bool enabled = false;

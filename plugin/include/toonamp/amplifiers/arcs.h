@@ -8,11 +8,12 @@
 
 #include <glm/vec2.hpp>
 
+#include "toonamp/export.h"
 #include "toonamp/lattice.h"
 #include "toonamp/motion.h"
 #include "toonamp/path.h"
 
-namespace toonamp {
+namespace toonamp TOONAMP_VISIBLE {
 
 struct ArcsSettings {
   bool enabled = false;

@@ -11,10 +11,11 @@
 #include <span>
 #include <vector>
 
+#include "toonamp/export.h"
 #include "toonamp/lattice.h"
 #include "toonamp/solver.h"
 
-namespace toonamp {
+namespace toonamp TOONAMP_VISIBLE {
 
 struct FollowThroughSettings {
   bool enabled = false;

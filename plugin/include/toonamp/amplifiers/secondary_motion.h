@@ -8,10 +8,11 @@
 
 #include <glm/vec2.hpp>
 
+#include "toonamp/export.h"
 #include "toonamp/lattice.h"
 #include "toonamp/motion.h"
 
-namespace toonamp {
+namespace toonamp TOONAMP_VISIBLE {
 
 struct SecondaryMotionSettings {
   bool enabled = false;  // on the child: follow the parent it is linked to

@@ -6,10 +6,11 @@
 
 #include <vector>
 
+#include "toonamp/export.h"
 #include "toonamp/motion.h"
 #include "toonamp/profile.h"
 
-namespace toonamp {
+namespace toonamp TOONAMP_VISIBLE {
 
 // An extra velocity dip tapped on the path at parameter u.
 struct SlowPoint {

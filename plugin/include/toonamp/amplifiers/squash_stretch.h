@@ -8,9 +8,10 @@
 
 #include <glm/vec2.hpp>
 
+#include "toonamp/export.h"
 #include "toonamp/profile.h"
 
-namespace toonamp {
+namespace toonamp TOONAMP_VISIBLE {
 
 struct SquashStretchSettings {
   bool enabled = false;

@@ -11,10 +11,11 @@
 
 #include <glm/vec2.hpp>
 
+#include "toonamp/export.h"
 #include "toonamp/lattice.h"
 #include "toonamp/motion.h"
 
-namespace toonamp {
+namespace toonamp TOONAMP_VISIBLE {
 
 inline constexpr int kMaxTrails = 64;
 inline constexpr int kMaxTrailLength = 240;

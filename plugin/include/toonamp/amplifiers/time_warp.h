@@ -9,10 +9,11 @@
 
 #include <glm/vec2.hpp>
 
+#include "toonamp/export.h"
 #include "toonamp/lattice.h"
 #include "toonamp/path.h"
 
-namespace toonamp {
+namespace toonamp TOONAMP_VISIBLE {
 
 struct TimeWarpSettings {
   bool enabled = true;  // on by default: it takes effect only with the three amplifiers above

@@ -4,9 +4,10 @@
 // alternative to eq. (1) for any motion. Prepared as an ExaggeratedClip whose
 // offset is −σ²·(G'' ⊗ x), so the amount A stays live: sample(filtered, A, t, pose).
 
+#include "toonamp/export.h"
 #include "toonamp/skeleton/exaggerate.h"
 
-namespace toonamp {
+namespace toonamp TOONAMP_VISIBLE {
 
 struct CartoonFilterSettings {
   float sigma = 0.12f;  // seconds: the width of the Laplacian of Gaussian

@@ -9,10 +9,11 @@
 #include <string_view>
 #include <vector>
 
+#include "toonamp/export.h"
 #include "toonamp/skeleton/clip.h"
 #include "toonamp/skeleton/skeleton.h"
 
-namespace toonamp {
+namespace toonamp TOONAMP_VISIBLE {
 
 enum class Channel : std::uint8_t {
   x_position, y_position, z_position, x_rotation, y_rotation, z_rotation

@@ -9,9 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "toonamp/export.h"
 #include "toonamp/skeleton/pose.h"
 
-namespace toonamp {
+namespace toonamp TOONAMP_VISIBLE {
 
 // A run of morph-target weights in each key of a clip: weights [first, first + count) drive the
 // morph targets of the mesh carried by `joint` (glTF: the node with the mesh).

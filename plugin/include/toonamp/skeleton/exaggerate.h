@@ -9,12 +9,13 @@
 #include <span>
 #include <vector>
 
+#include "toonamp/export.h"
 #include "toonamp/skeleton/channels.h"
 #include "toonamp/skeleton/clip.h"
 #include "toonamp/skeleton/extrema.h"
 #include "toonamp/skeleton/pose.h"
 
-namespace toonamp {
+namespace toonamp TOONAMP_VISIBLE {
 
 enum class ExaggerateMode {
   // As the paper: the curve is rebuilt by cubic interpolation through the moved extremes, so

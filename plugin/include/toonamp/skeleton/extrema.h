@@ -6,7 +6,9 @@
 #include <span>
 #include <vector>
 
-namespace toonamp {
+#include "toonamp/export.h"
+
+namespace toonamp TOONAMP_VISIBLE {
 
 struct ExtremaSettings {
   // A peak counts only once the curve has fallen this fraction of its total range below it

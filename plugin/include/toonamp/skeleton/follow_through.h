@@ -9,9 +9,10 @@
 #include <span>
 #include <vector>
 
+#include "toonamp/export.h"
 #include "toonamp/skeleton/pose.h"
 
-namespace toonamp {
+namespace toonamp TOONAMP_VISIBLE {
 
 struct ChainFollowThroughSettings {
   float frequency = 2.5f;   // Hz: how quickly a bone catches up with the animation

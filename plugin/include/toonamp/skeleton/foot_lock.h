@@ -8,11 +8,12 @@
 #include <span>
 #include <vector>
 
+#include "toonamp/export.h"
 #include "toonamp/skeleton/clip.h"
 #include "toonamp/skeleton/pose.h"
 #include "toonamp/skeleton/two_bone_ik.h"
 
-namespace toonamp {
+namespace toonamp TOONAMP_VISIBLE {
 
 struct FootLockSettings {
   // Up direction; zero = detect from the clip (the axis from the feet to the hips).

@@ -5,11 +5,12 @@
 
 #include <vector>
 
+#include "toonamp/export.h"
 #include "toonamp/skeleton/clip.h"
 #include "toonamp/skeleton/exaggerate.h"
 #include "toonamp/skeleton/pose.h"
 
-namespace toonamp {
+namespace toonamp TOONAMP_VISIBLE {
 
 struct JumpSettings {
   ExaggerateMode mode = ExaggerateMode::detail_preserving;

@@ -8,9 +8,10 @@
 #include <span>
 #include <vector>
 
+#include "toonamp/export.h"
 #include "toonamp/skeleton/skeleton.h"
 
-namespace toonamp {
+namespace toonamp TOONAMP_VISIBLE {
 
 // Local (parent-relative) transforms, one entry per skeleton joint. Scale is 1 unless a pose
 // amplifier (bone squash & stretch) writes it.

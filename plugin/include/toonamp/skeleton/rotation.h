@@ -6,7 +6,9 @@
 #include <glm/vec3.hpp>
 #include <span>
 
-namespace toonamp {
+#include "toonamp/export.h"
+
+namespace toonamp TOONAMP_VISIBLE {
 
 // Takes three axis indices (0 = X, 1 = Y, 2 = Z, all different) and three angles in radians;
 // returns R = R_axis0(a0) * R_axis1(a1) * R_axis2(a2). Double precision.

@@ -7,7 +7,9 @@
 #include <string_view>
 #include <vector>
 
-namespace toonamp {
+#include "toonamp/export.h"
+
+namespace toonamp TOONAMP_VISIBLE {
 
 // One joint of a skeleton. An End Site (BVH) is a joint with end_site = true: it has no
 // channels and exists so the tip of the last bone has a position (feet, head, fingertips).

@@ -10,7 +10,9 @@
 #include <span>
 #include <vector>
 
-namespace toonamp {
+#include "toonamp/export.h"
+
+namespace toonamp TOONAMP_VISIBLE {
 
 // One morph target (blend shape) of a mesh: per-vertex offsets, added times the target's weight.
 struct MorphTarget {

@@ -7,11 +7,12 @@
 #include <span>
 #include <vector>
 
+#include "toonamp/export.h"
 #include "toonamp/skeleton/channels.h"
 #include "toonamp/skeleton/exaggerate.h"
 #include "toonamp/skeleton/foot_lock.h"
 
-namespace toonamp {
+namespace toonamp TOONAMP_VISIBLE {
 
 struct StyleCoefficients {
   std::vector<float> gain;  // per channel of the layout; 1 = unchanged swing

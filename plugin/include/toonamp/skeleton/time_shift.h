@@ -5,10 +5,11 @@
 
 #include <vector>
 
+#include "toonamp/export.h"
 #include "toonamp/skeleton/clip.h"
 #include "toonamp/skeleton/extrema.h"
 
-namespace toonamp {
+namespace toonamp TOONAMP_VISIBLE {
 
 struct TimeShiftSettings {
   // > 0 slows down near the extremes (0.5: half speed at an extreme), < 0 speeds up there

@@ -7,10 +7,11 @@
 #include <glm/vec3.hpp>
 #include <span>
 
+#include "toonamp/export.h"
 #include "toonamp/skeleton/pose.h"
 #include "toonamp/skeleton/skeleton.h"
 
-namespace toonamp {
+namespace toonamp TOONAMP_VISIBLE {
 
 // Three joints of a limb: upper (hip / shoulder), middle (knee / elbow) below it, end (ankle /
 // wrist) below the middle. Intermediate joints between them are allowed.

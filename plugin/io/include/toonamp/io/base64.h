@@ -4,10 +4,14 @@
 #include <string>
 #include <string_view>
 
-namespace toonamp::io {
+#include "toonamp/export.h"
+
+namespace toonamp TOONAMP_VISIBLE {
+namespace io {
 
 // Decodes `in` into `out`. Returns false on a character outside the alphabet or anything but
 // padding after the first '='. O(size).
 bool decode_base64(std::string_view in, std::string& out);
 
-}  // namespace toonamp::io
+}  // namespace io
+}  // namespace toonamp

@@ -9,11 +9,13 @@
 #include <string>
 #include <string_view>
 
+#include "toonamp/export.h"
 #include "toonamp/io/error.h"
 #include "toonamp/skeleton/channels.h"
 #include "toonamp/skeleton/skeleton.h"
 
-namespace toonamp::io {
+namespace toonamp TOONAMP_VISIBLE {
+namespace io {
 
 // A BVH file in memory: the skeleton (End Sites as joints with end_site = true) and the
 // MOTION block as channel curves, one JointChannels per skeleton joint.
@@ -40,4 +42,5 @@ std::string format_bvh(const Skeleton& skeleton, const ChannelCurves& curves);
 // naming the path on failure; the previous file is then untouched.
 void write_bvh(const std::string& path, const Skeleton& skeleton, const ChannelCurves& curves);
 
-}  // namespace toonamp::io
+}  // namespace io
+}  // namespace toonamp

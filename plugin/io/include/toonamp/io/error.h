@@ -5,7 +5,10 @@
 #include <stdexcept>
 #include <string>
 
-namespace toonamp::io {
+#include "toonamp/export.h"
+
+namespace toonamp TOONAMP_VISIBLE {
+namespace io {
 
 // A problem in an input file. what() reads "file:line:column: message" (line/column omitted
 // when zero, e.g. for a file that cannot be opened), so a user can jump straight to it.
@@ -33,4 +36,5 @@ std::string read_file(const std::string& path, std::size_t max_bytes);
 // target is untouched and no temporary is left behind. Throws std::runtime_error naming the path.
 void write_file_atomic(const std::string& path, const std::string& bytes);
 
-}  // namespace toonamp::io
+}  // namespace io
+}  // namespace toonamp

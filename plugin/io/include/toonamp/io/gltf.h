@@ -9,12 +9,14 @@
 #include <string_view>
 #include <vector>
 
+#include "toonamp/export.h"
 #include "toonamp/io/error.h"
 #include "toonamp/skeleton/clip.h"
 #include "toonamp/skeleton/skeleton.h"
 #include "toonamp/skeleton/skinning.h"
 
-namespace toonamp::io {
+namespace toonamp TOONAMP_VISIBLE {
+namespace io {
 
 // One triangle primitive of a mesh, placed at a node.
 struct GltfMesh {
@@ -61,4 +63,5 @@ Gltf parse_gltf(std::string_view bytes, const std::string& file_name, const std:
 // Takes a path; reads the file (and the buffers it names) and parses it. Throws ParseError.
 Gltf read_gltf(const std::string& path, const GltfOptions& options = {});
 
-}  // namespace toonamp::io
+}  // namespace io
+}  // namespace toonamp

@@ -9,9 +9,11 @@
 #include <utility>
 #include <vector>
 
+#include "toonamp/export.h"
 #include "toonamp/io/error.h"
 
-namespace toonamp::io {
+namespace toonamp TOONAMP_VISIBLE {
+namespace io {
 
 class Json {
  public:
@@ -87,4 +89,5 @@ const std::string& read_string(const std::string& file, const Json& v, std::stri
 const std::vector<Json>& read_array(const std::string& file, const Json& v, std::string_view what,
                                     std::size_t lo, std::size_t hi);
 
-}  // namespace toonamp::io
+}  // namespace io
+}  // namespace toonamp

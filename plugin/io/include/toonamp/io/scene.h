@@ -28,11 +28,13 @@
 #include <string>
 #include <vector>
 
+#include "toonamp/export.h"
 #include "toonamp/io/error.h"
 #include "toonamp/stroke.h"
 #include "toonamp/world.h"
 
-namespace toonamp::io {
+namespace toonamp TOONAMP_VISIBLE {
+namespace io {
 
 constexpr int kSceneVersion = 1;
 
@@ -111,4 +113,5 @@ std::string to_scene_json(const Scene& scene);
 // Writes the scene atomically (temp file, fsync, rename): a failed save never loses the old file.
 void save_scene(const std::string& path, const Scene& scene);
 
-}  // namespace toonamp::io
+}  // namespace io
+}  // namespace toonamp
