@@ -111,9 +111,6 @@ struct Editor::State {
   std::optional<Editor::Tab> show_tab;
   bool quit_after_save = false;  // the quit prompt's Save as: quit once saved
   ProfileKind break_point_kind = ProfileKind::velocity;
-  // Profile widget interaction.
-  std::vector<glm::vec2> profile_sketch;
-  bool dragging_control_point = false;
 };
 
 }  // namespace toonamp::editor

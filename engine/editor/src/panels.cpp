@@ -3,8 +3,7 @@
 // the motion-profile widgets at the bottom, the radial menu, help, file prompts and shortcuts.
 // Plain ImGui calls over the editor's state: tests run them with no window.
 
-#include <algorithm>
-#include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <vector>
 
@@ -12,6 +11,7 @@
 
 #include "clip_curve.h"
 #include "editor_state.h"
+#include "toonamp/imgui/widgets.h"
 
 namespace toonamp::editor {
 
@@ -298,81 +298,35 @@ void Editor::draw_ui() {
         AmplifierSettings a = o.desc.amplifiers;
         SolverSettings solver = o.desc.solver;
         float period = o.desc.motion.period;
-        bool changed = false, released = false;
         // Every control: the world follows while it moves; its release is one undo step.
-        auto track = [&](const char* label, bool c) {
-          changed |= c;
-          released |= ImGui::IsItemDeactivatedAfterEdit();
-          remember(label);
-        };
-        auto slider = [&](const char* label, float* v, float lo, float hi, const char* format = "%.3f") {
-          track(label, ImGui::SliderFloat(label, v, lo, hi, format));
-        };
-        auto slider_int = [&](const char* label, int* v, int lo, int hi) {
-          track(label, ImGui::SliderInt(label, v, lo, hi));
-        };
-        auto open_if = [](bool on) { return on ? ImGuiTreeNodeFlags_DefaultOpen : 0; };
-        auto checkbox = [&](const char* label, bool* v) { track(label, ImGui::Checkbox(label, v)); };
+        imgui::Tracking tracking;
+        tracking.on_control = remember;
+        bool changed = false;
         const MotionKind kind = o.desc.motion.kind;
         ImGui::Text("motion: %s", kind == MotionKind::kTranslation ? "translation"
                                   : kind == MotionKind::kRotation  ? "rotation"
                                   : kind == MotionKind::kDriven    ? "driven"
                                                                    : "none (record one with the radial menu)");
-        if (kind == MotionKind::kTranslation || kind == MotionKind::kRotation)
-          slider("loop period", &period, 0.f, 10.f, period > 0.f ? "%.2f s" : "as recorded");
-        if (ImGui::CollapsingHeader("Squash & stretch", ImGuiTreeNodeFlags_DefaultOpen)) {
-          checkbox("on##ss", &a.squash_stretch.enabled);
-          slider("strength##ss", &a.squash_stretch.strength, 0.f, 1.f);
+        if (kind == MotionKind::kTranslation || kind == MotionKind::kRotation) {
+          changed |= ImGui::SliderFloat("loop period", &period, 0.f, 10.f, period > 0.f ? "%.2f s" : "as recorded");
+          if (ImGui::IsItemDeactivatedAfterEdit()) tracking.finished = true;
+          remember("loop period");
         }
-        if (ImGui::CollapsingHeader("Slow-in / slow-out", ImGuiTreeNodeFlags_DefaultOpen)) {
-          checkbox("on##sio", &a.slow_in_out.enabled);
-          slider("min speed##sio", &a.slow_in_out.min_speed, 0.01f, 1.f);
-          slider("control point##sio", &a.slow_in_out.control_point, 0.f, 1.f);
-          ImGui::Text("%zu break-point(s)", a.slow_in_out.slow_points.size());
-          if (!a.slow_in_out.slow_points.empty()) {
-            ImGui::SameLine();
-            if (ImGui::SmallButton("clear")) {
-              a.slow_in_out.slow_points.clear();
-              changed = released = true;
-            }
-          }
-        }
-        if (ImGui::CollapsingHeader("Follow-through", open_if(a.follow_through.enabled))) {
-          checkbox("on##ft", &a.follow_through.enabled);
-          slider("stiffness##ft", &a.follow_through.strength, 0.01f, 1.f);
-          slider("damping##ft", &solver.damping, 0.f, 0.9f);
-          slider_int("region width##ft", &solver.region_half_width, 1, kMaxRegionHalfWidth);
-          ImGui::TextWrapped("%zu painted region(s)", o.roles.size());
-        }
-        if (ImGui::CollapsingHeader("Arcs", open_if(a.arcs.enabled))) {
-          checkbox("on##arcs", &a.arcs.enabled);
-          slider("strength##arcs", &a.arcs.strength, 0.f, 1.f);
-        }
-        if (ImGui::CollapsingHeader("Secondary motion", open_if(a.secondary_motion.enabled))) {
-          checkbox("on##sec", &a.secondary_motion.enabled);
-          ImGui::TextWrapped("parent: %s", o.parent.empty() ? "(none: draw a parent-link stroke)" : o.parent.c_str());
-        }
-        if (ImGui::CollapsingHeader("Anticipation", open_if(a.anticipation.enabled))) {
-          checkbox("on##ant", &a.anticipation.enabled);
-          slider("strength##ant", &a.anticipation.strength, 0.f, 1.f);
-          slider("distance##ant", &a.anticipation.distance, 0.f, 0.6f);
-          slider("angle##ant", &a.anticipation.angle, 0.f, 1.2f, "%.2f rad");
-          slider("lead##ant", &a.anticipation.lead, 0.02f, 0.6f);
-          ImGui::TextWrapped("pose: %s", a.anticipation.pose.empty() ? "default (sketch one with the pose tool)" : "sketched");
-        }
-        if (ImGui::CollapsingHeader("Staging", open_if(a.staging.enabled))) {
-          checkbox("on##stg", &a.staging.enabled);
-          slider("threshold##stg", &a.staging.threshold, 0.f, 2000.f, "%.0f px/s");
-          slider_int("density##stg", &a.staging.density, 1, kMaxTrails);
-          slider_int("length##stg", &a.staging.length, 2, kMaxTrailLength);
-          slider("width##stg", &a.staging.width, 0.5f, 20.f, "%.1f px");
-          slider("jitter##stg", &a.staging.jitter, 0.f, 1.f);
-        }
-        if (ImGui::CollapsingHeader("Time warp")) {
-          checkbox("on##tw", &a.time_warp.enabled);
-          slider("lag##tw", &a.time_warp.lag, 0.f, 1.f, "%.2f s");
-          ImGui::TextWrapped("acts when arcs, slow-in/out and squash & stretch are all on");
-        }
+        // The amplifiers' own controls are toonamp::imgui's, as a game's overlay has them; the
+        // profiles are at the bottom of the canvas, and these lines are the editor's.
+        imgui::AmplifierPanel panel;
+        panel.solver = &solver;
+        panel.profiles = false;
+        panel.tracking = &tracking;
+        panel.more = [&](imgui::Section section) {
+          if (section == imgui::Section::follow_through) ImGui::TextWrapped("%zu painted region(s)", o.roles.size());
+          if (section == imgui::Section::secondary_motion)
+            ImGui::TextWrapped("parent: %s", o.parent.empty() ? "(none: draw a parent-link stroke)" : o.parent.c_str());
+          if (section == imgui::Section::anticipation && a.anticipation.pose.empty())
+            ImGui::TextWrapped("(sketch a pose with the pose tool)");
+        };
+        changed |= imgui::edit(a, panel);
+        const bool released = tracking.finished;
         ImGui::PopItemWidth();
         if (changed) {
           o.desc.amplifiers = a;
@@ -418,71 +372,39 @@ void Editor::draw_ui() {
         first = false;
         ImGui::BeginGroup();
         ImGui::TextUnformatted(kind == ProfileKind::velocity ? "Velocity (slow-in / slow-out)" : "Squash & stretch");
-        const ImVec2 size(260.f, 110.f);
+        // toonamp::imgui's widget on a copy: the world follows while a knot, the control point
+        // (linked with the one on the path) or a sketch moves; the release is one undo step.
+        const AmplifierSettings& now = s.doc.objects[i].desc.amplifiers;
+        Profile profile = kind == ProfileKind::velocity ? now.slow_in_out.profile : now.squash_stretch.profile;
+        float control_point = now.slow_in_out.control_point;
+        imgui::Tracking tracking;
+        tracking.on_control = [&](const char* label) {
+          if (std::strcmp(label, "profile") != 0) return;
+          const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+          s.profile_rects[k] = Rect{{lo.x, lo.y}, {hi.x, hi.y}};
+        };
+        imgui::ProfileOptions options;
+        options.id = "profile";
+        options.lowest = kind == ProfileKind::velocity ? 0.f : -1.f;  // a speed; signed around the neutral line
+        options.size = ImVec2(260.f, 110.f);
+        options.control_point = &control_point;
+        if (kind == ProfileKind::velocity) options.slow_points = now.slow_in_out.slow_points;
+        options.tracking = &tracking;
         ImGui::PushID(k);
-        ImGui::InvisibleButton("profile", size);
+        const bool changed = imgui::edit(profile, options);
         ImGui::PopID();
-        const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
-        s.profile_rects[k] = Rect{{lo.x, lo.y}, {hi.x, hi.y}};
-        const float vmin = kind == ProfileKind::velocity ? 0.f : -1.f;
-        auto to_screen = [&](float u, float v) {
-          return ImVec2(lo.x + u * (hi.x - lo.x), hi.y - (v - vmin) / (1.f - vmin) * (hi.y - lo.y));
-        };
-        auto to_widget = [&](ImVec2 p) {
-          return glm::vec2(std::clamp((p.x - lo.x) / (hi.x - lo.x), 0.f, 1.f),
-                           vmin + (hi.y - p.y) / (hi.y - lo.y) * (1.f - vmin));
-        };
-        const Profile& profile = kind == ProfileKind::velocity ? a.slow_in_out.profile : a.squash_stretch.profile;
-        ImDrawList* dl = ImGui::GetWindowDrawList();
-        dl->AddRectFilled(lo, hi, color_u32(0.12f, 0.12f, 0.14f));
-        // The grey neutral line: above it stretches, below squashes (velocity: zero speed).
-        dl->AddLine(to_screen(0.f, 0.f), to_screen(1.f, 0.f), color_u32(0.55f, 0.55f, 0.55f), 1.f);
-        std::vector<ImVec2> curve;
-        for (int n = 0; n <= 64; ++n) {
-          const float u = float(n) / 64.f;
-          curve.push_back(to_screen(u, std::clamp(profile.evaluate(u), vmin, 1.f)));
+        if (changed) {
+          AmplifierSettings& target = s.doc.objects[i].desc.amplifiers;
+          (kind == ProfileKind::velocity ? target.slow_in_out.profile : target.squash_stretch.profile) = std::move(profile);
+          target.slow_in_out.control_point = control_point;
+          s.live_edit = true;
+          detail::apply_live(s, i);
         }
-        dl->AddPolyline(curve.data(), int(curve.size()), color_u32(0.3f, 0.8f, 1.f), 0, 2.f);
-        for (const SlowPoint& sp : kind == ProfileKind::velocity ? a.slow_in_out.slow_points : std::vector<SlowPoint>{})
-          dl->AddLine(to_screen(sp.u, vmin), to_screen(sp.u, 1.f), color_u32(0.9f, 0.4f, 0.3f, 0.7f));
-        // The yellow control point, linked with the one on the path.
-        const float cu = a.slow_in_out.control_point;
-        const ImVec2 cp = to_screen(cu, std::clamp(profile.evaluate(cu), vmin, 1.f));
-        dl->AddCircleFilled(cp, 6.f, color_u32(1.f, 0.82f, 0.f));
-        if (s.profile_sketch.size() > 1) {
-          std::vector<ImVec2> pts;
-          for (const glm::vec2 p : s.profile_sketch) pts.push_back(to_screen(p.x, p.y));
-          dl->AddPolyline(pts.data(), int(pts.size()), color_u32(1.f, 1.f, 1.f, 0.8f), 0, 1.5f);
-        }
-        const ImVec2 mouse = io.MousePos;
-        if (ImGui::IsItemActivated()) {
-          const float dx = mouse.x - cp.x, dy = mouse.y - cp.y;
-          s.dragging_control_point = dx * dx + dy * dy <= 10.f * 10.f;
-          s.profile_sketch.clear();
-        }
-        if (ImGui::IsItemActive()) {
-          const glm::vec2 w = to_widget(mouse);
-          if (s.dragging_control_point) {
-            io::SceneObject& o = s.doc.objects[i];
-            if (o.desc.amplifiers.slow_in_out.control_point != w.x) {
-              o.desc.amplifiers.slow_in_out.control_point = w.x;
-              s.live_edit = true;
-              detail::apply_live(s, i);
-            }
-          } else if (s.profile_sketch.empty() || s.profile_sketch.back() != w) {
-            s.profile_sketch.push_back(w);
-          }
-        }
-        if (ImGui::IsItemDeactivated()) {
-          if (s.dragging_control_point) {
-            detail::commit_live(s);
-            s.status = "control point moved";
-          } else if (s.profile_sketch.size() >= 2) {
-            const std::vector<glm::vec2> sketch = std::move(s.profile_sketch);
-            sketch_profile(i, kind, sketch);
-          }
-          s.profile_sketch.clear();
-          s.dragging_control_point = false;
+        if (tracking.finished) {
+          detail::commit_live(s);
+          s.status = tracking.what == "control point moved"
+                         ? tracking.what
+                         : (kind == ProfileKind::velocity ? "velocity profile: " : "squash & stretch profile: ") + tracking.what;
         }
         ImGui::EndGroup();
       }
