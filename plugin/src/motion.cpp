@@ -179,7 +179,7 @@ glm::vec2 tangent_at(const BakedMotion& m, float u, glm::vec2 fallback) {
   // one-sided difference, then to the caller's direction.
   const float enough = 0.25f * du * m.length;
   const glm::vec2 c = at(std::clamp(u, 0.f, 1.f));
-  for (const glm::vec2 d : {at(b) - at(a), at(b) - c, c - at(a)})
+  for (const glm::vec2& d : {at(b) - at(a), at(b) - c, c - at(a)})
     if (glm::length(d) > enough) return safe_normalize(d, fallback);
   return fallback;
 }

@@ -132,7 +132,7 @@ std::vector<glm::vec2> read_polyline(const std::string& file, const Json& v, std
 
 Json polyline_json(const std::vector<glm::vec2>& points) {
   Json a = Json::make_array();
-  for (const glm::vec2 p : points) a.items.push_back(vec2_json(p));
+  for (const glm::vec2& p : points) a.items.push_back(vec2_json(p));
   return a;
 }
 

@@ -1,0 +1,47 @@
+# A game's build that embeds toonamp's source tree with add_subdirectory. The game has its own
+# build type, output folders, warnings and GLM configuration; toonamp must leave all of them as
+# they are and build only its libraries. Built from scratch by ctest (consumer.add_subdirectory).
+cmake_minimum_required(VERSION 3.25)
+project(toonamp_consumer_embedding CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_BUILD_TYPE Debug CACHE STRING "" FORCE)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/game-bin)
+add_compile_options(-Wall -Wextra)
+# The game's own GLM set-up: colour swizzles (vec4.r) must keep compiling.
+add_compile_definitions(GLM_FORCE_CTOR_INIT)
+
+add_subdirectory(${TOONAMP_SOURCE} toonamp)
+
+# What a subproject must not change or add.
+if(NOT CMAKE_BUILD_TYPE STREQUAL "Debug")
+  message(FATAL_ERROR "toonamp changed the game's CMAKE_BUILD_TYPE to '${CMAKE_BUILD_TYPE}'")
+endif()
+if(NOT CMAKE_RUNTIME_OUTPUT_DIRECTORY STREQUAL "${CMAKE_BINARY_DIR}/game-bin" OR DEFINED CMAKE_ARCHIVE_OUTPUT_DIRECTORY)
+  message(FATAL_ERROR "toonamp changed the game's output folders")
+endif()
+get_directory_property(defs COMPILE_DEFINITIONS)
+if(NOT defs STREQUAL "GLM_FORCE_CTOR_INIT")
+  message(FATAL_ERROR "toonamp changed the game's compile definitions: ${defs}")
+endif()
+foreach(t toonamp-cli toonamp-editor toonamp-unit toonamp-bench toonamp_render toonamp-fuzz-bvh)
+  if(TARGET ${t})
+    message(FATAL_ERROR "a subproject toonamp built ${t}: only the libraries are wanted")
+  endif()
+endforeach()
+foreach(t toonamp::toonamp toonamp::io)
+  if(NOT TARGET ${t})
+    message(FATAL_ERROR "no ${t} after add_subdirectory")
+  endif()
+endforeach()
+get_target_property(toonamp_archive toonamp ARCHIVE_OUTPUT_DIRECTORY)
+if(toonamp_archive)
+  message(FATAL_ERROR "toonamp writes its library into ${toonamp_archive}, not its own build folder")
+endif()
+
+include(${CMAKE_CURRENT_LIST_DIR}/../readme_example.cmake)
+toonamp_readme_example(${CMAKE_CURRENT_BINARY_DIR} ${TOONAMP_SOURCE}/README.md)
+add_executable(readme_example ${CMAKE_CURRENT_LIST_DIR}/../readme_main.cpp ${CMAKE_CURRENT_LIST_DIR}/game_colour.cpp)
+target_include_directories(readme_example PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_compile_options(readme_example PRIVATE -Werror)
+target_link_libraries(readme_example PRIVATE toonamp::toonamp)
