@@ -27,7 +27,7 @@ set_tests_properties(consumer.install_static PROPERTIES FIXTURES_SETUP consumer_
 file(WRITE ${work}/build_shared.cmake "
 execute_process(COMMAND \${CMAKE_COMMAND} -E rm -rf ${work}/shared-build ${shared_prefix})
 foreach(step
-    \"-S;${PROJECT_SOURCE_DIR};-B;${work}/shared-build;-G;${CMAKE_GENERATOR};-DCMAKE_BUILD_TYPE=Release;-DBUILD_SHARED_LIBS=ON;-DTOONAMP_BUILD_ENGINE=OFF;-DTOONAMP_BUILD_TESTS=OFF;${launcher_args}\"
+    \"-S;${PROJECT_SOURCE_DIR};-B;${work}/shared-build;-G;${CMAKE_GENERATOR};-DCMAKE_BUILD_TYPE=Release;-DBUILD_SHARED_LIBS=ON;-DTOONAMP_BUILD_ENGINE=OFF;-DTOONAMP_BUILD_IMGUI=OFF;-DTOONAMP_BUILD_TESTS=OFF;${launcher_args}\"
     \"--build;${work}/shared-build\"
     \"--install;${work}/shared-build;--prefix;${shared_prefix}\")
   execute_process(COMMAND \${CMAKE_COMMAND} \${step} RESULT_VARIABLE rc)
@@ -65,3 +65,13 @@ set_tests_properties(consumer.pkg_config PROPERTIES FIXTURES_REQUIRED consumer_s
 
 add_test(NAME consumer.exports COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/exports.sh ${shared_prefix})
 set_tests_properties(consumer.exports PROPERTIES FIXTURES_REQUIRED consumer_shared LABELS consumer)
+
+if(TARGET toonamp_imgui)
+  add_test(NAME consumer.imgui_overlay
+    COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/imgui ${work}/imgui
+      ${generator_args} --build-noclean
+      --build-options -DCMAKE_PREFIX_PATH=${static_prefix} ${launcher_args}
+      --test-command ${work}/imgui/overlay)
+  set_tests_properties(consumer.imgui_overlay PROPERTIES FIXTURES_REQUIRED consumer_static LABELS consumer
+    PASS_REGULAR_EXPRESSION "overlay OK")
+endif()
