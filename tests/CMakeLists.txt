@@ -42,6 +42,11 @@ add_test(NAME build.plugin_include_check_passes_plugin
   COMMAND ${CMAKE_COMMAND} "-DROOTS=${PROJECT_SOURCE_DIR}/plugin/include/toonamp\;${PROJECT_SOURCE_DIR}/plugin/src" -P ${PROJECT_SOURCE_DIR}/cmake/check_plugin_includes.cmake)
 set_tests_properties(build.plugin_include_check_passes_plugin PROPERTIES LABELS build)
 
+# toonamp.h is the whole public C++ API: every public header of the core is in it.
+add_test(NAME build.umbrella_header_includes_every_public_header
+  COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/plugin/include -P ${PROJECT_SOURCE_DIR}/cmake/check_umbrella_header.cmake)
+set_tests_properties(build.umbrella_header_includes_every_public_header PROPERTIES LABELS build)
+
 if(TOONAMP_BUILD_IO)
   file(GLOB_RECURSE IO_TEST_SOURCES CONFIGURE_DEPENDS unit/io/*.cpp)
   toonamp_gtest(toonamp-io-tests "${IO_TEST_SOURCES}" "toonamp::io" io)
