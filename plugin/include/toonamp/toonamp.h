@@ -12,6 +12,7 @@
 #include "toonamp/amplifiers/squash_stretch.h"
 #include "toonamp/amplifiers/staging.h"
 #include "toonamp/amplifiers/time_warp.h"
+#include "toonamp/character.h"
 #include "toonamp/embedding.h"
 #include "toonamp/lattice.h"
 #include "toonamp/motion.h"
