@@ -1,0 +1,536 @@
+#ifndef TOONAMP_TOONAMP_C_H
+#define TOONAMP_TOONAMP_C_H
+// The C API of libtoonamp: the whole 2-D world (objects made of strokes or a sprite, every
+// amplifier's settings, driven transforms, anticipation, stepping and every output) for C programs
+// and for bindings (C#, Rust, Lua through LuaJIT's FFI, GDExtension, Unity native plugins).
+// Valid C99; under C++ every declaration is extern "C". It wraps the C++ toonamp::World, which
+// stays the reference: the same scene gives bit-identical outputs through either.
+//
+//   toonamp_world* world;
+//   toonamp_world_create(NULL, &world);                     // NULL: toonamp_default_world_settings()
+//   toonamp_object_desc desc = toonamp_default_object_desc();
+//   desc.strokes = my_strokes; desc.stroke_count = n;
+//   desc.motion.kind = TOONAMP_MOTION_DRIVEN;
+//   desc.amplifiers.squash_stretch.enabled = true;
+//   toonamp_object_id ball;
+//   if (toonamp_world_create_object(world, &desc, &ball) != TOONAMP_OK) puts(toonamp_last_error());
+//   each frame: toonamp_world_set_transform(world, ball, t); toonamp_world_step(world, dt);
+//               toonamp_world_read_stroke(world, ball, 0, points, capacity, &count); ...
+//   toonamp_world_destroy(world);
+//
+// Conventions (as Box2D v3's C API):
+// - Handles: a toonamp_world* is opaque; objects are named by toonamp_object_id values, an index
+//   and a generation, so the id of a destroyed object stays invalid after its slot is reused.
+// - Descriptions are plain data. Start from the toonamp_default_*() function of each struct (the
+//   C++ defaults, field for field) and change what you need. The library copies what it is given;
+//   the caller keeps ownership of every array it passes.
+// - Every call that can fail returns a toonamp_result; on failure toonamp_last_error() says what
+//   was wrong, naming the argument or field and its value. A call that fails changes nothing:
+//   not the world, not the object, not its outputs. Nothing here throws, aborts or crashes on bad
+//   input: NULL handles, NULL arrays with a nonzero count, NaN or infinite numbers, values out of
+//   the documented ranges (rejected, never clamped), arrays too small, stale ids.
+// - Outputs go to arrays the caller owns: pointer + capacity, and a count written back (the size
+//   the output has, also when it did not fit). A capacity smaller than that fails with
+//   TOONAMP_ERROR_BUFFER_TOO_SMALL and writes nothing else; each output has a size query too.
+// - Coordinates are canvas pixels, y down; angles radians; times seconds.
+// - Threads: a world is not thread-safe (even its readers update outputs lazily); distinct worlds
+//   may be used from distinct threads. The error text is per thread.
+// - Costs: the per-frame calls (set_transform, anticipate, step, the readers) never allocate;
+//   creating objects and changing motion or amplifier settings do.
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "toonamp/export.h"
+#include "toonamp/version_config.h"  // TOONAMP_VERSION_MAJOR / _MINOR / _PATCH / _STRING
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+// ============================================================================================
+// Version and errors
+
+// "MAJOR.MINOR.PATCH" of the linked library (compare with TOONAMP_VERSION_STRING, the headers').
+// Static storage. O(1).
+TOONAMP_API const char* toonamp_version(void);
+
+typedef enum toonamp_result {
+  TOONAMP_OK = 0,
+  TOONAMP_ERROR_INVALID_ARGUMENT = 1,  // NULL, NaN, infinite, out of range, malformed
+  TOONAMP_ERROR_NOT_FOUND = 2,         // an object id that names no live object (or a NULL world)
+  TOONAMP_ERROR_CYCLE = 3,             // a parent link that would make an object its own ancestor
+  TOONAMP_ERROR_BUFFER_TOO_SMALL = 4,  // an output array's capacity is below the count written back
+  TOONAMP_ERROR_OUT_OF_MEMORY = 5,     // an allocation failed; the call changed nothing it could keep
+  TOONAMP_ERROR_INTERNAL = 6,          // an unexpected failure inside the library (a bug: report it)
+  TOONAMP_RESULT_MAX_ENUM = 0x7FFFFFFF
+} toonamp_result;
+
+// The text of the last failure on the calling thread ("" if none yet). A successful call leaves
+// it as it was. The pointer stays valid until the next failing call on this thread. O(1).
+TOONAMP_API const char* toonamp_last_error(void);
+
+// The enumerator's name, e.g. "TOONAMP_ERROR_CYCLE" ("unknown toonamp_result" otherwise). O(1).
+TOONAMP_API const char* toonamp_result_name(toonamp_result result);
+
+// ============================================================================================
+// Limits (the ranges below are checked on every call; a value outside fails, naming the field)
+
+#define TOONAMP_MAX_COORDINATE 1e6f      // |x|, |y| of every position given (px)
+#define TOONAMP_MAX_STROKE_WIDTH 1e4f    // stroke point widths lie in [0, this] (px)
+#define TOONAMP_MAX_TIME 3600.f          // sample times and loop periods lie in [0, this] (s)
+#define TOONAMP_MAX_ANGLE 1e4f           // |recorded rotation angle| (rad)
+#define TOONAMP_MAX_LATTICE_SIDE 129     // most lattice nodes along one side
+#define TOONAMP_MAX_REGION_HALF_WIDTH 3  // solver region half-width w lies in [1, this]
+#define TOONAMP_MAX_SPRITE_CELLS 64      // sprite mesh columns and rows lie in [1, this]
+#define TOONAMP_MAX_TRAILS 64            // staging density lies in [1, this]
+#define TOONAMP_MAX_TRAIL_LENGTH 240     // staging length lies in [2, this]
+
+// ============================================================================================
+// Plain data
+
+typedef struct toonamp_vec2 {
+  float x, y;
+} toonamp_vec2;
+
+// Straight (non-premultiplied) RGBA, each in [0, 1], sRGB-encoded.
+typedef struct toonamp_color {
+  float r, g, b, a;
+} toonamp_color;
+
+// x' = R(angle)·x + translation (angle counter-clockwise in a y-up frame, i.e. clockwise on the
+// y-down canvas).
+typedef struct toonamp_rigid2 {
+  float angle;
+  toonamp_vec2 translation;
+} toonamp_rigid2;
+
+// An object's handle. The zero id {0, 0} never names an object.
+typedef struct toonamp_object_id {
+  uint32_t index;
+  uint32_t generation;  // 0 = null
+} toonamp_object_id;
+
+// The world. Opaque: made by toonamp_world_create, freed by toonamp_world_destroy.
+typedef struct toonamp_world toonamp_world;
+
+// ============================================================================================
+// Descriptions and settings (each with its toonamp_default_*(); ranges are inclusive)
+
+typedef struct toonamp_world_settings {
+  float fixed_dt;        // the internal step (s), [1/1000, 1/15]; default 1/120
+  int32_t max_substeps;  // internal steps one step() may run, [1, 1000]; time beyond is dropped
+} toonamp_world_settings;
+
+// One sample of a stroke: position (|x|, |y| <= TOONAMP_MAX_COORDINATE) and full width (pressure),
+// [0, TOONAMP_MAX_STROKE_WIDTH].
+typedef struct toonamp_stroke_point {
+  toonamp_vec2 position;
+  float width;  // default 4
+} toonamp_stroke_point;
+
+// A polyline with per-point widths, drawn with round joins and caps.
+typedef struct toonamp_stroke {
+  const toonamp_stroke_point* points;  // point_count points (may be NULL when point_count is 0)
+  size_t point_count;
+  toonamp_color color;  // default opaque black
+} toonamp_stroke;
+
+// A textured rectangle embedded in the lattice as a (columns+1)×(rows+1) vertex mesh over
+// [min, max]. max must lie right of and below min.
+typedef struct toonamp_sprite_desc {
+  toonamp_vec2 min, max;  // default both 0: set them
+  int32_t columns, rows;  // mesh resolution, [1, TOONAMP_MAX_SPRITE_CELLS]; default 8
+} toonamp_sprite_desc;
+
+// How the lattice is sized (node counts are always odd: there is a centre node and a centred row,
+// the line of action).
+typedef struct toonamp_lattice_settings {
+  int32_t resolution;  // cells along the box's longer side, [2, TOONAMP_MAX_LATTICE_SIDE - 1]; 12
+  float cell_size;     // > 0: the cell edge in px (overrides resolution), [0, 1e5]; 0 = unused
+  float margin;        // extra border around the box, in cells, [0, 8]; 0.5
+} toonamp_lattice_settings;
+
+// The shape-matching solver under follow-through.
+typedef struct toonamp_solver_settings {
+  int32_t region_half_width;  // w: regions of (2w+1)² nodes, [1, 3]; 1 (larger = stiffer)
+  float damping;              // fraction of the relative velocity removed per step, [0, 1]; 0.1
+  float inversion_guard;      // cell area fraction below which cells stiffen, [0, 0.95]; 0.3
+  float max_speed;            // passive node speed limit, object sizes per second, [0, 1e5]; 60
+} toonamp_solver_settings;
+
+typedef enum toonamp_motion_kind {
+  TOONAMP_MOTION_NONE = 0,         // stays at rest
+  TOONAMP_MOTION_TRANSLATION = 1,  // recorded path, looped
+  TOONAMP_MOTION_ROTATION = 2,     // recorded angle about `pivot`, looped
+  TOONAMP_MOTION_DRIVEN = 3,       // the game calls toonamp_world_set_transform every frame
+  TOONAMP_MOTION_KIND_MAX_ENUM = 0x7FFFFFFF
+} toonamp_motion_kind;
+
+// Where the dragged point was at time t, t in [0, TOONAMP_MAX_TIME]. Only differences matter.
+typedef struct toonamp_translation_sample {
+  float t;
+  toonamp_vec2 position;
+} toonamp_translation_sample;
+
+// The angle about the pivot at time t, |angle| <= TOONAMP_MAX_ANGLE. Only differences matter.
+typedef struct toonamp_rotation_sample {
+  float t;
+  float angle;
+} toonamp_rotation_sample;
+
+// What moves an object. Unsorted or repeated sample times and a single sample are accepted
+// (sorted, spread evenly, or treated as still). The arrays not used by `kind` are ignored.
+typedef struct toonamp_motion {
+  toonamp_motion_kind kind;                        // default TOONAMP_MOTION_NONE
+  const toonamp_translation_sample* translation;   // TOONAMP_MOTION_TRANSLATION
+  size_t translation_count;
+  const toonamp_rotation_sample* rotation;         // TOONAMP_MOTION_ROTATION
+  size_t rotation_count;
+  toonamp_vec2 pivot;                              // TOONAMP_MOTION_ROTATION: the canvas point turned about
+  float period;  // seconds per loop, [0, TOONAMP_MAX_TIME]; 0 = as recorded (else 1 s)
+} toonamp_motion;
+
+// One knot of a motion profile: value in [-1, 1] at parameter u in [0, 1].
+typedef struct toonamp_profile_knot {
+  float u, value;
+} toonamp_profile_knot;
+
+// A 1-D curve over [0, 1] through knots (monotone cubic; unsorted knots are sorted; no knots = 0).
+typedef struct toonamp_profile {
+  const toonamp_profile_knot* knots;
+  size_t knot_count;
+} toonamp_profile;
+
+// An extra velocity dip tapped on the path.
+typedef struct toonamp_slow_point {
+  float u;      // where on the path (arc-length parameter), [0, 1]; 0.5
+  float depth;  // speed lost at the dip's centre, [0, 1]; 0.8
+  float width;  // half-width of the dip in u, [0.001, 1]; 0.05
+} toonamp_slow_point;
+
+// Slow-in / slow-out: the speed along a recorded path follows a profile; the period is kept.
+typedef struct toonamp_slow_in_out_settings {
+  bool enabled;                          // false
+  toonamp_profile profile;               // relative speed at u; toonamp_profile_bell()
+  float min_speed;                       // floor of the speed, fraction of the peak, [0.01, 1]; 0.08
+  const toonamp_slow_point* slow_points; // extra dips (none)
+  size_t slow_point_count;
+  float control_point;                   // u of the control point shown on path and profile, [0, 1]; 0.5
+} toonamp_slow_in_out_settings;
+
+// Squash & stretch: scaled by s = 1 + v along the motion and 1/s across (area kept), |v| <= 0.5.
+typedef struct toonamp_squash_stretch_settings {
+  bool enabled;             // false
+  float strength;           // scales the profile, [-10, 10]; 0.35
+  toonamp_profile profile;  // > 0 stretch, < 0 squash along the path; toonamp_profile_bell()
+  float driven_full_speed;  // driven: centre speed (px/s) giving v = strength, [0.001, 1e7]; 900
+} toonamp_squash_stretch_settings;
+
+// Follow-through: passive nodes lag when motion starts, overshoot when it stops, then settle.
+typedef struct toonamp_follow_through_settings {
+  bool enabled;    // false
+  float strength;  // stiffness, [0.001, 1]; 0.4
+} toonamp_follow_through_settings;
+
+// Arcs: the line of action is laid along the motion path.
+typedef struct toonamp_arcs_settings {
+  bool enabled;    // false
+  float strength;  // 0 straight .. 1 exactly on the path, [0, 1]; 1
+} toonamp_arcs_settings;
+
+// Secondary motion: on a child, follow the parent it is linked to (toonamp_world_set_parent).
+typedef struct toonamp_secondary_motion_settings {
+  bool enabled;  // false
+} toonamp_secondary_motion_settings;
+
+// Anticipation: before the action the object is pulled back and its line of action bends toward
+// the anticipation pose.
+typedef struct toonamp_anticipation_settings {
+  bool enabled;               // false
+  float strength;             // adherence of the line of action to the pose, [0, 1]; 0.7
+  float distance;             // translation pull-back, in object sizes, [0, 2]; 0.15
+  float angle;                // rotation pull-back, radians, [-3, 3]; 0.35
+  float lead;                 // recorded motion: fraction of the loop spent anticipating, [0, 0.9]; 0.2
+  const toonamp_vec2* pose;   // the pose, canvas px at rest; none = the line of action squashed to 80 %
+  size_t pose_count;
+} toonamp_anticipation_settings;
+
+// Staging: motion trails from the solid boundary facing away from the motion, above a speed.
+typedef struct toonamp_staging_settings {
+  bool enabled;     // false
+  float threshold;  // centre speed (px/s) above which trails show, [0, 1e7]; 150
+  int32_t density;  // number of trails, [1, TOONAMP_MAX_TRAILS]; 6
+  int32_t length;   // internal steps a trail spans, [2, TOONAMP_MAX_TRAIL_LENGTH]; 24
+  float width;      // mean trail thickness (px), [0, 1e4]; 3
+  float jitter;     // relative randomisation of thickness, position and length, [0, 1]; 0.35
+  uint32_t seed;    // 1
+} toonamp_staging_settings;
+
+// Time warp: with arcs, slow-in/out and squash & stretch all on, the back trails the front.
+typedef struct toonamp_time_warp_settings {
+  bool enabled;  // true (it acts only with the three amplifiers above)
+  float lag;     // seconds the back end trails the front, [0, 1]; 0.12
+} toonamp_time_warp_settings;
+
+// Every amplifier's settings; switch any at any moment.
+typedef struct toonamp_amplifier_settings {
+  toonamp_slow_in_out_settings slow_in_out;
+  toonamp_squash_stretch_settings squash_stretch;
+  toonamp_follow_through_settings follow_through;
+  toonamp_arcs_settings arcs;
+  toonamp_secondary_motion_settings secondary_motion;
+  toonamp_anticipation_settings anticipation;
+  toonamp_staging_settings staging;
+  toonamp_time_warp_settings time_warp;
+} toonamp_amplifier_settings;
+
+// Everything an object is made from. The default is valid: an empty, still object with a 3×3
+// lattice around the origin.
+typedef struct toonamp_object_desc {
+  const toonamp_stroke* strokes;  // stroke_count strokes
+  size_t stroke_count;
+  bool has_sprite;                // false; true: `sprite` is used
+  toonamp_sprite_desc sprite;
+  toonamp_lattice_settings lattice;
+  toonamp_solver_settings solver;
+  toonamp_motion motion;
+  toonamp_amplifier_settings amplifiers;
+} toonamp_object_desc;
+
+// What a lattice node does under follow-through.
+typedef enum toonamp_node_role {
+  TOONAMP_NODE_PASSIVE = 0,     // lags and settles
+  TOONAMP_NODE_RIGID = 1,       // moves with the motion exactly
+  TOONAMP_NODE_STATIONARY = 2,  // stays where it rests
+  TOONAMP_NODE_ROLE_MAX_ENUM = 0x7FFFFFFF
+} toonamp_node_role;
+
+// The rest geometry of an object's lattice: node (i, j) rests at origin + cell_size·(i, j) and is
+// element j·nx + i of every per-node array (row-major, y down); cell (i, j) is element
+// j·(nx−1) + i of the per-cell arrays.
+typedef struct toonamp_lattice_grid {
+  int32_t nx, ny;
+  float cell_size;
+  toonamp_vec2 origin;
+} toonamp_lattice_grid;
+
+// Counters for tests and tools.
+typedef struct toonamp_step_stats {
+  uint64_t internal_steps;   // since the world was made
+  uint64_t dropped_steps;    // skipped because of max_substeps
+  uint64_t guard_events;     // goal_blends + lattice_repairs
+  uint64_t goal_blends;      // an amplifier folded the goal shape: bent back toward rest
+  uint64_t lattice_repairs;  // the dynamics left a cell too thin: its free nodes moved
+  uint64_t lattice_snaps;    // of those, the whole lattice took its goal shape (a visible pop)
+} toonamp_step_stats;
+
+// The defaults of every struct above, field for field the C++ API's. No allocation; O(1).
+// Profiles (slow-in/out, squash & stretch) point to the library's static bell knots.
+TOONAMP_API toonamp_world_settings toonamp_default_world_settings(void);
+TOONAMP_API toonamp_stroke_point toonamp_default_stroke_point(void);
+TOONAMP_API toonamp_stroke toonamp_default_stroke(void);
+TOONAMP_API toonamp_sprite_desc toonamp_default_sprite_desc(void);
+TOONAMP_API toonamp_lattice_settings toonamp_default_lattice_settings(void);
+TOONAMP_API toonamp_solver_settings toonamp_default_solver_settings(void);
+TOONAMP_API toonamp_motion toonamp_default_motion(void);
+TOONAMP_API toonamp_slow_in_out_settings toonamp_default_slow_in_out_settings(void);
+TOONAMP_API toonamp_squash_stretch_settings toonamp_default_squash_stretch_settings(void);
+TOONAMP_API toonamp_follow_through_settings toonamp_default_follow_through_settings(void);
+TOONAMP_API toonamp_arcs_settings toonamp_default_arcs_settings(void);
+TOONAMP_API toonamp_secondary_motion_settings toonamp_default_secondary_motion_settings(void);
+TOONAMP_API toonamp_anticipation_settings toonamp_default_anticipation_settings(void);
+TOONAMP_API toonamp_staging_settings toonamp_default_staging_settings(void);
+TOONAMP_API toonamp_time_warp_settings toonamp_default_time_warp_settings(void);
+TOONAMP_API toonamp_amplifier_settings toonamp_default_amplifier_settings(void);
+TOONAMP_API toonamp_object_desc toonamp_default_object_desc(void);
+
+// The default bell profile: 0 at both ends, 1 at u = 0.5 (knots in static storage). O(1).
+TOONAMP_API toonamp_profile toonamp_profile_bell(void);
+
+// ============================================================================================
+// The world
+
+// Makes a world (`settings` NULL: the defaults) and writes it to *out. Fails on a NULL `out`, a
+// setting out of range, or no memory. Allocates; O(1).
+TOONAMP_API toonamp_result toonamp_world_create(const toonamp_world_settings* settings, toonamp_world** out);
+
+// Frees the world and every object in it (NULL: nothing). Every id and pointer it gave is then
+// dead. O(objects + their sizes).
+TOONAMP_API void toonamp_world_destroy(toonamp_world* world);
+
+// The world's settings. O(1).
+TOONAMP_API toonamp_result toonamp_world_get_settings(const toonamp_world* world, toonamp_world_settings* out);
+
+// THE per-frame call: advances the clock by dt seconds (finite and >= 0) in fixed internal steps
+// (at most max_substeps; time beyond them is dropped), then the outputs show the clock's moment,
+// interpolated between internal steps, so they do not depend on the frame rate. Deterministic:
+// the same objects and dt sequence give bit-identical outputs. No allocation.
+// O(objects · nodes · substeps).
+TOONAMP_API toonamp_result toonamp_world_step(toonamp_world* world, float dt);
+
+// The clock (the sum of the dt stepped, less dropped time), in seconds. O(1).
+TOONAMP_API toonamp_result toonamp_world_time(const toonamp_world* world, double* out);
+
+// The step counters. O(1).
+TOONAMP_API toonamp_result toonamp_world_get_stats(const toonamp_world* world, toonamp_step_stats* out);
+
+// ============================================================================================
+// Objects
+
+// Builds an object from `desc` (lattice around its strokes' and sprite's box, embedding, baked
+// motion, every buffer the step needs) and writes its id to *out. Every field of desc is checked
+// first; the message names the first one at fault (e.g. "desc->strokes[2].points[7].width"). The
+// arrays desc points to are copied. Allocates; O(points + nodes).
+TOONAMP_API toonamp_result toonamp_world_create_object(toonamp_world* world, const toonamp_object_desc* desc,
+                                                      toonamp_object_id* out);
+
+// Removes an object; its children lose their parent link. O(objects).
+TOONAMP_API toonamp_result toonamp_world_destroy_object(toonamp_world* world, toonamp_object_id id);
+
+// Whether `id` names a live object of `world` (false for a NULL world). O(1).
+TOONAMP_API bool toonamp_world_is_valid(const toonamp_world* world, toonamp_object_id id);
+
+// Replaces the motion (the loop phase is kept). Allocates; O(samples).
+TOONAMP_API toonamp_result toonamp_world_set_motion(toonamp_world* world, toonamp_object_id id,
+                                                   const toonamp_motion* motion);
+
+// Replaces every amplifier's settings; the animation goes on where it is. Allocates only for new
+// pose or trail capacity. O(knots + slow points + pose + nodes).
+TOONAMP_API toonamp_result toonamp_world_set_amplifiers(toonamp_world* world, toonamp_object_id id,
+                                                       const toonamp_amplifier_settings* settings);
+
+// Writes the object's amplifier settings, as last set, to *out. Its arrays (profile knots, slow
+// points, pose) point to storage the world owns, valid until the next get_amplifiers or
+// set_amplifiers of this object, its destruction or the world's; *out may be passed back to
+// toonamp_world_set_amplifiers as it is. Allocates; O(knots + slow points + pose).
+TOONAMP_API toonamp_result toonamp_world_get_amplifiers(toonamp_world* world, toonamp_object_id id,
+                                                       toonamp_amplifier_settings* out);
+
+// Replaces / reads the solver settings. O(1).
+TOONAMP_API toonamp_result toonamp_world_set_solver(toonamp_world* world, toonamp_object_id id,
+                                                   const toonamp_solver_settings* settings);
+TOONAMP_API toonamp_result toonamp_world_get_solver(const toonamp_world* world, toonamp_object_id id,
+                                                   toonamp_solver_settings* out);
+
+// Paints `role` on the lattice nodes whose rest position lies inside the polygon or on its
+// outline (even-odd; canvas px at rest; at least 3 points). O(nodes · points).
+TOONAMP_API toonamp_result toonamp_world_paint_roles(toonamp_world* world, toonamp_object_id id,
+                                                    const toonamp_vec2* polygon, size_t point_count,
+                                                    toonamp_node_role role);
+
+// Sets every node's role at once: `count` must be the node count (nx·ny), each value a
+// toonamp_node_role. O(nodes).
+TOONAMP_API toonamp_result toonamp_world_set_roles(toonamp_world* world, toonamp_object_id id,
+                                                  const uint8_t* roles, size_t count);
+
+// Driven mode: the object's transform this frame (rotation about its rest centre, then the
+// translation; |translation| components <= TOONAMP_MAX_COORDINATE, |angle| <= TOONAMP_MAX_ANGLE).
+// The motion becomes TOONAMP_MOTION_DRIVEN if it was not. O(1), no allocation.
+TOONAMP_API toonamp_result toonamp_world_set_transform(toonamp_world* world, toonamp_object_id id,
+                                                      toonamp_rigid2 transform);
+
+// Driven mode: starts an anticipation of a coming move toward `direction` (normalised here; zero
+// keeps the last direction) lasting `duration` seconds, [1/120, 10]; `turn` in [-1, 1] anticipates
+// a coming rotation instead when nonzero (its sign: +1 counter-clockwise). Needs
+// amplifiers.anticipation.enabled to show. O(1), no allocation.
+TOONAMP_API toonamp_result toonamp_world_anticipate(toonamp_world* world, toonamp_object_id id,
+                                                   toonamp_vec2 direction, float duration, float turn);
+
+// Links `child` to `parent` for secondary motion (the child's secondary_motion.enabled decides
+// whether it follows). Fails with TOONAMP_ERROR_CYCLE if parent is child or one of its
+// descendants. O(objects).
+TOONAMP_API toonamp_result toonamp_world_set_parent(toonamp_world* world, toonamp_object_id child,
+                                                   toonamp_object_id parent);
+// Removes the child's parent link. O(objects).
+TOONAMP_API toonamp_result toonamp_world_clear_parent(toonamp_world* world, toonamp_object_id child);
+
+// ============================================================================================
+// Outputs (after a step; before the first step, the rest pose). Each reader copies into the
+// caller's array and writes the output's size to *count (count may be NULL); a NULL array is
+// allowed when capacity is 0 (a size query). The first read after a step brings the object's
+// outputs up to date: O(nodes + points + trail points) once, then O(what is copied). No allocation.
+
+// Strokes the object was made from. O(1).
+TOONAMP_API toonamp_result toonamp_world_stroke_count(const toonamp_world* world, toonamp_object_id id,
+                                                     size_t* count);
+// Points of stroke `stroke`. O(1).
+TOONAMP_API toonamp_result toonamp_world_stroke_point_count(const toonamp_world* world, toonamp_object_id id,
+                                                           size_t stroke, size_t* count);
+// The deformed positions of stroke `stroke` (same order as its points).
+TOONAMP_API toonamp_result toonamp_world_read_stroke(const toonamp_world* world, toonamp_object_id id,
+                                                    size_t stroke, toonamp_vec2* positions, size_t capacity,
+                                                    size_t* count);
+// The widths of stroke `stroke`'s points, as given (static).
+TOONAMP_API toonamp_result toonamp_world_read_stroke_widths(const toonamp_world* world, toonamp_object_id id,
+                                                           size_t stroke, float* widths, size_t capacity,
+                                                           size_t* count);
+// The colour of stroke `stroke`, as given.
+TOONAMP_API toonamp_result toonamp_world_get_stroke_color(const toonamp_world* world, toonamp_object_id id,
+                                                         size_t stroke, toonamp_color* out);
+
+// The sprite mesh's resolution (0, 0 without a sprite): (columns+1)·(rows+1) vertices, row-major;
+// the cell (i, j) is the quad of vertices j·(columns+1) + i, + 1, + columns + 1, + columns + 2.
+TOONAMP_API toonamp_result toonamp_world_sprite_mesh_size(const toonamp_world* world, toonamp_object_id id,
+                                                         int32_t* columns, int32_t* rows);
+// Sprite mesh vertices (0 without a sprite). O(1).
+TOONAMP_API toonamp_result toonamp_world_sprite_vertex_count(const toonamp_world* world, toonamp_object_id id,
+                                                            size_t* count);
+// The deformed sprite mesh vertices.
+TOONAMP_API toonamp_result toonamp_world_read_sprite_vertices(const toonamp_world* world, toonamp_object_id id,
+                                                             toonamp_vec2* vertices, size_t capacity,
+                                                             size_t* count);
+// The matching texture coordinates in [0, 1]² (static; v = 0 at the min corner's row).
+TOONAMP_API toonamp_result toonamp_world_read_sprite_uvs(const toonamp_world* world, toonamp_object_id id,
+                                                        toonamp_vec2* uvs, size_t capacity, size_t* count);
+
+// The staging trails now: how many (0 below the threshold or with staging off), then each one's
+// points (newest first) and width (px).
+TOONAMP_API toonamp_result toonamp_world_trail_count(const toonamp_world* world, toonamp_object_id id,
+                                                    size_t* count);
+TOONAMP_API toonamp_result toonamp_world_trail_point_count(const toonamp_world* world, toonamp_object_id id,
+                                                          size_t trail, size_t* count);
+// `width` may be NULL.
+TOONAMP_API toonamp_result toonamp_world_read_trail(const toonamp_world* world, toonamp_object_id id,
+                                                   size_t trail, toonamp_vec2* points, size_t capacity,
+                                                   size_t* count, float* width);
+
+// The lattice's rest geometry. O(1).
+TOONAMP_API toonamp_result toonamp_world_get_lattice(const toonamp_world* world, toonamp_object_id id,
+                                                    toonamp_lattice_grid* out);
+// Nodes (nx·ny) and cells ((nx−1)·(ny−1)). O(1).
+TOONAMP_API toonamp_result toonamp_world_lattice_node_count(const toonamp_world* world, toonamp_object_id id,
+                                                           size_t* count);
+TOONAMP_API toonamp_result toonamp_world_lattice_cell_count(const toonamp_world* world, toonamp_object_id id,
+                                                           size_t* count);
+// Node positions now / at rest.
+TOONAMP_API toonamp_result toonamp_world_read_lattice_positions(const toonamp_world* world, toonamp_object_id id,
+                                                               toonamp_vec2* positions, size_t capacity,
+                                                               size_t* count);
+TOONAMP_API toonamp_result toonamp_world_read_lattice_rest_positions(const toonamp_world* world,
+                                                                    toonamp_object_id id, toonamp_vec2* positions,
+                                                                    size_t capacity, size_t* count);
+// The painted roles (toonamp_node_role values), one per node.
+TOONAMP_API toonamp_result toonamp_world_read_lattice_roles(const toonamp_world* world, toonamp_object_id id,
+                                                           uint8_t* roles, size_t capacity, size_t* count);
+// Per cell: 1 if a stroke or the sprite touches it (the solid cells staging draws trails from).
+TOONAMP_API toonamp_result toonamp_world_read_lattice_solid(const toonamp_world* world, toonamp_object_id id,
+                                                           uint8_t* solid, size_t capacity, size_t* count);
+
+// The line of action now: the centred row's nodes, left to right (nx points).
+TOONAMP_API toonamp_result toonamp_world_line_of_action_count(const toonamp_world* world, toonamp_object_id id,
+                                                             size_t* count);
+TOONAMP_API toonamp_result toonamp_world_read_line_of_action(const toonamp_world* world, toonamp_object_id id,
+                                                            toonamp_vec2* points, size_t capacity,
+                                                            size_t* count);
+
+// ============================================================================================
+// The skeletal runtime (a character playing a motion-capture clip) has its own section here,
+// after the 2-D world's; its functions use the conventions above.
+
+#ifdef __cplusplus
+}  // extern "C"
+#endif
+
+#endif  // TOONAMP_TOONAMP_C_H

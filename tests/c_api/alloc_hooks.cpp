@@ -1,0 +1,57 @@
+// Replacement operator new/delete: malloc/free pass-throughs that count calls while a
+// CountAllocations window is open and refuse them while a FailAllocations window is.
+#include "alloc_hooks.h"
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+namespace {
+std::atomic<bool> g_counting{false}, g_failing{false};
+std::atomic<std::size_t> g_count{0}, g_refused{0};
+
+void* allocate(std::size_t n) {
+  if (g_failing.load(std::memory_order_relaxed)) {
+    g_refused.fetch_add(1, std::memory_order_relaxed);
+    throw std::bad_alloc();
+  }
+  if (g_counting.load(std::memory_order_relaxed)) g_count.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+}  // namespace
+
+void* operator new(std::size_t n) { return allocate(n); }
+void* operator new[](std::size_t n) { return allocate(n); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  try {
+    return allocate(n);
+  } catch (...) {
+    return nullptr;
+  }
+}
+void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept { return operator new(n, t); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+
+namespace toonamp::c_test {
+
+CountAllocations::CountAllocations() {
+  g_count.store(0);
+  g_counting.store(true);
+}
+CountAllocations::~CountAllocations() { g_counting.store(false); }
+std::size_t CountAllocations::count() const { return g_count.load(); }
+
+FailAllocations::FailAllocations() {
+  g_refused.store(0);
+  g_failing.store(true);
+}
+FailAllocations::~FailAllocations() { g_failing.store(false); }
+std::size_t FailAllocations::refused() const { return g_refused.load(); }
+
+}  // namespace toonamp::c_test
