@@ -15,8 +15,9 @@
 // clamp what the user sets to the ranges below. ImGui IDs come from the labels under the current
 // ID stack: edit two structs of one kind in one window under ImGui::PushID.
 //
-// Costs: each call is a few dozen ImGui items, no allocation beyond ImGui's own, except a
-// sketched profile (its points) and edit_object (a copy of the object's settings per frame).
+// Costs: each call is a few dozen ImGui items. Nothing allocates beyond ImGui's own except a
+// profile being sketched (its points), a finished gesture (Tracking::what) and edit_object (a
+// copy of the object's settings each frame).
 // Not thread-safe, like Dear ImGui itself: call from the thread that owns the ImGui context.
 
 #include <functional>
