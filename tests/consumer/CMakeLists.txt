@@ -18,12 +18,17 @@ if(CMAKE_CXX_COMPILER_LAUNCHER)
   set(launcher_args -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -DCMAKE_C_COMPILER_LAUNCHER=${CMAKE_C_COMPILER_LAUNCHER})
 endif()
 
-add_test(NAME consumer.install_static
-  COMMAND ${CMAKE_COMMAND} -E rm -rf ${static_prefix}
-  COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${static_prefix})
+file(WRITE ${work}/install_static.cmake "
+execute_process(COMMAND \${CMAKE_COMMAND} -E rm -rf ${static_prefix})
+execute_process(COMMAND \${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${static_prefix} RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR \"cmake --install ${PROJECT_BINARY_DIR}: failed (\${rc})\")
+endif()
+")
+add_test(NAME consumer.install_static COMMAND ${CMAKE_COMMAND} -P ${work}/install_static.cmake)
 set_tests_properties(consumer.install_static PROPERTIES FIXTURES_SETUP consumer_static LABELS consumer)
 
-# add_test takes one COMMAND: the shared build is a short script.
+# The shared build: configure, build and install the libraries alone.
 file(WRITE ${work}/build_shared.cmake "
 execute_process(COMMAND \${CMAKE_COMMAND} -E rm -rf ${work}/shared-build ${shared_prefix})
 foreach(step
