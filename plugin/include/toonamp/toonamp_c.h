@@ -433,8 +433,8 @@ TOONAMP_API toonamp_result toonamp_world_set_transform(toonamp_world* world, too
 
 // Driven mode: starts an anticipation of a coming move toward `direction` (normalised here; zero
 // keeps the last direction) lasting `duration` seconds, [1/120, 10]; `turn` in [-1, 1] anticipates
-// a coming rotation instead when nonzero (its sign: +1 counter-clockwise). Needs
-// amplifiers.anticipation.enabled to show. O(1), no allocation.
+// a coming rotation instead when nonzero (its sign is the turn's, as an angle's: + counter-clockwise
+// in a y-up frame). Needs amplifiers.anticipation.enabled to show. O(1), no allocation.
 TOONAMP_API toonamp_result toonamp_world_anticipate(toonamp_world* world, toonamp_object_id id,
                                                    toonamp_vec2 direction, float duration, float turn);
 
