@@ -84,8 +84,8 @@ struct CharacterSettings {
   // With the foot lock: how far the planted feet move towards the walk's centre line (clamped
   // to 0..1; the paper's stylised walk, §3.3.3, "bring them closer together").
   float feet_together = 0.f;
-  // The legs the foot lock holds. Empty = found from the skeleton: joints named foot or ankle,
-  // else the end chains below the root that reach the floor.
+  // The legs the foot lock holds. Empty = found from the skeleton and clip: the end chains that
+  // reach the floor (find_legs_from_topology), else the joints named foot or ankle (find_legs).
   std::vector<LegJoints> legs;
 
   // --- the pose amplifiers (frame-rate independent) ---
@@ -214,13 +214,16 @@ class TOONAMP_API Character {
 };
 
 // Takes a skeleton and (optionally) its clip; returns its legs from the topology alone, for
-// skeletons whose joints are not named foot or ankle. An end chain (from the joint below the last
-// fork down to a leaf, End Sites dropped, at least three joints) is a leg when its lowest point
-// over the clip (or at rest) comes within 15 % of the floor: the deepest reach below the body
-// (the moving root) along the up axis, which is the one of ±X, ±Y, ±Z (+Y first) along which at
-// least two chains reach the floor and it lies deepest. The ankle is the chain's last joint, or
-// the one before it when the chain goes on to a toe; the knee and hip are above it. Empty when
-// fewer than two chains reach a floor. Allocates; O(joints · min(keys, 240)).
+// skeletons whose joint names do not say (no foot or ankle, or two "feet" in one leg). Heights
+// are those of the mean pose over the clip (or the rest pose), relative to the body (the first
+// joint down from the root where two branches that go on split: the hips). An end chain (from the joint below the last fork down to a leaf, End Sites dropped) is
+// a leg when it starts in the upper half of the body's depth, is at least half as long as that
+// depth and reaches the floor band, within 20 % of the depth of the floor: the lowest any of the body's joints lies below it along the up
+// axis, which is the one of ±X, ±Y, ±Z (+Y first) along which at least two chains are legs and
+// the floor lies deepest. The ankle is the first joint, from the chain's third on, below which
+// the chain is short (under 35 % of its length above: a foot and toes, not a shin); the knee and
+// hip are the two above it. Empty when no two chains are legs. Allocates;
+// O(joints · min(keys, 240)).
 TOONAMP_API std::vector<Limb> find_legs_from_topology(const Skeleton& skeleton, const Clip* clip = nullptr);
 
 }  // namespace toonamp

@@ -14,8 +14,9 @@ constexpr float kMaxTimeShift = 0.9f;  // TimeShiftSettings' own clamp
 }  // namespace
 
 std::vector<Limb> find_character_legs(const Skeleton& skeleton, const Clip& clip) {
-  std::vector<Limb> legs = find_legs(skeleton);
-  if (legs.empty()) legs = find_legs_from_topology(skeleton, &clip);
+  // The shape first: names can count two joints of one leg as feet (a fox's two foot bones).
+  std::vector<Limb> legs = find_legs_from_topology(skeleton, &clip);
+  if (legs.empty()) legs = find_legs(skeleton);
   return legs;
 }
 

@@ -75,7 +75,7 @@ AmplifiedClip prepare_amplified_clip(std::shared_ptr<const Skeleton> skeleton, s
                                      std::vector<Limb> legs, const CharacterSettings& settings);
 // Takes a time-shift amount; returns the table for it (empty for 0). Allocates.
 std::optional<TimeShift> prepare_shift(const AmplifiedClip& clip, float amount);
-// The legs for the foot lock when none are named: by joint name, else from the topology.
+// The legs for the foot lock when none are named: from the skeleton's shape, else by joint name.
 std::vector<Limb> find_character_legs(const Skeleton& skeleton, const Clip& clip);
 double amplified_duration(const AmplifiedClip& clip);
 // Takes a time in [0, duration] (clamped) and the live settings; writes the amplified pose. No

@@ -607,7 +607,7 @@ TEST(Character, PalettesAreTheModelMatricesTimesTheBinding) {
   EXPECT_EQ(palette[1], rest_palette[7]);
 }
 
-// A figure whose joints are named without foot or ankle: its legs come from its shape.
+// A figure whose joints are named without foot or ankle (Y or Z up): its legs come from its shape.
 Skeleton unnamed_figure(bool z_up) {
   Skeleton s;
   const auto v = [z_up](float x, float y, float z) { return z_up ? glm::vec3(x, -z, y) : glm::vec3(x, y, z); };
@@ -633,14 +633,14 @@ Skeleton unnamed_figure(bool z_up) {
   return s;
 }
 
-TEST(Character, LegsComeFromTheShapeWhenNoJointIsNamedFoot) {
+TEST(Character, LegsComeFromTheSkeletonsShape) {
   for (const bool z_up : {false, true}) {
     const Skeleton s = unnamed_figure(z_up);
     ASSERT_TRUE(find_legs(s).empty());
     const Clip stand = make_clip(s, 30, 30.0, [&](double t, Pose& p) {
       p.rotations[s.find("l_a")] = glm::angleAxis(0.3f * std::sin(6.f * static_cast<float>(t)), glm::vec3(1, 0, 0));
     });
-    const std::vector<Limb> legs = find_legs_from_topology(s, &stand);
+    const std::vector<Limb> legs = find_legs_from_topology(s);
     ASSERT_EQ(legs.size(), 2u) << (z_up ? "Z up" : "Y up");
     EXPECT_EQ(legs[0].upper, s.find("l_a"));
     EXPECT_EQ(legs[0].middle, s.find("l_b"));
@@ -652,6 +652,37 @@ TEST(Character, LegsComeFromTheShapeWhenNoJointIsNamedFoot) {
     ASSERT_EQ(ch.legs().size(), 2u);
     EXPECT_EQ(ch.legs()[1].upper, s.find("r_a"));
   }
+  // A quadruped whose hind legs have two joints named foot (as the glTF sample fox): the names
+  // give two overlapping "legs" per hind leg and none in front; the shape gives the four legs.
+  Skeleton fox;
+  const auto add = [&](const char* name, int parent, glm::vec3 offset) {
+    fox.joints.push_back({name, parent, offset, glm::quat(1, 0, 0, 0), false});
+    return fox.size() - 1;
+  };
+  const int hip = add("hip", -1, {0.f, 0.45f, 0.f});
+  const int chest = add("spine", hip, {0.f, 0.02f, 0.5f});  // the body runs along +Z
+  add("head", add("neck", chest, {0.f, 0.1f, 0.2f}), {0.f, 0.05f, 0.15f});
+  add("tail_c", add("tail_b", add("tail_a", hip, {0.f, 0.05f, -0.1f}), {0.f, 0.f, -0.2f}), {0.f, 0.f, -0.2f});
+  for (const float side : {1.f, -1.f}) {
+    add("paw", add("fore_arm", add("upper_arm", chest, {0.07f * side, -0.05f, 0.f}), {0.f, -0.2f, 0.f}), {0.f, -0.19f, 0.f});
+    const int leg = add("leg01", hip, {0.07f * side, -0.03f, 0.f});
+    add("Foot02", add("Foot01", add("leg02", leg, {0.f, -0.15f, 0.05f}), {0.f, -0.14f, -0.06f}), {0.f, -0.12f, 0.01f});
+  }
+  EXPECT_EQ(find_legs(fox).size(), 4u);  // two per hind leg
+  const Clip trot = make_clip(fox, 30, 30.0, [&](double t, Pose& p) {
+    for (int j = 0; j < fox.size(); ++j)
+      if (fox.joints[j].name == "upper_arm" || fox.joints[j].name == "leg01")
+        p.rotations[j] = glm::angleAxis(0.4f * std::sin(6.f * static_cast<float>(t) + j), glm::vec3(1, 0, 0));
+  });
+  Character walker = make(fox, trot, plain(0.f));
+  ASSERT_EQ(walker.legs().size(), 4u);
+  std::vector<int> used(static_cast<size_t>(fox.size()), 0);
+  for (const Limb& leg : walker.legs()) {
+    const std::string end = fox.joints[leg.end].name;
+    EXPECT_TRUE(end == "paw" || end == "Foot02") << end;
+    for (int j : {leg.upper, leg.middle, leg.end}) EXPECT_EQ(++used[j], 1) << "legs share " << fox.joints[j].name;
+  }
+
   // Named legs win over both searches.
   const Skeleton s = unnamed_figure(false);
   CharacterSettings settings = plain(0.f);
