@@ -6,9 +6,9 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 
 #include "toonamp/io/bvh.h"
-#include "toonamp/skeleton/cartoon_filter.h"
 
 namespace toonamp::scene {
 
@@ -19,8 +19,6 @@ std::string lower_extension(const std::string& path) {
   std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
   return e;
 }
-
-int mode_index(ExaggerateMode mode) { return mode == ExaggerateMode::paper ? 0 : 1; }
 
 }  // namespace
 
@@ -63,66 +61,44 @@ ClipSource load_clip(const std::string& path, const std::string& animation) {
   return s;
 }
 
-AmplifiedClip::AmplifiedClip(const ClipSource& source, const ClipSettings& settings) : source_(source) {
-  const ChannelCurves* curves = source.curves ? &*source.curves : nullptr;
-  for (ExaggerateMode mode : {ExaggerateMode::paper, ExaggerateMode::detail_preserving}) {
-    ExaggerateSettings es;
-    es.mode = mode;
-    exaggerated_[mode_index(mode)] = prepare_exaggeration(source.skeleton, source.clip, curves, es);
-  }
-  cartoon_ = prepare_cartoon_filter(source.skeleton, source.clip);
-  for (ExaggerateMode mode : {ExaggerateMode::paper, ExaggerateMode::detail_preserving}) {
-    JumpSettings js;
-    js.mode = mode;
-    jump_[mode_index(mode)] = prepare_jump(source.skeleton, source.clip, js);
-  }
-  // C in degrees to apex lift in file units: C = 90 lifts the highest apex by the root's height.
-  jump_units_per_degree_ = std::max(std::abs(jump_[1].height.median), 1e-3f) / 90.f;
-  legs_ = find_legs(source.skeleton);
-  lock_ = prepare_foot_lock(source.skeleton, source.clip, legs_);
-  lock_state_ = make_foot_lock_state(source.skeleton);
-  original_ = rest_pose(source.skeleton);
-  filtered_ = original_;
-  // The extremes the time shift centres on: from a table at any amount (they do not depend on it).
-  extremes_ = prepare_time_shift(source.skeleton, source.clip, {}).extremes;
-  set(settings);
+namespace {
+
+// The Clip panel's settings in the Character's terms (only the clip's amplifiers: the panel has
+// no springs or placement).
+void to_character(const ClipSettings& in, CharacterSettings& out) {
+  out.exaggerate = in.exaggerate;
+  out.mode = in.mode;
+  out.foot_lock = in.foot_lock;
+  out.feet_together = in.feet_together;
+  out.time_shift = std::clamp(in.time_shift, -kMaxTimeShift, kMaxTimeShift);
+  out.cartoon_filter = in.cartoon_filter;
+  out.jump = in.jump;
 }
 
-void AmplifiedClip::set(const ClipSettings& settings) {
-  if (settings.time_shift != settings_.time_shift || (settings.time_shift != 0.f && !shift_)) {
-    shift_.reset();
-    if (settings.time_shift != 0.f) {
-      TimeShiftSettings ts;
-      ts.amount = std::clamp(settings.time_shift, -kMaxTimeShift, kMaxTimeShift);
-      shift_ = prepare_time_shift(source_.skeleton, source_.clip, ts);
-    }
+// A shared pointer that does not own: the source outlives the clip that poses it.
+template <class T>
+std::shared_ptr<const T> borrowed(const T& object) {
+  return std::shared_ptr<const T>(std::shared_ptr<const T>(), &object);
+}
+
+}  // namespace
+
+AmplifiedClip::AmplifiedClip(const ClipSource& source, const ClipSettings& settings)
+    : source_(source), settings_(settings) {
+  to_character(settings, character_settings_);
+  const Status st = Character::create(borrowed(source.skeleton), borrowed(source.clip), character_settings_, character_);
+  if (!st) throw ClipError(source.path + ": " + st.message());
+}
+
+bool AmplifiedClip::set(const ClipSettings& settings) {
+  const CharacterSettings before = character_settings_;
+  to_character(settings, character_settings_);
+  if (!character_.set_settings(character_settings_)) {
+    character_settings_ = before;
+    return false;
   }
   settings_ = settings;
-  lock_.settings.feet_together = std::clamp(settings.feet_together, 0.f, 1.f);  // read at apply time
-}
-
-double AmplifiedClip::duration() const { return shift_ ? shift_->duration : source_.clip.duration(); }
-
-void AmplifiedClip::pose_at(double t, Pose& pose) {
-  const double s = shift_ ? source_time(*shift_, t) : t;
-  sample(exaggerated_[mode_index(settings_.mode)], settings_.exaggerate, s, pose);
-  const JumpExaggeration& jump = jump_[mode_index(settings_.mode)];
-  if (settings_.jump && jump.root >= 0) apply_jump(jump, settings_.exaggerate * jump_units_per_degree_, s, pose);
-  if (settings_.cartoon_filter != 0.f) {
-    // The filter's anticipation and follow-through of the original motion, layered on the
-    // exaggerated pose as a change per joint: each handle keeps doing one thing.
-    sample(cartoon_, 0.f, s, original_);
-    sample(cartoon_, settings_.cartoon_filter, s, filtered_);
-    for (int j = 0; j < pose.size(); ++j) {
-      pose.rotations[j] = glm::normalize(pose.rotations[j] * (glm::inverse(original_.rotations[j]) * filtered_.rotations[j]));
-      pose.translations[j] += filtered_.translations[j] - original_.translations[j];
-    }
-  }
-  if (settings_.foot_lock && !legs_.empty()) apply_foot_lock(source_.skeleton, lock_, s, pose, lock_state_);
-}
-
-void AmplifiedClip::original_at(double t, Pose& pose) const {
-  sample(source_.clip, std::clamp(t, 0.0, source_.clip.duration()), pose);
+  return true;
 }
 
 Clip AmplifiedClip::bake(const Progress& progress) {

@@ -2,7 +2,8 @@
 // The clip pipeline the CLI (`toonamp clip`, `toonamp bake`) and the editor's Clip panel share
 // (docs/ARCHITECTURE.md, Skeletons): load a BVH or glTF clip -> prepare it once -> pose it at any
 // time with the settings live (C, mode, foot lock, time shift, cartoon filter), no re-bake when
-// they change.
+// they change. The preparing and posing is the plugin's toonamp::Character (toonamp/character.h),
+// the runtime a game steps:
 //
 // Amplified pose at output time t:  s = the time shift's source time of t (or t);
 //   pose = exaggerated clip at s (live C, paper or detail-preserving); jump: the root's height
@@ -16,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "toonamp/character.h"
 #include "toonamp/io/gltf.h"
 #include "toonamp/skeleton/channels.h"
 #include "toonamp/skeleton/clip.h"
@@ -77,34 +79,42 @@ inline constexpr float kMaxExaggerate = 360.f;
 inline constexpr float kMaxTimeShift = 0.9f;
 inline constexpr float kMaxCartoonFilter = 10.f;
 
-// A source prepared for live amplification. Keeps a reference to the source: it must outlive this.
+// A source prepared for live amplification: a thin user of the plugin's toonamp::Character, so
+// the CLI and the editor pose a clip with the very code a game steps. Keeps a reference to the
+// source: it must outlive this.
 class AmplifiedClip {
  public:
   // Prepares both exaggeration modes, the cartoon filter and the foot lock once (allocates).
+  // Throws ClipError (naming the source's path) when the clip does not fit its skeleton or a
+  // setting is not finite.
   explicit AmplifiedClip(const ClipSource& source, const ClipSettings& settings = {});
   AmplifiedClip(const AmplifiedClip&) = delete;
   AmplifiedClip& operator=(const AmplifiedClip&) = delete;
 
   // New settings take effect at the next pose_at. C, mode, foot lock and A cost nothing; a new
   // time-shift amount rebuilds the retiming table (O(frames * extremes), no clip is re-baked).
-  void set(const ClipSettings& settings);
+  // Returns false, keeping the previous settings, for a setting that is not finite.
+  bool set(const ClipSettings& settings);
   const ClipSettings& settings() const { return settings_; }
 
   // Seconds of the amplified clip (a time shift may change it; kept by default).
-  double duration() const;
+  double duration() const { return character_.duration(); }
   // Takes an output time in [0, duration]; writes the amplified local pose (sized to the
   // skeleton). No allocation.
-  void pose_at(double t, Pose& pose);
+  void pose_at(double t, Pose& pose) { character_.amplified_pose_at(t, pose); }
   // The original clip's pose at t (clamped), for the side-by-side preview. No allocation.
-  void original_at(double t, Pose& pose) const;
+  void original_at(double t, Pose& pose) const { character_.original_pose_at(t, pose); }
 
-  // False when the skeleton has no joint named foot or ankle (the foot lock does nothing).
-  bool has_legs() const { return !legs_.empty(); }
+  // False when the skeleton has no legs, by joint name (foot, ankle) or by shape (the foot lock
+  // does nothing).
+  bool has_legs() const { return !character_.legs().empty(); }
   // False when no joint's translation moves (nothing for the jump to lift).
-  bool can_jump() const { return jump_[1].root >= 0; }
+  bool can_jump() const { return character_.can_jump(); }
   // The extremes the time shift is centred on (source frames), for the panel's curve.
-  const std::vector<int>& time_shift_extremes() const { return extremes_; }
+  const std::vector<int>& time_shift_extremes() const { return character_.time_shift_extremes(); }
   const ClipSource& source() const { return source_; }
+  // The runtime underneath, for a caller that steps it as a game would.
+  Character& character() { return character_; }
 
   // The amplified clip with one key per original frame time over duration() (what bake writes);
   // `progress` (if set) hears (keys done, keys) after each key.
@@ -114,16 +124,8 @@ class AmplifiedClip {
  private:
   const ClipSource& source_;
   ClipSettings settings_;
-  ExaggeratedClip exaggerated_[2];  // paper, detail_preserving
-  ExaggeratedClip cartoon_;
-  JumpExaggeration jump_[2];  // paper, detail_preserving
-  float jump_units_per_degree_ = 0.f;
-  std::vector<Limb> legs_;
-  FootLock lock_;
-  FootLockState lock_state_;
-  std::optional<TimeShift> shift_;
-  std::vector<int> extremes_;
-  Pose original_, filtered_;
+  CharacterSettings character_settings_;  // settings_ in the Character's terms (kept: no allocation)
+  Character character_;
 };
 
 // Writes the amplified clip as BVH, atomically (io::write_bvh), in the source's channel layout.
