@@ -37,3 +37,15 @@ set_tests_properties(c_api.drive_ball PROPERTIES LABELS c_api)
 
 file(GLOB C_API_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 toonamp_gtest(toonamp-c-api-tests "${C_API_TEST_SOURCES};${CMAKE_CURRENT_SOURCE_DIR}/alloc_hooks.cpp" "toonamp::toonamp" c_api)
+
+# The skeletal half:
+#   c_api.character_drive        a C99 program drives characters built from plain data
+#   toonamp-c-api-tests          (the character_*_test.cpp files) bad input, C == C++ identity, memory
+#   toonamp-c-api-io-tests       gtest over toonamp_io_c.h: BVH and glTF loads against the C++ readers
+#   c_api.io_header_is_c99       toonamp_io_c.h compiles as C99 too
+add_executable(toonamp-c-api-character-drive character_drive.c)
+set_target_properties(toonamp-c-api-character-drive PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+target_compile_options(toonamp-c-api-character-drive PRIVATE -pedantic -Wall -Wextra -Werror)
+target_link_libraries(toonamp-c-api-character-drive PRIVATE toonamp::toonamp m)
+add_test(NAME c_api.character_drive COMMAND toonamp-c-api-character-drive)
+set_tests_properties(c_api.character_drive PROPERTIES LABELS c_api)

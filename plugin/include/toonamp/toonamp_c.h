@@ -64,6 +64,8 @@ typedef enum toonamp_result {
   TOONAMP_ERROR_BUFFER_TOO_SMALL = 4,  // an output array's capacity is below the count written back
   TOONAMP_ERROR_OUT_OF_MEMORY = 5,     // an allocation failed; the call changed nothing it could keep
   TOONAMP_ERROR_INTERNAL = 6,          // an unexpected failure inside the library (a bug: report it)
+  TOONAMP_ERROR_FILE = 7,              // a file that cannot be read or is malformed (toonamp_io_c.h):
+                                       // the message reads "file:line:column: what is wrong"
   TOONAMP_RESULT_MAX_ENUM = 0x7FFFFFFF
 } toonamp_result;
 
@@ -526,8 +528,321 @@ TOONAMP_API toonamp_result toonamp_world_read_line_of_action(const toonamp_world
                                                             size_t* count);
 
 // ============================================================================================
-// The skeletal runtime (a character playing a motion-capture clip) has its own section here,
-// after the 2-D world's; its functions use the conventions above.
+// The skeletal runtime: a character playing a motion-capture clip, amplified every frame
+//
+//   toonamp_skeleton* skeleton;  toonamp_clip* clip;  toonamp_character* hero;
+//   toonamp_skeleton_create(my_joints, joint_count, &skeleton);      // or toonamp_clip_load
+//   toonamp_clip_desc cd = toonamp_default_clip_desc();              // (toonamp/toonamp_io_c.h)
+//   cd.frame_count = keys; cd.joint_count = joint_count; cd.rotations = my_rotations;
+//   cd.root_translations = my_hips_path;
+//   toonamp_clip_create(skeleton, &cd, &clip);
+//   toonamp_character_settings cs = toonamp_default_character_settings();
+//   cs.exaggerate = 30.f;                                            // C, degrees
+//   toonamp_character_create(skeleton, clip, &cs, &hero);
+//   toonamp_skeleton_destroy(skeleton); toonamp_clip_destroy(clip);  // the character keeps them
+//   each frame: toonamp_character_step(hero, dt);
+//               toonamp_character_read_skinning_palette(hero, palette, capacity, &count);
+//   toonamp_character_destroy(hero);
+//
+// The conventions of the 2-D world hold here too (checked arguments, failures that change
+// nothing, caller-owned outputs with their sizes written back), and:
+// - Handles: a skeleton and a clip are immutable once made. A character shares them (no copy):
+//   each handle may be destroyed at any moment; what a character uses lives as long as it does.
+//   Every handle is used from one thread at a time; distinct handles from distinct threads.
+// - Joints are named by index, 0 .. joint count − 1, parents before children;
+//   toonamp_skeleton_find_joint gives the index of a name.
+// - Units: skeletal positions are the clip's own (BVH files are mostly centimetres, glTF metres);
+//   each coordinate given lies within ±TOONAMP_MAX_SKELETON_COORDINATE. Angles of C: degrees.
+// - Quaternions are {x, y, z, w} (as glTF). Those given must have unit length within 1e-3; they
+//   are used as given, never normalised here.
+// - Matrices are 16 floats, column-major (row r, column c at m[4·c + r]; translation in
+//   m[12], m[13], m[14]), as GLM and OpenGL lay them out.
+// - Costs: step and every reader allocate nothing; changing only numbers of the settings (C,
+//   mode, jump, the cartoon filter, the foot lock's switch and feet_together, wrap, speed, the
+//   springs' and squash's parameters) allocates nothing either. Creating things, a new time
+//   shift, new legs, springs or squash joints allocate (see each function).
+
+#define TOONAMP_MAX_JOINTS 65536                // joints of a skeleton, [1, this]
+#define TOONAMP_MAX_CLIP_KEYS 268435456         // frames × joints of a clip
+#define TOONAMP_MAX_SKELETON_COORDINATE 1e6f    // |x|, |y|, |z| of offsets, translations, placements
+#define TOONAMP_MAX_SCALE 1e6f                  // |each component| of a scale
+#define TOONAMP_MAX_EXAGGERATE 360.f            // |C| (degrees)
+
+typedef struct toonamp_vec3 {
+  float x, y, z;
+} toonamp_vec3;
+
+// A rotation (unit quaternion), {x, y, z, w}.
+typedef struct toonamp_quat {
+  float x, y, z, w;
+} toonamp_quat;
+
+// A 4×4 matrix, column-major: m[4·c + r] is row r of column c.
+typedef struct toonamp_mat4 {
+  float m[16];
+} toonamp_mat4;
+
+// A joint's local transform: x' = translation + rotation · (scale ∘ x) (T · R · S).
+typedef struct toonamp_joint_transform {
+  toonamp_vec3 translation;
+  toonamp_quat rotation;
+  toonamp_vec3 scale;
+} toonamp_joint_transform;
+
+// The skeleton, the clip and the character. Opaque: made by their _create functions (or the
+// loaders of toonamp/toonamp_io_c.h), freed by their _destroy.
+typedef struct toonamp_skeleton toonamp_skeleton;
+typedef struct toonamp_clip toonamp_clip;
+typedef struct toonamp_character toonamp_character;
+
+// One joint of a skeleton.
+typedef struct toonamp_joint_desc {
+  const char* name;            // NUL-terminated, copied; NULL = no name; default NULL
+  int32_t parent;              // -1: a root; else an earlier joint's index; default -1
+  toonamp_vec3 rest_offset;    // translation from the parent, in the parent's frame; default 0
+  toonamp_quat rest_rotation;  // the rest orientation (glTF; identity for BVH); default identity
+  toonamp_vec3 rest_scale;     // each |component| in [1e-6, TOONAMP_MAX_SCALE]; default 1
+  bool end_site;               // a BVH End Site: marks the last bone's tip; default false
+} toonamp_joint_desc;
+
+// A clip of a skeleton: one key per frame and joint at a fixed frame rate. Keys are frame-major:
+// key k of joint j is element k·joint_count + j of every per-key array.
+typedef struct toonamp_clip_desc {
+  double frame_time;                      // seconds between keys, [1e-4, 10]; default 1/30
+  int32_t frame_count;                    // keys per joint, at least 2; default 0: set it
+  int32_t joint_count;                    // the skeleton's joint count; default 0: set it
+  const toonamp_quat* rotations;          // frame_count·joint_count local rotations (unit)
+  // Local translations: at most one of the two arrays. Neither: every joint keeps its rest
+  // offset in every key.
+  const toonamp_vec3* translations;       // NULL, or frame_count·joint_count
+  const toonamp_vec3* root_translations;  // NULL, or frame_count, for joint 0 (the others at rest)
+  const toonamp_vec3* scales;             // NULL (rest scales), or frame_count·joint_count
+} toonamp_clip_desc;
+
+// The sizes of a clip.
+typedef struct toonamp_clip_info {
+  double frame_time;  // seconds between keys
+  int32_t frame_count;
+  int32_t joint_count;
+  double duration;    // (frame_count − 1) · frame_time
+} toonamp_clip_info;
+
+typedef enum toonamp_exaggerate_mode {
+  // As the paper: each curve is rebuilt through its moved extremes (the detail in between, such
+  // as motion-capture texture, is smoothed away).
+  TOONAMP_EXAGGERATE_PAPER = 0,
+  // The extremes move exactly as in the paper and the detail in between is kept; C = 0 plays
+  // the clip as it is.
+  TOONAMP_EXAGGERATE_DETAIL_PRESERVING = 1,
+  TOONAMP_EXAGGERATE_MODE_MAX_ENUM = 0x7FFFFFFF
+} toonamp_exaggerate_mode;
+
+// What playback does at the clip's end.
+typedef enum toonamp_wrap {
+  TOONAMP_WRAP_CLAMP = 0,  // hold the last pose (the first, playing backwards)
+  TOONAMP_WRAP_LOOP = 1,
+  TOONAMP_WRAP_MAX_ENUM = 0x7FFFFFFF
+} toonamp_wrap;
+
+// A chain of bones that swings behind the animation (follow-through): a tail, an ear, a braid.
+// The chains of one character turn distinct joints.
+typedef struct toonamp_spring_chain {
+  int32_t base;             // the first joint that turns; it must have a parent; default -1: set it
+  int32_t tip;              // the chain's last joint, below base; -1 = down the first children to a
+                            // joint with none; default -1
+  float frequency;          // Hz, how quickly a bone catches up, [0.001, 1000]; 2.5
+  float damping;            // damping ratio (below 1 it overshoots), [0, 1000]; 0.35
+  float strength;           // 0 = the animation as it is, 1 = the full spring, [0, 1]; 1
+  float teleport_distance;  // a base moving farther in one internal step (in chain lengths)
+                            // restarts the chain at rest, [0.001, 1e9]; 2
+} toonamp_spring_chain;
+
+// A leg for the foot lock: hip (upper), knee (middle) below it, ankle (end) below the knee.
+typedef struct toonamp_leg {
+  int32_t hip, knee, ankle;
+} toonamp_leg;
+
+// Bone squash & stretch by velocity: a fast bone stretches along its length and thins across
+// (volume kept), and squashes when it stops suddenly.
+typedef struct toonamp_bone_squash_settings {
+  float strength;        // stretch per (bone lengths per second) of speed, [0, 1000]; 0.04
+  float max_stretch;     // the most stretch, and never squashed below its inverse, [1, 1000]; 1.6
+  float frequency;       // Hz of the stretch spring, [0.001, 1000]; 4
+  float damping;         // its damping ratio, [0, 1000]; 0.4
+  float teleport_speed;  // bone lengths per second above which it resets, [0.001, 1e9]; 200
+} toonamp_bone_squash_settings;
+
+// Every live setting of a character. The default plays the clip looping at normal speed,
+// exaggerated by C = 15 degrees, and nothing else. Arrays are copied; the caller keeps them.
+typedef struct toonamp_character_settings {
+  // The clip's amplifiers (paper order: time shift -> exaggeration -> jump -> cartoon filter ->
+  // foot lock).
+  float exaggerate;                  // C, degrees, [-TOONAMP_MAX_EXAGGERATE, +]; 15; 0 = the clip
+  toonamp_exaggerate_mode mode;      // TOONAMP_EXAGGERATE_DETAIL_PRESERVING
+  bool jump;                         // C also lifts the root's apexes and deepens landings; false
+  float time_shift;                  // > 0 slows near the root's extremes, < 0 speeds up,
+                                     // [-0.9, 0.9]; 0 (a new amount rebuilds a table: allocates)
+  float cartoon_filter;              // A of the cartoon animation filter, [-10, 10]; 0 = off
+  bool foot_lock;                    // planted feet stay put; false
+  float feet_together;               // with the foot lock: planted feet move towards the walk's
+                                     // centre line, [0, 1]; 0
+  const toonamp_leg* legs;           // the legs the foot lock holds; none = found from the
+  size_t leg_count;                  // skeleton and clip
+  // The pose amplifiers (run at the fixed internal `step`, so frame-rate independent).
+  const toonamp_spring_chain* springs;
+  size_t spring_count;
+  const int32_t* bone_squash;        // joints whose bone (to their first child) squashes
+  size_t bone_squash_count;
+  toonamp_bone_squash_settings squash;
+  // Playback.
+  toonamp_wrap wrap;                 // TOONAMP_WRAP_LOOP
+  float speed;                       // clip seconds per game second, [-100, 100] (negative plays
+                                     // backwards); 1
+  float step;                        // seconds of the springs' internal step, [1e-4, 0.1]; 1/120
+  int32_t max_substeps;              // internal steps one step may run, [1, 100000] (a longer
+                                     // hitch restarts the springs at rest); 24
+} toonamp_character_settings;
+
+// Where the game puts the character: its model space rotated, then moved. The outputs stay in
+// model space; the springs feel the movement.
+typedef struct toonamp_placement {
+  toonamp_vec3 position;  // default 0
+  toonamp_quat rotation;  // unit; default identity
+} toonamp_placement;
+
+// The defaults, field for field the C++ API's (toonamp/character.h). No allocation; O(1).
+TOONAMP_API toonamp_joint_desc toonamp_default_joint_desc(void);
+TOONAMP_API toonamp_clip_desc toonamp_default_clip_desc(void);
+TOONAMP_API toonamp_spring_chain toonamp_default_spring_chain(void);
+TOONAMP_API toonamp_bone_squash_settings toonamp_default_bone_squash_settings(void);
+TOONAMP_API toonamp_character_settings toonamp_default_character_settings(void);
+TOONAMP_API toonamp_placement toonamp_default_placement(void);
+
+// Records `message` (copied; cut at 1023 bytes) as this thread's last error and returns `code`:
+// for libraries layered on this API (toonamp_io's loaders) and bindings that report their own
+// failures the same way. NULL message: "". No allocation; O(length).
+TOONAMP_API toonamp_result toonamp_set_last_error(toonamp_result code, const char* message);
+
+// --- the skeleton -----------------------------------------------------------------------------
+
+// Makes a skeleton of `joint_count` joints ([1, TOONAMP_MAX_JOINTS]; each parent an earlier
+// joint) and writes it to *out. Fails naming the first joint at fault, e.g. "joints[4].parent".
+// Allocates; O(joints + name lengths).
+TOONAMP_API toonamp_result toonamp_skeleton_create(const toonamp_joint_desc* joints, size_t joint_count,
+                                                  toonamp_skeleton** out);
+// Frees the handle (NULL: nothing); characters made from it keep their skeleton. O(1), or
+// O(joints) when it was the last user.
+TOONAMP_API void toonamp_skeleton_destroy(toonamp_skeleton* skeleton);
+// Joints (End Sites included). O(1).
+TOONAMP_API toonamp_result toonamp_skeleton_joint_count(const toonamp_skeleton* skeleton, size_t* count);
+// Joint `joint` as it was made; out->name points to the skeleton's copy ("" for none), valid
+// while the handle lives. O(1).
+TOONAMP_API toonamp_result toonamp_skeleton_get_joint(const toonamp_skeleton* skeleton, size_t joint,
+                                                     toonamp_joint_desc* out);
+// The index of the first joint named `name`; TOONAMP_ERROR_NOT_FOUND when none is. O(joints).
+TOONAMP_API toonamp_result toonamp_skeleton_find_joint(const toonamp_skeleton* skeleton, const char* name,
+                                                      int32_t* index);
+
+// --- the clip ---------------------------------------------------------------------------------
+
+// Makes a clip of `skeleton` from `desc` (every key checked: finite, in range, unit rotations;
+// desc->joint_count must be the skeleton's) and writes it to *out. Allocates; O(keys).
+TOONAMP_API toonamp_result toonamp_clip_create(const toonamp_skeleton* skeleton, const toonamp_clip_desc* desc,
+                                              toonamp_clip** out);
+// Frees the handle (NULL: nothing); characters playing it keep their clip. O(1) or O(keys).
+TOONAMP_API void toonamp_clip_destroy(toonamp_clip* clip);
+TOONAMP_API toonamp_result toonamp_clip_get_info(const toonamp_clip* clip, toonamp_clip_info* out);
+
+// --- the character ----------------------------------------------------------------------------
+
+// Makes a character playing `clip` on `skeleton` (`settings` NULL: the defaults) and writes it,
+// posed at time 0, to *out. Prepares every stage once (both exaggeration modes, jump, cartoon
+// filter, foot lock, time shift, springs). Fails for a clip that does not fit the skeleton (its
+// joint count), a setting out of range, or a joint index that is not the skeleton's or does not
+// suit its use (a spring base that is a root, a tip not below its base, a squash joint with no
+// bone). Allocates; O(keys · joints) plus a median per channel.
+TOONAMP_API toonamp_result toonamp_character_create(const toonamp_skeleton* skeleton, const toonamp_clip* clip,
+                                                   const toonamp_character_settings* settings,
+                                                   toonamp_character** out);
+// Frees the character (NULL: nothing). O(joints + keys).
+TOONAMP_API void toonamp_character_destroy(toonamp_character* character);
+
+// Takes new settings at any moment; the clip keeps playing from where it is and they show at the
+// next step. Changing only numbers costs nothing (see Costs above); a new time shift rebuilds
+// its table (O(frames · extremes)), new legs re-find the contacts, new spring chains or squash
+// joints rebuild those and start them at rest. Fails as create does, changing nothing.
+TOONAMP_API toonamp_result toonamp_character_set_settings(toonamp_character* character,
+                                                         const toonamp_character_settings* settings);
+// Writes the settings, as last set, to *out. Its arrays point to storage the character owns,
+// valid until the next get_settings or set_settings of this character or its destruction; *out
+// may be passed back to set_settings as it is. Allocates only to grow that storage.
+TOONAMP_API toonamp_result toonamp_character_get_settings(toonamp_character* character,
+                                                         toonamp_character_settings* out);
+
+// Where the game puts the character this frame: the springs feel the movement (a running
+// character's tail streams behind it), spread over the next step's internal steps; a jump
+// farther than a chain's teleport distance restarts that chain at rest. O(1).
+TOONAMP_API toonamp_result toonamp_character_set_placement(toonamp_character* character,
+                                                          toonamp_placement placement);
+// Moves the character to a new place with the springs' whole state, so nothing swings because
+// of the jump and a swing in progress goes on. A game that also moves the character this frame
+// sets that placement first, then teleports. O(spring bones).
+TOONAMP_API toonamp_result toonamp_character_teleport(toonamp_character* character, toonamp_placement placement);
+// The placement, as last set or teleported to. O(1).
+TOONAMP_API toonamp_result toonamp_character_get_placement(const toonamp_character* character,
+                                                          toonamp_placement* out);
+// Puts the clip at time 0 and the springs and bone squash at rest (the placement is kept).
+// O(joints); no allocation.
+TOONAMP_API toonamp_result toonamp_character_reset(toonamp_character* character);
+
+// THE per-frame call: advances the clip by dt · speed seconds (dt finite and >= 0), looping or
+// holding (wrap); runs the springs' and bone squash's internal steps up to the new time, then
+// writes the amplified pose and its model matrices. Deterministic: the same settings and dt
+// sequence give bit-identical outputs. No allocation. O(joints · (1 + internal steps)).
+TOONAMP_API toonamp_result toonamp_character_step(toonamp_character* character, float dt);
+// Seconds into the (time-shifted) clip now, in [0, duration]. O(1).
+TOONAMP_API toonamp_result toonamp_character_time(const toonamp_character* character, double* out);
+// Seconds of the amplified clip (a time shift may change it). O(1).
+TOONAMP_API toonamp_result toonamp_character_duration(const toonamp_character* character, double* out);
+
+// --- the character's outputs (after a step; after create, reset or set_settings, the pose of the
+// clip's current time). Each reader copies into the caller's array as the 2-D readers do. No
+// allocation; O(joints). -------------------------------------------------------------------------
+
+// Joints of the character's skeleton (the size of every per-joint output). O(1).
+TOONAMP_API toonamp_result toonamp_character_joint_count(const toonamp_character* character, size_t* count);
+// Each joint's parent (-1 for a root), to map the joints onto the caller's own.
+TOONAMP_API toonamp_result toonamp_character_read_parents(const toonamp_character* character, int32_t* parents,
+                                                         size_t capacity, size_t* count);
+// Joint `joint`'s name ("" for none), pointing into the character, valid while it lives. O(1).
+TOONAMP_API toonamp_result toonamp_character_joint_name(const toonamp_character* character, size_t joint,
+                                                       const char** name);
+// The index of the first joint named `name`; TOONAMP_ERROR_NOT_FOUND when none is. O(joints).
+TOONAMP_API toonamp_result toonamp_character_find_joint(const toonamp_character* character, const char* name,
+                                                       int32_t* index);
+// The amplified local pose now (parent-relative; scales are 1, or the clip's, where no bone
+// squashes).
+TOONAMP_API toonamp_result toonamp_character_read_local_pose(const toonamp_character* character,
+                                                            toonamp_joint_transform* pose, size_t capacity,
+                                                            size_t* count);
+// Each joint's model-space matrix now (the placement is not in them).
+TOONAMP_API toonamp_result toonamp_character_read_model_matrices(const toonamp_character* character,
+                                                                toonamp_mat4* matrices, size_t capacity,
+                                                                size_t* count);
+// The skinning palette against the rest pose: per joint, its model matrix now times the inverse
+// of its rest-pose model matrix (for a mesh bound in the skeleton's rest pose).
+TOONAMP_API toonamp_result toonamp_character_read_skinning_palette(const toonamp_character* character,
+                                                                  toonamp_mat4* palette, size_t capacity,
+                                                                  size_t* count);
+// The skinning palette of a binding (as a glTF skin): entry k is the model matrix of joint
+// joints[k] times inverse_bind[k] (binding_count of each; finite). The size written back is
+// binding_count. O(binding_count).
+TOONAMP_API toonamp_result toonamp_character_read_bound_palette(const toonamp_character* character,
+                                                               const int32_t* joints,
+                                                               const toonamp_mat4* inverse_bind,
+                                                               size_t binding_count, toonamp_mat4* palette,
+                                                               size_t capacity, size_t* count);
+
 
 #ifdef __cplusplus
 }  // extern "C"

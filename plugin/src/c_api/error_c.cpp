@@ -158,6 +158,7 @@ const char* toonamp_result_name(toonamp_result result) {
     case TOONAMP_ERROR_BUFFER_TOO_SMALL: return "TOONAMP_ERROR_BUFFER_TOO_SMALL";
     case TOONAMP_ERROR_OUT_OF_MEMORY: return "TOONAMP_ERROR_OUT_OF_MEMORY";
     case TOONAMP_ERROR_INTERNAL: return "TOONAMP_ERROR_INTERNAL";
+    case TOONAMP_ERROR_FILE: return "TOONAMP_ERROR_FILE";
     case TOONAMP_RESULT_MAX_ENUM: break;
   }
   return "unknown toonamp_result";

@@ -1,0 +1,102 @@
+#pragma once
+// Inside the C API's skeletal half: the skeleton, clip and character behind their opaque handles,
+// the checks of the skeletal structs (naming the field at fault), and the exact conversions to
+// and from the C++ ones (toonamp/character.h). Built on c_api.h's errors, Check and guarded().
+
+#include <cstring>
+#include <memory>
+#include <vector>
+
+#include "c_api.h"
+#include "toonamp/character.h"
+
+struct toonamp_skeleton {
+  std::shared_ptr<const toonamp::Skeleton> skeleton;
+};
+
+struct toonamp_clip {
+  std::shared_ptr<const toonamp::Clip> clip;
+};
+
+struct toonamp_character {
+  toonamp::Character character;
+  // The C settings converted, kept so a change of numbers only reuses its capacity (no
+  // allocation on the live path).
+  toonamp::CharacterSettings scratch;
+  // What toonamp_character_get_settings hands out.
+  std::vector<toonamp_leg> legs;
+  std::vector<toonamp_spring_chain> springs;
+  std::vector<int32_t> squash;
+  // The rest-pose palette's C++ output, sized at creation (a reader fills it, so it is mutable:
+  // a handle is used from one thread at a time).
+  mutable std::vector<glm::mat4> palette;
+};
+
+namespace toonamp::capi {
+
+// --- checks (skeletal_check_c.cpp); `at` names the struct in messages --------------------------
+
+// Each of v's components finite and within [-limit, limit].
+bool check_vec3(Check& c, const toonamp_vec3& v, double limit, const char* field, ...)
+    __attribute__((format(printf, 4, 5)));
+// A unit quaternion: finite, its length within 1e-3 of 1.
+bool check_quat(Check& c, const toonamp_quat& q, const char* field, ...) __attribute__((format(printf, 3, 4)));
+// A bool read through an FFI may hold any byte: only 0 and 1 are booleans.
+bool check_flag(Check& c, const bool& b, const char* field, ...) __attribute__((format(printf, 3, 4)));
+
+void check_joints(Check& c, const toonamp_joint_desc* joints, std::size_t count);
+void check_clip_desc(Check& c, const toonamp_clip_desc& d, std::size_t skeleton_joints);
+// `joints`: the skeleton's joint count, the range of every joint index.
+void check_character_settings(Check& c, const char* at, const toonamp_character_settings& s, std::size_t joints);
+void check_placement(Check& c, const char* at, const toonamp_placement& p);
+
+// --- conversions (skeletal_convert_c.cpp); the C structs must have passed their checks --------
+
+Skeleton to_cpp(const toonamp_joint_desc* joints, std::size_t count);
+Clip to_cpp(const toonamp_clip_desc& d, const Skeleton& skeleton);
+// Into `out`, reusing its vectors' capacity.
+void to_cpp(const toonamp_character_settings& s, CharacterSettings& out);
+// The settings with their arrays copied into the character's storage (which `out` points to).
+void to_c(const CharacterSettings& s, const Skeleton& skeleton, toonamp_character& storage,
+          toonamp_character_settings& out);
+CharacterPlacement to_cpp(const toonamp_placement& p);
+toonamp_placement to_c(const CharacterPlacement& p);
+
+inline toonamp_vec3 to_c(const glm::vec3& v) { return {v.x, v.y, v.z}; }
+inline glm::vec3 to_cpp(const toonamp_vec3& v) { return {v.x, v.y, v.z}; }
+inline toonamp_quat to_c(const glm::quat& q) { return {q.x, q.y, q.z, q.w}; }
+inline glm::quat to_cpp(const toonamp_quat& q) {
+  glm::quat r;  // by name: the constructor's argument order depends on GLM's configuration
+  r.x = q.x, r.y = q.y, r.z = q.z, r.w = q.w;
+  return r;
+}
+inline toonamp_mat4 to_c(const glm::mat4& m) {
+  static_assert(sizeof(glm::mat4) == sizeof(toonamp_mat4), "glm::mat4 is 16 packed floats, column-major");
+  toonamp_mat4 r;
+  std::memcpy(r.m, &m[0][0], sizeof r.m);
+  return r;
+}
+inline glm::mat4 to_cpp(const toonamp_mat4& m) {
+  glm::mat4 r;
+  std::memcpy(&r[0][0], m.m, sizeof m.m);
+  return r;
+}
+
+// --- outputs -----------------------------------------------------------------------------------
+
+// Checks the output array, writes the size, and copies `size` elements through get(i) when they
+// fit (the 2-D readers' rule). `name` is the array parameter's name.
+template <class T, class Get>
+toonamp_result copy_joints_out(Check& c, const char* name, T* out, std::size_t capacity, std::size_t* count,
+                               std::size_t size, Get&& get) {
+  if (!c.that(out || capacity == 0, TOONAMP_ERROR_INVALID_ARGUMENT, "%s is NULL but its capacity is %zu", name, capacity))
+    return c.result();
+  if (count) *count = size;
+  if (capacity < size)
+    return fail(TOONAMP_ERROR_BUFFER_TOO_SMALL, "%s: %s holds %zu elements but the output has %zu", c.function(),
+                name, capacity, size);
+  for (std::size_t i = 0; i < size; ++i) out[i] = get(i);
+  return TOONAMP_OK;
+}
+
+}  // namespace toonamp::capi
