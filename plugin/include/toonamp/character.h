@@ -18,6 +18,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "toonamp/export.h"
@@ -50,8 +51,9 @@ struct JointRef {
 struct SpringChain {
   JointRef base;  // the first joint that turns; it must have a parent (a root follows the clip)
   JointRef tip;   // the chain's last joint; empty = down the first children to a joint with none
-  // Stiffness (frequency), damping, strength and the teleport distance. Its `step` and
-  // `max_steps` are not read: the Character's own fixed step drives every spring.
+  // Stiffness (frequency), damping, strength and the teleport distance (a chain base moving
+  // farther than that many chain lengths in one internal step restarts the chain at rest). Its
+  // `step` and `max_steps` are not read: the Character's own fixed step drives every spring.
   ChainFollowThroughSettings spring{};
 };
 
@@ -69,7 +71,8 @@ struct CharacterPlacement {
 };
 
 // Every setting of a Character. The defaults play the clip looping at normal speed with the
-// command line's exaggeration and nothing else; springs and bone squash need joints to act on.
+// command line's default exaggeration (C = 15) and nothing else; springs and bone squash need
+// joints to act on.
 struct CharacterSettings {
   // --- the clip's amplifiers (live: changing them costs nothing, except the time shift) ---
   float exaggerate = 15.f;  // C, degrees (paper eq. 1); 0 = the clip as it is
