@@ -1,0 +1,83 @@
+#!/usr/bin/env python3
+"""Checks what a scripted run of the jelly game printed (love examples/love --frames N --print).
+
+usage: check_run.py RUN.txt
+
+Each line "frame F x X y Y ratio R ground G trails T" is one frame: the jelly outline's centre,
+its width/height ratio (1 at rest: the jelly is as wide as it is tall), whether it stands on
+something, and how many staging trails it has. A landing is a frame whose ground flag goes from 0
+to 1. The run passes when:
+  - it has at least 3 landings, and within 15 frames of each the outline is squashed: the
+    largest ratio is above 1.05 (wider than tall);
+  - falling fast before a landing it is stretched (a ratio below 0.85 in the 10 frames before);
+  - at rest (the first 30 frames, and the last 30 of a run that ends standing still) the ratio is
+    within 0.02 of 1 and there are no trails;
+  - some frames in flight have trails.
+Prints one line per landing and a summary; exit 0 pass, 1 fail, 2 bad input.
+"""
+import re
+import sys
+
+LINE = re.compile(r"^frame (\d+) x (\S+) y (\S+) ratio (\S+) ground ([01]) trails (\d+)$")
+SQUASH, STRETCH, REST_TOLERANCE = 1.05, 0.85, 0.02
+
+
+def main(argv):
+    if len(argv) != 2:
+        print(__doc__, file=sys.stderr)
+        return 2
+    frames = []
+    with open(argv[1]) as f:
+        for number, text in enumerate(f, 1):
+            text = text.strip()
+            if not text or text.startswith("#"):
+                continue
+            m = LINE.match(text)
+            if not m:
+                print(f"check_run: {argv[1]}:{number}: not a frame line: {text!r}")
+                return 2
+            frame, x, y, ratio, ground, trails = m.groups()
+            frames.append((int(frame), float(x), float(y), float(ratio), ground == "1", int(trails)))
+    if len(frames) < 120:
+        print(f"check_run: only {len(frames)} frames; the check needs a run of 120 or more")
+        return 2
+    if [f[0] for f in frames] != list(range(1, len(frames) + 1)):
+        print("check_run: frames are not numbered 1, 2, 3, ...")
+        return 2
+
+    failures = []
+    landings = [i for i in range(1, len(frames)) if frames[i][4] and not frames[i - 1][4]]
+    for i in landings:
+        after = max(f[3] for f in frames[i:i + 15])
+        before = min(f[3] for f in frames[max(i - 10, 0):i + 1])
+        print(f"landing at frame {frames[i][0]}: stretched to {before:.3f} before, squashed to {after:.3f} after")
+        if not after > SQUASH:
+            failures.append(f"the landing at frame {frames[i][0]} is not squashed: largest ratio {after:.3f} <= {SQUASH}")
+        if not before < STRETCH:
+            failures.append(f"the fall before frame {frames[i][0]} is not stretched: smallest ratio {before:.3f} >= {STRETCH}")
+    if len(landings) < 3:
+        failures.append(f"{len(landings)} landings; the scripted run has at least 3")
+
+    rests = [("the first 30 frames", frames[:30])]
+    if all(f[4] for f in frames[-30:]) and not any(f[5] for f in frames[-30:]):
+        rests.append(("the last 30 frames", frames[-30:]))
+    for name, span in rests:
+        worst = max(abs(f[3] - 1.0) for f in span)
+        trails = max(f[5] for f in span)
+        print(f"at rest in {name}: ratio within {worst:.4f} of 1, up to {trails} trails")
+        if not worst <= REST_TOLERANCE:
+            failures.append(f"at rest in {name} the ratio is off 1 by {worst:.4f} > {REST_TOLERANCE}")
+        if trails:
+            failures.append(f"at rest in {name} there are {trails} trails")
+    flying_with_trails = sum(1 for f in frames if not f[4] and f[5] > 0)
+    print(f"{flying_with_trails} frames in flight have trails")
+    if flying_with_trails == 0:
+        failures.append("no frame in flight has trails")
+
+    for text in failures:
+        print("FAIL: " + text)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
