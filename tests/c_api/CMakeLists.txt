@@ -36,6 +36,7 @@ add_test(NAME c_api.drive_ball COMMAND toonamp-c-api-drive)
 set_tests_properties(c_api.drive_ball PROPERTIES LABELS c_api)
 
 file(GLOB C_API_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+list(FILTER C_API_TEST_SOURCES EXCLUDE REGEX "_io_test\\.cpp$")  # those need toonamp::io (below)
 toonamp_gtest(toonamp-c-api-tests "${C_API_TEST_SOURCES};${CMAKE_CURRENT_SOURCE_DIR}/alloc_hooks.cpp" "toonamp::toonamp" c_api)
 
 # The skeletal half:
@@ -49,3 +50,13 @@ target_compile_options(toonamp-c-api-character-drive PRIVATE -pedantic -Wall -We
 target_link_libraries(toonamp-c-api-character-drive PRIVATE toonamp::toonamp m)
 add_test(NAME c_api.character_drive COMMAND toonamp-c-api-character-drive)
 set_tests_properties(c_api.character_drive PROPERTIES LABELS c_api)
+
+# Loading clips (toonamp_io_c.h) needs the file readers of toonamp::io.
+if(TARGET toonamp::io)
+  file(GLOB C_API_IO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_io_test.cpp)
+  toonamp_gtest(toonamp-c-api-io-tests "${C_API_IO_TEST_SOURCES}" "toonamp::io" c_api)
+  add_test(NAME c_api.io_header_is_c99
+    COMMAND ${CMAKE_C_COMPILER} ${toonamp_c99_flags} ${toonamp_c_includes} -I${PROJECT_SOURCE_DIR}/plugin/io/include
+            -fsyntax-only -x c ${PROJECT_SOURCE_DIR}/plugin/io/include/toonamp/toonamp_io_c.h)
+  set_tests_properties(c_api.io_header_is_c99 PROPERTIES LABELS c_api)
+endif()

@@ -557,10 +557,11 @@ TOONAMP_API toonamp_result toonamp_world_read_line_of_action(const toonamp_world
 //   are used as given, never normalised here.
 // - Matrices are 16 floats, column-major (row r, column c at m[4·c + r]; translation in
 //   m[12], m[13], m[14]), as GLM and OpenGL lay them out.
-// - Costs: step and every reader allocate nothing; changing only numbers of the settings (C,
-//   mode, jump, the cartoon filter, the foot lock's switch and feet_together, wrap, speed, the
-//   springs' and squash's parameters) allocates nothing either. Creating things, a new time
-//   shift, new legs, springs or squash joints allocate (see each function).
+// - Costs: step, placement, teleport, reset and every reader allocate nothing; changing only C,
+//   mode, jump, the cartoon filter, the foot lock's switch, feet_together, wrap or speed
+//   allocates nothing either. New spring or squash parameters on the same joints make a few
+//   small allocations (no rebuild); creating things, a new time shift, new legs, spring chains
+//   or squash joints allocate more (see each function).
 
 #define TOONAMP_MAX_JOINTS 65536                // joints of a skeleton, [1, this]
 #define TOONAMP_MAX_CLIP_KEYS 268435456         // frames × joints of a clip
@@ -768,9 +769,11 @@ TOONAMP_API toonamp_result toonamp_character_create(const toonamp_skeleton* skel
 TOONAMP_API void toonamp_character_destroy(toonamp_character* character);
 
 // Takes new settings at any moment; the clip keeps playing from where it is and they show at the
-// next step. Changing only numbers costs nothing (see Costs above); a new time shift rebuilds
-// its table (O(frames · extremes)), new legs re-find the contacts, new spring chains or squash
-// joints rebuild those and start them at rest. Fails as create does, changing nothing.
+// next step. Changing C, mode, jump, A, the foot lock, feet_together, wrap or speed costs nothing
+// (see Costs above); new spring or squash parameters are taken as they are, the swing going on;
+// a new time shift rebuilds its table (O(frames · extremes)), new legs re-find the contacts, new
+// spring chains or squash joints rebuild those and start them at rest. Fails as create does,
+// changing nothing.
 TOONAMP_API toonamp_result toonamp_character_set_settings(toonamp_character* character,
                                                          const toonamp_character_settings* settings);
 // Writes the settings, as last set, to *out. Its arrays point to storage the character owns,

@@ -148,7 +148,7 @@ void check_clip_desc(Check& c, const toonamp_clip_desc& d, std::size_t skeleton_
 void check_character_settings(Check& c, const char* at, const toonamp_character_settings& s, std::size_t joints) {
   const long long last = static_cast<long long>(joints) - 1;
   c.number(s.exaggerate, -TOONAMP_MAX_EXAGGERATE, TOONAMP_MAX_EXAGGERATE, "%s->exaggerate", at);
-  c.integer(s.mode, TOONAMP_EXAGGERATE_PAPER, TOONAMP_EXAGGERATE_DETAIL_PRESERVING, "%s->mode", at);
+  c.integer(int32_t(s.mode), TOONAMP_EXAGGERATE_PAPER, TOONAMP_EXAGGERATE_DETAIL_PRESERVING, "%s->mode", at);
   check_flag(c, s.jump, "%s->jump", at);
   c.number(s.time_shift, -double(0.9f), double(0.9f), "%s->time_shift", at);
   c.number(s.cartoon_filter, -10.0, 10.0, "%s->cartoon_filter", at);
@@ -166,7 +166,7 @@ void check_character_settings(Check& c, const char* at, const toonamp_character_
     for (std::size_t b = 0; b < s.bone_squash_count && c.ok(); ++b)
       c.integer(s.bone_squash[b], 0, last, "%s->bone_squash[%zu]", at, b);
   check_squash(c, at, s.squash);
-  c.integer(s.wrap, TOONAMP_WRAP_CLAMP, TOONAMP_WRAP_LOOP, "%s->wrap", at);
+  c.integer(int32_t(s.wrap), TOONAMP_WRAP_CLAMP, TOONAMP_WRAP_LOOP, "%s->wrap", at);
   c.number(s.speed, -100.0, 100.0, "%s->speed", at);
   c.number(s.step, double(1e-4f), double(0.1f), "%s->step", at);
   c.integer(s.max_substeps, 1, 100000, "%s->max_substeps", at);
