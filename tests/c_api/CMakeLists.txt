@@ -60,3 +60,17 @@ if(TARGET toonamp::io)
             -fsyntax-only -x c ${PROJECT_SOURCE_DIR}/plugin/io/include/toonamp/toonamp_io_c.h)
   set_tests_properties(c_api.io_header_is_c99 PROPERTIES LABELS c_api)
 endif()
+
+# examples/c/walk.c, a plain C99 program over toonamp_io_c.h: a BVH walk amplified, its numbers
+# per frame checked (examples/c/check_walk.cmake). Built here, beside the C API's tests, as it
+# needs toonamp::io.
+if(TARGET toonamp::io)
+  add_executable(toonamp-example-walk ${PROJECT_SOURCE_DIR}/examples/c/walk.c)
+  set_target_properties(toonamp-example-walk PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  target_compile_options(toonamp-example-walk PRIVATE -pedantic -Wall -Wextra -Werror)
+  target_link_libraries(toonamp-example-walk PRIVATE toonamp::io m)
+  add_test(NAME c_api.example_walk
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:toonamp-example-walk> -DCLIP=${PROJECT_SOURCE_DIR}/assets/clips/walk.bvh
+            -P ${PROJECT_SOURCE_DIR}/examples/c/check_walk.cmake)
+  set_tests_properties(c_api.example_walk PROPERTIES LABELS c_api)
+endif()
