@@ -1,0 +1,85 @@
+#pragma once
+// Internal: what arcs and the time warp ask about the centre's path (toonamp/path.h), answered for
+// a recorded motion from its tables and for a driven one from the game's recent transforms.
+
+#include <algorithm>
+#include <cmath>
+#include <span>
+
+#include <glm/geometric.hpp>
+
+#include "../numeric.h"
+#include "object.h"
+#include "timing.h"
+#include "toonamp/path.h"
+
+namespace toonamp::detail {
+
+// The recording, carried by `pre` (anticipation's pull-back), from where the object is now.
+class RecordedPath final : public CentrePath {
+ public:
+  // u: where the object is now, timing_at(o, phase).u.
+  RecordedPath(const Object& o, float u, const Rigid2& pre) : o_(o), u_(u), pre_(pre) {}
+  glm::vec2 at_arc(float sigma) const override {
+    const float l = o_.baked.length;
+    return apply(pre_, centre_at(o_.baked, l > 1e-4f ? u_ + sigma / l : u_));
+  }
+  void along(int first, float step, std::span<glm::vec2> out) const override {
+    const float l = o_.baked.length;
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      const float sigma = float(first + int(k)) * step;
+      out[k] = apply(pre_, centre_at(o_.baked, l > 1e-4f ? u_ + sigma / l : u_));
+    }
+  }
+  glm::vec2 at_time(float dt) const override {
+    if (dt == 0.f) return apply(pre_, centre_at(o_.baked, u_));  // u_ is timing_at(phase).u
+    double tau = o_.phase + double(dt) / double(o_.baked.period);
+    tau = o_.baked.closed ? tau - std::floor(tau) : std::clamp(tau, 0.0, 1.0);
+    return apply(pre_, centre_at(o_.baked, timing_at(o_, float(tau)).u));
+  }
+
+ private:
+  const Object& o_;
+  float u_;
+  Rigid2 pre_;
+};
+
+// A driven object's path: ahead along the current velocity, behind from its history (whose arc
+// lengths back from now, history_arc, the step fills first).
+class DrivenPath final : public CentrePath {
+ public:
+  // now: where the centre is this step; h: the internal step (s).
+  DrivenPath(const Object& o, glm::vec2 now, float h) : o_(o), now_(now), h_(h) {}
+  glm::vec2 at_arc(float sigma) const override {
+    if (sigma >= 0.f || o_.history_count < 2) return now_ + sigma * o_.tangent;
+    const float want = -sigma;
+    const int count = o_.history_count;
+    int lo = 0, hi = count - 1;
+    if (want >= o_.history_arc[std::size_t(hi)]) {
+      const glm::vec2 last = o_.history_at(hi), before = o_.history_at(std::max(hi - 1, 0));
+      const glm::vec2 dir = safe_normalize(last - before, -o_.tangent);
+      return last + (want - o_.history_arc[std::size_t(hi)]) * dir;
+    }
+    while (hi - lo > 1) {
+      const int m = (lo + hi) / 2;
+      (o_.history_arc[std::size_t(m)] <= want ? lo : hi) = m;
+    }
+    const float a = o_.history_arc[std::size_t(lo)], b = o_.history_arc[std::size_t(hi)];
+    const float f = b - a > 1e-9f ? (want - a) / (b - a) : 0.f;
+    return o_.history_at(lo) + f * (o_.history_at(hi) - o_.history_at(lo));
+  }
+  glm::vec2 at_time(float dt) const override {
+    if (dt >= 0.f || o_.history_count < 2) return now_ + dt * o_.driven_velocity;
+    const float back = std::min(-dt / h_, float(o_.history_count - 1));
+    const int k = std::min(int(back), o_.history_count - 2);
+    const float f = back - float(k);
+    return o_.history_at(k) + f * (o_.history_at(k + 1) - o_.history_at(k));
+  }
+
+ private:
+  const Object& o_;
+  glm::vec2 now_;
+  float h_;
+};
+
+}  // namespace toonamp::detail

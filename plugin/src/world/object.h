@@ -1,0 +1,105 @@
+#pragma once
+// Internal: one object of a world, as the step reads it. Built by build_object.cpp, stepped by
+// step.cpp, written out by outputs.cpp; the World's API (world.cpp) hands out its settings and
+// outputs.
+
+#include <cstdint>
+#include <memory_resource>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+#include "../baked_motion.h"
+#include "toonamp/embedding.h"
+#include "toonamp/world.h"
+
+namespace toonamp::detail {
+
+inline constexpr int kHistory = 64;  // driven objects: centre positions remembered
+
+struct Object {
+  explicit Object(std::pmr::memory_resource* memory)
+      : node_block(AlignedAllocator<float, 64>(memory)), follow(memory), staging(memory) {}
+  std::uint32_t generation = 0;
+  bool alive = false;
+
+  // As given (authoring data; the strokes, sprite and motion at the end: the step does not read
+  // them).
+  AmplifierSettings amps;
+  SolverSettings solver;
+
+  // Built once (runtime data).
+  LatticeGrid grid;
+  float size = 1.f;  // longer side of the object's box, px
+  // The node arrays, in one 64-byte aligned block (each array padded to whole cache lines), in
+  // the order a step first reads them: with many small objects memory streams one block per
+  // object rather than a dozen scattered arrays, and full vectors load from one line.
+  AlignedFloats node_block;  // (from the world's pool, as follow-through's arrays)
+  std::span<float> tx, ty, x, y, vx, vy, rest_x, rest_y, prev_x, prev_y, out_x, out_y;
+  const float* cell_valid = nullptr;  // 1 where a node is a cell's top-left corner (shared per size)
+  std::vector<NodeRole> roles, roles_eff;
+  bool roles_dirty = true;           // roles_eff must be rebuilt (painting, switches)
+  bool roles_arcs = false, roles_follow = false;  // what roles_eff was built for
+  std::vector<std::uint8_t> solid;
+  Embedding stroke_embedding, sprite_embedding;
+  std::vector<std::size_t> stroke_offset;
+  std::vector<glm::vec2> sprite_uv;
+  std::vector<std::uint32_t> used_cells;  // cells the strokes and the sprite are embedded in
+  FollowThroughContext follow;
+  AnticipationContext anticipation;
+  StagingContext staging;
+
+  // State (the node arrays above).
+  double phase = 0.0;  // loop phase τ ∈ [0,1)
+  float u = 0.f;       // arc-length parameter of the last step
+  Rigid2 lock{};       // secondary motion: the parent node's frame
+  glm::vec2 tangent{1.f, 0.f};  // own motion direction (before the lock)
+  glm::vec2 centre{0.f}, centre_prev{0.f};
+  float speed = 0.f;
+  bool stepped = false;
+  bool goal_folded = false;  // the goal-shape guard had to blend last step
+
+  // Driven mode.
+  Rigid2 driven_from{}, driven_to{}, driven_now{};
+  glm::vec2 driven_velocity{0.f};
+  std::vector<glm::vec2> history;  // ring of centre positions, one per internal step
+  std::vector<float> history_arc;  // scratch: arc length back from now
+  int history_head = 0, history_count = 0;
+
+  // Secondary motion.
+  ObjectId parent{};
+  int parent_node = -1;
+
+  // Scratch.
+  std::vector<float> coeffs;
+
+  // Outputs (out_x, out_y above).
+  std::vector<glm::vec2> stroke_out, sprite_out, line_out, path_out, trail_points;
+  std::vector<Trail> trails_out;
+  int trail_count = 0;
+  bool outputs_stale = false;  // written lazily, on the first read after a step
+  float output_alpha = 1.f;
+
+  // The tables (kilobytes each, a few entries read per step) after everything else, so the
+  // fields every step reads share few cache lines.
+  BakedMotion baked;
+  TimingTable slow_table = uniform_timing();
+  SquashStretchContext squash;
+  std::vector<Stroke> strokes;
+  std::optional<SpriteDesc> sprite;
+  Motion motion;
+
+  bool recorded() const {
+    return baked.kind == MotionKind::kTranslation || baked.kind == MotionKind::kRotation;
+  }
+  bool driven() const { return baked.kind == MotionKind::kDriven; }
+  std::size_t n() const { return std::size_t(grid.node_count()); }
+  std::size_t mid() const { return std::size_t(grid.index(grid.nx / 2, grid.ny / 2)); }
+  const TimingTable& timing() const { return amps.slow_in_out.enabled ? slow_table : baked.recorded; }
+  // The k-th newest centre position of a driven object (0 = now).
+  glm::vec2 history_at(int k) const { return history[std::size_t((history_head - k + kHistory) % kHistory)]; }
+};
+
+}  // namespace toonamp::detail

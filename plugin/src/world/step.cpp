@@ -1,0 +1,315 @@
+// One internal step of one object (world/world_impl.h): the stages in their order,
+//
+//   inputs → timing → rigid frame → goal shape → dynamics → (bookkeeping)
+//
+// each calling the amplifiers that act in it, and the two guards that keep the lattice valid.
+// Before any #include, so inline helpers from headers get the same options (else GCC will not
+// inline them into the hot loops). See simd.h.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC optimize("O3", "no-trapping-math")
+#endif
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "../goal_shape.h"
+#include "../lattice_kernels.h"
+#include "../numeric.h"
+#include "../simd.h"
+#include "centre_paths.h"
+#include "timing.h"
+#include "world_impl.h"
+
+namespace toonamp {
+namespace {
+
+using detail::DrivenPath;
+using detail::kHistory;
+using detail::Object;
+using detail::RecordedPath;
+using detail::Timing;
+using detail::timing_at;
+
+// Rounds of releasing a thin cell's free nodes before the whole lattice takes its goal shape: the
+// first part of the way (a squeeze, as when a jelly lands: no pop), the others to the targets (a
+// goal that jumped). The benchmark's 1000 small objects on a tight path need up to 9 (with 8: 17
+// whole-lattice snaps in 270 steps); 16 leaves room.
+constexpr int kReleaseRounds = 16;
+constexpr float kMinTargetRatio = 0.05f; // the goal shape never asks for a cell thinner than this
+
+// No follow-through: the lattice takes the goal shape; velocities follow from the move.
+TOONAMP_CLONES void take_targets(const float* __restrict tx, const float* __restrict ty, float* __restrict x,
+                                 float* __restrict y, float* __restrict vx, float* __restrict vy, std::size_t n,
+                                 float inv_h) {
+  for (std::size_t i = 0; i < n; ++i) {
+    vx[i] = (tx[i] - x[i]) * inv_h;
+    vy[i] = (ty[i] - y[i]) * inv_h;
+    x[i] = tx[i];
+    y[i] = ty[i];
+  }
+}
+
+// t = b + λ·(t − b) in place, with b the rest shape carried by `frame` (the goal-shape guard's
+// blend).
+TOONAMP_CLONES void blend_toward_rest(const Rigid2& frame, float lambda, const float* __restrict rx,
+                                      const float* __restrict ry, float* __restrict tx, float* __restrict ty,
+                                      std::size_t n) {
+  const detail::Transform place(frame);
+  const float c = place.c, s = place.s, ox = place.t.x, oy = place.t.y;
+  for (std::size_t i = 0; i < n; ++i) {
+    const float bx = c * rx[i] - s * ry[i] + ox, by = s * rx[i] + c * ry[i] + oy;
+    tx[i] = bx + lambda * (tx[i] - bx);
+    ty[i] = by + lambda * (ty[i] - by);
+  }
+}
+
+Rigid2 lerp_frame(const Rigid2& a, const Rigid2& b, float t) {
+  return {a.angle + t * (b.angle - a.angle), a.translation + t * (b.translation - a.translation)};
+}
+
+// Moves the dynamic state rigidly by `d` (a loop that jumps back to its start).
+void shift_state(Object& o, const Rigid2& d) {
+  const float c = std::cos(d.angle), s = std::sin(d.angle);
+  const detail::Transform move(d);
+  for (std::size_t i = 0; i < o.n(); ++i) {
+    const glm::vec2 p = move({o.x[i], o.y[i]}), q = move({o.prev_x[i], o.prev_y[i]});
+    o.x[i] = p.x, o.y[i] = p.y, o.prev_x[i] = q.x, o.prev_y[i] = q.y;
+    const float vx = o.vx[i], vy = o.vy[i];
+    o.vx[i] = c * vx - s * vy, o.vy[i] = s * vx + c * vy;
+  }
+  // The last targets too: follow-through's frame velocity (targets minus last targets) must not
+  // see the jump.
+  if (o.follow.primed)
+    for (std::size_t i = 0; i < o.n(); ++i) {
+      const glm::vec2 t = move({o.follow.last_tx[i], o.follow.last_ty[i]});
+      o.follow.last_tx[i] = t.x, o.follow.last_ty[i] = t.y;
+    }
+  o.centre_prev = apply(d, o.centre_prev);
+  staging::shift(o.staging, d);
+}
+
+}  // namespace
+
+void World::Impl::step_object(Object& o, float h, float driven_t, bool keep_previous) {
+  const std::size_t n = o.n();
+  const AmplifierSettings& amps = o.amps;
+  if (keep_previous) {
+    std::copy(o.x.begin(), o.x.end(), o.prev_x.begin());
+    std::copy(o.y.begin(), o.y.end(), o.prev_y.begin());
+  }
+
+  // 1. Inputs: the game's transform for this sub-step (driven), the parent's lock.
+  if (o.driven()) o.driven_now = lerp_frame(o.driven_from, o.driven_to, driven_t);
+  Rigid2 lock{};
+  if (amps.secondary_motion.enabled && o.parent_node >= 0) {
+    if (const Object* p = get(o.parent)) lock = secondary_motion::node_frame(p->grid, p->x, p->y, o.parent_node);
+  }
+
+  // 2. Timing: loop phase → anticipation → slow-in/out → u.
+  float pull = 0.f;
+  bool wrapped = false;
+  if (o.recorded()) {
+    o.phase += double(h) / double(o.baked.period);
+    if (o.phase >= 1.0) {
+      o.phase -= std::floor(o.phase);
+      wrapped = true;
+    }
+    const Timing t = timing_at(o, float(o.phase));
+    o.u = t.u;
+    pull = t.pull;
+  } else if (amps.anticipation.enabled) {
+    pull = anticipation::advance(o.anticipation, h);
+  }
+
+  // 3. Rigid frame: the recorded or driven transform, preceded by the anticipation pull-back.
+  Rigid2 own{};
+  glm::vec2 turn_pivot = o.baked.pivot;
+  if (o.recorded()) {
+    own = detail::frame_at(o.baked, o.u);
+    o.tangent = detail::tangent_at(o.baked, o.u, o.tangent);
+    if (wrapped && !o.baked.closed) {
+      // An open loop jumps back to its start: carry the lattice along so nothing springs.
+      const Rigid2 jump = compose(own, inverse(detail::frame_at(o.baked, 1.f)));
+      shift_state(o, compose(lock, compose(jump, inverse(o.lock))));
+    }
+  } else if (o.driven()) {
+    own = o.driven_now;
+    const glm::vec2 c = apply(own, o.grid.centre());
+    if (o.stepped) {
+      const glm::vec2 v = (c - o.history[std::size_t(o.history_head)]) / h;
+      o.driven_velocity += 0.35f * (v - o.driven_velocity);  // light smoothing of the game's input
+    }
+    o.tangent = detail::safe_normalize(o.driven_velocity, o.tangent);
+    o.history_head = (o.history_head + 1) % kHistory;
+    o.history[std::size_t(o.history_head)] = c;
+    o.history_count = std::min(o.history_count + 1, kHistory);
+    turn_pivot = c;
+  }
+  Rigid2 pre{};
+  if (amps.anticipation.enabled && pull > 0.f) {
+    const bool turning = o.recorded() ? o.baked.kind == MotionKind::kRotation : o.anticipation.trigger_turn != 0.f;
+    const glm::vec2 dir = o.recorded() ? o.baked.start_direction : o.anticipation.trigger_direction;
+    const float turn = o.recorded() ? o.baked.start_turn : o.anticipation.trigger_turn;
+    pre = anticipation::pullback(amps.anticipation, pull, o.size, dir, turning ? turn : 0.f, turn_pivot);
+  }
+  const Rigid2 frame = compose(pre, own);
+  const glm::vec2 centre = apply(frame, o.grid.centre());
+
+  // 4. Goal shape: the rest shape in the frame, bent and scaled by the amplifiers, in one pass
+  // over the nodes (goal_shape.h): the rigid frame, anticipation and arcs as column lines, then
+  // per node the time warp, squash & stretch and the secondary-motion lock.
+  detail::GoalColumns cols;
+  detail::rigid_columns(o.grid, frame, cols);
+  if (amps.anticipation.enabled)
+    anticipation::add_columns(amps.anticipation, o.anticipation, o.grid, frame, pull, cols);
+  if (o.driven()) {
+    for (int k = 0; k < o.history_count; ++k) {  // arc lengths back from now, for DrivenPath
+      const auto at = [&](int j) { return o.history[std::size_t((o.history_head - j + kHistory) % kHistory)]; };
+      o.history_arc[std::size_t(k)] = k == 0 ? 0.f : o.history_arc[std::size_t(k - 1)] + glm::length(at(k) - at(k - 1));
+    }
+  }
+  const RecordedPath recorded_path(o, o.u, pre);
+  const DrivenPath driven_path(o, centre, h);
+  const CentrePath& path = o.driven() ? static_cast<const CentrePath&>(driven_path) : recorded_path;
+  const bool moving = o.recorded() || o.driven();
+  if (amps.arcs.enabled && moving) arcs::add_columns(amps.arcs, o.grid, frame, o.tangent, path, cols);
+  detail::NodeStages stages;
+  if (moving && time_warp::active(amps.time_warp, amps.arcs.enabled, amps.slow_in_out.enabled,
+                                  amps.squash_stretch.enabled)) {
+    float lo, hi;
+    detail::projection_range(o.grid, cols, o.tangent, lo, hi);
+    stages.warp = time_warp::prepare(amps.time_warp, o.tangent, path, lo, hi, stages.w);
+  }
+  if (amps.squash_stretch.enabled && moving) {
+    const float v = o.recorded() ? squash_stretch::amount(amps.squash_stretch, o.squash, o.u)
+                                 : squash_stretch::amount_driven(amps.squash_stretch, glm::length(o.driven_velocity));
+    stages.squash = squash_stretch::matrix(v, o.tangent, stages.m00, stages.m01, stages.m11);
+    stages.centre = centre;
+  }
+  if (amps.secondary_motion.enabled && o.parent_node >= 0) {
+    const detail::Transform turn(lock);
+    stages.lock = true;
+    stages.c = turn.c, stages.s = turn.s, stages.t = turn.t;
+  }
+  detail::fill_goal(o.grid, cols, stages, o.tx.data(), o.ty.data());
+  o.lock = lock;
+  // The rigid frame and squash & stretch cannot fold a cell; bending amplifiers can.
+  const bool may_fold = (amps.arcs.enabled || (amps.anticipation.enabled && pull > 0.f) ||
+                         time_warp::active(amps.time_warp, amps.arcs.enabled, amps.slow_in_out.enabled,
+                                           amps.squash_stretch.enabled)) && moving;
+  if (may_fold) guard_targets(o, compose(lock, frame));
+
+  // 5. Dynamics: follow-through over the goal shape, or the goal shape itself.
+  const bool arcs_rigid = amps.arcs.enabled && moving, follow = amps.follow_through.enabled;
+  if (o.roles_dirty || arcs_rigid != o.roles_arcs || follow != o.roles_follow) {
+    std::copy(o.roles.begin(), o.roles.end(), o.roles_eff.begin());
+    if (arcs_rigid) arcs::mark_line_of_action(o.grid, o.roles_eff);
+    if (follow) follow_through::ensure_anchor(o.grid, o.roles_eff);
+    o.roles_dirty = false;
+    o.roles_arcs = arcs_rigid;
+    o.roles_follow = follow;
+    o.follow.roles_changed = true;
+  }
+  int bad_cells = 0;
+  if (follow) {
+    bad_cells = follow_through::step(amps.follow_through, o.solver, o.grid, o.size, h,
+                                     LatticeNodes{o.x, o.y, o.vx, o.vy, o.tx, o.ty, o.rest_x, o.rest_y, o.roles_eff},
+                                     o.follow);
+  } else {
+    o.follow.primed = false;
+    o.follow.areas_valid = false;
+    take_targets(o.tx.data(), o.ty.data(), o.x.data(), o.y.data(), o.vx.data(), o.vy.data(), n, 1.f / h);
+  }
+  // Kinematic nodes on checked targets cannot fold; dynamics report their own thin cells.
+  if (bad_cells > 0) {
+    guard_lattice(o, compose(lock, frame));
+    o.follow.areas_valid = false;
+  }
+
+  // 6. Bookkeeping: the centre's speed (staging threshold) and the trails' history.
+  const glm::vec2 c{o.tx[o.mid()], o.ty[o.mid()]};
+  if (o.stepped && !wrapped) o.speed = glm::length(c - o.centre_prev) / h;
+  if (!std::isfinite(o.speed)) o.speed = 0.f;
+  o.centre_prev = o.centre = c;
+  o.stepped = true;
+  if (amps.staging.enabled)
+    staging::record(amps.staging, o.grid, o.x, o.y, compose(lock, frame), rotate(lock, o.tangent), o.speed,
+                    o.staging);
+}
+
+// The goal shape must itself be a valid lattice; where an amplifier folds it (arcs on a hairpin
+// path, a pose drawn back on itself), its bending is reduced until no cell is thinner than
+// kMinTargetRatio. The rigid frame of the rest shape is always valid.
+void World::Impl::guard_targets(Object& o, const Rigid2& frame) {
+  // A goal that did not fold last step seldom folds now: count first, the cheap check. One that
+  // did goes straight to the estimate, which also answers for the goal itself (λ = 1).
+  if (!o.goal_folded &&
+      detail::count_thin_cells(o.grid, o.tx.data(), o.ty.data(), o.cell_valid, kMinTargetRatio) == 0)
+    return;
+  // Bending λ = 1, ½, ¼, … 2⁻¹¹, then 0 (the rest shape). Each cell's area is quadratic in λ, so
+  // one pass tells which of the first blends unfold every cell: start there, and count again
+  // unless the margin is clear. Each blend is relative to the last one.
+  const detail::Transform place(frame);
+  bool sure = false;
+  const int skip = detail::first_unfolded_blend(o.grid, place.c, place.s, o.tx.data(), o.ty.data(), o.cell_valid,
+                                                kMinTargetRatio, sure);
+  // (Coming from the count, the goal folds: then λ = 1 is not an answer even if estimated so.)
+  if (skip == 0 && o.goal_folded &&
+      (sure || detail::count_thin_cells(o.grid, o.tx.data(), o.ty.data(), o.cell_valid, kMinTargetRatio) == 0)) {
+    o.goal_folded = false;
+    return;
+  }
+  ++stats.guard_events;
+  ++stats.goal_blends;
+  o.goal_folded = true;
+  float lambda = 1.f, applied = 1.f;
+  for (int attempt = 1; attempt <= 12; ++attempt) {
+    lambda = attempt == 12 ? 0.f : lambda * 0.5f;
+    if (attempt < skip) continue;
+    blend_toward_rest(frame, lambda / applied, o.rest_x.data(), o.rest_y.data(), o.tx.data(), o.ty.data(), o.n());
+    applied = lambda;
+    if ((attempt == skip && sure) ||
+        detail::count_thin_cells(o.grid, o.tx.data(), o.ty.data(), o.cell_valid, kMinTargetRatio) == 0)
+      return;
+  }
+}
+
+// The hard inversion guarantee (never a NaN, never an inverted cell): if the
+// dynamics left a cell thinner than kMinCellAreaRatio, its free nodes move toward their targets,
+// first part of the way, then in later rounds all of it for the cells still or newly thin (the
+// fix stays local); if that is not enough, the whole lattice takes the goal shape; as a last
+// resort the rigid frame of the rest shape (stationary nodes give way for that step).
+void World::Impl::guard_lattice(Object& o, const Rigid2& frame) {
+  const auto thin = [&] {
+    return detail::count_thin_cells(o.grid, o.x.data(), o.y.data(), o.cell_valid, kMinCellAreaRatio);
+  };
+  const std::size_t n = o.n();
+  const float limit = kMinCellAreaRatio * o.grid.cell_size * o.grid.cell_size;
+  const float want = 0.5f * (kMinCellAreaRatio + kMinTargetRatio) * o.grid.cell_size * o.grid.cell_size;
+  // Each round counts the thin cells before it repairs them: the first round is also the check.
+  // (Follow-through's kind array holds the roles as 0 passive, 1 rigid, 2 stationary.)
+  for (int round = 0; round < kReleaseRounds; ++round) {
+    const auto how = round == 0 ? detail::Release::kPartOfTheWay : detail::Release::kToTargets;
+    if (detail::release_thin_cells(o.grid, how, limit, want, o.cell_valid, o.follow.kind.data(), o.tx.data(),
+                                   o.ty.data(), o.x.data(), o.y.data(), o.vx.data(), o.vy.data(),
+                                   release_scratch.data()) == 0)
+      return;
+    if (round == 0) ++stats.guard_events, ++stats.lattice_repairs;
+  }
+  if (thin() == 0) return;
+  ++stats.lattice_snaps;
+  for (std::size_t i = 0; i < n; ++i) o.x[i] = o.tx[i], o.y[i] = o.ty[i], o.vx[i] = o.vy[i] = 0.f;
+  if (thin() == 0) return;
+  const detail::Transform place(frame);
+  for (std::size_t i = 0; i < n; ++i) {
+    const glm::vec2 b = place({o.rest_x[i], o.rest_y[i]});
+    o.x[i] = b.x, o.y[i] = b.y;
+  }
+  if (thin() == 0) return;
+  std::copy(o.rest_x.begin(), o.rest_x.end(), o.x.begin());
+  std::copy(o.rest_y.begin(), o.rest_y.end(), o.y.begin());
+}
+
+}  // namespace toonamp

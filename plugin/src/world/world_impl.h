@@ -1,0 +1,87 @@
+#pragma once
+// Internal: what a World holds (its memory, the object slots, the tables objects of one size
+// share) and the jobs its API hands off, each in its own file:
+//   build_object.cpp  building an object from its description
+//   step.cpp          one internal step of one object, stage by stage
+//   outputs.cpp       the outputs a step leaves to be read
+// world.cpp keeps the API, the slots and the clock.
+
+#include <cstdint>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "memory.h"
+#include "object.h"
+#include "toonamp/world.h"
+
+namespace toonamp {
+
+struct World::Impl {
+  using Object = detail::Object;
+  using ObjectPtr = detail::PoolPtr<Object>;
+
+  // Before the objects: destroyed after them.
+  detail::WorldMemory memory;
+  ObjectPtr new_object() { return detail::make_in<Object>(memory.resource(), memory.resource()); }
+
+  WorldSettings settings;
+  std::vector<ObjectPtr> slots;
+  std::vector<std::uint32_t> free_slots;
+  std::vector<ObjectId> order;  // parents before children
+  double clock = 0.0;
+  StepStats stats;
+
+  // Follow-through's solver scratch, one per lattice size: objects are stepped one at a time, so
+  // 100 objects share one set of buffers that stays in the cache instead of 100 cold ones.
+  std::vector<std::unique_ptr<ShapeMatcher>> matchers;
+  ShapeMatcher* matcher_for(const LatticeGrid& g);
+  // Which nodes are a cell's top-left corner, one table per lattice size (read every step: shared,
+  // it stays in the cache).
+  std::vector<std::pair<std::pair<int, int>, std::unique_ptr<std::vector<float>>>> valid_tables;
+  const float* cell_valid_for(const LatticeGrid& g);
+  // The lattice guard's scratch, two floats per node of the largest lattice (grown at creation).
+  std::vector<float> release_scratch;
+
+  Object* get(ObjectId id) {
+    if (!id || id.index >= slots.size()) return nullptr;
+    Object* o = slots[id.index].get();
+    return o && o->alive && o->generation == id.generation ? o : nullptr;
+  }
+  const Object* get(ObjectId id) const { return const_cast<Impl*>(this)->get(id); }
+  float h() const { return settings.fixed_dt; }
+  void rebuild_order();
+
+  // build_object.cpp: the box [lo, hi] around the strokes (with their widths) and the sprite, or
+  // kInvalidArgument naming the first point that is not finite. O(points).
+  static Status box(const ObjectDesc& desc, glm::vec2& lo, glm::vec2& hi);
+  // Fills `o` from `desc` (whose box, [lo, hi], is already checked), ready to
+  // step. Fails only as bake_motion does. Allocates; O(points + nodes).
+  Status build(const ObjectDesc& desc, glm::vec2 lo, glm::vec2 hi, Object& o);
+  // The recorded centre path the debug view shows (empty unless recorded). Allocates.
+  static void record_path(Object& o);
+  // Takes new amplifier settings, keeping the object where it is on its path.
+  void apply_amplifiers(Object& o, const AmplifierSettings& a);
+
+  // step.cpp: one internal step of h seconds. driven_t: how far through this step() call's
+  // driven transforms (0..1]. keep_previous: copy the state before this step to prev_x/prev_y
+  // (the outputs interpolate from it when a step() call ends between two internal steps).
+  void step_object(Object& o, float h, float driven_t, bool keep_previous);
+  void guard_targets(Object& o, const Rigid2& frame);
+  void guard_lattice(Object& o, const Rigid2& frame);
+
+  // outputs.cpp: the outputs at `alpha` of the way from the last internal step but one to the last.
+  void write_outputs(Object& o, float alpha);
+  // The object with its outputs up to date (they are written on the first read after a step).
+  const Object* ready(ObjectId id) const {
+    const Object* o = get(id);
+    if (o && o->outputs_stale) {
+      Object& m = const_cast<Object&>(*o);
+      const_cast<Impl*>(this)->write_outputs(m, m.output_alpha);
+      m.outputs_stale = false;
+    }
+    return o;
+  }
+};
+
+}  // namespace toonamp
