@@ -1,28 +1,34 @@
 #!/usr/bin/env python3
 """Checks what a scripted run of the jelly game printed (love examples/love --frames N --print).
 
-usage: check_run.py RUN.txt
+usage: check_run.py RUN.txt [--walker]
 
-Each line "frame F x X y Y ratio R ground G trails T" is one frame: the jelly outline's centre,
-its width/height ratio (1 at rest: the jelly is as wide as it is tall), whether it stands on
-something, and how many staging trails it has. A landing is a frame whose ground flag goes from 0
+Each line "frame F x X y Y ratio R ground G trails T walker W" is one frame: the jelly outline's
+centre, its width/height ratio (1 at rest: the jelly is as wide as it is tall), whether it stands
+on something, how many staging trails it has, and the passer-by's hips x ("-" when the game runs
+without it: no libtoonamp_io). A landing is a frame whose ground flag goes from 0
 to 1. The run passes when:
   - it has at least 3 landings, and within 15 frames of each the outline is squashed: the
     largest ratio is above 1.05 (wider than tall);
   - falling fast before a landing it is stretched (a ratio below 0.85 in the 10 frames before);
   - at rest (the first 30 frames, and the last 30 of a run that ends standing still) the ratio is
     within 0.02 of 1 and there are no trails;
-  - some frames in flight have trails.
+  - some frames in flight have trails;
+  - with --walker: the passer-by is there in every frame and walks on: 200 px or more to the
+    right over the run, at most 3 px back in any frame (its trips back to the left edge, over
+    500 px at once, aside).
 Prints one line per landing and a summary; exit 0 pass, 1 fail, 2 bad input.
 """
 import re
 import sys
 
-LINE = re.compile(r"^frame (\d+) x (\S+) y (\S+) ratio (\S+) ground ([01]) trails (\d+)$")
+LINE = re.compile(r"^frame (\d+) x (\S+) y (\S+) ratio (\S+) ground ([01]) trails (\d+) walker (\S+)$")
 SQUASH, STRETCH, REST_TOLERANCE = 1.05, 0.85, 0.02
 
 
 def main(argv):
+    need_walker = "--walker" in argv[2:]
+    argv = [a for a in argv if a != "--walker"]
     if len(argv) != 2:
         print(__doc__, file=sys.stderr)
         return 2
@@ -36,8 +42,9 @@ def main(argv):
             if not m:
                 print(f"check_run: {argv[1]}:{number}: not a frame line: {text!r}")
                 return 2
-            frame, x, y, ratio, ground, trails = m.groups()
-            frames.append((int(frame), float(x), float(y), float(ratio), ground == "1", int(trails)))
+            frame, x, y, ratio, ground, trails, walker = m.groups()
+            frames.append((int(frame), float(x), float(y), float(ratio), ground == "1", int(trails),
+                           None if walker == "-" else float(walker)))
     if len(frames) < 120:
         print(f"check_run: only {len(frames)} frames; the check needs a run of 120 or more")
         return 2
@@ -73,6 +80,20 @@ def main(argv):
     print(f"{flying_with_trails} frames in flight have trails")
     if flying_with_trails == 0:
         failures.append("no frame in flight has trails")
+
+    if need_walker:
+        if any(f[6] is None for f in frames):
+            failures.append("the walker is missing (the game could not load libtoonamp_io or the clip: see its stderr)")
+        else:
+            steps = [b[6] - a[6] for a, b in zip(frames, frames[1:])]
+            walked = sum(d for d in steps if abs(d) <= 500)
+            back = min([d for d in steps if abs(d) <= 500] + [0.0])
+            print(f"the walker walked {walked:.0f} px, its largest step back {max(-back, 0.0):.2f} px, "
+                  f"{sum(1 for d in steps if abs(d) > 500)} trips back to the left edge")
+            if walked < 200:
+                failures.append(f"the walker walked only {walked:.0f} px (200 or more expected)")
+            if back < -3:
+                failures.append(f"the walker stepped {-back:.2f} px back in a frame (3 at most)")
 
     for text in failures:
         print("FAIL: " + text)

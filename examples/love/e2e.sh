@@ -5,8 +5,9 @@
 #             picture changed where the jelly was and where it went (check_pictures.py)
 #   landing   460 frames with --print: every landing squashes the outline (width/height > 1.05
 #             within 15 frames), a fast fall stretches it, at rest it is round (within 0.02 of 1)
-#             and has no trails, trails show in flight (check_run.py); and the run is
-#             reproducible: a second, shorter run prints the same numbers for its frames
+#             and has no trails, trails show in flight, the skeletal passer-by walks on
+#             (check_run.py); and the run is reproducible: a second, shorter run prints the
+#             same numbers for its frames
 #   errors    a library that is not there, bad arguments and an unwritable screenshot: each a
 #             non-zero exit and a message saying what (for the library: how to build one)
 # usage: e2e.sh pictures|landing|errors SOURCE_DIR SHARED_PREFIX
@@ -79,7 +80,7 @@ case $MODE in
     ;;
   landing)
     play run --frames 460 --print
-    python3 "$GAME/check_run.py" "$TMP/run.txt" || fail "the run's numbers (above) are not what a player would see"
+    python3 "$GAME/check_run.py" "$TMP/run.txt" --walker || fail "the run's numbers (above) are not what a player would see"
     play again --frames 120 --print
     diff <(grep '^frame' "$TMP/again.txt") <(grep '^frame' "$TMP/run.txt" | head -n 120) >"$TMP/diff.txt" ||
       fail "a second run printed other numbers for the same frames: $(head -n 4 "$TMP/diff.txt")"

@@ -194,6 +194,18 @@ local function centroid(s)
   return x / n, y / n
 end
 
+-- A mesh of `n` vertices kept for drawing (made on first use, refilled each frame): no GPU
+-- buffer is made per frame.
+function Jelly:mesh(key, n, mode)
+  self.meshes = self.meshes or {}
+  local m = self.meshes[key]
+  if not m or m:getVertexCount() < n then
+    m = love.graphics.newMesh(n, mode, "stream")
+    self.meshes[key] = m
+  end
+  return m
+end
+
 -- The trails: ribbons with their widths, newest end opaque, the old end thin and clear.
 function Jelly:draw_trails(colour)
   local g = love.graphics
@@ -216,7 +228,10 @@ function Jelly:draw_trails(colour)
         vertices[#vertices + 1] = { x + nx, y + ny, 0, 0, colour[1], colour[2], colour[3], alpha }
         vertices[#vertices + 1] = { x - nx, y - ny, 0, 0, colour[1], colour[2], colour[3], alpha }
       end
-      g.draw(g.newMesh(vertices, "strip", "stream"))
+      local mesh = self:mesh("trail" .. t, 2 * self.trail_capacity, "strip")
+      mesh:setVertices(vertices)
+      mesh:setDrawRange(1, 2 * n)
+      g.draw(mesh)
     end
   end
 end
@@ -238,8 +253,11 @@ function Jelly:draw(palette)
     vertices[#vertices + 1] = { p.x, p.y, 0, 0, base[1] + (deep[1] - base[1]) * k, base[2] + (deep[2] - base[2]) * k,
       base[3] + (deep[3] - base[3]) * k, 1 }
   end
+  local mesh = self:mesh("body", #vertices, "fan")
+  mesh:setVertices(vertices)
+  mesh:setDrawRange(1, #vertices)
   g.setColor(1, 1, 1, 1)
-  g.draw(g.newMesh(vertices, "fan", "stream"))
+  g.draw(mesh)
 
   g.setLineJoin("bevel")
   g.setColor(palette.outline)

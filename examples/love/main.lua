@@ -7,15 +7,19 @@
 --
 -- The game moves the jelly itself (game.lua); toonamp squashes it on landing, stretches it in
 -- flight, crouches it before a jump (anticipation), wobbles it as it settles (follow-through) and
--- draws trails behind it at speed (staging). See README.md.
+-- draws trails behind it at speed (staging). Behind it a skeletal passer-by (walker.lua) plays an
+-- exaggerated motion-capture walk. See README.md.
 local Game = require("game")
 local Jelly = require("jelly")
 local Scenery = require("scenery")
+local Walker = require("walker")
 
 local W, H = Game.WIDTH, Game.HEIGHT
 local PALETTE = {
   light = { 1.0, 0.78, 0.84 }, body = { 0.96, 0.38, 0.55 }, deep = { 0.74, 0.16, 0.40 },
   outline = { 0.36, 0.05, 0.20, 1 }, trail = { 1.0, 0.88, 0.93, 0.9 },
+  walker = { far = { 0.84, 0.50, 0.22, 1 }, near = { 1.0, 0.70, 0.32, 1 }, outline = { 0.30, 0.14, 0.10, 1 },
+    face = { 0.22, 0.08, 0.06, 1 } },
 }
 
 local state = {}  -- everything the loop below shares
@@ -67,11 +71,16 @@ local function start(options)
   state.game = Game.new()
   state.jelly = Jelly.new(toonamp, state.world, state.game.x, state.game.y, Game.RADIUS)
   state.scenery = Scenery.new(Game)
+  -- The passer-by needs libtoonamp_io and assets/clips/walk.bvh; without them the game plays on.
+  local walker, why = Walker.new(toonamp, repository_root(), 640, Game.FLOOR, W)
+  if not walker then io.stderr:write("jelly: playing without the walker: " .. tostring(why) .. "\n") end
+  state.walker = walker
   state.frame, state.time, state.jump_queued, state.jump_was_held = 0, 0, false, false
   state.jelly:read()
   if options.print then
     io.write(string.format("# toonamp %s (%s): frame x y ratio ground trails (x, y: the outline's "
-      .. "centre; ratio: its width/height, 1 at rest)\n", toonamp.version, toonamp.library_path))
+      .. "centre; ratio: its width/height, 1 at rest; walker: the passer-by's hips x, - without it)\n",
+      toonamp.version, toonamp.library_path))
   end
   return true
 end
@@ -97,11 +106,13 @@ local function step()
   state.jelly:place(state.game.x, state.game.y)
   state.toonamp.check(state.toonamp.C.toonamp_world_step(state.world, Game.DT), "step the world")
   state.jelly:read()
+  if state.walker then state.walker:step(Game.DT) end
   state.frame, state.time = state.frame + 1, state.time + Game.DT
   if state.options.print then
     local j = state.jelly
-    io.write(string.format("frame %d x %.2f y %.2f ratio %.4f ground %d trails %d\n", state.frame, j.centre_x,
-      j.centre_y, j.ratio, state.game.ground and 1 or 0, j.trail_count))
+    local walker = state.walker and string.format("%.2f", state.walker:hips_x()) or "-"
+    io.write(string.format("frame %d x %.2f y %.2f ratio %.4f ground %d trails %d walker %s\n", state.frame,
+      j.centre_x, j.centre_y, j.ratio, state.game.ground and 1 or 0, j.trail_count, walker))
   end
 end
 
@@ -113,6 +124,9 @@ local function draw_hud()
   local toggles = {}
   for k, t in ipairs(Jelly.TOGGLES) do
     toggles[#toggles + 1] = string.format("%d %s: %s", k, t.label, state.jelly.enabled[k] and "on" or "off")
+  end
+  if state.walker then
+    toggles[#toggles + 1] = string.format("5 exaggerated walk: %s", state.walker.exaggerated and "on" or "off")
   end
   lines[2] = table.concat(toggles, "    ")
   g.setColor(0.1, 0.04, 0.14, 0.45)
@@ -142,6 +156,7 @@ local function draw()
   g.clear(0, 0, 0, 1)
   state.scenery:draw_back(state.time)
   state.scenery:draw_ground()
+  if state.walker then state.walker:draw(PALETTE.walker) end
   state.scenery:draw_gems(state.game.gems, state.time)
   local j = state.jelly
   local height, surface = state.game:height_above_ground()
@@ -172,6 +187,7 @@ function love.keypressed(key)
   else
     local k = tonumber(key)
     if k and Jelly.TOGGLES[k] then state.jelly:toggle(k) end
+    if k == #Jelly.TOGGLES + 1 and state.walker then state.walker:toggle() end
   end
 end
 

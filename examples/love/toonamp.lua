@@ -147,6 +147,39 @@ function M.load(options)
   return M
 end
 
+-- The companion library libtoonamp_io (BVH and glTF readers: toonamp_clip_load,
+-- toonamp_character_load), after M.load: from the folder libtoonamp came from, else the system's
+-- search path; its declarations from toonamp_io_c.h beside toonamp_c.h, else the repository's
+-- (`options.root`). Returns the library (also M.IO), or nil and why. Reads the header once.
+function M.load_io(options)
+  if M.IO then return M.IO end
+  if not M.C then return nil, "toonamp: load libtoonamp first (toonamp.load)" end
+  local root = options and options.root
+  local tried, lib = {}, nil
+  local candidates = {}
+  if M.library_path:find("/") then candidates[#candidates + 1] = dirname(M.library_path) .. "/libtoonamp_io.so" end
+  candidates[#candidates + 1] = "toonamp_io"
+  for _, name in ipairs(candidates) do
+    local ok, loaded = pcall(ffi.load, name)
+    if ok then lib = loaded; break end
+    tried[#tried + 1] = name .. ": " .. tostring(loaded)
+  end
+  if not lib then return nil, "toonamp: could not load libtoonamp_io.so:\n  " .. table.concat(tried, "\n  ") end
+  local headers = { dirname(M.header_path) .. "/toonamp_io_c.h" }
+  if root then headers[#headers + 1] = root .. "/plugin/io/include/toonamp/toonamp_io_c.h" end
+  local header_path
+  for _, path in ipairs(headers) do
+    if readable(path) then header_path = path; break end
+  end
+  if not header_path then return nil, "toonamp: no toonamp_io_c.h; tried:\n  " .. table.concat(headers, "\n  ") end
+  local ok, err = pcall(ffi.cdef, (M.declarations(assert(read_all(header_path)))))
+  if not ok then
+    return nil, "toonamp: " .. header_path .. ": LuaJIT could not read the declarations: " .. tostring(err)
+  end
+  M.IO, M.io_header_path = lib, header_path
+  return lib
+end
+
 -- Raises a Lua error naming `what` and the library's reason unless `result` is TOONAMP_OK.
 function M.check(result, what)
   if result ~= M.C.TOONAMP_OK then
