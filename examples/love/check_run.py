@@ -88,7 +88,7 @@ def main(argv):
             steps = [b[6] - a[6] for a, b in zip(frames, frames[1:])]
             walked = sum(d for d in steps if abs(d) <= 500)
             back = min([d for d in steps if abs(d) <= 500] + [0.0])
-            print(f"the walker walked {walked:.0f} px, its largest step back {max(-back, 0.0):.2f} px, "
+            print(f"the walker walked {walked:.0f} px, its largest step back {abs(back):.2f} px, "
                   f"{sum(1 for d in steps if abs(d) > 500)} trips back to the left edge")
             if walked < 200:
                 failures.append(f"the walker walked only {walked:.0f} px (200 or more expected)")

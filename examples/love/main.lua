@@ -78,7 +78,7 @@ local function start(options)
   state.frame, state.time, state.jump_queued, state.jump_was_held = 0, 0, false, false
   state.jelly:read()
   if options.print then
-    io.write(string.format("# toonamp %s (%s): frame x y ratio ground trails (x, y: the outline's "
+    io.write(string.format("# toonamp %s (%s): frame x y ratio ground trails walker (x, y: the outline's "
       .. "centre; ratio: its width/height, 1 at rest; walker: the passer-by's hips x, - without it)\n",
       toonamp.version, toonamp.library_path))
   end

@@ -49,7 +49,8 @@ function Walker.new(T, root, x, floor, width)
   T.check(C.toonamp_character_set_settings(self.character, settings), "give the walker springs")
   self.exaggerated = true
 
-  local n = ffi.new("size_t[1]")
+  self.count_out, self.time_before, self.time_after = ffi.new("size_t[1]"), ffi.new("double[1]"), ffi.new("double[1]")
+  local n = self.count_out
   T.check(C.toonamp_character_joint_count(self.character, n), "count the joints")
   self.joint_count = tonumber(n[0])
   self.parents = ffi.new("int32_t[?]", self.joint_count)
@@ -77,29 +78,28 @@ function Walker.new(T, root, x, floor, width)
   self.stride = 0
   self.placement = C.toonamp_default_placement()
   self.origin_x = x - SCALE * self.z[self.hips]
-  self.loops, self.last_time = 0, 0
   self:measure_stride()
   return self
 end
 
--- The clip's forward travel per loop: the hips' z at the end of the clip less at its start.
+-- The clip's forward travel per loop: the hips' z at the end of the clip less at its start,
+-- measured by playing the walker to its end (held there, not looped), then starting it again.
 function Walker:measure_stride()
   local C, T = self.C, self.T
   local duration = ffi.new("double[1]")
   T.check(C.toonamp_character_duration(self.character, duration), "read the walk's length")
   self.duration = duration[0]
-  -- Read the pose at the clip's end from a twin: the walker itself stays at time 0.
   local probe = ffi.new("toonamp_character_settings")
   T.check(C.toonamp_character_get_settings(self.character, probe), "read the settings")
   local start_z = self.z[self.hips]
-  local wrap, speed = probe.wrap, probe.speed
+  local wrap = probe.wrap
   probe.wrap = C.TOONAMP_WRAP_CLAMP
   T.check(C.toonamp_character_set_settings(self.character, probe), "hold the walk's end")
   T.check(C.toonamp_character_step(self.character, self.duration + 1), "step to the walk's end")
   self:read()
   self.stride = self.z[self.hips] - start_z
   T.check(C.toonamp_character_get_settings(self.character, probe), "read the settings")
-  probe.wrap, probe.speed = wrap, speed
+  probe.wrap = wrap
   T.check(C.toonamp_character_set_settings(self.character, probe), "loop the walk again")
   T.check(C.toonamp_character_reset(self.character), "start the walk")
   self:read()
@@ -108,7 +108,7 @@ end
 -- Joint positions in model space, from the model matrices (column-major: translation in
 -- m[12], m[13], m[14]).
 function Walker:read()
-  local n = ffi.new("size_t[1]")
+  local n = self.count_out
   self.T.check(self.C.toonamp_character_read_model_matrices(self.character, self.matrices, self.joint_count, n),
     "read the walker's pose")
   self.x, self.y, self.z = self.x or {}, self.y or {}, self.z or {}
@@ -134,11 +134,10 @@ function Walker:toggle()
 end
 
 -- One fixed step: the placement (a stride on at each loop; back to the left edge when it has
--- left on the right: a teleport), the character's step, the pose read back. No allocation but
--- the Lua tables' first fill.
+-- left on the right: a teleport), the character's step, the pose read back. No allocation.
 function Walker:step(dt)
   local C, T = self.C, self.T
-  local time = ffi.new("double[1]")
+  local time, now = self.time_before, self.time_after
   T.check(C.toonamp_character_time(self.character, time), "read the walk's time")
   local hx = self:screen(self.hips)
   if hx > self.width + 80 then
@@ -147,12 +146,12 @@ function Walker:step(dt)
   end
   T.check(C.toonamp_character_set_placement(self.character, self.placement), "place the walker")
   T.check(C.toonamp_character_step(self.character, dt), "step the walker")
-  local now = ffi.new("double[1]")
   T.check(C.toonamp_character_time(self.character, now), "read the walk's time")
   if now[0] < time[0] then
-    -- The clip looped: its root went back a stride; the placement goes on by one.
+    -- The clip looped: its root went back a stride (the character carries its springs over its
+    -- own seam); the placement goes on by one, a teleport, so the springs do not feel it either.
     self.placement.position.z = self.placement.position.z + self.stride
-    T.check(C.toonamp_character_set_placement(self.character, self.placement), "place the walker")
+    T.check(C.toonamp_character_teleport(self.character, self.placement), "place the walker a stride on")
   end
   self:read()
 end
