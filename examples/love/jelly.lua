@@ -76,6 +76,8 @@ function Jelly.new(toonamp, world, x, y, radius)
   return self
 end
 
+-- Makes the jelly's toonamp object from its strokes at rest (driven; squash & stretch,
+-- follow-through, anticipation and staging on) and paints its base rigid. Allocates.
 function Jelly:create_object()
   local C = self.C
   local strokes = ffi.new("toonamp_stroke[?]", #self.strokes)
