@@ -11,6 +11,7 @@
 
 #include "toonamp/amplifiers/follow_through.h"
 
+#include "../inversion_guard.h"
 #include "../shape_match_kernel.h"
 #include "../simd.h"
 
@@ -25,12 +26,6 @@ namespace {
 // The guard cells before the first of `stiffness`: nx + 1 or more, whole cache lines (so the first
 // cell starts one).
 std::size_t stiffness_guard(std::size_t nx) { return (nx + 16) & ~std::size_t(15); }
-
-// How far ahead the guard looks, in internal steps: a soft region that stops against a rigid one
-// (a rider on a cart that turns back, a jelly landing) closes a cell in two or three steps, faster
-// than a guard on the present area alone can react (samples: the cart's rider and the bird folded a
-// cell every loop without it).
-constexpr float kGuardLookAhead = 3.f;
 }  // namespace
 
 void FollowThroughContext::resize(const LatticeGrid& grid) {
@@ -63,49 +58,10 @@ void ensure_anchor(const LatticeGrid& grid, std::span<NodeRole> roles) {
 
 namespace {
 
-// What a cell of area `ar` asks of its nodes: 1 − ar/thin in [0, 1] below `thin` (a NaN area:
-// nothing, −∞: all), else 0.
-inline __attribute__((always_inline)) float cell_stiffness(float ar, float thin) {
-  const float q = ar / thin;
-  const float t = q < 0.f ? 0.f : (q > 1.f ? 1.f : q);
-  return ar < thin ? 1.f - t : 0.f;
-}
-
-// The cells [lo, hi) of positions (x, y) moving at (vx, vy): into out[i] each one's stiffness
-// (kStiffness) or area as the guard sees it, the smaller of its area now and `ahead` seconds on at
-// these velocities; added to *t how many of those are at or below `thin`, to *hd how many areas now
-// are at or below `hard` (NaN counts). A cell is the quad of nodes i, i + 1, i + nx, i + nx + 1;
-// where valid[i] is 0 (the last column) it is no cell and counts as rest_area. (The area is stored
-// even where nothing needs it: without the store, GCC turns the select on `valid` into a branch
-// and the loop stays scalar.)
-template <bool kStiffness>
-inline __attribute__((always_inline)) void scan_cells(const float* __restrict x, const float* __restrict y,
-                                                      const float* __restrict vx, const float* __restrict vy,
-                                                      float ahead, const float* __restrict valid,
-                                                      float* __restrict out, std::size_t nx, std::size_t lo,
-                                                      std::size_t hi, float rest_area, float thin, float hard,
-                                                      int* t, int* hd) {
-  int below_thin = 0, below_hard = 0;
-  const float ahead2 = ahead * ahead;
-  TOONAMP_IVDEP for (std::size_t i = lo; i < hi; ++i) {
-    // The diagonals of the positions (d) and of the velocities (e): the area `ahead` on is
-    // ½(d1 + a·e1) × (d2 + a·e2), a quadratic in a.
-    const float d1x = x[i + nx + 1] - x[i], d1y = y[i + nx + 1] - y[i];
-    const float d2x = x[i + nx] - x[i + 1], d2y = y[i + nx] - y[i + 1];
-    const float e1x = vx[i + nx + 1] - vx[i], e1y = vy[i + nx + 1] - vy[i];
-    const float e2x = vx[i + nx] - vx[i + 1], e2y = vy[i + nx] - vy[i + 1];
-    const float ar = 0.5f * (d1x * d2y - d1y * d2x);
-    const float soon = ar + 0.5f * (ahead * ((d1x * e2y - d1y * e2x) + (e1x * d2y - e1y * d2x)) +
-                                    ahead2 * (e1x * e2y - e1y * e2x));
-    const float now = valid[i] > 0.f ? ar : rest_area, later = valid[i] > 0.f ? soon : rest_area;
-    const float v = later < now ? later : now;
-    out[i] = kStiffness ? cell_stiffness(v, thin) : v;
-    below_thin += v > thin ? 0 : 1;
-    below_hard += now > hard ? 0 : 1;
-  }
-  *t += below_thin;
-  *hd += below_hard;
-}
+// The dynamics' share of the inversion guard (inversion_guard.h): the per-cell rule its pass runs.
+using detail::cell_stiffness;
+using detail::kGuardLookAhead;
+using detail::scan_cells;
 
 // The solver's sink (shape_match_kernel.h): each node integrated in the loop that computes its
 // goal, and the new cell areas once their nodes are done: this step's inversion check and the

@@ -7,7 +7,7 @@
 
 #include <algorithm>
 
-#include "../lattice_kernels.h"
+#include "../inversion_guard.h"
 #include "world_impl.h"
 
 namespace toonamp {

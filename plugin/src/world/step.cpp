@@ -15,7 +15,7 @@
 #include <glm/geometric.hpp>
 
 #include "../goal_shape.h"
-#include "../lattice_kernels.h"
+#include "../inversion_guard.h"
 #include "../numeric.h"
 #include "../simd.h"
 #include "centre_paths.h"
@@ -32,12 +32,21 @@ using detail::RecordedPath;
 using detail::Timing;
 using detail::timing_at;
 
-// Rounds of releasing a thin cell's free nodes before the whole lattice takes its goal shape: the
-// first part of the way (a squeeze, as when a jelly lands: no pop), the others to the targets (a
-// goal that jumped). The benchmark's 1000 small objects on a tight path need up to 9 (with 8: 17
-// whole-lattice snaps in 270 steps); 16 leaves room.
-constexpr int kReleaseRounds = 16;
-constexpr float kMinTargetRatio = 0.05f; // the goal shape never asks for a cell thinner than this
+// What the lattice guards act on.
+detail::GuardedLattice guarded(Object& o) {
+  return {o.grid, o.cell_valid, o.rest_x, o.rest_y, o.tx, o.ty, o.x, o.y, o.vx, o.vy};
+}
+
+// What a guard did, in the counters.
+void tally(detail::GuardAction action, StepStats& stats) {
+  switch (action) {
+    case detail::GuardAction::kNone: return;
+    case detail::GuardAction::kBlended: ++stats.goal_blends; break;
+    case detail::GuardAction::kSnapped: ++stats.lattice_snaps, ++stats.lattice_repairs; break;
+    case detail::GuardAction::kRepaired: ++stats.lattice_repairs; break;
+  }
+  ++stats.guard_events;
+}
 
 // No follow-through: the lattice takes the goal shape; velocities follow from the move.
 TOONAMP_CLONES void take_targets(const float* __restrict tx, const float* __restrict ty, float* __restrict x,
@@ -48,20 +57,6 @@ TOONAMP_CLONES void take_targets(const float* __restrict tx, const float* __rest
     vy[i] = (ty[i] - y[i]) * inv_h;
     x[i] = tx[i];
     y[i] = ty[i];
-  }
-}
-
-// t = b + λ·(t − b) in place, with b the rest shape carried by `frame` (the goal-shape guard's
-// blend).
-TOONAMP_CLONES void blend_toward_rest(const Rigid2& frame, float lambda, const float* __restrict rx,
-                                      const float* __restrict ry, float* __restrict tx, float* __restrict ty,
-                                      std::size_t n) {
-  const detail::Transform place(frame);
-  const float c = place.c, s = place.s, ox = place.t.x, oy = place.t.y;
-  for (std::size_t i = 0; i < n; ++i) {
-    const float bx = c * rx[i] - s * ry[i] + ox, by = s * rx[i] + c * ry[i] + oy;
-    tx[i] = bx + lambda * (tx[i] - bx);
-    ty[i] = by + lambda * (ty[i] - by);
   }
 }
 
@@ -199,7 +194,7 @@ void World::Impl::step_object(Object& o, float h, float driven_t, bool keep_prev
   const bool may_fold = (amps.arcs.enabled || (amps.anticipation.enabled && pull > 0.f) ||
                          time_warp::active(amps.time_warp, amps.arcs.enabled, amps.slow_in_out.enabled,
                                            amps.squash_stretch.enabled)) && moving;
-  if (may_fold) guard_targets(o, compose(lock, frame));
+  if (may_fold) tally(detail::guard_goal_shape(guarded(o), compose(lock, frame), o.goal_folded), stats);
 
   // 5. Dynamics: follow-through over the goal shape, or the goal shape itself.
   const bool arcs_rigid = amps.arcs.enabled && moving, follow = amps.follow_through.enabled;
@@ -224,7 +219,7 @@ void World::Impl::step_object(Object& o, float h, float driven_t, bool keep_prev
   }
   // Kinematic nodes on checked targets cannot fold; dynamics report their own thin cells.
   if (bad_cells > 0) {
-    guard_lattice(o, compose(lock, frame));
+    tally(detail::guard_lattice(guarded(o), compose(lock, frame), o.follow.kind.data(), release_scratch), stats);
     o.follow.areas_valid = false;
   }
 
@@ -242,74 +237,5 @@ void World::Impl::step_object(Object& o, float h, float driven_t, bool keep_prev
 // The goal shape must itself be a valid lattice; where an amplifier folds it (arcs on a hairpin
 // path, a pose drawn back on itself), its bending is reduced until no cell is thinner than
 // kMinTargetRatio. The rigid frame of the rest shape is always valid.
-void World::Impl::guard_targets(Object& o, const Rigid2& frame) {
-  // A goal that did not fold last step seldom folds now: count first, the cheap check. One that
-  // did goes straight to the estimate, which also answers for the goal itself (λ = 1).
-  if (!o.goal_folded &&
-      detail::count_thin_cells(o.grid, o.tx.data(), o.ty.data(), o.cell_valid, kMinTargetRatio) == 0)
-    return;
-  // Bending λ = 1, ½, ¼, … 2⁻¹¹, then 0 (the rest shape). Each cell's area is quadratic in λ, so
-  // one pass tells which of the first blends unfold every cell: start there, and count again
-  // unless the margin is clear. Each blend is relative to the last one.
-  const detail::Transform place(frame);
-  bool sure = false;
-  const int skip = detail::first_unfolded_blend(o.grid, place.c, place.s, o.tx.data(), o.ty.data(), o.cell_valid,
-                                                kMinTargetRatio, sure);
-  // (Coming from the count, the goal folds: then λ = 1 is not an answer even if estimated so.)
-  if (skip == 0 && o.goal_folded &&
-      (sure || detail::count_thin_cells(o.grid, o.tx.data(), o.ty.data(), o.cell_valid, kMinTargetRatio) == 0)) {
-    o.goal_folded = false;
-    return;
-  }
-  ++stats.guard_events;
-  ++stats.goal_blends;
-  o.goal_folded = true;
-  float lambda = 1.f, applied = 1.f;
-  for (int attempt = 1; attempt <= 12; ++attempt) {
-    lambda = attempt == 12 ? 0.f : lambda * 0.5f;
-    if (attempt < skip) continue;
-    blend_toward_rest(frame, lambda / applied, o.rest_x.data(), o.rest_y.data(), o.tx.data(), o.ty.data(), o.n());
-    applied = lambda;
-    if ((attempt == skip && sure) ||
-        detail::count_thin_cells(o.grid, o.tx.data(), o.ty.data(), o.cell_valid, kMinTargetRatio) == 0)
-      return;
-  }
-}
-
-// The hard inversion guarantee (never a NaN, never an inverted cell): if the
-// dynamics left a cell thinner than kMinCellAreaRatio, its free nodes move toward their targets,
-// first part of the way, then in later rounds all of it for the cells still or newly thin (the
-// fix stays local); if that is not enough, the whole lattice takes the goal shape; as a last
-// resort the rigid frame of the rest shape (stationary nodes give way for that step).
-void World::Impl::guard_lattice(Object& o, const Rigid2& frame) {
-  const auto thin = [&] {
-    return detail::count_thin_cells(o.grid, o.x.data(), o.y.data(), o.cell_valid, kMinCellAreaRatio);
-  };
-  const std::size_t n = o.n();
-  const float limit = kMinCellAreaRatio * o.grid.cell_size * o.grid.cell_size;
-  const float want = 0.5f * (kMinCellAreaRatio + kMinTargetRatio) * o.grid.cell_size * o.grid.cell_size;
-  // Each round counts the thin cells before it repairs them: the first round is also the check.
-  // (Follow-through's kind array holds the roles as 0 passive, 1 rigid, 2 stationary.)
-  for (int round = 0; round < kReleaseRounds; ++round) {
-    const auto how = round == 0 ? detail::Release::kPartOfTheWay : detail::Release::kToTargets;
-    if (detail::release_thin_cells(o.grid, how, limit, want, o.cell_valid, o.follow.kind.data(), o.tx.data(),
-                                   o.ty.data(), o.x.data(), o.y.data(), o.vx.data(), o.vy.data(),
-                                   release_scratch.data()) == 0)
-      return;
-    if (round == 0) ++stats.guard_events, ++stats.lattice_repairs;
-  }
-  if (thin() == 0) return;
-  ++stats.lattice_snaps;
-  for (std::size_t i = 0; i < n; ++i) o.x[i] = o.tx[i], o.y[i] = o.ty[i], o.vx[i] = o.vy[i] = 0.f;
-  if (thin() == 0) return;
-  const detail::Transform place(frame);
-  for (std::size_t i = 0; i < n; ++i) {
-    const glm::vec2 b = place({o.rest_x[i], o.rest_y[i]});
-    o.x[i] = b.x, o.y[i] = b.y;
-  }
-  if (thin() == 0) return;
-  std::copy(o.rest_x.begin(), o.rest_x.end(), o.x.begin());
-  std::copy(o.rest_y.begin(), o.rest_y.end(), o.y.begin());
-}
 
 }  // namespace toonamp

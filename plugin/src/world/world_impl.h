@@ -67,8 +67,6 @@ struct World::Impl {
   // driven transforms (0..1]. keep_previous: copy the state before this step to prev_x/prev_y
   // (the outputs interpolate from it when a step() call ends between two internal steps).
   void step_object(Object& o, float h, float driven_t, bool keep_previous);
-  void guard_targets(Object& o, const Rigid2& frame);
-  void guard_lattice(Object& o, const Rigid2& frame);
 
   // outputs.cpp: the outputs at `alpha` of the way from the last internal step but one to the last.
   void write_outputs(Object& o, float alpha);

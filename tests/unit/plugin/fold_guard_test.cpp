@@ -1,4 +1,4 @@
-// The goal-shape guard's one-pass estimate (lattice_kernels.h) against doing what it replaces:
+// The goal-shape guard's one-pass estimate (inversion_guard.h) against doing what it replaces:
 // blending toward the rest shape at each halving and counting thin cells.
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include "lattice_kernels.h"
+#include "inversion_guard.h"
 #include "toonamp/lattice.h"
 
 namespace {
@@ -102,12 +102,12 @@ TEST(FoldGuard, NaNTargetsNeverPassTheEstimate) {
   EXPECT_FALSE(sure);
 }
 
-// A 4×4-cell lattice at rest, every node kinematic (kind 1) until a test frees some: the lattice
+// A 4×4-cell lattice at rest, every node fixed (kinematic) until a test frees some: the lattice
 // guard's repair (release_thin_cells) and what it reads.
 struct Repair {
   LatticeGrid g = make_lattice_grid({0.f, 0.f}, {40.f, 40.f}, {.resolution = 4, .margin = 0.f});
   std::size_t n = std::size_t(g.node_count());
-  std::vector<float> tx = std::vector<float>(n), ty = std::vector<float>(n), kind = std::vector<float>(n, 1.f),
+  std::vector<float> tx = std::vector<float>(n), ty = std::vector<float>(n), fixed = std::vector<float>(n, 1.f),
                      vx = std::vector<float>(n, 0.f), vy = std::vector<float>(n, 0.f),
                      scratch = std::vector<float>(2 * n), valid = std::vector<float>(n, 0.f), x, y;
   float h = g.cell_size, limit = 0.02f * h * h, want = 0.035f * h * h;
@@ -121,7 +121,7 @@ struct Repair {
     x = tx, y = ty;
   }
   void release() {
-    detail::release_thin_cells(g, detail::Release::kPartOfTheWay, limit, want, valid.data(), kind.data(), tx.data(),
+    detail::release_thin_cells(g, detail::Release::kPartOfTheWay, limit, want, valid.data(), fixed.data(), tx.data(),
                                ty.data(), x.data(), y.data(), vx.data(), vy.data(), scratch.data());
   }
   float cell_area(int i, int j) const {
@@ -140,7 +140,7 @@ struct Repair {
 TEST(FoldGuard, AThinCellsFreeNodesMoveOnlyPartOfTheWayBack) {
   Repair r;
   const std::size_t free = std::size_t(r.g.index(2, 2));  // the middle node, the only free one
-  r.kind[free] = 0.f;
+  r.fixed[free] = 0.f;
   r.x[free] += 0.99f * r.h, r.y[free] += 0.99f * r.h;  // toward the far corner of its cell: 1 % of its area left
   r.vx[free] = 400.f, r.vy[free] = 500.f;
   ASSERT_LE(r.cell_area(2, 2), r.limit) << "the case is a thin cell";
@@ -170,7 +170,7 @@ TEST(FoldGuard, TheRepairOfThinCellsKeepsAMirroredLatticeMirrored) {
   Repair r;
   for (int i = 1; i <= 3; ++i) {  // the middle row's inner nodes pushed almost onto the row below
     const std::size_t k = std::size_t(r.g.index(i, 2));
-    r.kind[k] = 0.f, r.y[k] += 0.99f * r.h, r.vy[k] = 300.f;
+    r.fixed[k] = 0.f, r.y[k] += 0.99f * r.h, r.vy[k] = 300.f;
   }
   r.release();
   const float cx = r.g.centre().x;
@@ -181,6 +181,53 @@ TEST(FoldGuard, TheRepairOfThinCellsKeepsAMirroredLatticeMirrored) {
       EXPECT_NEAR(r.y[a], r.y[b], 1e-4f) << "node " << i << ", " << j;
     }
   r.expect_no_thin_cell();
+}
+
+// The guards the world calls (inversion_guard.h), on the same lattice: a goal folded by a column
+// pushed past its neighbour is bent back until no cell is thinner than kMinTargetRatio, and the
+// next step, with nothing folded, leaves it be.
+TEST(InversionGuard, AFoldedGoalIsBentBackTowardRest) {
+  Repair r;
+  for (int j = 0; j < r.g.ny; ++j) r.tx[std::size_t(r.g.index(2, j))] += 1.5f * r.h;  // column 2 past column 3
+  ASSERT_GT(detail::count_thin_cells(r.g, r.tx.data(), r.ty.data(), r.valid.data(), detail::kMinTargetRatio), 0);
+  std::vector<float> rx = r.x, ry = r.y;  // the rest shape (the lattice starts at rest)
+  const detail::GuardedLattice l{r.g, r.valid.data(), rx, ry, r.tx, r.ty, r.x, r.y, r.vx, r.vy};
+  bool folded = false;
+  EXPECT_EQ(detail::guard_goal_shape(l, Rigid2{}, folded), detail::GuardAction::kBlended);
+  EXPECT_TRUE(folded);
+  EXPECT_EQ(detail::count_thin_cells(r.g, r.tx.data(), r.ty.data(), r.valid.data(), detail::kMinTargetRatio), 0);
+  const float kept = r.tx[std::size_t(r.g.index(2, 0))] - rx[std::size_t(r.g.index(2, 0))];
+  EXPECT_GT(kept, 0.1f * r.h) << "some of the bend stays";
+  EXPECT_LT(kept, 1.5f * r.h);
+  const std::vector<float> blended = r.tx;
+  EXPECT_EQ(detail::guard_goal_shape(l, Rigid2{}, folded), detail::GuardAction::kNone);
+  EXPECT_FALSE(folded);
+  EXPECT_EQ(r.tx, blended);
+}
+
+// A cell the dynamics inverted: with a free node the guard repairs it locally (the other nodes
+// stay); with every node fixed it cannot, and the whole lattice takes its goal shape, at rest.
+TEST(InversionGuard, AnInvertedCellIsRepairedOrTheLatticeSnaps) {
+  for (const bool free_node : {true, false}) {
+    Repair r;
+    const std::size_t k = std::size_t(r.g.index(2, 2));
+    if (free_node) r.fixed[k] = 0.f;
+    r.y[k] += 2.5f * r.h, r.vy[k] = 400.f;  // far past the row below: two cells inverted
+    ASSERT_GT(detail::count_thin_cells(r.g, r.x.data(), r.y.data(), r.valid.data(), kMinCellAreaRatio), 0);
+    std::vector<float> rx = r.tx, ry = r.ty;
+    const detail::GuardedLattice l{r.g, r.valid.data(), rx, ry, r.tx, r.ty, r.x, r.y, r.vx, r.vy};
+    EXPECT_EQ(detail::guard_lattice(l, Rigid2{}, r.fixed.data(), r.scratch),
+              free_node ? detail::GuardAction::kRepaired : detail::GuardAction::kSnapped);
+    r.expect_no_thin_cell();
+    if (!free_node) {
+      EXPECT_EQ(r.vy[k], 0.f);
+    }
+    for (std::size_t j = 0; j < r.n; ++j)
+      if (j != k) {
+        EXPECT_TRUE(r.x[j] == r.tx[j] && r.y[j] == r.ty[j]) << "node " << j << " moved";
+      }
+    EXPECT_EQ(detail::guard_lattice(l, Rigid2{}, r.fixed.data(), r.scratch), detail::GuardAction::kNone);
+  }
 }
 
 }  // namespace
