@@ -20,7 +20,9 @@ set(SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno
 target_compile_options(toonamp_fuzz_readers PUBLIC -g -O1 -ffp-contract=off -fsanitize=fuzzer-no-link ${SANITIZERS})
 
 # The scene reader's entry point also builds and steps a world: the runtime core as well.
-file(GLOB RUNTIME_SOURCES CONFIGURE_DEPENDS ${ROOT}/plugin/src/*.cpp ${ROOT}/plugin/src/amplifiers/*.cpp)
+# Every source of the core but the skeletal ones (already in the readers' library).
+file(GLOB_RECURSE RUNTIME_SOURCES CONFIGURE_DEPENDS ${ROOT}/plugin/src/*.cpp)
+list(FILTER RUNTIME_SOURCES EXCLUDE REGEX "/plugin/src/skeleton/")
 add_library(toonamp_fuzz_runtime STATIC ${RUNTIME_SOURCES} ${ROOT}/plugin/io/src/scene.cpp)
 target_include_directories(toonamp_fuzz_runtime PRIVATE ${ROOT}/plugin/src ${ROOT}/plugin/io/src)
 target_link_libraries(toonamp_fuzz_runtime PUBLIC toonamp_fuzz_readers)
