@@ -1,10 +1,17 @@
 #ifndef TOONAMP_TOONAMP_C_H
 #define TOONAMP_TOONAMP_C_H
-// The C API of libtoonamp: the whole 2-D world (objects made of strokes or a sprite, every
-// amplifier's settings, driven transforms, anticipation, stepping and every output) for C programs
-// and for bindings (C#, Rust, Lua through LuaJIT's FFI, GDExtension, Unity native plugins).
-// Valid C99; under C++ every declaration is extern "C". It wraps the C++ toonamp::World, which
-// stays the reference: the same scene gives bit-identical outputs through either.
+// The C API of libtoonamp, for C programs and for bindings (C#, Rust, Lua through LuaJIT's FFI,
+// GDExtension, Unity native plugins). Valid C99; under C++ every declaration is extern "C". Two
+// halves, each a thin layer over the C++ runtime, which stays the reference (the same input gives
+// bit-identical outputs through either):
+// - the 2-D world (toonamp::World): objects made of strokes or a sprite, every amplifier's
+//   settings, driven transforms, anticipation, parents, stepping, and every output (deformed
+//   strokes, the sprite mesh, trails, the lattice, the line of action);
+// - the skeletal runtime (toonamp::Character), after it: skeletons and clips made from plain
+//   data, characters playing a clip with every live setting (C, jump, time shift, cartoon
+//   filter, foot lock, spring chains, bone squash, playback), placement, teleport, reset,
+//   stepping, and the local pose, model matrices and skinning palettes. BVH and glTF files are
+//   loaded into the same handles by toonamp/toonamp_io_c.h, in libtoonamp_io.
 //
 //   toonamp_world* world;
 //   toonamp_world_create(NULL, &world);                     // NULL: toonamp_default_world_settings()
@@ -18,25 +25,37 @@
 //               toonamp_world_read_stroke(world, ball, 0, points, capacity, &count); ...
 //   toonamp_world_destroy(world);
 //
-// Conventions (as Box2D v3's C API):
-// - Handles: a toonamp_world* is opaque; objects are named by toonamp_object_id values, an index
-//   and a generation, so the id of a destroyed object stays invalid after its slot is reused.
+//   toonamp_character* hero;                                // or toonamp_character_load (io)
+//   toonamp_character_create(skeleton, clip, NULL, &hero);  // NULL: the default settings
+//   each frame: toonamp_character_set_placement(hero, where); toonamp_character_step(hero, dt);
+//               toonamp_character_read_skinning_palette(hero, palette, capacity, &count);
+//   toonamp_character_destroy(hero);
+//
+// Conventions of both halves (as Box2D v3's C API; the skeletal section adds its own):
+// - Handles: toonamp_world*, toonamp_skeleton*, toonamp_clip* and toonamp_character* are opaque,
+//   each made by its _create function and freed by its _destroy. A world's objects are named by
+//   toonamp_object_id values, an index and a generation, so the id of a destroyed object stays
+//   invalid after its slot is reused; a character's joints by index.
 // - Descriptions are plain data. Start from the toonamp_default_*() function of each struct (the
 //   C++ defaults, field for field) and change what you need. The library copies what it is given;
 //   the caller keeps ownership of every array it passes.
 // - Every call that can fail returns a toonamp_result; on failure toonamp_last_error() says what
-//   was wrong, naming the argument or field and its value. A call that fails changes nothing:
-//   not the world, not the object, not its outputs. Nothing here throws, aborts or crashes on bad
-//   input: NULL handles, NULL arrays with a nonzero count, NaN or infinite numbers, values out of
-//   the documented ranges (rejected, never clamped), arrays too small, stale ids.
+//   was wrong, naming the argument or field and its value. A call that fails changes nothing: not
+//   the world or the character, not an object, not their outputs. Nothing here throws, aborts or
+//   crashes on bad input: NULL handles, NULL arrays with a nonzero count, NaN or infinite
+//   numbers, values out of the documented ranges (rejected, never clamped), arrays too small,
+//   stale ids, joints out of range.
 // - Outputs go to arrays the caller owns: pointer + capacity, and a count written back (the size
 //   the output has, also when it did not fit). A capacity smaller than that fails with
-//   TOONAMP_ERROR_BUFFER_TOO_SMALL and writes nothing else; each output has a size query too.
-// - Coordinates are canvas pixels, y down; angles radians; times seconds.
-// - Threads: a world is not thread-safe (even its readers update outputs lazily); distinct worlds
-//   may be used from distinct threads. The error text is per thread.
-// - Costs: the per-frame calls (set_transform, anticipate, step, the readers) never allocate;
-//   creating objects and changing motion or amplifier settings do.
+//   TOONAMP_ERROR_BUFFER_TOO_SMALL and writes nothing else, so NULL with capacity 0 asks for the
+//   size; each output's size also has its own query (the _count functions).
+// - Units: the 2-D world's coordinates are canvas pixels, y down, and its angles radians; the
+//   skeletal half's positions are the clip's own units and C is in degrees. Times are seconds.
+// - Threads: a world or a character is not thread-safe (a world's readers even update outputs
+//   lazily); distinct ones may be used from distinct threads. The error text is per thread.
+// - Costs: the per-frame calls (set_transform, anticipate, set_placement, teleport, step, the
+//   readers) never allocate; creating things and changing a world's motion or amplifier
+//   settings do, and the skeletal section says which character settings do.
 
 #include <stdbool.h>
 #include <stddef.h>
