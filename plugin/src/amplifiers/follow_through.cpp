@@ -12,6 +12,8 @@
 #include "toonamp/amplifiers/follow_through.h"
 
 #include "../inversion_guard.h"
+#include "../memory.h"
+#include "../numeric.h"
 #include "../shape_match_kernel.h"
 #include "../simd.h"
 
@@ -22,26 +24,87 @@
 
 
 namespace toonamp {
-namespace {
-// The guard cells before the first of `stiffness`: nx + 1 or more, whole cache lines (so the first
-// cell starts one).
-std::size_t stiffness_guard(std::size_t nx) { return (nx + 16) & ~std::size_t(15); }
-}  // namespace
+namespace detail {
 
-void FollowThroughContext::resize(const LatticeGrid& grid) {
-  const std::size_t n = std::size_t(grid.node_count());
-  if (!shared_matcher) matcher.resize(grid.nx, grid.ny);
-  // Cells before the first (at least nx + 1 of them) and past the last: none thin, so a node
-  // reads its four cells without bounds checks.
-  stiffness.assign(n + stiffness_guard(std::size_t(grid.nx)), 0.f);
-  kind.assign(n, 0.f);
-  last_tx.assign(n, 0.f);
-  last_ty.assign(n, 0.f);
-  primed = false;
-  if (shared_cell_valid) return;
-  cell_valid.assign(n, 0.f);
+// The context's arrays, in one block, each from a cache line:
+//   stiffness   what each cell asks of its nodes (the inversion guard), after guard cells (at
+//               least nx + 1, whole cache lines, so the first cell starts one; none thin, so a
+//               node reads its four cells without bounds checks); each step writes it for the
+//               next from the cell areas it computes anyway (the areas themselves where it was
+//               not stiffening)
+//   kind        the roles as the solver reads them: 0 passive, 1 rigid, 2 stationary
+//   last_tx/ty  the targets of the previous step (the frame's velocity)
+//   cell_valid  1 where a node is a cell's top-left corner (unless shared)
+// and what a step keeps for the next (FollowThroughContext::Kept):
+//   primed           last_tx/ty hold the last step's targets (false: first step, or just enabled)
+//   roles_changed    the roles given to step() differ from the last ones
+//   areas_valid      thin_cells (and stiffness) are those of the current positions and velocities
+//   stiffness_valid  `stiffness` holds stiffness (else the cell areas)
+//   thin_cells       how many cells are, or soon will be, at or below the guard's threshold
+//   stiffness_thin   the threshold (cell area) both were computed for
+struct FollowThroughAccess {
+  struct Arrays {
+    float* stiffness;  // the first cell (the guard cells before it)
+    float* kind;
+    float* last_tx;
+    float* last_ty;
+    const float* cell_valid;
+  };
+  static std::size_t guard_cells(std::size_t nx) { return (nx + 16) & ~std::size_t(15); }
+  static std::size_t block_size(std::size_t nodes, std::size_t nx, bool own_cell_valid) {
+    return whole_lines(guard_cells(nx) + nodes) + (own_cell_valid ? 4 : 3) * whole_lines(nodes);
+  }
+  static Arrays arrays(FollowThroughContext& c) {
+    float* base = cache_line_start(c.block_);
+    const std::size_t lines = whole_lines(c.nodes_);
+    float* kind = base + whole_lines(guard_cells(c.nx_) + c.nodes_);
+    return {base + guard_cells(c.nx_), kind, kind + lines, kind + 2 * lines,
+            c.shared_cell_valid_ ? c.shared_cell_valid_ : kind + 3 * lines};
+  }
+  static FollowThroughContext::Kept& kept(FollowThroughContext& c) { return c.kept_; }
+  static ShapeMatcher& matcher(FollowThroughContext& c) { return c.shared_matcher_ ? *c.shared_matcher_ : c.matcher_; }
+  static std::size_t nodes(const FollowThroughContext& c) { return c.nodes_; }
+};
+
+}  // namespace detail
+
+using Access = detail::FollowThroughAccess;
+
+FollowThroughContext::FollowThroughContext(const FollowThroughContext& other)
+    : kept_(other.kept_), shared_matcher_(other.shared_matcher_), shared_cell_valid_(other.shared_cell_valid_),
+      nodes_(other.nodes_), nx_(other.nx_), block_(other.block_.get_allocator()), matcher_(other.matcher_) {
+  if (other.block_.empty()) return;
+  const std::size_t count = other.block_.size() - (detail::kLineFloats - 1);
+  std::copy_n(detail::cache_line_start(other.block_), count, detail::assign_on_lines(block_, count));
+}
+
+FollowThroughContext& FollowThroughContext::operator=(const FollowThroughContext& other) {
+  if (this == &other) return *this;
+  kept_ = other.kept_;
+  shared_matcher_ = other.shared_matcher_;
+  shared_cell_valid_ = other.shared_cell_valid_;
+  nodes_ = other.nodes_, nx_ = other.nx_;
+  matcher_ = other.matcher_;
+  block_.clear();
+  if (!other.block_.empty()) {
+    const std::size_t count = other.block_.size() - (detail::kLineFloats - 1);
+    std::copy_n(detail::cache_line_start(other.block_), count, detail::assign_on_lines(block_, count));
+  }
+  return *this;
+}
+
+void FollowThroughContext::resize(const LatticeGrid& grid, ShapeMatcher* shared_matcher,
+                                  const float* shared_cell_valid) {
+  shared_matcher_ = shared_matcher;
+  shared_cell_valid_ = shared_cell_valid;
+  nodes_ = std::size_t(grid.node_count()), nx_ = std::size_t(grid.nx);
+  if (!shared_matcher_) matcher_.resize(grid.nx, grid.ny);
+  detail::assign_on_lines(block_, Access::block_size(nodes_, nx_, !shared_cell_valid_));
+  kept_ = Kept{};
+  if (shared_cell_valid_) return;
+  float* valid = Access::arrays(*this).kind + 3 * detail::whole_lines(nodes_);
   for (int j = 0; j + 1 < grid.ny; ++j)
-    for (int i = 0; i + 1 < grid.nx; ++i) cell_valid[std::size_t(grid.index(i, j))] = 1.f;
+    for (int i = 0; i + 1 < grid.nx; ++i) valid[std::size_t(grid.index(i, j))] = 1.f;
 }
 
 namespace follow_through {
@@ -170,44 +233,46 @@ TOONAMP_CLONES int step(const FollowThroughSettings& settings, const SolverSetti
   // something moved the nodes since (the world's guard replaced cells that were too thin: the same
   // cells are thin now) or the threshold changed. The cells of the last column are not cells:
   // masked to "fine"; the cells past the last valid one stay 0.
-  const float* __restrict valid = ctx.shared_cell_valid ? ctx.shared_cell_valid : ctx.cell_valid.data();
+  auto& kept = Access::kept(ctx);
+  const Access::Arrays arrays = Access::arrays(ctx);
+  const float* __restrict valid = arrays.cell_valid;
   const float rest_area = grid.cell_size * grid.cell_size;
   const float thin = guard * rest_area;
   const float hard = kMinCellAreaRatio * rest_area;
-  float* __restrict stiff = ctx.stiffness.data() + stiffness_guard(nx);
+  float* __restrict stiff = arrays.stiffness;
   const std::size_t cells = n - nx - 1;
-  if (!ctx.areas_valid || std::bit_cast<std::uint32_t>(ctx.stiffness_thin) != std::bit_cast<std::uint32_t>(thin)) {
+  if (!kept.areas_valid || std::bit_cast<std::uint32_t>(kept.stiffness_thin) != std::bit_cast<std::uint32_t>(thin)) {
     int below_thin = 0, below_hard = 0;
     scan_cells<true>(nodes.x.data(), nodes.y.data(), nodes.vx.data(), nodes.vy.data(), kGuardLookAhead * h, valid,
                      stiff, nx, 0, cells, rest_area, thin, hard, &below_thin, &below_hard);
-    ctx.thin_cells = below_thin;
-    ctx.stiffness_valid = true;
+    kept.thin_cells = below_thin;
+    kept.stiffness_valid = true;
   }
-  const bool stiffen = ctx.thin_cells > 0 && guard > 0.f;
-  if (stiffen && !ctx.stiffness_valid) {
+  const bool stiffen = kept.thin_cells > 0 && guard > 0.f;
+  if (stiffen && !kept.stiffness_valid) {
     TOONAMP_IVDEP for (std::size_t c = 0; c < cells; ++c) stiff[c] = cell_stiffness(stiff[c], thin);
   }
 
-  float* __restrict kind = ctx.kind.data();
-  if (ctx.roles_changed) {
+  float* __restrict kind = arrays.kind;
+  if (kept.roles_changed) {
     for (std::size_t i = 0; i < n; ++i) kind[i] = float(std::uint8_t(nodes.roles[i]));
-    ctx.roles_changed = false;
+    kept.roles_changed = false;
   }
 
   const float keep = 1.f - (std::isfinite(solver.damping) ? std::clamp(solver.damping, 0.f, 1.f) : 0.1f);
   const float vmax = std::max(1.f, (std::isfinite(solver.max_speed) ? std::max(solver.max_speed, 0.f) : 60.f) *
                                        std::max(object_size, 1.f));
-  if (!ctx.primed) {
-    std::copy(nodes.tx.begin(), nodes.tx.end(), ctx.last_tx.begin());
-    std::copy(nodes.ty.begin(), nodes.ty.end(), ctx.last_ty.begin());
-    ctx.primed = true;
+  if (!kept.primed) {
+    std::copy(nodes.tx.begin(), nodes.tx.end(), arrays.last_tx);
+    std::copy(nodes.ty.begin(), nodes.ty.end(), arrays.last_ty);
+    kept.primed = true;
   }
   const detail::ShapeBuffers buffers =
-      detail::ShapeMatcherAccess::buffers(ctx.shared_matcher ? *ctx.shared_matcher : ctx.matcher, w);
+      detail::ShapeMatcherAccess::buffers(Access::matcher(ctx), w);
   // (A macro, not a lambda: a lambda's body would be compiled for the baseline target only.)
 #define TOONAMP_INTEGRATE(sink)                                                                          \
   sink.px = nodes.x.data(), sink.py = nodes.y.data(), sink.vx = nodes.vx.data(), sink.vy = nodes.vy.data(); \
-  sink.ltx = ctx.last_tx.data(), sink.lty = ctx.last_ty.data();                                          \
+  sink.ltx = arrays.last_tx, sink.lty = arrays.last_ty;                                                  \
   sink.tx = nodes.tx.data(), sink.ty = nodes.ty.data();                                                   \
   sink.rx = nodes.rest_x.data(), sink.ry = nodes.rest_y.data();                                           \
   sink.kind = kind, sink.stiff = stiff, sink.valid = valid;                                               \
@@ -215,10 +280,10 @@ TOONAMP_CLONES int step(const FollowThroughSettings& settings, const SolverSetti
   sink.base = base, sink.soft = 1.f - base, sink.h = h, sink.inv_h = 1.f / h, sink.keep = keep, sink.vmax = vmax;                 \
   sink.rest_area = rest_area, sink.thin = thin, sink.hard = hard, sink.ahead = kGuardLookAhead * h;       \
   integrate_w(w, buffers, nodes.tx.data(), nodes.ty.data(), sink);                                           \
-  ctx.thin_cells = sink.below_thin;                                                                       \
-  ctx.stiffness_thin = thin;                                                                              \
-  ctx.stiffness_valid = sink.kStiffness;                                                                  \
-  ctx.areas_valid = true;                                                                                 \
+  kept.thin_cells = sink.below_thin;                                                                      \
+  kept.stiffness_thin = thin;                                                                             \
+  kept.stiffness_valid = sink.kStiffness;                                                                 \
+  kept.areas_valid = true;                                                                                \
   return sink.below_hard;
   if (stiffen) {
     Integrate<true> sink;
@@ -227,6 +292,31 @@ TOONAMP_CLONES int step(const FollowThroughSettings& settings, const SolverSetti
   Integrate<false> sink;
   TOONAMP_INTEGRATE(sink)
 #undef TOONAMP_INTEGRATE
+}
+
+void pause(FollowThroughContext& ctx) {
+  auto& kept = Access::kept(ctx);
+  kept.primed = false;
+  kept.areas_valid = false;
+}
+
+void nodes_moved(FollowThroughContext& ctx) { Access::kept(ctx).areas_valid = false; }
+
+void roles_changed(FollowThroughContext& ctx) { Access::kept(ctx).roles_changed = true; }
+
+void carry(FollowThroughContext& ctx, const Rigid2& move) {
+  if (!Access::kept(ctx).primed) return;
+  const Access::Arrays a = Access::arrays(ctx);
+  const detail::Transform place(move);
+  for (std::size_t i = 0; i < Access::nodes(ctx); ++i) {
+    const glm::vec2 t = place({a.last_tx[i], a.last_ty[i]});
+    a.last_tx[i] = t.x, a.last_ty[i] = t.y;
+  }
+}
+
+std::span<const float> fixed_nodes(const FollowThroughContext& ctx) {
+  FollowThroughContext& c = const_cast<FollowThroughContext&>(ctx);
+  return {Access::arrays(c).kind, Access::nodes(ctx)};
 }
 
 }  // namespace follow_through

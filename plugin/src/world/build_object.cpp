@@ -26,10 +26,8 @@ using detail::Object;
 void lay_out_nodes(Object& o) {
   const LatticeGrid& g = o.grid;
   const std::size_t n = o.n();
-  constexpr std::size_t kLine = 64 / sizeof(float);
-  const std::size_t stride = (n + kLine - 1) / kLine * kLine;
-  o.node_block.assign(12 * stride, 0.f);
-  float* base = o.node_block.data();
+  const std::size_t stride = detail::whole_lines(n);
+  float* base = detail::assign_on_lines(o.node_block, 12 * stride);
   std::span<float>* arrays[] = {&o.tx, &o.ty, &o.x, &o.y, &o.vx, &o.vy,
                                 &o.rest_x, &o.rest_y, &o.prev_x, &o.prev_y, &o.out_x, &o.out_y};
   for (std::size_t k = 0; k < std::size(arrays); ++k) *arrays[k] = {base + k * stride, n};
@@ -179,10 +177,8 @@ Status World::Impl::build(const ObjectDesc& desc, glm::vec2 lo, glm::vec2 hi, Ob
   o.cell_valid = cell_valid_for(g);
   o.roles.assign(n, NodeRole::kPassive);
   o.roles_eff.assign(n, NodeRole::kPassive);
-  o.follow.shared_matcher = matcher_for(g);
+  o.follow.resize(g, matcher_for(g), o.cell_valid);
   if (release_scratch.size() < 2 * n) release_scratch.resize(2 * n);
-  o.follow.shared_cell_valid = o.cell_valid;
-  o.follow.resize(g);
   o.coeffs.assign(std::size_t(g.cell_count()) * 8, 0.f);
   o.line_out.resize(std::size_t(g.nx));
   o.history.assign(detail::kHistory, g.centre());

@@ -12,6 +12,7 @@
 #include <glm/vec2.hpp>
 
 #include "../baked_motion.h"
+#include "../memory.h"
 #include "toonamp/embedding.h"
 #include "toonamp/world.h"
 
@@ -21,7 +22,7 @@ inline constexpr int kHistory = 64;  // driven objects: centre positions remembe
 
 struct Object {
   explicit Object(std::pmr::memory_resource* memory)
-      : node_block(AlignedAllocator<float, 64>(memory)), follow(memory), staging(memory) {}
+      : node_block(memory), follow(memory), staging(memory) {}
   std::uint32_t generation = 0;
   bool alive = false;
 
@@ -36,7 +37,7 @@ struct Object {
   // The node arrays, in one 64-byte aligned block (each array padded to whole cache lines), in
   // the order a step first reads them: with many small objects memory streams one block per
   // object rather than a dozen scattered arrays, and full vectors load from one line.
-  AlignedFloats node_block;  // (from the world's pool, as follow-through's arrays)
+  std::pmr::vector<float> node_block;  // (from the world's pool, as the amplifiers' arrays)
   std::span<float> tx, ty, x, y, vx, vy, rest_x, rest_y, prev_x, prev_y, out_x, out_y;
   const float* cell_valid = nullptr;  // 1 where a node is a cell's top-left corner (shared per size)
   std::vector<NodeRole> roles, roles_eff;

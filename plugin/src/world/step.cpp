@@ -74,13 +74,7 @@ void shift_state(Object& o, const Rigid2& d) {
     const float vx = o.vx[i], vy = o.vy[i];
     o.vx[i] = c * vx - s * vy, o.vy[i] = s * vx + c * vy;
   }
-  // The last targets too: follow-through's frame velocity (targets minus last targets) must not
-  // see the jump.
-  if (o.follow.primed)
-    for (std::size_t i = 0; i < o.n(); ++i) {
-      const glm::vec2 t = move({o.follow.last_tx[i], o.follow.last_ty[i]});
-      o.follow.last_tx[i] = t.x, o.follow.last_ty[i] = t.y;
-    }
+  follow_through::carry(o.follow, d);
   o.centre_prev = apply(d, o.centre_prev);
   staging::shift(o.staging, d);
 }
@@ -205,7 +199,7 @@ void World::Impl::step_object(Object& o, float h, float driven_t, bool keep_prev
     o.roles_dirty = false;
     o.roles_arcs = arcs_rigid;
     o.roles_follow = follow;
-    o.follow.roles_changed = true;
+    follow_through::roles_changed(o.follow);
   }
   int bad_cells = 0;
   if (follow) {
@@ -213,14 +207,13 @@ void World::Impl::step_object(Object& o, float h, float driven_t, bool keep_prev
                                      LatticeNodes{o.x, o.y, o.vx, o.vy, o.tx, o.ty, o.rest_x, o.rest_y, o.roles_eff},
                                      o.follow);
   } else {
-    o.follow.primed = false;
-    o.follow.areas_valid = false;
+    follow_through::pause(o.follow);
     take_targets(o.tx.data(), o.ty.data(), o.x.data(), o.y.data(), o.vx.data(), o.vy.data(), n, 1.f / h);
   }
   // Kinematic nodes on checked targets cannot fold; dynamics report their own thin cells.
   if (bad_cells > 0) {
-    tally(detail::guard_lattice(guarded(o), compose(lock, frame), o.follow.kind.data(), release_scratch), stats);
-    o.follow.areas_valid = false;
+    tally(detail::guard_lattice(guarded(o), compose(lock, frame), follow_through::fixed_nodes(o.follow).data(), release_scratch), stats);
+    follow_through::nodes_moved(o.follow);
   }
 
   // 6. Bookkeeping: the centre's speed (staging threshold) and the trails' history.

@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "memory.h"
+#include "../memory.h"
 #include "object.h"
 #include "toonamp/world.h"
 

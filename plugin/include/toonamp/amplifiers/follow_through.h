@@ -5,14 +5,13 @@
 // starts, overshoot when it stops (overlapping action), then settle.
 
 #include <cstddef>
-#include <cstdint>
 #include <memory_resource>
-#include <new>
 #include <span>
 #include <vector>
 
 #include "toonamp/export.h"
 #include "toonamp/lattice.h"
+#include "toonamp/motion.h"
 #include "toonamp/solver.h"
 
 namespace toonamp TOONAMP_VISIBLE {
@@ -23,39 +22,6 @@ struct FollowThroughSettings {
   friend bool operator==(const FollowThroughSettings&, const FollowThroughSettings&) = default;
 };
 
-// Allocates from `memory` on Align-byte boundaries (the dynamics' arrays: whole cache lines per
-// vector load; the world passes its own pool). It asks for Align more bytes and aligns by hand,
-// keeping the offset in the byte before the block: a pool resource may hand back a block less
-// aligned than asked (libstdc++ 12's pools do, for some sizes of 72-96 bytes at 64).
-template <class T, std::size_t Align>
-struct AlignedAllocator {
-  static_assert(Align >= alignof(std::max_align_t) && Align <= 256 && (Align & (Align - 1)) == 0);
-  using value_type = T;
-  template <class U>
-  struct rebind {
-    using other = AlignedAllocator<U, Align>;
-  };
-  std::pmr::memory_resource* memory = std::pmr::get_default_resource();
-  AlignedAllocator() = default;
-  explicit AlignedAllocator(std::pmr::memory_resource* m) noexcept : memory(m) {}
-  template <class U>
-  AlignedAllocator(const AlignedAllocator<U, Align>& o) noexcept : memory(o.memory) {}
-  T* allocate(std::size_t n) {
-    if (n > (std::size_t(-1) - Align) / sizeof(T)) throw std::bad_array_new_length();
-    auto* raw = static_cast<unsigned char*>(memory->allocate(n * sizeof(T) + Align, alignof(std::max_align_t)));
-    const std::size_t offset = Align - reinterpret_cast<std::uintptr_t>(raw) % Align;  // 1 … Align
-    raw[offset - 1] = static_cast<unsigned char>(offset - 1);
-    return reinterpret_cast<T*>(raw + offset);
-  }
-  void deallocate(T* p, std::size_t n) noexcept {
-    auto* block = reinterpret_cast<unsigned char*>(p);
-    const std::size_t offset = std::size_t(block[-1]) + 1;
-    memory->deallocate(block - offset, n * sizeof(T) + Align, alignof(std::max_align_t));
-  }
-  friend bool operator==(const AlignedAllocator& a, const AlignedAllocator& b) { return a.memory == b.memory; }
-};
-using AlignedFloats = std::vector<float, AlignedAllocator<float, 64>>;
-
 // The node arrays the dynamics stage reads and writes (all nx·ny long).
 struct LatticeNodes {
   std::span<float> x, y;                  // positions, in/out
@@ -65,35 +31,44 @@ struct LatticeNodes {
   std::span<const NodeRole> roles;        // effective roles of this step
 };
 
-// Scratch sized at creation: the solver's buffers, per-cell stiffness of the inversion guard (the
-// goals are computed inside the solver's last pass, node by node, and kept nowhere).
-struct FollowThroughContext {
-  // The arrays come from `memory` (the world keeps every object's state in its own pool).
-  FollowThroughContext() = default;
-  explicit FollowThroughContext(std::pmr::memory_resource* memory)
-      : stiffness(AlignedAllocator<float, 64>(memory)), kind(AlignedAllocator<float, 64>(memory)),
-        cell_valid(AlignedAllocator<float, 64>(memory)), last_tx(AlignedAllocator<float, 64>(memory)),
-        last_ty(AlignedAllocator<float, 64>(memory)) {}
-  ShapeMatcher matcher;
-  // Where set (before resize()), the solver's scratch to use instead of `matcher`, shared by
-  // every lattice of its size that is stepped one at a time: each step() writes all of it before
-  // reading it, so objects need not each keep their own copy (46 KB at 16×16) warm in the cache.
-  ShapeMatcher* shared_matcher = nullptr;
-  // stiffness: what each cell asks of its nodes (the inversion guard), after guard cells (at
-  // least nx + 1, a whole number of cache lines); each step writes it for the next from the cell
-  // areas it computes anyway (the areas themselves where it was not stiffening).
-  AlignedFloats stiffness, kind, cell_valid;  // cell_valid: 1 where a node is a cell's top-left corner
-  // Where set (before resize()), the cell_valid table to read instead (one per lattice size).
-  const float* shared_cell_valid = nullptr;
-  AlignedFloats last_tx, last_ty;  // the targets of the previous step (the frame's velocity)
-  bool primed = false;         // false: last_tx/ty are stale (first step, or just enabled)
-  bool roles_changed = true;   // set when the roles given to step() differ from the last ones
-  bool areas_valid = false;    // `thin_cells` (and `stiffness`) are those of the current positions and velocities
-  bool stiffness_valid = false;  // `stiffness` holds stiffness (else the cell areas)
-  int thin_cells = 0;          // how many cells are, or soon will be, at or below the guard's threshold
-  float stiffness_thin = 0.f;  // the threshold (cell area) both were computed for
-  // Sizes everything for `grid`. Allocates; call at creation.
-  void resize(const LatticeGrid& grid);
+namespace detail {
+struct FollowThroughAccess;  // follow_through.cpp
+}
+
+// Follow-through's state from one step to the next and its scratch, sized at creation: the last
+// targets (the frame's velocity), the roles as the solver reads them, and the inversion guard's
+// per-cell stiffness and count of thin cells. Only follow_through's functions below read or
+// write it. Its arrays come from `memory` (a world keeps every object's state in its own pool).
+class FollowThroughContext {
+ public:
+  FollowThroughContext() : FollowThroughContext(std::pmr::get_default_resource()) {}
+  explicit FollowThroughContext(std::pmr::memory_resource* memory) : block_(memory) {}
+  // A copy continues exactly as the original would (its arrays from the original's resource).
+  FollowThroughContext(const FollowThroughContext& other);
+  FollowThroughContext& operator=(const FollowThroughContext& other);
+
+  // Sizes everything for `grid` and starts afresh. Where given, `shared_matcher` (sized for the
+  // grid) is the solver's scratch instead of the context's own, and `shared_cell_valid` (1 where a
+  // node is a cell's top-left corner, nx·ny values) the cell table: each step() writes all of
+  // the scratch before reading it, so lattices of one size stepped one at a time can share one
+  // set that stays in the cache (46 KB at 16×16). They must outlive the context's use. Allocates.
+  void resize(const LatticeGrid& grid, ShapeMatcher* shared_matcher = nullptr,
+              const float* shared_cell_valid = nullptr);
+
+ private:
+  friend struct detail::FollowThroughAccess;
+  // What step() keeps for the next one (follow_through.cpp says what each means).
+  struct Kept {
+    bool primed = false, roles_changed = true, areas_valid = false, stiffness_valid = false;
+    int thin_cells = 0;
+    float stiffness_thin = 0.f;
+  };
+  Kept kept_;
+  ShapeMatcher* shared_matcher_ = nullptr;
+  const float* shared_cell_valid_ = nullptr;
+  std::size_t nodes_ = 0, nx_ = 0;
+  std::pmr::vector<float> block_;  // every array, each from a cache line (follow_through.cpp)
+  ShapeMatcher matcher_;           // the solver's scratch, unless shared
 };
 
 // The dynamics never leave a cell with less than this fraction of its rest area (the world's
@@ -118,6 +93,23 @@ void ensure_anchor(const LatticeGrid& grid, std::span<NodeRole> roles);
 int step(const FollowThroughSettings& settings, const SolverSettings& solver,
           const LatticeGrid& grid, float object_size, float h, LatticeNodes nodes,
           FollowThroughContext& context);
+
+// What the world tells follow-through instead of writing its state. Each O(1) unless said.
+//
+// It did not run this step (follow-through is off): the next step() starts afresh from its
+// targets, as the first one does.
+void pause(FollowThroughContext& context);
+// Something other than step() moved the nodes (the lattice guard): the next step() measures the
+// cells afresh instead of trusting what the last one left.
+void nodes_moved(FollowThroughContext& context);
+// The roles the next step() gets differ from the last ones (painting, an amplifier switch).
+void roles_changed(FollowThroughContext& context);
+// The object's whole state moved rigidly by `move` (an open loop jumping back to its start): the
+// last targets move with it, so the frame's velocity does not see the jump. O(nodes).
+void carry(FollowThroughContext& context, const Rigid2& move);
+// Per node, 0 where step() integrates the node (passive) and non-zero where it places it (rigid
+// or stationary), as of the last step(); nx·ny values, valid until the next resize().
+std::span<const float> fixed_nodes(const FollowThroughContext& context);
 
 }  // namespace follow_through
 }  // namespace toonamp

@@ -5,7 +5,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <memory_resource>
 #include <vector>
 
 #include "../scene_helpers.h"
@@ -118,28 +117,6 @@ TEST(FollowThrough, StationaryNodesStayAndNothingInverts) {
   }
   EXPECT_GT(moved, 5.f) << "the passive bottom swings";
   EXPECT_GT(worst, 0.f) << "no inverted cell";
-}
-
-// The dynamics' arrays come from the world's pool and must start on a cache line whatever the
-// pool does (libstdc++ 12's pool resource hands back 16-aligned blocks for some 72-96 byte
-// requests at 64; UBSan caught the broken alignment promise in the scene fuzzer).
-TEST(FollowThrough, AlignedArraysAreAlignedFromAPool) {
-  std::pmr::monotonic_buffer_resource chunks{std::size_t(1) << 20};
-  std::pmr::unsynchronized_pool_resource pool{{0, 64 * 1024}, &chunks};
-  std::vector<AlignedFloats> arrays;
-  for (std::size_t n = 1; n <= 3000; n += (n < 200 ? 1 : 37)) {
-    arrays.emplace_back(n, 1.f, AlignedAllocator<float, 64>(&pool));
-    ASSERT_EQ(reinterpret_cast<std::uintptr_t>(arrays.back().data()) % 64, 0u) << n << " floats";
-  }
-  for (std::size_t k = 0; k < arrays.size(); k += 2) arrays[k] = AlignedFloats(AlignedAllocator<float, 64>(&pool));
-  for (std::size_t n = 1; n <= 300; ++n) {  // reusing freed blocks, and growing
-    AlignedFloats v{AlignedAllocator<float, 64>(&pool)};
-    v.assign(n, 2.f);
-    v.resize(3 * n, 3.f);
-    ASSERT_EQ(reinterpret_cast<std::uintptr_t>(v.data()) % 64, 0u) << n << " floats";
-    EXPECT_EQ(v[n - 1], 2.f);
-    EXPECT_EQ(v[3 * n - 1], 3.f);
-  }
 }
 
 // A soft body around a rigid core that turns back at full speed (400 px/s, no easing: a rider on
@@ -292,7 +269,7 @@ TEST(FollowThrough, KeptGuardStateMatchesAFreshOne) {
       for (std::size_t i = 0; i < n; ++i) tx[i] = squash * rx[i] + 0.5f * float(k), ty[i] = ry[i];
       const float guard = k < 30 ? 0.6f : std::array{0.9f, 0.3f, 0.6f, 0.f}[std::size_t(k / 4 % 4)];
       State fresh = a, soft = a;
-      fresh.ctx.areas_valid = false;  // as after the world moved the nodes
+      follow_through::nodes_moved(fresh.ctx);  // as after the world's guard moved the nodes
       const int bad = step(a, guard);
       ASSERT_EQ(step(fresh, guard), bad) << "resolution " << resolution << " step " << k;
       ASSERT_TRUE(same(a, fresh)) << "resolution " << resolution << " step " << k << " guard " << guard;

@@ -1,14 +1,16 @@
 #pragma once
-// Internal: where a world's bytes come from. Every object, its node block and its amplifiers'
-// arrays are allocated from one pool per world (WorldMemory), over chunks the kernel may back with
-// huge pages. This is the one place a host allocator would plug in: under `chunks_`, in place of
-// HugeChunks.
+// Internal: where the plugin's bytes come from. Every object of a world, its node block and its
+// amplifiers' arrays are allocated from one pool per world (WorldMemory), over chunks the kernel
+// may back with huge pages. This is the one place a host allocator would plug in: under `chunks_`,
+// in place of HugeChunks.
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <memory_resource>
 #include <new>
 #include <utility>
+#include <vector>
 
 namespace toonamp::detail {
 
@@ -62,5 +64,32 @@ class WorldMemory {
   std::pmr::monotonic_buffer_resource chunks_{HugeChunks::kChunk, &huge_};
   std::pmr::unsynchronized_pool_resource pool_{{0, 64 * 1024}, &chunks_};
 };
+
+// --- arrays on cache lines -------------------------------------------------------------------
+// The hot arrays start on a cache line (full vector loads from one line). A pool resource may hand
+// back a block less aligned than asked (libstdc++ 12's pools do, for some 72-96 byte requests at
+// 64), so the arrays live in a plain float vector a line longer, from the first float on a line.
+
+inline constexpr std::size_t kCacheLine = 64;
+inline constexpr std::size_t kLineFloats = kCacheLine / sizeof(float);
+
+// `count` rounded up to whole cache lines of floats. O(1).
+constexpr std::size_t whole_lines(std::size_t count) { return (count + kLineFloats - 1) / kLineFloats * kLineFloats; }
+
+// The first float of `block` on a cache line. The same pointer until the block is resized. O(1).
+inline float* cache_line_start(std::pmr::vector<float>& block) {
+  const std::uintptr_t at = reinterpret_cast<std::uintptr_t>(block.data());
+  return block.data() + (kCacheLine - at % kCacheLine) % kCacheLine / sizeof(float);
+}
+inline const float* cache_line_start(const std::pmr::vector<float>& block) {
+  return cache_line_start(const_cast<std::pmr::vector<float>&>(block));
+}
+
+// Sizes `block` (from its own resource) to hold `count` zeros from a cache line on, and returns
+// where they start. Allocates; O(count).
+inline float* assign_on_lines(std::pmr::vector<float>& block, std::size_t count) {
+  block.assign(count + kLineFloats - 1, 0.f);
+  return cache_line_start(block);
+}
 
 }  // namespace toonamp::detail

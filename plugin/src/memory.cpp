@@ -1,4 +1,4 @@
-// The world's memory: huge-page chunks (world/memory.h).
+// Where the plugin's bytes come from: huge-page chunks (memory.h).
 #include "memory.h"
 
 #include <algorithm>
