@@ -61,22 +61,15 @@ void projection_range(const LatticeGrid& grid, const GoalColumns& g, glm::vec2 t
 
 namespace {
 
-// The per-node stages in order: time warp, squash & stretch (about the centre), the lock.
+// The per-node stages in order, each its amplifier's own: the time warp, squash & stretch (about
+// the centre), the lock.
 template <bool kWarp, bool kSquash, bool kLock>
-inline __attribute__((always_inline)) void stage(const time_warp::Warp& w, float cx, float cy, float m00, float m01,
-                                                 float m11, float lc, float ls, float ltx, float lty, float& a,
-                                                 float& b) {
-  if constexpr (kWarp) time_warp::warp(w, a, b);
-  if constexpr (kSquash) {
-    const float dx = a - cx, dy = b - cy;
-    a = cx + m00 * dx + m01 * dy;
-    b = cy + m01 * dx + m11 * dy;
-  }
-  if constexpr (kLock) {
-    const float u = a, v = b;
-    a = lc * u - ls * v + ltx;
-    b = ls * u + lc * v + lty;
-  }
+inline __attribute__((always_inline)) void stage(const time_warp::NodeStage& w,
+                                                 const squash_stretch::NodeStage& scale,
+                                                 const secondary_motion::NodeStage& turn, float& a, float& b) {
+  if constexpr (kWarp) w(a, b);
+  if constexpr (kSquash) scale(a, b);
+  if constexpr (kLock) turn(a, b);
 }
 
 template <bool kWarp, bool kSquash, bool kLock>
@@ -84,9 +77,10 @@ inline __attribute__((always_inline)) void fill(const LatticeGrid& grid, const G
                                                 float* __restrict tx, float* __restrict ty) {
   const int row = grid.line_of_action_row();
   const std::size_t nx = std::size_t(grid.nx);
-  const time_warp::Warp w = st.w;
-  const float cx = st.centre.x, cy = st.centre.y, m00 = st.m00, m01 = st.m01, m11 = st.m11;
-  const float lc = st.c, ls = st.s, ltx = st.t.x, lty = st.t.y;
+  // (Copies: the loop reads them from registers, not through `st`.)
+  const time_warp::NodeStage w = st.w;
+  const squash_stretch::NodeStage scale = st.scale;
+  const secondary_motion::NodeStage turn = st.turn;
   const float* __restrict px = g.px;
   const float* __restrict py = g.py;
   const float* __restrict qx = g.qx;
@@ -97,7 +91,7 @@ inline __attribute__((always_inline)) void fill(const LatticeGrid& grid, const G
       const float d = float(r - row);
       TOONAMP_IVDEP for (std::size_t c = 0; c < nx; ++c) {
         float a = px[c] + d * qx[c], b = py[c] + d * qy[c];
-        stage<kWarp, kSquash, kLock>(w, cx, cy, m00, m01, m11, lc, ls, ltx, lty, a, b);
+        stage<kWarp, kSquash, kLock>(w, scale, turn, a, b);
         tx[std::size_t(r) * nx + c] = a;
         ty[std::size_t(r) * nx + c] = b;
       }
@@ -123,7 +117,7 @@ inline __attribute__((always_inline)) void fill(const LatticeGrid& grid, const G
       const float k = c0f + float(int(l));
       const float d = d0 + ((k >= nxf ? 1.f : 0.f) + (k >= nx2f ? 1.f : 0.f));
       float a = px[c0 + l] + d * qx[c0 + l], b = py[c0 + l] + d * qy[c0 + l];
-      stage<kWarp, kSquash, kLock>(w, cx, cy, m00, m01, m11, lc, ls, ltx, lty, a, b);
+      stage<kWarp, kSquash, kLock>(w, scale, turn, a, b);
       x[l] = a;
       y[l] = b;
     }

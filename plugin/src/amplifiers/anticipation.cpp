@@ -8,7 +8,7 @@
 
 #include "toonamp/amplifiers/anticipation.h"
 
-#include "../goal_shape.h"
+#include "anticipation_stage.h"
 
 #include <algorithm>
 #include <cmath>

@@ -6,7 +6,7 @@
 
 #include "toonamp/amplifiers/arcs.h"
 
-#include "../goal_shape.h"
+#include "arcs_stage.h"
 
 #include <algorithm>
 #include <cmath>

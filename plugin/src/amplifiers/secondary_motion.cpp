@@ -9,6 +9,7 @@
 #include "toonamp/amplifiers/secondary_motion.h"
 
 #include "../simd.h"
+#include "secondary_motion_stage.h"
 
 #include <algorithm>
 #include <cmath>
@@ -48,12 +49,8 @@ Rigid2 node_frame(const LatticeGrid& grid, std::span<const float> x, std::span<c
 }
 
 TOONAMP_CLONES void apply(const Rigid2& lock, std::span<float> tx, std::span<float> ty) {
-  const float c = std::cos(lock.angle), s = std::sin(lock.angle);
-  for (std::size_t i = 0; i < tx.size(); ++i) {
-    const float x = tx[i], y = ty[i];
-    tx[i] = c * x - s * y + lock.translation.x;
-    ty[i] = s * x + c * y + lock.translation.y;
-  }
+  const NodeStage turn = make_stage(lock);
+  for (std::size_t i = 0; i < tx.size(); ++i) turn(tx[i], ty[i]);
 }
 
 }  // namespace toonamp::secondary_motion

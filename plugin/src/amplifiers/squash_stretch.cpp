@@ -6,7 +6,7 @@
 
 #include "toonamp/amplifiers/squash_stretch.h"
 
-#include "../goal_shape.h"
+#include "squash_stretch_stage.h"
 
 #include <algorithm>
 #include <cmath>
@@ -30,28 +30,24 @@ float amount_driven(const SquashStretchSettings& settings, float speed) {
   return clamp_v(finite_or(settings.strength, 0.f) * std::clamp(finite_or(speed, 0.f) / full, 0.f, 1.f));
 }
 
-bool matrix(float v, glm::vec2 tangent, float& m00, float& m01, float& m11) {
+bool make_stage(float v, glm::vec2 centre, glm::vec2 tangent, NodeStage& out) {
   v = clamp_v(v);
   const float len2 = tangent.x * tangent.x + tangent.y * tangent.y;
   if (v == 0.f || !(std::fabs(len2 - 1.f) < 1e-3f)) return false;
   // M = s·t·tᵀ + (1/s)·n·nᵀ with n ⟂ t: det M = 1.
   const float s = 1.f + v, inv_s = 1.f / s;
   const float tx = tangent.x, ty = tangent.y;
-  m00 = s * tx * tx + inv_s * ty * ty;
-  m01 = (s - inv_s) * tx * ty;
-  m11 = s * ty * ty + inv_s * tx * tx;
+  out.centre = centre;
+  out.m00 = s * tx * tx + inv_s * ty * ty;
+  out.m01 = (s - inv_s) * tx * ty;
+  out.m11 = s * ty * ty + inv_s * tx * tx;
   return true;
 }
 
 void apply(float v, glm::vec2 centre, glm::vec2 tangent, std::span<float> x, std::span<float> y) {
-  float m00, m01, m11;
-  if (!matrix(v, tangent, m00, m01, m11)) return;
-  const std::size_t n = x.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const float dx = x[i] - centre.x, dy = y[i] - centre.y;
-    x[i] = centre.x + m00 * dx + m01 * dy;
-    y[i] = centre.y + m01 * dx + m11 * dy;
-  }
+  NodeStage scale;
+  if (!make_stage(v, centre, tangent, scale)) return;
+  for (std::size_t i = 0; i < x.size(); ++i) scale(x[i], y[i]);
 }
 
 }  // namespace toonamp::squash_stretch

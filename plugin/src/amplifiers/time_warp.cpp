@@ -8,7 +8,7 @@
 
 #include "toonamp/amplifiers/time_warp.h"
 
-#include "../goal_shape.h"
+#include "time_warp_stage.h"
 
 #include <algorithm>
 #include <cmath>
@@ -19,8 +19,8 @@ bool active(const TimeWarpSettings& settings, bool arcs, bool slow_in_out, bool 
   return settings.enabled && arcs && slow_in_out && squash_stretch;
 }
 
-bool prepare(const TimeWarpSettings& settings, glm::vec2 tangent, const CentrePath& path, float lo, float hi,
-             Warp& out) {
+bool make_stage(const TimeWarpSettings& settings, glm::vec2 tangent, const CentrePath& path, float lo, float hi,
+                NodeStage& out) {
   const float lag = std::isfinite(settings.lag) ? std::clamp(settings.lag, 0.f, 1.f) : 0.f;
   if (lag == 0.f || !(hi - lo > 1e-6f) || !std::isfinite(hi - lo)) return false;
   // The shift s(b) = centre(now − lag·b) − centre(now) is smooth: a quadratic through b = 0, ½, 1
@@ -51,9 +51,9 @@ void apply(const TimeWarpSettings& settings, const LatticeGrid& grid, glm::vec2 
   };
   for (int i = 0; i < grid.nx; ++i) scan(i, 0), scan(i, grid.ny - 1);
   for (int j = 0; j < grid.ny; ++j) scan(0, j), scan(grid.nx - 1, j);
-  Warp w;
-  if (!prepare(settings, tangent, path, lo, hi, w)) return;
-  for (std::size_t i = 0; i < n; ++i) warp(w, tx[i], ty[i]);
+  NodeStage warp;
+  if (!make_stage(settings, tangent, path, lo, hi, warp)) return;
+  for (std::size_t i = 0; i < n; ++i) warp(tx[i], ty[i]);
 }
 
 }  // namespace toonamp::time_warp

@@ -14,6 +14,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "../amplifiers/anticipation_stage.h"
+#include "../amplifiers/arcs_stage.h"
 #include "../goal_shape.h"
 #include "../inversion_guard.h"
 #include "../numeric.h"
@@ -169,18 +171,16 @@ void World::Impl::step_object(Object& o, float h, float driven_t, bool keep_prev
                                   amps.squash_stretch.enabled)) {
     float lo, hi;
     detail::projection_range(o.grid, cols, o.tangent, lo, hi);
-    stages.warp = time_warp::prepare(amps.time_warp, o.tangent, path, lo, hi, stages.w);
+    stages.warp = time_warp::make_stage(amps.time_warp, o.tangent, path, lo, hi, stages.w);
   }
   if (amps.squash_stretch.enabled && moving) {
     const float v = o.recorded() ? squash_stretch::amount(amps.squash_stretch, o.squash, o.u)
                                  : squash_stretch::amount_driven(amps.squash_stretch, glm::length(o.driven_velocity));
-    stages.squash = squash_stretch::matrix(v, o.tangent, stages.m00, stages.m01, stages.m11);
-    stages.centre = centre;
+    stages.squash = squash_stretch::make_stage(v, centre, o.tangent, stages.scale);
   }
   if (amps.secondary_motion.enabled && o.parent_node >= 0) {
-    const detail::Transform turn(lock);
     stages.lock = true;
-    stages.c = turn.c, stages.s = turn.s, stages.t = turn.t;
+    stages.turn = secondary_motion::make_stage(lock);
   }
   detail::fill_goal(o.grid, cols, stages, o.tx.data(), o.ty.data());
   o.lock = lock;

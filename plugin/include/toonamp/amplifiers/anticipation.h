@@ -75,8 +75,8 @@ Rigid2 pullback(const AnticipationSettings& settings, float pull, float object_s
 
 // Bends the targets toward the pose: line-of-action node c moves from rest toward pose point c by
 // strength·pull, the rest of its column keeps its distance along the pose's normal, scaled by
-// rest length / pose length (area kept). `frame` maps rest to the current place. O(nodes),
-// no allocation.
+// rest length / pose length (area kept). `frame` maps rest to the current place. The world adds
+// the same displacement to its goal shape, column by column. O(nodes), no allocation.
 void shape(const AnticipationSettings& settings, const AnticipationContext& context,
            const LatticeGrid& grid, const Rigid2& frame, float pull, std::span<float> tx,
            std::span<float> ty);

@@ -32,7 +32,8 @@ void mark_line_of_action(const LatticeGrid& grid, std::span<NodeRole> roles);
 // motion `tangent` goes ahead), and the column's other nodes follow at their rest distance along
 // the path normal; the result is blended with the incoming targets by strength. `frame` is the
 // object's rigid frame (for which end of the row faces forward). `scratch` holds ≥ 4·nx floats.
-// O(nodes), no allocation.
+// The world adds the same displacement to its goal shape, column by column. O(nodes), no
+// allocation.
 void apply(const ArcsSettings& settings, const LatticeGrid& grid, const Rigid2& frame,
            glm::vec2 tangent, const CentrePath& path, std::span<float> tx, std::span<float> ty,
            std::span<float> scratch);

@@ -30,7 +30,8 @@ int nearest_node(const LatticeGrid& grid, glm::vec2 point);
 Rigid2 node_frame(const LatticeGrid& grid, std::span<const float> x, std::span<const float> y,
                   int node);
 
-// Applies the parent's node frame to the child's targets (the lock). O(nodes), no allocation.
+// Applies the parent's node frame to the child's targets (the lock): the same per-node stage the
+// world runs, last, on the goal shape. O(nodes), no allocation.
 void apply(const Rigid2& lock, std::span<float> tx, std::span<float> ty);
 
 }  // namespace secondary_motion

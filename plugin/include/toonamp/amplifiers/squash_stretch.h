@@ -40,7 +40,7 @@ float amount_driven(const SquashStretchSettings& settings, float speed);
 
 // Scales points (x, y) about `centre` by s = 1 + v along unit `tangent` and 1/s across
 // (determinant 1: every area is kept). A non-unit or zero tangent leaves the points as they are.
-// O(points), no allocation.
+// The world runs this same per-node stage on the goal shape. O(points), no allocation.
 void apply(float v, glm::vec2 centre, glm::vec2 tangent, std::span<float> x, std::span<float> y);
 
 }  // namespace squash_stretch

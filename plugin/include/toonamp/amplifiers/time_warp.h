@@ -29,7 +29,8 @@ bool active(const TimeWarpSettings& settings, bool arcs, bool slow_in_out, bool 
 // Moves each target by where the centre was `lag·b` seconds ago minus where it is now, b ∈ [0,1]
 // being how far back the node sits along unit `tangent` (0 at the front, 1 at the back) measured
 // from the targets themselves (tx, ty: grid.node_count() values). The shift is evaluated at
-// b = 0, ½, 1 and interpolated quadratically. O(nodes), no allocation.
+// b = 0, ½, 1 and interpolated quadratically. The world runs this same per-node stage on the goal
+// shape. O(nodes), no allocation.
 void apply(const TimeWarpSettings& settings, const LatticeGrid& grid, glm::vec2 tangent,
            const CentrePath& path, std::span<float> tx, std::span<float> ty);
 
