@@ -81,154 +81,192 @@ void shift_state(Object& o, const Rigid2& d) {
   staging::shift(o.staging, d);
 }
 
-}  // namespace
+// What one internal step of an object carries from stage to stage.
+struct StepState {
+  float h = 0.f;             // the internal step (s)
+  Rigid2 lock{};             // inputs: the parent node's frame (secondary motion)
+  float pull = 0.f;          // timing: anticipation's pull-back now, 0..1
+  bool wrapped = false;      // timing: the loop passed its end in this step
+  Rigid2 pre{}, frame{};     // rigid frame: anticipation's pull-back, and the whole frame after it
+  glm::vec2 centre{0.f};     // the lattice centre in that frame
+  bool moving = false;       // a recorded or driven motion (path amplifiers need one)
+  Rigid2 placed() const { return compose(lock, frame); }  // where the rest shape is, all told
+};
 
-void World::Impl::step_object(Object& o, float h, float driven_t, bool keep_previous) {
-  const std::size_t n = o.n();
-  const AmplifierSettings& amps = o.amps;
-  if (keep_previous) {
-    std::copy(o.x.begin(), o.x.end(), o.prev_x.begin());
-    std::copy(o.y.begin(), o.y.end(), o.prev_y.begin());
-  }
-
-  // 1. Inputs: the game's transform for this sub-step (driven), the parent's lock.
+// 1. Inputs: the game's transform for this internal step (driven), the parent's lock.
+void inputs(const World::Impl& w, Object& o, float driven_t, StepState& s) {
   if (o.driven()) o.driven_now = lerp_frame(o.driven_from, o.driven_to, driven_t);
-  Rigid2 lock{};
-  if (amps.secondary_motion.enabled && o.parent_node >= 0) {
-    if (const Object* p = get(o.parent)) lock = secondary_motion::node_frame(p->grid, p->x, p->y, o.parent_node);
-  }
+  if (o.amps.secondary_motion.enabled && o.parent_node >= 0)
+    if (const Object* p = w.get(o.parent)) s.lock = secondary_motion::node_frame(p->grid, p->x, p->y, o.parent_node);
+  s.moving = o.recorded() || o.driven();
+}
 
-  // 2. Timing: loop phase → anticipation → slow-in/out → u.
-  float pull = 0.f;
-  bool wrapped = false;
+// 2. Timing: loop phase → anticipation → slow-in/out → u (a recording); a driven anticipation's
+// own clock.
+void timing(Object& o, StepState& s) {
   if (o.recorded()) {
-    o.phase += double(h) / double(o.baked.period);
+    o.phase += double(s.h) / double(o.baked.period);
     if (o.phase >= 1.0) {
       o.phase -= std::floor(o.phase);
-      wrapped = true;
+      s.wrapped = true;
     }
     const Timing t = timing_at(o, float(o.phase));
     o.u = t.u;
-    pull = t.pull;
-  } else if (amps.anticipation.enabled) {
-    pull = anticipation::advance(o.anticipation, h);
+    s.pull = t.pull;
+  } else if (o.amps.anticipation.enabled) {
+    s.pull = anticipation::advance(o.anticipation, s.h);
   }
+}
 
-  // 3. Rigid frame: the recorded or driven transform, preceded by the anticipation pull-back.
+// A driven object's motion from the game's transforms: the centre's smoothed velocity, its
+// direction, and the history (with arc lengths back from now) its path answers from.
+void follow_the_game(Object& o, glm::vec2 c, float h) {
+  if (o.stepped) {
+    const glm::vec2 v = (c - o.history_at(0)) / h;
+    o.driven_velocity += 0.35f * (v - o.driven_velocity);  // light smoothing of the game's input
+  }
+  o.tangent = detail::safe_normalize(o.driven_velocity, o.tangent);
+  o.history_head = (o.history_head + 1) % kHistory;
+  o.history[std::size_t(o.history_head)] = c;
+  o.history_count = std::min(o.history_count + 1, kHistory);
+  for (int k = 0; k < o.history_count; ++k)
+    o.history_arc[std::size_t(k)] =
+        k == 0 ? 0.f : o.history_arc[std::size_t(k - 1)] + glm::length(o.history_at(k) - o.history_at(k - 1));
+}
+
+// 3. Rigid frame: the recorded or driven transform, preceded by the anticipation pull-back.
+void rigid_frame(Object& o, StepState& s) {
   Rigid2 own{};
   glm::vec2 turn_pivot = o.baked.pivot;
   if (o.recorded()) {
     own = detail::frame_at(o.baked, o.u);
     o.tangent = detail::tangent_at(o.baked, o.u, o.tangent);
-    if (wrapped && !o.baked.closed) {
+    if (s.wrapped && !o.baked.closed) {
       // An open loop jumps back to its start: carry the lattice along so nothing springs.
       const Rigid2 jump = compose(own, inverse(detail::frame_at(o.baked, 1.f)));
-      shift_state(o, compose(lock, compose(jump, inverse(o.lock))));
+      shift_state(o, compose(s.lock, compose(jump, inverse(o.lock))));
     }
   } else if (o.driven()) {
     own = o.driven_now;
-    const glm::vec2 c = apply(own, o.grid.centre());
-    if (o.stepped) {
-      const glm::vec2 v = (c - o.history[std::size_t(o.history_head)]) / h;
-      o.driven_velocity += 0.35f * (v - o.driven_velocity);  // light smoothing of the game's input
-    }
-    o.tangent = detail::safe_normalize(o.driven_velocity, o.tangent);
-    o.history_head = (o.history_head + 1) % kHistory;
-    o.history[std::size_t(o.history_head)] = c;
-    o.history_count = std::min(o.history_count + 1, kHistory);
-    turn_pivot = c;
+    turn_pivot = apply(own, o.grid.centre());
+    follow_the_game(o, turn_pivot, s.h);
   }
-  Rigid2 pre{};
-  if (amps.anticipation.enabled && pull > 0.f) {
+  const AnticipationSettings& ant = o.amps.anticipation;
+  if (ant.enabled && s.pull > 0.f) {
     const bool turning = o.recorded() ? o.baked.kind == MotionKind::kRotation : o.anticipation.trigger_turn != 0.f;
     const glm::vec2 dir = o.recorded() ? o.baked.start_direction : o.anticipation.trigger_direction;
     const float turn = o.recorded() ? o.baked.start_turn : o.anticipation.trigger_turn;
-    pre = anticipation::pullback(amps.anticipation, pull, o.size, dir, turning ? turn : 0.f, turn_pivot);
+    s.pre = anticipation::pullback(ant, s.pull, o.size, dir, turning ? turn : 0.f, turn_pivot);
   }
-  const Rigid2 frame = compose(pre, own);
-  const glm::vec2 centre = apply(frame, o.grid.centre());
+  s.frame = compose(s.pre, own);
+  s.centre = apply(s.frame, o.grid.centre());
+}
 
-  // 4. Goal shape: the rest shape in the frame, bent and scaled by the amplifiers, in one pass
-  // over the nodes (goal_shape.h): the rigid frame, anticipation and arcs as column lines, then
-  // per node the time warp, squash & stretch and the secondary-motion lock.
-  detail::GoalColumns cols;
-  detail::rigid_columns(o.grid, frame, cols);
-  if (amps.anticipation.enabled)
-    anticipation::add_columns(amps.anticipation, o.anticipation, o.grid, frame, pull, cols);
-  if (o.driven()) {
-    for (int k = 0; k < o.history_count; ++k) {  // arc lengths back from now, for DrivenPath
-      const auto at = [&](int j) { return o.history[std::size_t((o.history_head - j + kHistory) % kHistory)]; };
-      o.history_arc[std::size_t(k)] = k == 0 ? 0.f : o.history_arc[std::size_t(k - 1)] + glm::length(at(k) - at(k - 1));
-    }
-  }
-  const RecordedPath recorded_path(o, o.u, pre);
-  const DrivenPath driven_path(o, centre, h);
-  const CentrePath& path = o.driven() ? static_cast<const CentrePath&>(driven_path) : recorded_path;
-  const bool moving = o.recorded() || o.driven();
-  if (amps.arcs.enabled && moving) arcs::add_columns(amps.arcs, o.grid, frame, o.tangent, path, cols);
+// The per-node stages of the goal shape, each its amplifier's (the columns are already laid).
+detail::NodeStages node_stages(const Object& o, const StepState& s, const CentrePath& path,
+                               const detail::GoalColumns& cols) {
+  const AmplifierSettings& amps = o.amps;
   detail::NodeStages stages;
-  if (moving && time_warp::active(amps.time_warp, amps.arcs.enabled, amps.slow_in_out.enabled,
-                                  amps.squash_stretch.enabled)) {
+  if (s.moving && time_warp::active(amps.time_warp, amps.arcs.enabled, amps.slow_in_out.enabled,
+                                    amps.squash_stretch.enabled)) {
     float lo, hi;
     detail::projection_range(o.grid, cols, o.tangent, lo, hi);
     stages.warp = time_warp::make_stage(amps.time_warp, o.tangent, path, lo, hi, stages.w);
   }
-  if (amps.squash_stretch.enabled && moving) {
+  if (amps.squash_stretch.enabled && s.moving) {
     const float v = o.recorded() ? squash_stretch::amount(amps.squash_stretch, o.squash, o.u)
                                  : squash_stretch::amount_driven(amps.squash_stretch, glm::length(o.driven_velocity));
-    stages.squash = squash_stretch::make_stage(v, centre, o.tangent, stages.scale);
+    stages.squash = squash_stretch::make_stage(v, s.centre, o.tangent, stages.scale);
   }
   if (amps.secondary_motion.enabled && o.parent_node >= 0) {
     stages.lock = true;
-    stages.turn = secondary_motion::make_stage(lock);
+    stages.turn = secondary_motion::make_stage(s.lock);
   }
-  detail::fill_goal(o.grid, cols, stages, o.tx.data(), o.ty.data());
-  o.lock = lock;
-  // The rigid frame and squash & stretch cannot fold a cell; bending amplifiers can.
-  const bool may_fold = (amps.arcs.enabled || (amps.anticipation.enabled && pull > 0.f) ||
-                         time_warp::active(amps.time_warp, amps.arcs.enabled, amps.slow_in_out.enabled,
-                                           amps.squash_stretch.enabled)) && moving;
-  if (may_fold) tally(detail::guard_goal_shape(guarded(o), compose(lock, frame), o.goal_folded), stats);
+  return stages;
+}
 
-  // 5. Dynamics: follow-through over the goal shape, or the goal shape itself.
-  const bool arcs_rigid = amps.arcs.enabled && moving, follow = amps.follow_through.enabled;
-  if (o.roles_dirty || arcs_rigid != o.roles_arcs || follow != o.roles_follow) {
-    std::copy(o.roles.begin(), o.roles.end(), o.roles_eff.begin());
-    if (arcs_rigid) arcs::mark_line_of_action(o.grid, o.roles_eff);
-    if (follow) follow_through::ensure_anchor(o.grid, o.roles_eff);
-    o.roles_dirty = false;
-    o.roles_arcs = arcs_rigid;
-    o.roles_follow = follow;
-    follow_through::roles_changed(o.follow);
-  }
-  int bad_cells = 0;
-  if (follow) {
-    bad_cells = follow_through::step(amps.follow_through, o.solver, o.grid, o.size, h,
-                                     LatticeNodes{o.x, o.y, o.vx, o.vy, o.tx, o.ty, o.rest_x, o.rest_y, o.roles_eff},
-                                     o.follow);
-  } else {
+// 4. Goal shape: the rest shape in the frame, bent and scaled by the amplifiers, in one pass over
+// the nodes (goal_shape.h): the rigid frame, anticipation and arcs as column lines, then per node
+// the time warp, squash & stretch and the secondary-motion lock. Then the goal-shape guard, where
+// an amplifier that bends may have folded it (the rigid frame and squash & stretch cannot).
+detail::GuardAction goal_shape(Object& o, const StepState& s) {
+  const AmplifierSettings& amps = o.amps;
+  detail::GoalColumns cols;
+  detail::rigid_columns(o.grid, s.frame, cols);
+  if (amps.anticipation.enabled)
+    anticipation::add_columns(amps.anticipation, o.anticipation, o.grid, s.frame, s.pull, cols);
+  const RecordedPath recorded_path(o, o.u, s.pre);
+  const DrivenPath driven_path(o, s.centre, s.h);
+  const CentrePath& path = o.driven() ? static_cast<const CentrePath&>(driven_path) : recorded_path;
+  if (amps.arcs.enabled && s.moving) arcs::add_columns(amps.arcs, o.grid, s.frame, o.tangent, path, cols);
+  detail::fill_goal(o.grid, cols, node_stages(o, s, path, cols), o.tx.data(), o.ty.data());
+  const bool warps = time_warp::active(amps.time_warp, amps.arcs.enabled, amps.slow_in_out.enabled,
+                                       amps.squash_stretch.enabled);
+  const bool may_fold = (amps.arcs.enabled || (amps.anticipation.enabled && s.pull > 0.f) || warps) && s.moving;
+  return may_fold ? detail::guard_goal_shape(guarded(o), s.placed(), o.goal_folded) : detail::GuardAction::kNone;
+}
+
+// The roles the dynamics see: the painted ones, the line of action rigid under arcs, an anchor
+// under follow-through. Rebuilt only when one of those changed.
+void effective_roles(Object& o, bool arcs_rigid, bool follow) {
+  if (!o.roles_dirty && arcs_rigid == o.roles_arcs && follow == o.roles_follow) return;
+  std::copy(o.roles.begin(), o.roles.end(), o.roles_eff.begin());
+  if (arcs_rigid) arcs::mark_line_of_action(o.grid, o.roles_eff);
+  if (follow) follow_through::ensure_anchor(o.grid, o.roles_eff);
+  o.roles_dirty = false;
+  o.roles_arcs = arcs_rigid;
+  o.roles_follow = follow;
+  follow_through::roles_changed(o.follow);
+}
+
+// 5. Dynamics: follow-through over the goal shape, or the goal shape itself. Then the lattice
+// guard, for the thin cells the dynamics report (kinematic nodes on checked targets cannot fold).
+detail::GuardAction dynamics(Object& o, const StepState& s, std::span<float> guard_scratch) {
+  const bool follow = o.amps.follow_through.enabled;
+  effective_roles(o, o.amps.arcs.enabled && s.moving, follow);
+  if (!follow) {
     follow_through::pause(o.follow);
-    take_targets(o.tx.data(), o.ty.data(), o.x.data(), o.y.data(), o.vx.data(), o.vy.data(), n, 1.f / h);
+    take_targets(o.tx.data(), o.ty.data(), o.x.data(), o.y.data(), o.vx.data(), o.vy.data(), o.n(), 1.f / s.h);
+    return detail::GuardAction::kNone;
   }
-  // Kinematic nodes on checked targets cannot fold; dynamics report their own thin cells.
-  if (bad_cells > 0) {
-    tally(detail::guard_lattice(guarded(o), compose(lock, frame), follow_through::fixed_nodes(o.follow).data(), release_scratch), stats);
-    follow_through::nodes_moved(o.follow);
-  }
+  const int bad_cells =
+      follow_through::step(o.amps.follow_through, o.solver, o.grid, o.size, s.h,
+                           LatticeNodes{o.x, o.y, o.vx, o.vy, o.tx, o.ty, o.rest_x, o.rest_y, o.roles_eff}, o.follow);
+  if (bad_cells == 0) return detail::GuardAction::kNone;
+  const detail::GuardAction action =
+      detail::guard_lattice(guarded(o), s.placed(), follow_through::fixed_nodes(o.follow).data(), guard_scratch);
+  follow_through::nodes_moved(o.follow);
+  return action;
+}
 
-  // 6. Bookkeeping: the centre's speed (staging threshold) and the trails' history.
+// 6. Bookkeeping: the lock this step used, the centre's speed (staging threshold) and the trails'
+// history.
+void bookkeeping(Object& o, const StepState& s) {
+  o.lock = s.lock;
   const glm::vec2 c{o.tx[o.mid()], o.ty[o.mid()]};
-  if (o.stepped && !wrapped) o.speed = glm::length(c - o.centre_prev) / h;
+  if (o.stepped && !s.wrapped) o.speed = glm::length(c - o.centre_prev) / s.h;
   if (!std::isfinite(o.speed)) o.speed = 0.f;
   o.centre_prev = o.centre = c;
   o.stepped = true;
-  if (amps.staging.enabled)
-    staging::record(amps.staging, o.grid, o.x, o.y, compose(lock, frame), rotate(lock, o.tangent), o.speed,
-                    o.staging);
+  if (o.amps.staging.enabled)
+    staging::record(o.amps.staging, o.grid, o.x, o.y, s.placed(), rotate(s.lock, o.tangent), o.speed, o.staging);
 }
 
-// The goal shape must itself be a valid lattice; where an amplifier folds it (arcs on a hairpin
-// path, a pose drawn back on itself), its bending is reduced until no cell is thinner than
-// kMinTargetRatio. The rigid frame of the rest shape is always valid.
+}  // namespace
+
+void World::Impl::step_object(Object& o, float h, float driven_t, bool keep_previous) {
+  if (keep_previous) {
+    std::copy(o.x.begin(), o.x.end(), o.prev_x.begin());
+    std::copy(o.y.begin(), o.y.end(), o.prev_y.begin());
+  }
+  StepState s;
+  s.h = h;
+  inputs(*this, o, driven_t, s);
+  timing(o, s);
+  rigid_frame(o, s);
+  tally(goal_shape(o, s), stats);
+  tally(dynamics(o, s, release_scratch), stats);
+  bookkeeping(o, s);
+}
 
 }  // namespace toonamp
