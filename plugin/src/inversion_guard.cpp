@@ -159,14 +159,14 @@ TOONAMP_CLONES int first_unfolded_blend(const LatticeGrid& g, float c, float s, 
   return kBlendsEstimated;
 }
 
-// Part of the way first, not to the targets: that popped the landing jelly's squash (sample
-// `sprite`) back by nearly two cells in one step. Every cell judged on the positions as they
-// came, then every node moved by the most its cells ask: cell by cell in order, a node shared by
-// two thin cells went where the first one sent it, so a mirrored lattice came out lopsided. To
-// the targets, in order (each cell sees what the one before moved), for what that does not
-// repair: a goal that jumps (arcs turning the row round) thins cells faster than part of the way
-// can follow. The areas come from one vectorised pass; only thin cells, and the cells after one
-// whose nodes moved, are looked at again.
+// Part of the way first, not to the targets: all the way pops a squash back (a landing jelly's by
+// nearly two cells in one step). Every cell is judged on the positions as they came, then every
+// node moved by the most its cells ask: cell by cell in order, a node shared by two thin cells
+// would go where the first one sent it, and a mirrored lattice come out lopsided. To the targets,
+// in order (each cell sees what the one before moved), for what that does not repair: a goal
+// that jumps (arcs turning the row round) thins cells faster than part of the way can follow.
+// The areas come from one vectorised pass; only thin cells, and the cells after one whose nodes
+// moved, are looked at again.
 TOONAMP_CLONES int release_thin_cells(const LatticeGrid& g, Release how, float limit, float want,
                                        const float* __restrict valid, const float* __restrict fixed,
                                        const float* __restrict tx, const float* __restrict ty, float* __restrict x,

@@ -35,8 +35,8 @@ static_assert(kMinCellAreaRatio < kMinTargetRatio);
 
 // Rounds of releasing a thin cell's free nodes before the whole lattice takes its goal shape: the
 // first part of the way (a squeeze, as when a jelly lands: no pop), the others to the targets (a
-// goal that jumped). The benchmark's 1000 small objects on a tight path need up to 9; 16 leaves
-// room.
+// goal that jumped). Twice the most a hard case needs (docs/PERFORMANCE.md, "The lattice guard
+// repairs without popping"), so a snap is a real failure to repair, not a count running out.
 inline constexpr int kReleaseRounds = 16;
 
 // How far ahead the dynamics' guard looks, in internal steps: a soft region that stops against a

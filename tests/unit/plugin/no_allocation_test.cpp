@@ -1,5 +1,5 @@
-// No heap allocation in the per-frame calls once objects exist (DESIGN.md §1): step, the driven
-// inputs, and reading the outputs, with every amplifier on.
+// No heap allocation in the per-frame calls once objects exist (docs/ARCHITECTURE.md, No allocation
+// per step): step, the driven inputs, and reading the outputs, with every amplifier on.
 #include <gtest/gtest.h>
 
 #include <vector>

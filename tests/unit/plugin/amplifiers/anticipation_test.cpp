@@ -1,5 +1,5 @@
-// Anticipation (DESIGN.md §3.6): before the action the object moves against the motion, for
-// translation and rotation; the line of action takes the pose; area within a few %.
+// Anticipation (docs/ARCHITECTURE.md, Anticipation): before the action the object moves against the
+// motion, for translation and rotation; the line of action takes the pose; area within a few %.
 #include <gtest/gtest.h>
 
 #include <cmath>

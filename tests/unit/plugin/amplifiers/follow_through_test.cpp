@@ -1,5 +1,6 @@
-// Follow-through (DESIGN.md §3.3): the passive region lags when motion starts, overshoots when
-// it stops, settles; rigid nodes follow exactly; stationary nodes stay; no inverted cell.
+// Follow-through (docs/ARCHITECTURE.md, Follow-through): the passive region lags when motion
+// starts, overshoots when it stops, settles; rigid nodes follow exactly; stationary nodes stay; no
+// inverted cell.
 #include <gtest/gtest.h>
 
 #include <array>

@@ -1,5 +1,5 @@
-// Secondary motion (DESIGN.md §3.5): a child locked to its parent's nearest node (position and
-// orientation) through a three-level chain; cycles refused with a clear error.
+// Secondary motion (docs/ARCHITECTURE.md, Secondary motion): a child locked to its parent's nearest
+// node (position and orientation) through a three-level chain; cycles refused with a clear error.
 #include <gtest/gtest.h>
 
 #include <cmath>

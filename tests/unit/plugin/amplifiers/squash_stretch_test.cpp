@@ -1,5 +1,5 @@
-// Squash & stretch (DESIGN.md §3.2): area within 1 %, stretch axis within 5° of the true tangent,
-// on diagonals too; |v| ≤ 0.5; below the neutral line squashes.
+// Squash & stretch (docs/ARCHITECTURE.md, Squash & stretch): area within 1 %, stretch axis within
+// 5° of the true tangent, on diagonals too; |v| ≤ 0.5; below the neutral line squashes.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,5 @@
-// Staging (DESIGN.md §3.7): no trails below the speed threshold, `density` trails above it,
-// behind the object, deterministic for a seed.
+// Staging (docs/ARCHITECTURE.md, Staging): no trails below the speed threshold, `density` trails
+// above it, behind the object, deterministic for a seed.
 #include <gtest/gtest.h>
 
 #include <cmath>

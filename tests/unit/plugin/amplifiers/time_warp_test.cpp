@@ -1,5 +1,6 @@
-// Time warp (DESIGN.md §3.8): with arcs, slow-in/out and squash & stretch on, the back of the
-// object reaches a path point later than the front — later than the stretch alone explains.
+// Time warp (docs/ARCHITECTURE.md, Time warp): with arcs, slow-in/out and squash & stretch on, the
+// back of the object reaches a path point later than the front — later than the stretch alone
+// explains.
 #include <gtest/gtest.h>
 
 #include <cmath>
