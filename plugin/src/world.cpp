@@ -24,6 +24,26 @@ bool finite_frame(const Rigid2& f) {
 
 }  // namespace
 
+ObjectId World::Impl::place(ObjectPtr o) {
+  std::uint32_t index;
+  if (!free_slots.empty()) {
+    index = free_slots.back();
+    free_slots.pop_back();
+    o->generation = slots[index]->generation + 1;
+    if (o->generation == 0) o->generation = 1;
+    slots[index] = std::move(o);
+  } else {
+    index = std::uint32_t(slots.size());
+    o->generation = 1;
+    slots.push_back(std::move(o));
+  }
+  Object& placed = *slots[index];
+  placed.alive = true;
+  write_outputs(placed, 1.f);
+  rebuild_order();
+  return ObjectId{index, placed.generation};
+}
+
 void World::Impl::rebuild_order() {
   order.clear();
   std::vector<std::pair<int, std::uint32_t>> depth;
@@ -59,25 +79,7 @@ Status World::create_object(const ObjectDesc& desc, ObjectId& out) {
   if (Status s = World::Impl::box(desc, lo, hi); !s) return s;
   auto o = impl_->new_object();
   if (Status s = impl_->build(desc, lo, hi, *o); !s) return s;
-
-  // Place it.
-  std::uint32_t index;
-  if (!impl_->free_slots.empty()) {
-    index = impl_->free_slots.back();
-    impl_->free_slots.pop_back();
-    o->generation = impl_->slots[index]->generation + 1;
-    if (o->generation == 0) o->generation = 1;
-    impl_->slots[index] = std::move(o);
-  } else {
-    index = std::uint32_t(impl_->slots.size());
-    o->generation = 1;
-    impl_->slots.push_back(std::move(o));
-  }
-  Object& placed = *impl_->slots[index];
-  placed.alive = true;
-  impl_->write_outputs(placed, 1.f);
-  out = ObjectId{index, placed.generation};
-  impl_->rebuild_order();
+  out = impl_->place(std::move(o));
   return {};
 }
 

@@ -50,6 +50,10 @@ struct World::Impl {
   }
   const Object* get(ObjectId id) const { return const_cast<Impl*>(this)->get(id); }
   float h() const { return settings.fixed_dt; }
+  // Puts a built object in a free slot (its generation one on) or a new one, writes its rest
+  // outputs and returns its handle.
+  ObjectId place(ObjectPtr o);
+  // The step order: parents before children.
   void rebuild_order();
 
   // build_object.cpp: the box [lo, hi] around the strokes (with their widths) and the sprite, or
