@@ -37,7 +37,9 @@ set_tests_properties(c_api.drive_ball PROPERTIES LABELS c_api)
 
 file(GLOB C_API_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 list(FILTER C_API_TEST_SOURCES EXCLUDE REGEX "_io_test\\.cpp$")  # those need toonamp::io (below)
-toonamp_gtest(toonamp-c-api-tests "${C_API_TEST_SOURCES};${CMAKE_CURRENT_SOURCE_DIR}/alloc_hooks.cpp" "toonamp::toonamp" c_api)
+# Counting and failing operator new: the unit tests' support, one copy in this binary too.
+toonamp_gtest(toonamp-c-api-tests "${C_API_TEST_SOURCES};${PROJECT_SOURCE_DIR}/tests/unit/plugin/support/counting_allocator.cpp"
+              "toonamp::toonamp" c_api)
 
 # The skeletal half:
 #   c_api.character_drive        a C99 program drives characters built from plain data

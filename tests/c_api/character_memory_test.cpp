@@ -7,7 +7,7 @@
 #include <cmath>
 #include <string>
 
-#include "alloc_hooks.h"
+#include "../unit/plugin/support/counting_allocator.h"
 #include "character_scenes.h"
 
 namespace toonamp::c_test {
@@ -33,7 +33,7 @@ TEST(CApiCharacterMemory, PerFrameCallsDoNotAllocate) {
   double t = 0.0;
   const char* name = nullptr;
   int32_t index = 0;
-  CountAllocations window;
+  test::AllocationWindow window;
   for (int f = 5; f < 200; ++f) {
     if (f % 10 == 0) {
       live.exaggerate = 10.f + float(f % 40);
@@ -67,7 +67,7 @@ TEST(CApiCharacterMemory, PerFrameCallsDoNotAllocate) {
     bad.rotation.w = 3.f;
     if (toonamp_character_set_placement(c.character, bad) != TOONAMP_ERROR_INVALID_ARGUMENT) ADD_FAILURE();
   }
-  const std::size_t allocations = window.count();
+  const std::size_t allocations = window.allocations();
   EXPECT_EQ(allocations, 0u);
   EXPECT_EQ(calls, 195u * 12u + 2u * 19u + 3u);
   EXPECT_EQ(read.speed, live.speed) << "the live settings took";
@@ -84,9 +84,9 @@ TEST(CApiCharacterMemory, TheWindowSeesARebuild) {
   s.time_shift = -0.2f;
   std::size_t allocations = 0;
   {
-    CountAllocations window;
+    test::AllocationWindow window;
     ASSERT_EQ(toonamp_character_set_settings(c.character, &s), TOONAMP_OK) << toonamp_last_error();
-    allocations = window.count();
+    allocations = window.allocations();
   }
   EXPECT_GT(allocations, 0u);
   destroy(c);
@@ -113,7 +113,7 @@ TEST(CApiCharacterMemory, OutOfMemoryIsAnErrorCodeAndChangesNothing) {
   toonamp_result made_skeleton, made_clip, made_character, set;
   std::size_t refused = 0;
   {
-    FailAllocations refuse;
+    test::FailAllocations refuse;
     made_skeleton = toonamp_skeleton_create(d.joints.data(), d.joints.size(), &skeleton);
     made_clip = toonamp_clip_create(a.skeleton, &d.clip, &clip);
     made_character = toonamp_character_create(a.skeleton, a.clip, &d.settings, &character);

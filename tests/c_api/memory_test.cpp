@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "alloc_hooks.h"
+#include "../unit/plugin/support/counting_allocator.h"
 #include "scenes.h"
 
 namespace toonamp::c_test {
@@ -17,12 +17,12 @@ TEST(CApiMemory, TheWindowsWork) {
   std::size_t counted = 0, refused = 0;
   bool threw = false;
   {
-    CountAllocations window;
+    test::AllocationWindow window;
     ::operator delete(::operator new(16));
-    counted = window.count();
+    counted = window.allocations();
   }
   {
-    FailAllocations refuse;
+    test::FailAllocations refuse;
     try {
       ::operator delete(::operator new(16));
     } catch (const std::bad_alloc&) {
@@ -44,7 +44,7 @@ TEST(CApiMemory, PerFrameCallsDoNotAllocate) {
   std::vector<std::uint8_t> bytes(20000);
   std::vector<float> widths(1000);
   std::size_t trails_seen = 0, calls = 0;
-  CountAllocations window;
+  test::AllocationWindow window;
   for (int f = 5; f < 200; ++f) {
     if (toonamp_world_set_transform(s.world, s.ball, ball_transform(f)) != TOONAMP_OK) ADD_FAILURE();
     if (f % 50 == 0 && toonamp_world_anticipate(s.world, s.ball, {1.f, 0.f}, 0.25f, 0.f) != TOONAMP_OK) ADD_FAILURE();
@@ -72,7 +72,7 @@ TEST(CApiMemory, PerFrameCallsDoNotAllocate) {
     if (toonamp_world_set_transform(s.world, s.ball, {0.f, {std::nanf(""), 0.f}}) != TOONAMP_ERROR_INVALID_ARGUMENT) ADD_FAILURE();
     if (toonamp_world_step(s.world, -1.f) != TOONAMP_ERROR_INVALID_ARGUMENT) ADD_FAILURE();
   }
-  const std::size_t allocations = window.count();
+  const std::size_t allocations = window.allocations();
   EXPECT_EQ(allocations, 0u);
   EXPECT_GT(calls, 195u * 20u);
   EXPECT_GT(trails_seen, 0u) << "the trail readers ran";
@@ -98,7 +98,7 @@ TEST(CApiMemory, OutOfMemoryIsAnErrorCodeAndChangesNothing) {
   toonamp_result created, made, set, got;
   std::size_t refused = 0;
   {
-    FailAllocations refuse;
+    test::FailAllocations refuse;
     created = toonamp_world_create(nullptr, &w);
     made = toonamp_world_create_object(a.world, &d.ball, &id);
     set = toonamp_world_set_amplifiers(a.world, a.box, &amps);

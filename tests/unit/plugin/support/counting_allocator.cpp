@@ -1,5 +1,5 @@
 // Global operator new/delete replaced by malloc/free pass-throughs that count calls while an
-// AllocationWindow is open (and only then).
+// AllocationWindow is open and refuse them while a FailAllocations window is (and only then).
 #include "counting_allocator.h"
 
 #include <atomic>
@@ -7,21 +7,25 @@
 #include <new>
 
 namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<std::size_t> g_count{0};
+std::atomic<bool> g_counting{false}, g_failing{false};
+std::atomic<std::size_t> g_count{0}, g_refused{0};
 
-void* counted(std::size_t n) {
+void* watched(std::size_t n) {
+  if (g_failing.load(std::memory_order_relaxed)) {
+    g_refused.fetch_add(1, std::memory_order_relaxed);
+    throw std::bad_alloc();
+  }
   if (g_counting.load(std::memory_order_relaxed)) g_count.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(n ? n : 1)) return p;
   throw std::bad_alloc();
 }
 }  // namespace
 
-void* operator new(std::size_t n) { return counted(n); }
-void* operator new[](std::size_t n) { return counted(n); }
+void* operator new(std::size_t n) { return watched(n); }
+void* operator new[](std::size_t n) { return watched(n); }
 void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
   try {
-    return counted(n);
+    return watched(n);
   } catch (...) {
     return nullptr;
   }
@@ -42,5 +46,12 @@ AllocationWindow::AllocationWindow() {
 }
 AllocationWindow::~AllocationWindow() { g_counting.store(false); }
 std::size_t AllocationWindow::allocations() const { return g_count.load(); }
+
+FailAllocations::FailAllocations() {
+  g_refused.store(0);
+  g_failing.store(true);
+}
+FailAllocations::~FailAllocations() { g_failing.store(false); }
+std::size_t FailAllocations::refused() const { return g_refused.load(); }
 
 }  // namespace toonamp::test
