@@ -13,27 +13,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "c_check.h"
 #include "toonamp/toonamp_c.h"
-
-static int g_failed = 0, g_passed = 0;
-
-#define CHECK(cond, ...)                                      \
-  do {                                                        \
-    if (cond) {                                               \
-      ++g_passed;                                             \
-    } else {                                                  \
-      ++g_failed;                                             \
-      printf("FAILED %s:%d: %s: ", __FILE__, __LINE__, #cond); \
-      printf(__VA_ARGS__);                                    \
-      printf("\n");                                           \
-    }                                                         \
-  } while (0)
-
-#define OK(call)                                                                                         \
-  do {                                                                                                   \
-    toonamp_result r_ = (call);                                                                          \
-    CHECK(r_ == TOONAMP_OK, "%s returned %s: %s", #call, toonamp_result_name(r_), toonamp_last_error()); \
-  } while (0)
 
 enum { kJoints = 5, kKeys = 33, kTail = 4 };
 static const double kPi = 3.14159265358979;
@@ -325,6 +306,5 @@ int main(void) {
     CHECK(fabs(t - 0.5) < 1e-9, "time %.9f after the handles went", t);
     toonamp_character_destroy(c);
   }
-  printf("%d checks passed, %d failed\n", g_passed, g_failed);
-  return g_failed == 0 ? 0 : 1;
+  return check_summary();
 }

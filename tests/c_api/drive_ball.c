@@ -8,27 +8,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "c_check.h"
 #include "toonamp/toonamp_c.h"
-
-static int g_failed = 0, g_passed = 0;
-
-#define CHECK(cond, ...)                                      \
-  do {                                                        \
-    if (cond) {                                               \
-      ++g_passed;                                             \
-    } else {                                                  \
-      ++g_failed;                                             \
-      printf("FAILED %s:%d: %s: ", __FILE__, __LINE__, #cond); \
-      printf(__VA_ARGS__);                                    \
-      printf("\n");                                           \
-    }                                                         \
-  } while (0)
-
-#define OK(call)                                                                                    \
-  do {                                                                                              \
-    toonamp_result r_ = (call);                                                                     \
-    CHECK(r_ == TOONAMP_OK, "%s returned %s: %s", #call, toonamp_result_name(r_), toonamp_last_error()); \
-  } while (0)
 
 enum { kRingPoints = 33, kCrossPoints = 9, kMaxPoints = 64, kFrames = 140 };
 static const float kPi = 3.14159265f;
@@ -246,6 +227,5 @@ int main(void) {
   CHECK(toonamp_world_step(world, kDt) == TOONAMP_OK, "the world steps on without it");
   toonamp_world_destroy(world);
 
-  printf("%d passed, %d failed\n", g_passed, g_failed);
-  return g_failed == 0 ? 0 : 1;
+  return check_summary();
 }
