@@ -1,20 +1,8 @@
 # Runs the juice example (-DPROGRAM=path) and checks what it printed: it exits 0 (its own checks
 # of the squash, stretch and trails held), prints one line of numbers per frame for 300 frames,
 # no NaN or infinity anywhere, and its summary says every judged landing squashed.
-execute_process(COMMAND ${PROGRAM} OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "juice exited with ${rc}\n${err}\n${out}")
-endif()
-string(REGEX MATCHALL "\n[0-9]+\\.[0-9]+ +-?[0-9.]+ +-?[0-9.]+ +[0-9.]+ +[0-9]+" frames "\n${out}")
-list(LENGTH frames count)
-if(NOT count EQUAL 300)
-  message(FATAL_ERROR "juice printed ${count} frame lines, expected 300\n${out}")
-endif()
-if(out MATCHES "nan|inf")
-  message(FATAL_ERROR "juice printed a non-finite number\n${out}")
-endif()
-if(NOT out MATCHES "# 3 landings, 3 of 3 squashed")
-  message(FATAL_ERROR "juice's summary is not what was expected:\n${out}")
-endif()
-string(REGEX MATCH "# [^\n]*landings[^\n]*" summary "${out}")
-message(STATUS "${summary}")
+include(${CMAKE_CURRENT_LIST_DIR}/check_output.cmake)
+check_example_output(juice 300
+  "[0-9]+\\.[0-9]+ +-?[0-9.]+ +-?[0-9.]+ +[0-9.]+ +[0-9]+"
+  "# 3 landings, 3 of 3 squashed"
+  "# [^\n]*landings[^\n]*")
