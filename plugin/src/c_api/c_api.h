@@ -100,6 +100,32 @@ class Check {
 // and returns nullptr / false otherwise.
 bool live(Check& check, const toonamp_world* world, toonamp_object_id id, const char* what = "id");
 
+// --- readers into arrays the caller owns -----------------------------------------------------
+
+// The rule of every reader into an array the caller owns (`name` is the array parameter's name):
+// `out` may be NULL only with capacity 0 (else invalid argument); the output's size goes to
+// *count when count is not NULL, so a too-small array still learns it; and `capacity` must hold
+// `size` elements (else buffer too small). TOONAMP_OK: the elements may be written. No allocation.
+inline toonamp_result check_out(Check& c, const char* name, const void* out, std::size_t capacity,
+                                std::size_t* count, std::size_t size) {
+  if (!c.that(out || capacity == 0, TOONAMP_ERROR_INVALID_ARGUMENT, "%s is NULL but its capacity is %zu", name, capacity))
+    return c.result();
+  if (count) *count = size;
+  if (capacity < size)
+    return fail(TOONAMP_ERROR_BUFFER_TOO_SMALL, "%s: %s holds %zu elements but the output has %zu", c.function(),
+                name, capacity, size);
+  return TOONAMP_OK;
+}
+
+// check_out, then the `size` elements copied through get(i) when they fit.
+template <class T, class Get>
+toonamp_result copy_out(Check& c, const char* name, T* out, std::size_t capacity, std::size_t* count,
+                        std::size_t size, Get&& get) {
+  if (const toonamp_result r = check_out(c, name, out, capacity, count, size); r != TOONAMP_OK) return r;
+  for (std::size_t i = 0; i < size; ++i) out[i] = get(i);
+  return TOONAMP_OK;
+}
+
 // --- checks of whole structs (validate_c.cpp); `at` names the struct in messages -------------
 
 void check_world_settings(Check& c, const char* at, const toonamp_world_settings& s);

@@ -41,8 +41,8 @@ toonamp_result toonamp_character_read_parents(const toonamp_character* character
     Check c(fn);
     if (!c.pointer(character, "character")) return c.result();
     const std::vector<Joint>& joints = cpp(character).skeleton().joints;
-    return copy_joints_out(c, "parents", parents, capacity, count, joints.size(),
-                           [&](std::size_t j) { return int32_t(joints[j].parent); });
+    return copy_out(c, "parents", parents, capacity, count, joints.size(),
+                    [&](std::size_t j) { return int32_t(joints[j].parent); });
   });
 }
 
@@ -82,7 +82,7 @@ toonamp_result toonamp_character_read_local_pose(const toonamp_character* charac
     Check c(fn);
     if (!c.pointer(character, "character")) return c.result();
     const Pose& p = cpp(character).local_pose();
-    return copy_joints_out(c, "pose", pose, capacity, count, std::size_t(p.size()), [&](std::size_t j) {
+    return copy_out(c, "pose", pose, capacity, count, std::size_t(p.size()), [&](std::size_t j) {
       const glm::vec3 scale = j < p.scales.size() ? p.scales[j] : glm::vec3(1.f);
       return toonamp_joint_transform{to_c(p.translations[j]), to_c(p.rotations[j]), to_c(scale)};
     });
@@ -96,8 +96,8 @@ toonamp_result toonamp_character_read_model_matrices(const toonamp_character* ch
     Check c(fn);
     if (!c.pointer(character, "character")) return c.result();
     const std::span<const glm::mat4> model = cpp(character).model_matrices();
-    return copy_joints_out(c, "matrices", matrices, capacity, count, model.size(),
-                           [&](std::size_t j) { return to_c(model[j]); });
+    return copy_out(c, "matrices", matrices, capacity, count, model.size(),
+                    [&](std::size_t j) { return to_c(model[j]); });
   });
 }
 
@@ -108,12 +108,7 @@ toonamp_result toonamp_character_read_skinning_palette(const toonamp_character* 
     Check c(fn);
     if (!c.pointer(character, "character")) return c.result();
     const std::size_t n = joint_count(character);
-    if (!c.that(palette || capacity == 0, TOONAMP_ERROR_INVALID_ARGUMENT, "palette is NULL but its capacity is %zu",
-                capacity))
-      return c.result();
-    if (count) *count = n;
-    if (capacity < n)
-      return fail(TOONAMP_ERROR_BUFFER_TOO_SMALL, "%s: palette holds %zu elements but the output has %zu", fn, capacity, n);
+    if (const toonamp_result r = check_out(c, "palette", palette, capacity, count, n); r != TOONAMP_OK) return r;
     const std::span<glm::mat4> scratch(character->palette);
     if (Status st = cpp(character).skinning_palette(scratch); !st) return from_status(fn, st);
     for (std::size_t j = 0; j < n; ++j) palette[j] = to_c(scratch[j]);
@@ -140,8 +135,8 @@ toonamp_result toonamp_character_read_bound_palette(const toonamp_character* cha
     // What Character::skinning_palette(binding) computes (skin_matrices), without building a
     // SkinBinding (that would allocate every frame).
     const std::span<const glm::mat4> model = cpp(character).model_matrices();
-    return copy_joints_out(c, "palette", palette, capacity, count, binding_count,
-                           [&](std::size_t k) { return to_c(model[std::size_t(joints[k])] * to_cpp(inverse_bind[k])); });
+    return copy_out(c, "palette", palette, capacity, count, binding_count,
+                    [&](std::size_t k) { return to_c(model[std::size_t(joints[k])] * to_cpp(inverse_bind[k])); });
   });
 }
 

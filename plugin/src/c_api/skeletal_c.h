@@ -82,21 +82,4 @@ inline glm::mat4 to_cpp(const toonamp_mat4& m) {
   return r;
 }
 
-// --- outputs -----------------------------------------------------------------------------------
-
-// Checks the output array, writes the size, and copies `size` elements through get(i) when they
-// fit (the 2-D readers' rule). `name` is the array parameter's name.
-template <class T, class Get>
-toonamp_result copy_joints_out(Check& c, const char* name, T* out, std::size_t capacity, std::size_t* count,
-                               std::size_t size, Get&& get) {
-  if (!c.that(out || capacity == 0, TOONAMP_ERROR_INVALID_ARGUMENT, "%s is NULL but its capacity is %zu", name, capacity))
-    return c.result();
-  if (count) *count = size;
-  if (capacity < size)
-    return fail(TOONAMP_ERROR_BUFFER_TOO_SMALL, "%s: %s holds %zu elements but the output has %zu", c.function(),
-                name, capacity, size);
-  for (std::size_t i = 0; i < size; ++i) out[i] = get(i);
-  return TOONAMP_OK;
-}
-
 }  // namespace toonamp::capi
