@@ -126,6 +126,24 @@ toonamp_result copy_out(Check& c, const char* name, T* out, std::size_t capacity
   return TOONAMP_OK;
 }
 
+// --- a reader of one value -------------------------------------------------------------------
+
+// The whole of a C function that reads one value: checks that `handle` and `out` are not NULL
+// (named `handle_name` and `out_name` in messages), then writes get() to *out. `function` names
+// the C function in messages; nothing escapes (guarded).
+template <class Handle, class T, class Get>
+toonamp_result value_out(const char* function, const Handle* handle, const char* handle_name, T* out,
+                         const char* out_name, Get&& get) noexcept {
+  return guarded(function, [&] {
+    Check c(function);
+    c.pointer(handle, handle_name);
+    c.pointer(out, out_name);
+    if (!c.ok()) return c.result();
+    *out = get();
+    return TOONAMP_OK;
+  });
+}
+
 // --- checks of whole structs (validate_c.cpp); `at` names the struct in messages -------------
 
 void check_world_settings(Check& c, const char* at, const toonamp_world_settings& s);

@@ -16,6 +16,20 @@ namespace {
 World& cpp(toonamp_world* w) { return w->world; }
 const World& cpp(const toonamp_world* w) { return w->world; }
 
+// The whole of a setter of one object's settings struct: checks the world, the id and the struct
+// (not NULL, then check(c, name, *value)), then returns set()'s status. `function` names the C
+// function in messages; nothing escapes.
+template <class Struct, class Set>
+toonamp_result set_object(const char* function, toonamp_world* world, toonamp_object_id id, const Struct* value,
+                          const char* name, void (*check)(Check&, const char*, const Struct&), Set&& set) noexcept {
+  return guarded(function, [&] {
+    Check c(function);
+    if (live(c, world, id) && c.pointer(value, name)) check(c, name, *value);
+    if (!c.ok()) return c.result();
+    return from_status(function, set());
+  });
+}
+
 }  // namespace
 
 extern "C" {
@@ -40,15 +54,7 @@ toonamp_result toonamp_world_create(const toonamp_world_settings* settings, toon
 void toonamp_world_destroy(toonamp_world* world) { delete world; }
 
 toonamp_result toonamp_world_get_settings(const toonamp_world* world, toonamp_world_settings* out) {
-  static constexpr const char* fn = "toonamp_world_get_settings";
-  return guarded(fn, [&] {
-    Check c(fn);
-    c.pointer(world, "world");
-    c.pointer(out, "out");
-    if (!c.ok()) return c.result();
-    *out = to_c(cpp(world).settings());
-    return TOONAMP_OK;
-  });
+  return value_out(__func__, world, "world", out, "out", [&] { return to_c(cpp(world).settings()); });
 }
 
 toonamp_result toonamp_world_step(toonamp_world* world, float dt) {
@@ -64,27 +70,14 @@ toonamp_result toonamp_world_step(toonamp_world* world, float dt) {
 }
 
 toonamp_result toonamp_world_time(const toonamp_world* world, double* out) {
-  static constexpr const char* fn = "toonamp_world_time";
-  return guarded(fn, [&] {
-    Check c(fn);
-    c.pointer(world, "world");
-    c.pointer(out, "out");
-    if (!c.ok()) return c.result();
-    *out = cpp(world).time();
-    return TOONAMP_OK;
-  });
+  return value_out(__func__, world, "world", out, "out", [&] { return cpp(world).time(); });
 }
 
 toonamp_result toonamp_world_get_stats(const toonamp_world* world, toonamp_step_stats* out) {
-  static constexpr const char* fn = "toonamp_world_get_stats";
-  return guarded(fn, [&] {
-    Check c(fn);
-    c.pointer(world, "world");
-    c.pointer(out, "out");
-    if (!c.ok()) return c.result();
+  return value_out(__func__, world, "world", out, "out", [&] {
     const StepStats& s = cpp(world).stats();
-    *out = {s.internal_steps, s.dropped_steps, s.guard_events, s.goal_blends, s.lattice_repairs, s.lattice_snaps};
-    return TOONAMP_OK;
+    return toonamp_step_stats{s.internal_steps, s.dropped_steps, s.guard_events, s.goal_blends,
+                              s.lattice_repairs, s.lattice_snaps};
   });
 }
 
@@ -123,24 +116,14 @@ bool toonamp_world_is_valid(const toonamp_world* world, toonamp_object_id id) {
 }
 
 toonamp_result toonamp_world_set_motion(toonamp_world* world, toonamp_object_id id, const toonamp_motion* motion) {
-  static constexpr const char* fn = "toonamp_world_set_motion";
-  return guarded(fn, [&] {
-    Check c(fn);
-    if (live(c, world, id) && c.pointer(motion, "motion")) check_motion(c, "motion", *motion);
-    if (!c.ok()) return c.result();
-    return from_status(fn, cpp(world).set_motion(to_cpp(id), to_cpp(*motion)));
-  });
+  return set_object(__func__, world, id, motion, "motion", check_motion,
+                    [&] { return cpp(world).set_motion(to_cpp(id), to_cpp(*motion)); });
 }
 
 toonamp_result toonamp_world_set_amplifiers(toonamp_world* world, toonamp_object_id id,
                                             const toonamp_amplifier_settings* settings) {
-  static constexpr const char* fn = "toonamp_world_set_amplifiers";
-  return guarded(fn, [&] {
-    Check c(fn);
-    if (live(c, world, id) && c.pointer(settings, "settings")) check_amplifiers(c, "settings", *settings);
-    if (!c.ok()) return c.result();
-    return from_status(fn, cpp(world).set_amplifiers(to_cpp(id), to_cpp(*settings)));
-  });
+  return set_object(__func__, world, id, settings, "settings", check_amplifiers,
+                    [&] { return cpp(world).set_amplifiers(to_cpp(id), to_cpp(*settings)); });
 }
 
 toonamp_result toonamp_world_get_amplifiers(toonamp_world* world, toonamp_object_id id,
@@ -158,13 +141,8 @@ toonamp_result toonamp_world_get_amplifiers(toonamp_world* world, toonamp_object
 
 toonamp_result toonamp_world_set_solver(toonamp_world* world, toonamp_object_id id,
                                         const toonamp_solver_settings* settings) {
-  static constexpr const char* fn = "toonamp_world_set_solver";
-  return guarded(fn, [&] {
-    Check c(fn);
-    if (live(c, world, id) && c.pointer(settings, "settings")) check_solver(c, "settings", *settings);
-    if (!c.ok()) return c.result();
-    return from_status(fn, cpp(world).set_solver(to_cpp(id), to_cpp(*settings)));
-  });
+  return set_object(__func__, world, id, settings, "settings", check_solver,
+                    [&] { return cpp(world).set_solver(to_cpp(id), to_cpp(*settings)); });
 }
 
 toonamp_result toonamp_world_get_solver(const toonamp_world* world, toonamp_object_id id,
