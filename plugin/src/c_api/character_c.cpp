@@ -20,6 +20,19 @@ bool fits(Check& c, const Skeleton& skeleton, const Clip& clip) {
   return c.that(bad.empty(), TOONAMP_ERROR_INVALID_ARGUMENT, "the clip does not fit the skeleton: %s", bad.c_str());
 }
 
+// The whole of a C function that places the character by `move` (set_placement or teleport):
+// checks the character and the placement, then returns the move's status.
+toonamp_result place(const char* function, toonamp_character* character, const toonamp_placement& placement,
+                     Status (Character::*move)(const CharacterPlacement&)) noexcept {
+  return guarded(function, [&] {
+    Check c(function);
+    c.pointer(character, "character");
+    check_placement(c, "placement", placement);
+    if (!c.ok()) return c.result();
+    return from_status(function, (character->character.*move)(to_cpp(placement)));
+  });
+}
+
 }  // namespace
 
 extern "C" {
@@ -48,15 +61,7 @@ toonamp_result toonamp_skeleton_create(const toonamp_joint_desc* joints, size_t 
 void toonamp_skeleton_destroy(toonamp_skeleton* skeleton) { delete skeleton; }
 
 toonamp_result toonamp_skeleton_joint_count(const toonamp_skeleton* skeleton, size_t* count) {
-  static constexpr const char* fn = "toonamp_skeleton_joint_count";
-  return guarded(fn, [&] {
-    Check c(fn);
-    c.pointer(skeleton, "skeleton");
-    c.pointer(count, "count");
-    if (!c.ok()) return c.result();
-    *count = skeleton->skeleton->joints.size();
-    return TOONAMP_OK;
-  });
+  return value_out(__func__, skeleton, "skeleton", count, "count", [&] { return skeleton->skeleton->joints.size(); });
 }
 
 toonamp_result toonamp_skeleton_get_joint(const toonamp_skeleton* skeleton, size_t joint, toonamp_joint_desc* out) {
@@ -77,18 +82,7 @@ toonamp_result toonamp_skeleton_get_joint(const toonamp_skeleton* skeleton, size
 }
 
 toonamp_result toonamp_skeleton_find_joint(const toonamp_skeleton* skeleton, const char* name, int32_t* index) {
-  static constexpr const char* fn = "toonamp_skeleton_find_joint";
-  return guarded(fn, [&] {
-    Check c(fn);
-    c.pointer(skeleton, "skeleton");
-    c.pointer(name, "name");
-    c.pointer(index, "index");
-    if (!c.ok()) return c.result();
-    const int j = skeleton->skeleton->find(name);
-    if (!c.that(j >= 0, TOONAMP_ERROR_NOT_FOUND, "no joint is named '%s'", name)) return c.result();
-    *index = j;
-    return TOONAMP_OK;
-  });
+  return find_joint(__func__, skeleton, "skeleton", name, index);
 }
 
 // --- clips --------------------------------------------------------------------------------------
@@ -112,15 +106,9 @@ toonamp_result toonamp_clip_create(const toonamp_skeleton* skeleton, const toona
 void toonamp_clip_destroy(toonamp_clip* clip) { delete clip; }
 
 toonamp_result toonamp_clip_get_info(const toonamp_clip* clip, toonamp_clip_info* out) {
-  static constexpr const char* fn = "toonamp_clip_get_info";
-  return guarded(fn, [&] {
-    Check c(fn);
-    c.pointer(clip, "clip");
-    c.pointer(out, "out");
-    if (!c.ok()) return c.result();
+  return value_out(__func__, clip, "clip", out, "out", [&] {
     const Clip& k = *clip->clip;
-    *out = {k.frame_time, int32_t(k.frame_count), int32_t(k.joint_count), k.duration()};
-    return TOONAMP_OK;
+    return toonamp_clip_info{k.frame_time, int32_t(k.frame_count), int32_t(k.joint_count), k.duration()};
   });
 }
 
@@ -177,37 +165,15 @@ toonamp_result toonamp_character_get_settings(toonamp_character* character, toon
 }
 
 toonamp_result toonamp_character_set_placement(toonamp_character* character, toonamp_placement placement) {
-  static constexpr const char* fn = "toonamp_character_set_placement";
-  return guarded(fn, [&] {
-    Check c(fn);
-    c.pointer(character, "character");
-    check_placement(c, "placement", placement);
-    if (!c.ok()) return c.result();
-    return from_status(fn, character->character.set_placement(to_cpp(placement)));
-  });
+  return place(__func__, character, placement, &Character::set_placement);
 }
 
 toonamp_result toonamp_character_teleport(toonamp_character* character, toonamp_placement placement) {
-  static constexpr const char* fn = "toonamp_character_teleport";
-  return guarded(fn, [&] {
-    Check c(fn);
-    c.pointer(character, "character");
-    check_placement(c, "placement", placement);
-    if (!c.ok()) return c.result();
-    return from_status(fn, character->character.teleport(to_cpp(placement)));
-  });
+  return place(__func__, character, placement, &Character::teleport);
 }
 
 toonamp_result toonamp_character_get_placement(const toonamp_character* character, toonamp_placement* out) {
-  static constexpr const char* fn = "toonamp_character_get_placement";
-  return guarded(fn, [&] {
-    Check c(fn);
-    c.pointer(character, "character");
-    c.pointer(out, "out");
-    if (!c.ok()) return c.result();
-    *out = to_c(character->character.placement());
-    return TOONAMP_OK;
-  });
+  return value_out(__func__, character, "character", out, "out", [&] { return to_c(character->character.placement()); });
 }
 
 toonamp_result toonamp_character_reset(toonamp_character* character) {
@@ -233,27 +199,11 @@ toonamp_result toonamp_character_step(toonamp_character* character, float dt) {
 }
 
 toonamp_result toonamp_character_time(const toonamp_character* character, double* out) {
-  static constexpr const char* fn = "toonamp_character_time";
-  return guarded(fn, [&] {
-    Check c(fn);
-    c.pointer(character, "character");
-    c.pointer(out, "out");
-    if (!c.ok()) return c.result();
-    *out = character->character.time();
-    return TOONAMP_OK;
-  });
+  return value_out(__func__, character, "character", out, "out", [&] { return character->character.time(); });
 }
 
 toonamp_result toonamp_character_duration(const toonamp_character* character, double* out) {
-  static constexpr const char* fn = "toonamp_character_duration";
-  return guarded(fn, [&] {
-    Check c(fn);
-    c.pointer(character, "character");
-    c.pointer(out, "out");
-    if (!c.ok()) return c.result();
-    *out = character->character.duration();
-    return TOONAMP_OK;
-  });
+  return value_out(__func__, character, "character", out, "out", [&] { return character->character.duration(); });
 }
 
 }  // extern "C"

@@ -12,6 +12,17 @@ namespace {
 const Character& cpp(const toonamp_character* c) { return c->character; }
 std::size_t joint_count(const toonamp_character* c) { return cpp(c).model_matrices().size(); }
 
+// The whole of a reader of a character: checks the handle, then returns body(c), which checks the
+// rest and reads. `function` names the C function in messages; nothing escapes.
+template <class Body>
+toonamp_result read_character(const char* function, const toonamp_character* character, Body&& body) noexcept {
+  return guarded(function, [&] {
+    Check c(function);
+    if (!c.pointer(character, "character")) return c.result();
+    return body(c);
+  });
+}
+
 bool finite(const toonamp_mat4& m) {
   for (float v : m.m)
     if (!std::isfinite(v)) return false;
@@ -23,23 +34,12 @@ bool finite(const toonamp_mat4& m) {
 extern "C" {
 
 toonamp_result toonamp_character_joint_count(const toonamp_character* character, size_t* count) {
-  static constexpr const char* fn = "toonamp_character_joint_count";
-  return guarded(fn, [&] {
-    Check c(fn);
-    c.pointer(character, "character");
-    c.pointer(count, "count");
-    if (!c.ok()) return c.result();
-    *count = joint_count(character);
-    return TOONAMP_OK;
-  });
+  return value_out(__func__, character, "character", count, "count", [&] { return joint_count(character); });
 }
 
 toonamp_result toonamp_character_read_parents(const toonamp_character* character, int32_t* parents, size_t capacity,
                                               size_t* count) {
-  static constexpr const char* fn = "toonamp_character_read_parents";
-  return guarded(fn, [&] {
-    Check c(fn);
-    if (!c.pointer(character, "character")) return c.result();
+  return read_character(__func__, character, [&](Check& c) {
     const std::vector<Joint>& joints = cpp(character).skeleton().joints;
     return copy_out(c, "parents", parents, capacity, count, joints.size(),
                     [&](std::size_t j) { return int32_t(joints[j].parent); });
@@ -61,26 +61,12 @@ toonamp_result toonamp_character_joint_name(const toonamp_character* character, 
 }
 
 toonamp_result toonamp_character_find_joint(const toonamp_character* character, const char* name, int32_t* index) {
-  static constexpr const char* fn = "toonamp_character_find_joint";
-  return guarded(fn, [&] {
-    Check c(fn);
-    c.pointer(character, "character");
-    c.pointer(name, "name");
-    c.pointer(index, "index");
-    if (!c.ok()) return c.result();
-    const int j = cpp(character).skeleton().find(name);
-    if (!c.that(j >= 0, TOONAMP_ERROR_NOT_FOUND, "no joint is named '%s'", name)) return c.result();
-    *index = j;
-    return TOONAMP_OK;
-  });
+  return find_joint(__func__, character, "character", name, index);
 }
 
 toonamp_result toonamp_character_read_local_pose(const toonamp_character* character, toonamp_joint_transform* pose,
                                                  size_t capacity, size_t* count) {
-  static constexpr const char* fn = "toonamp_character_read_local_pose";
-  return guarded(fn, [&] {
-    Check c(fn);
-    if (!c.pointer(character, "character")) return c.result();
+  return read_character(__func__, character, [&](Check& c) {
     const Pose& p = cpp(character).local_pose();
     return copy_out(c, "pose", pose, capacity, count, std::size_t(p.size()), [&](std::size_t j) {
       const glm::vec3 scale = j < p.scales.size() ? p.scales[j] : glm::vec3(1.f);
@@ -91,10 +77,7 @@ toonamp_result toonamp_character_read_local_pose(const toonamp_character* charac
 
 toonamp_result toonamp_character_read_model_matrices(const toonamp_character* character, toonamp_mat4* matrices,
                                                      size_t capacity, size_t* count) {
-  static constexpr const char* fn = "toonamp_character_read_model_matrices";
-  return guarded(fn, [&] {
-    Check c(fn);
-    if (!c.pointer(character, "character")) return c.result();
+  return read_character(__func__, character, [&](Check& c) {
     const std::span<const glm::mat4> model = cpp(character).model_matrices();
     return copy_out(c, "matrices", matrices, capacity, count, model.size(),
                     [&](std::size_t j) { return to_c(model[j]); });
@@ -103,14 +86,11 @@ toonamp_result toonamp_character_read_model_matrices(const toonamp_character* ch
 
 toonamp_result toonamp_character_read_skinning_palette(const toonamp_character* character, toonamp_mat4* palette,
                                                        size_t capacity, size_t* count) {
-  static constexpr const char* fn = "toonamp_character_read_skinning_palette";
-  return guarded(fn, [&] {
-    Check c(fn);
-    if (!c.pointer(character, "character")) return c.result();
+  return read_character(__func__, character, [&](Check& c) {
     const std::size_t n = joint_count(character);
     if (const toonamp_result r = check_out(c, "palette", palette, capacity, count, n); r != TOONAMP_OK) return r;
     const std::span<glm::mat4> scratch(character->palette);
-    if (Status st = cpp(character).skinning_palette(scratch); !st) return from_status(fn, st);
+    if (Status st = cpp(character).skinning_palette(scratch); !st) return from_status(c.function(), st);
     for (std::size_t j = 0; j < n; ++j) palette[j] = to_c(scratch[j]);
     return TOONAMP_OK;
   });
@@ -119,10 +99,7 @@ toonamp_result toonamp_character_read_skinning_palette(const toonamp_character* 
 toonamp_result toonamp_character_read_bound_palette(const toonamp_character* character, const int32_t* joints,
                                                     const toonamp_mat4* inverse_bind, size_t binding_count,
                                                     toonamp_mat4* palette, size_t capacity, size_t* count) {
-  static constexpr const char* fn = "toonamp_character_read_bound_palette";
-  return guarded(fn, [&] {
-    Check c(fn);
-    if (!c.pointer(character, "character")) return c.result();
+  return read_character(__func__, character, [&](Check& c) {
     const std::size_t n = joint_count(character);
     c.array(joints, binding_count, "joints");
     c.array(inverse_bind, binding_count, "inverse_bind");

@@ -82,4 +82,29 @@ inline glm::mat4 to_cpp(const toonamp_mat4& m) {
   return r;
 }
 
+// --- the shapes the skeletal C functions share --------------------------------------------------
+
+// The skeleton behind a handle that has one.
+inline const Skeleton& skeleton_of(const toonamp_skeleton& s) { return *s.skeleton; }
+inline const Skeleton& skeleton_of(const toonamp_character& c) { return c.character.skeleton(); }
+
+// The whole of a C function that finds a joint by name: checks `handle` (named `handle_name` in
+// messages), `name` and `index`, then writes the index of the joint named `name`, or fails with
+// TOONAMP_ERROR_NOT_FOUND naming it. O(joints); nothing escapes.
+template <class Handle>
+toonamp_result find_joint(const char* function, const Handle* handle, const char* handle_name, const char* name,
+                          int32_t* index) noexcept {
+  return guarded(function, [&] {
+    Check c(function);
+    c.pointer(handle, handle_name);
+    c.pointer(name, "name");
+    c.pointer(index, "index");
+    if (!c.ok()) return c.result();
+    const int j = skeleton_of(*handle).find(name);
+    if (!c.that(j >= 0, TOONAMP_ERROR_NOT_FOUND, "no joint is named '%s'", name)) return c.result();
+    *index = j;
+    return TOONAMP_OK;
+  });
+}
+
 }  // namespace toonamp::capi
