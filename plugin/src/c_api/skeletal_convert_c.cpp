@@ -19,6 +19,22 @@ toonamp_bone_squash_settings to_c(const BoneSquashSettings& b) {
   return {b.strength, b.max_stretch, b.frequency, b.damping, b.teleport_speed};
 }
 
+// The settings that are plain numbers and flags (all but the legs, springs and bone squash list).
+void scalars_to_c(const CharacterSettings& s, toonamp_character_settings& out) {
+  out.exaggerate = s.exaggerate;
+  out.mode = s.mode == ExaggerateMode::paper ? TOONAMP_EXAGGERATE_PAPER : TOONAMP_EXAGGERATE_DETAIL_PRESERVING;
+  out.jump = s.jump;
+  out.time_shift = s.time_shift;
+  out.cartoon_filter = s.cartoon_filter;
+  out.foot_lock = s.foot_lock;
+  out.feet_together = s.feet_together;
+  out.squash = to_c(s.squash);
+  out.wrap = s.wrap == Wrap::clamp ? TOONAMP_WRAP_CLAMP : TOONAMP_WRAP_LOOP;
+  out.speed = s.speed;
+  out.step = s.step;
+  out.max_substeps = s.max_substeps;
+}
+
 toonamp_spring_chain to_c(const SpringChain& chain, const Skeleton& skeleton) {
   const ChainFollowThroughSettings& s = chain.spring;
   return {index_of(chain.base, skeleton), index_of(chain.tip, skeleton), s.frequency, s.damping, s.strength,
@@ -114,24 +130,13 @@ void to_c(const CharacterSettings& s, const Skeleton& skeleton, toonamp_characte
   storage.squash.resize(s.bone_squash.size());
   for (std::size_t b = 0; b < s.bone_squash.size(); ++b) storage.squash[b] = index_of(s.bone_squash[b], skeleton);
 
-  out.exaggerate = s.exaggerate;
-  out.mode = s.mode == ExaggerateMode::paper ? TOONAMP_EXAGGERATE_PAPER : TOONAMP_EXAGGERATE_DETAIL_PRESERVING;
-  out.jump = s.jump;
-  out.time_shift = s.time_shift;
-  out.cartoon_filter = s.cartoon_filter;
-  out.foot_lock = s.foot_lock;
-  out.feet_together = s.feet_together;
+  scalars_to_c(s, out);
   out.legs = storage.legs.empty() ? nullptr : storage.legs.data();
   out.leg_count = storage.legs.size();
   out.springs = storage.springs.empty() ? nullptr : storage.springs.data();
   out.spring_count = storage.springs.size();
   out.bone_squash = storage.squash.empty() ? nullptr : storage.squash.data();
   out.bone_squash_count = storage.squash.size();
-  out.squash = to_c(s.squash);
-  out.wrap = s.wrap == Wrap::clamp ? TOONAMP_WRAP_CLAMP : TOONAMP_WRAP_LOOP;
-  out.speed = s.speed;
-  out.step = s.step;
-  out.max_substeps = s.max_substeps;
 }
 
 CharacterPlacement to_cpp(const toonamp_placement& p) { return {to_cpp(p.position), to_cpp(p.rotation)}; }
@@ -164,19 +169,8 @@ toonamp_bone_squash_settings toonamp_default_bone_squash_settings(void) { return
 
 toonamp_character_settings toonamp_default_character_settings(void) {
   static const CharacterSettings defaults;
-  toonamp_character_settings out{};
-  out.exaggerate = defaults.exaggerate;
-  out.mode = defaults.mode == ExaggerateMode::paper ? TOONAMP_EXAGGERATE_PAPER : TOONAMP_EXAGGERATE_DETAIL_PRESERVING;
-  out.jump = defaults.jump;
-  out.time_shift = defaults.time_shift;
-  out.cartoon_filter = defaults.cartoon_filter;
-  out.foot_lock = defaults.foot_lock;
-  out.feet_together = defaults.feet_together;
-  out.squash = to_c(defaults.squash);
-  out.wrap = defaults.wrap == Wrap::clamp ? TOONAMP_WRAP_CLAMP : TOONAMP_WRAP_LOOP;
-  out.speed = defaults.speed;
-  out.step = defaults.step;
-  out.max_substeps = defaults.max_substeps;
+  toonamp_character_settings out{};  // no legs, springs or bone squash
+  scalars_to_c(defaults, out);
   return out;
 }
 
