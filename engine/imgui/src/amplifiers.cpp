@@ -162,47 +162,26 @@ const char* section_name(Section section) {
 bool edit(AmplifierSettings& a, const AmplifierPanel& panel) {
   Controls c(panel.tracking);
   Tracking* t = panel.tracking;
-  auto section = [&](Section which, bool open_at_first) {
+  // A collapsing header; when open, its widgets (which add their changes to c) and the caller's
+  // extra controls for it.
+  auto section = [&](Section which, bool open_at_first, auto&& widgets) {
     const bool open = ImGui::CollapsingHeader(section_name(which), open_at_first ? ImGuiTreeNodeFlags_DefaultOpen : 0);
     c.report(section_name(which));
-    return open;
-  };
-  auto more = [&](Section which) {
+    if (!open) return;
+    widgets();
     if (panel.more) panel.more(which);
   };
-  if (section(Section::squash_stretch, true)) {
-    c.add(edit(a.squash_stretch, t, panel.profiles));
-    more(Section::squash_stretch);
-  }
-  if (section(Section::slow_in_out, true)) {
-    c.add(edit(a.slow_in_out, t, panel.profiles));
-    more(Section::slow_in_out);
-  }
-  if (section(Section::follow_through, a.follow_through.enabled)) {
+  section(Section::squash_stretch, true, [&] { c.add(edit(a.squash_stretch, t, panel.profiles)); });
+  section(Section::slow_in_out, true, [&] { c.add(edit(a.slow_in_out, t, panel.profiles)); });
+  section(Section::follow_through, a.follow_through.enabled, [&] {
     c.add(edit(a.follow_through, t));
     if (panel.solver) c.add(edit(*panel.solver, t));
-    more(Section::follow_through);
-  }
-  if (section(Section::arcs, a.arcs.enabled)) {
-    c.add(edit(a.arcs, t));
-    more(Section::arcs);
-  }
-  if (section(Section::secondary_motion, a.secondary_motion.enabled)) {
-    c.add(edit(a.secondary_motion, t));
-    more(Section::secondary_motion);
-  }
-  if (section(Section::anticipation, a.anticipation.enabled)) {
-    c.add(edit(a.anticipation, t));
-    more(Section::anticipation);
-  }
-  if (section(Section::staging, a.staging.enabled)) {
-    c.add(edit(a.staging, t));
-    more(Section::staging);
-  }
-  if (section(Section::time_warp, false)) {
-    c.add(edit(a.time_warp, t));
-    more(Section::time_warp);
-  }
+  });
+  section(Section::arcs, a.arcs.enabled, [&] { c.add(edit(a.arcs, t)); });
+  section(Section::secondary_motion, a.secondary_motion.enabled, [&] { c.add(edit(a.secondary_motion, t)); });
+  section(Section::anticipation, a.anticipation.enabled, [&] { c.add(edit(a.anticipation, t)); });
+  section(Section::staging, a.staging.enabled, [&] { c.add(edit(a.staging, t)); });
+  section(Section::time_warp, false, [&] { c.add(edit(a.time_warp, t)); });
   return c.changed();
 }
 
