@@ -139,6 +139,30 @@ TEST(ImGuiWidgets, EverySectionDrawsEverySettingWhenOpen) {
   EXPECT_EQ(p.changed_frames, 0);  // opening a section is not an edit
 }
 
+// The caller's own lines come at the end of each open section, after its last control, and
+// never for a closed one.
+TEST(ImGuiWidgets, TheCallersExtrasEndEachOpenSection) {
+  Headless gui;
+  AmplifierSettings a;
+  a.arcs.enabled = true;  // open at first, as squash & stretch and slow-in / slow-out always are
+  Recorder rec;
+  std::vector<std::pair<Section, std::string>> extras;  // each section, and the control before it
+  auto body = [&] {
+    rec.begin();
+    extras.clear();
+    AmplifierPanel panel;
+    panel.tracking = &rec.tracking;
+    panel.profiles = false;  // each section then ends with a slider of its own
+    panel.more = [&](Section which) { extras.emplace_back(which, rec.order.back()); };
+    edit(a, panel);
+  };
+  for (int i = 0; i < 2; ++i) gui.frame(body);
+  const std::vector<std::pair<Section, std::string>> expected{{Section::squash_stretch, "full stretch at##ss"},
+                                                              {Section::slow_in_out, "control point##sio"},
+                                                              {Section::arcs, "strength##arcs"}};
+  EXPECT_EQ(extras, expected);
+}
+
 TEST(ImGuiWidgets, ClickingTheOnBoxTogglesTheAmplifier) {
   Headless gui;
   PanelUnderTest p;
