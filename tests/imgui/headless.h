@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -106,6 +107,17 @@ struct Recorder {
     tracking.finished = false;
     tracking.what.clear();
     order.clear();
+  }
+  // Runs `body` (which calls begin()) over gui.drag(points, ...) and returns what the gestures
+  // that finished meanwhile said they were, each once: empty when none finished.
+  std::set<std::string> finished_in_drag(Headless& gui, const std::vector<ImVec2>& points,
+                                         const std::function<void()>& body) {
+    std::set<std::string> finished;
+    gui.drag(points, [&] {
+      body();
+      if (tracking.finished) finished.insert(tracking.what);
+    });
+    return finished;
   }
   // A point on a slider's frame at fraction f of its width (its middle row).
   ImVec2 on_slider(const std::string& label, float f) const {

@@ -48,22 +48,18 @@ TEST(ImGuiWidgets, DraggingTheSquashStrengthSliderRightRaisesItAndSaysSo) {
   for (int k = 0; k <= 8; ++k) path.push_back(p.rec.on_slider("strength##ss", 0.4f + 0.4f * float(k) / 8.f));
   float last = p.settings.squash_stretch.strength;
   int frames = 0;
-  bool finished = false;
   auto body = p.body();
-  gui.drag(path, [&] {
+  const std::set<std::string> finished = p.rec.finished_in_drag(gui, path, [&] {
     body();
     ++frames;
     const float now = p.settings.squash_stretch.strength;
     EXPECT_GE(now, last) << "frame " << frames;  // it only ever follows the pointer rightwards
     last = now;
-    if (p.rec.tracking.finished) {
-      finished = true;
-      EXPECT_EQ(p.rec.tracking.what, "strength##ss");
-    }
   });
   EXPECT_NEAR(p.settings.squash_stretch.strength, 0.8f, 0.04f);  // where the pointer let go
   EXPECT_GE(p.changed_frames, 5);  // most moves changed it, and each such frame said so
-  EXPECT_TRUE(finished);           // the release ends one gesture (an undo step)
+  // The release ends one gesture (an undo step), the slider's.
+  EXPECT_EQ(finished, std::set<std::string>{"strength##ss"});
   // Nothing else moved.
   AmplifierSettings expected = before;
   expected.squash_stretch.strength = p.settings.squash_stretch.strength;
@@ -272,15 +268,8 @@ TEST(ImGuiProfile, DraggingAKnotDownLowersTheCurveThere) {
   // Down by a quarter of the plot's height: value 0.5 - 0.25 * 2 = 0.
   std::vector<ImVec2> path;
   for (int s = 0; s <= 5; ++s) path.push_back(p.at(k.u, k.value - 0.5f * float(s) / 5.f));
-  bool finished = false;
-  auto body = p.body();
-  gui.drag(path, [&] {
-    body();
-    if (p.rec.tracking.finished) {
-      finished = true;
-      EXPECT_EQ(p.rec.tracking.what, "knot moved");
-    }
-  });
+  const std::set<std::string> finished = p.rec.finished_in_drag(gui, path, p.body());
+  EXPECT_EQ(finished, std::set<std::string>{"knot moved"});
   ASSERT_EQ(p.profile.knots.size(), 9u);
   EXPECT_NEAR(p.profile.knots[2].value, 0.f, 1e-3f);
   EXPECT_NEAR(p.profile.knots[2].u, 0.25f, 1e-3f);  // straight down: u kept
@@ -291,7 +280,6 @@ TEST(ImGuiProfile, DraggingAKnotDownLowersTheCurveThere) {
   EXPECT_NEAR(p.profile.evaluate(0.25f), 0.f, 1e-3f);
   EXPECT_LT(p.profile.evaluate(0.2f), bell.evaluate(0.2f));
   EXPECT_GE(p.changed_frames, 4);
-  EXPECT_TRUE(finished);
   // A second, empty frame: nothing more.
   const Profile after = p.profile;
   const int frames = p.changed_frames;
@@ -322,17 +310,9 @@ TEST(ImGuiProfile, SketchingALineSetsAFlatCurveThere) {
   for (int i = 0; i < 2; ++i) gui.frame(p.body());
   std::vector<ImVec2> line;
   for (int s = 0; s <= 20; ++s) line.push_back(p.at(0.02f + 0.96f * float(s) / 20.f, 0.5f));
-  bool finished = false;
-  auto body = p.body();
-  gui.drag(line, [&] {
-    body();
-    if (p.rec.tracking.finished) {
-      finished = true;
-      EXPECT_EQ(p.rec.tracking.what, "profile sketched");
-    }
-  });
+  const std::set<std::string> finished = p.rec.finished_in_drag(gui, line, p.body());
   EXPECT_EQ(p.changed_frames, 1);  // the fit happens once, at the release
-  EXPECT_TRUE(finished);
+  EXPECT_EQ(finished, std::set<std::string>{"profile sketched"});
   for (float u : {0.f, 0.1f, 0.5f, 0.9f, 1.f}) EXPECT_NEAR(p.profile.evaluate(u), 0.5f, 0.02f) << u;
 }
 
@@ -345,18 +325,10 @@ TEST(ImGuiProfile, TheControlPointDragsAlongTheCurveBeforeAnyKnot) {
   // It sits on the bell's top (u = 0.5, value 1), where a knot is too: the control point wins.
   std::vector<ImVec2> path;
   for (int s = 0; s <= 3; ++s) path.push_back(p.at(0.5f + 0.1f * float(s), 1.f));
-  bool finished = false;
-  auto body = p.body();
-  gui.drag(path, [&] {
-    body();
-    if (p.rec.tracking.finished) {
-      finished = true;
-      EXPECT_EQ(p.rec.tracking.what, "control point moved");
-    }
-  });
+  const std::set<std::string> finished = p.rec.finished_in_drag(gui, path, p.body());
   EXPECT_NEAR(p.control_point, 0.8f, 1e-3f);
   EXPECT_EQ(p.profile, Profile::bell());
-  EXPECT_TRUE(finished);
+  EXPECT_EQ(finished, std::set<std::string>{"control point moved"});
 }
 
 TEST(ImGuiProfile, ShapeButtonsSetTheBuiltInShapes) {
