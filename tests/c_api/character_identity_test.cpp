@@ -42,6 +42,13 @@ struct Binding {
   }
 };
 
+// The creature twice from the same data: through C (c) and through the C++ Character (cpp).
+void build_twins(const CreatureData& d, CCreature& c, Character& cpp) {
+  ASSERT_NO_FATAL_FAILURE(build(d, c));
+  const Skeleton skeleton = cpp_skeleton(d);
+  ASSERT_TRUE(Character::create(skeleton, cpp_clip(d, skeleton), cpp_settings(d, d.settings), cpp).ok());
+}
+
 void expect_same_frame(const CCreature& c, const Character& cpp, const Binding& binding, int f) {
   std::vector<toonamp_mat4> palette(kCreatureJoints), bound(binding.joints.size()), model(kCreatureJoints);
   std::vector<toonamp_joint_transform> pose(kCreatureJoints);
@@ -84,11 +91,8 @@ void expect_same_frame(const CCreature& c, const Character& cpp, const Binding& 
 TEST(CApiCharacterIdentity, CAndCppGiveTheSamePalettesEveryFrame) {
   CreatureData d;
   CCreature c;
-  ASSERT_NO_FATAL_FAILURE(build(d, c));
-  const Skeleton skeleton = cpp_skeleton(d);
-  const Clip clip = cpp_clip(d, skeleton);
   Character cpp;
-  ASSERT_TRUE(Character::create(skeleton, clip, cpp_settings(d, d.settings), cpp).ok());
+  ASSERT_NO_FATAL_FAILURE(build_twins(d, c, cpp));
   const Binding binding(cpp);
   ASSERT_NO_FATAL_FAILURE(expect_same_frame(c, cpp, binding, -1));
   float tail_swing = 0.f, squash_seen = 0.f;
@@ -97,7 +101,7 @@ TEST(CApiCharacterIdentity, CAndCppGiveTheSamePalettesEveryFrame) {
     ASSERT_NO_FATAL_FAILURE(frame(cpp, f));
     ASSERT_NO_FATAL_FAILURE(expect_same_frame(c, cpp, binding, f));
     // The stages ran: the tail's spring moved it off the clip, the squash scaled the knee's bone.
-    Pose original = rest_pose(skeleton);
+    Pose original = rest_pose(cpp.skeleton());
     cpp.amplified_pose_at(cpp.time(), original);
     tail_swing = std::max(tail_swing, 1.f - std::abs(glm::dot(cpp.local_pose().rotations[kTail2], original.rotations[kTail2])));
     squash_seen = std::max(squash_seen, std::abs(cpp.local_pose().scales[kLeftKnee].y - 1.f));
@@ -113,10 +117,8 @@ TEST(CApiCharacterIdentity, CAndCppGiveTheSamePalettesEveryFrame) {
 TEST(CApiCharacterIdentity, LiveSettingChangesMatchToo) {
   CreatureData d;
   CCreature c;
-  ASSERT_NO_FATAL_FAILURE(build(d, c));
-  const Skeleton skeleton = cpp_skeleton(d);
   Character cpp;
-  ASSERT_TRUE(Character::create(skeleton, cpp_clip(d, skeleton), cpp_settings(d, d.settings), cpp).ok());
+  ASSERT_NO_FATAL_FAILURE(build_twins(d, c, cpp));
   const Binding binding(cpp);
   for (int f = 0; f < 180; ++f) {
     if (f == 40 || f == 100) {
@@ -165,10 +167,8 @@ TEST(CApiCharacterIdentity, LiveSettingChangesMatchToo) {
 TEST(CApiCharacterIdentity, ResetMatches) {
   CreatureData d;
   CCreature c;
-  ASSERT_NO_FATAL_FAILURE(build(d, c));
-  const Skeleton skeleton = cpp_skeleton(d);
   Character cpp;
-  ASSERT_TRUE(Character::create(skeleton, cpp_clip(d, skeleton), cpp_settings(d, d.settings), cpp).ok());
+  ASSERT_NO_FATAL_FAILURE(build_twins(d, c, cpp));
   const Binding binding(cpp);
   for (int f = 0; f < 50; ++f) {
     ASSERT_NO_FATAL_FAILURE(frame(c, f));
