@@ -90,6 +90,7 @@ void amplified_pose(AmplifiedClip& clip, const CharacterSettings& settings, doub
 // last two internal steps.
 struct SpringRig {
   std::vector<FollowThrough> chains;  // one per distinct spring setting
+  std::vector<int> group_first;       // per state in `chains`: the first SpringChain it runs
   BoneSquash squash;
   std::vector<int> turned;            // joints the springs turn (every chain but its tip)
   std::vector<glm::quat> animated;    // scratch: their rotation before the springs
@@ -109,10 +110,10 @@ struct SpringRig {
 SpringRig make_spring_rig(const Skeleton& skeleton, const Clip& clip, const ResolvedJoints& joints,
                           const CharacterSettings& settings);
 // Whether two settings group their chains the same way (chains with equal spring parameters
-// share a state), so new parameters can be copied into the rig's states.
+// share a state), so new parameters can be copied into the rig's states. No allocation.
 bool same_spring_groups(const CharacterSettings& a, const CharacterSettings& b);
 // Copies the spring and squash parameters of the settings into the rig's states (same chains,
-// same groups).
+// same groups). No allocation.
 void set_spring_parameters(SpringRig& rig, const CharacterSettings& settings);
 // Forgets the springs' motion: the next internal step starts them at rest.
 void reset_springs(SpringRig& rig);

@@ -9,19 +9,19 @@ namespace toonamp::detail {
 
 namespace {
 
+bool same_spring(const ChainFollowThroughSettings& a, const ChainFollowThroughSettings& b) {
+  return a.frequency == b.frequency && a.damping == b.damping && a.strength == b.strength &&
+         a.teleport_distance == b.teleport_distance;
+}
+
 // The chains with equal spring parameters share one state (its SIMD lanes); groups in order of
 // their first chain.
 std::vector<int> spring_groups(const CharacterSettings& settings) {
   std::vector<int> group(settings.springs.size(), -1);
   int groups = 0;
   for (size_t c = 0; c < settings.springs.size(); ++c) {
-    const ChainFollowThroughSettings& a = settings.springs[c].spring;
-    for (size_t d = 0; d < c && group[c] < 0; ++d) {
-      const ChainFollowThroughSettings& b = settings.springs[d].spring;
-      if (a.frequency == b.frequency && a.damping == b.damping && a.strength == b.strength &&
-          a.teleport_distance == b.teleport_distance)
-        group[c] = group[d];
-    }
+    for (size_t d = 0; d < c && group[c] < 0; ++d)
+      if (same_spring(settings.springs[c].spring, settings.springs[d].spring)) group[c] = group[d];
     if (group[c] < 0) group[c] = groups++;
   }
   return group;
@@ -67,6 +67,7 @@ SpringRig make_spring_rig(const Skeleton& skeleton, const Clip& clip, const Reso
         if (first < 0) first = static_cast<int>(c);
       }
     rig.chains.push_back(make_follow_through(skeleton, chains, chain_settings(settings, first)));
+    rig.group_first.push_back(first);
   }
   for (const std::vector<int>& chain : joints.chains)
     for (size_t i = 0; i + 1 < chain.size(); ++i) rig.turned.push_back(chain[i]);
@@ -84,18 +85,19 @@ SpringRig make_spring_rig(const Skeleton& skeleton, const Clip& clip, const Reso
 }
 
 void set_spring_parameters(SpringRig& rig, const CharacterSettings& settings) {
-  const std::vector<int> group = spring_groups(settings);
-  for (size_t g = 0; g < rig.chains.size(); ++g)
-    for (size_t c = 0; c < group.size(); ++c)
-      if (group[c] == static_cast<int>(g)) {
-        rig.chains[g].settings = chain_settings(settings, static_cast<int>(c));
-        break;
-      }
+  for (size_t g = 0; g < rig.chains.size(); ++g) rig.chains[g].settings = chain_settings(settings, rig.group_first[g]);
   rig.squash.settings = squash_settings(settings);
 }
 
 bool same_spring_groups(const CharacterSettings& a, const CharacterSettings& b) {
-  return spring_groups(a) == spring_groups(b);
+  // The same groups exactly when every pair of chains shares a setting in both or in neither
+  // (equality of parameters is an equivalence): pairwise, so nothing is allocated.
+  if (a.springs.size() != b.springs.size()) return false;
+  for (size_t c = 0; c < a.springs.size(); ++c)
+    for (size_t d = 0; d < c; ++d)
+      if (same_spring(a.springs[c].spring, a.springs[d].spring) != same_spring(b.springs[c].spring, b.springs[d].spring))
+        return false;
+  return true;
 }
 
 void reset_springs(SpringRig& rig) {
@@ -106,24 +108,8 @@ void reset_springs(SpringRig& rig) {
 }
 
 void carry_springs(SpringRig& rig, const Rigid3& move) {
-  for (FollowThrough& ft : rig.chains) {
-    const size_t lanes = static_cast<size_t>(ft.lanes), S = static_cast<size_t>(ft.longest) * lanes;
-    // Bone `level` of chain `ch` is slot level * lanes + ch, each vector as three planes.
-    for (int level = 0; level < ft.longest; ++level)
-      for (int ch = 0; ch < ft.active[level]; ++ch) {
-        const size_t slot = static_cast<size_t>(level) * lanes + static_cast<size_t>(ch);
-        for (std::vector<float>* points : {&ft.tip, &ft.previous_tip}) {
-          float* p = points->data();
-          const glm::vec3 x = apply(move, glm::vec3(p[slot], p[S + slot], p[2 * S + slot]));
-          p[slot] = x.x, p[S + slot] = x.y, p[2 * S + slot] = x.z;
-        }
-        float* v = ft.tip_velocity.data();
-        const glm::vec3 w = move.rotation * glm::vec3(v[slot], v[S + slot], v[2 * S + slot]);
-        v[slot] = w.x, v[S + slot] = w.y, v[2 * S + slot] = w.z;
-      }
-    for (glm::vec3& r : ft.root) r = apply(move, r);
-  }
-  for (glm::vec3& p : rig.squash.previous) p = apply(move, p);
+  for (FollowThrough& ft : rig.chains) carry(ft, move.rotation, move.position);
+  carry(rig.squash, move.rotation, move.position);
 }
 
 void spring_step(const Skeleton& skeleton, SpringRig& rig, float step, Pose& pose) {

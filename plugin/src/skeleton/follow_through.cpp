@@ -196,6 +196,23 @@ void reset(FollowThrough& s) {
   s.accumulator = 0.f;
 }
 
+void carry(FollowThrough& s, const glm::quat& rotation, const glm::vec3& translation) {
+  const size_t lanes = static_cast<size_t>(s.lanes), S = static_cast<size_t>(s.longest) * lanes;
+  // Bone `level` of chain `ch` is slot level * lanes + ch; each vector is three planes S apart.
+  for (int level = 0; level < s.longest; ++level)
+    for (int ch = 0; ch < s.active[level]; ++ch) {
+      const size_t slot = static_cast<size_t>(level) * lanes + static_cast<size_t>(ch);
+      for (float* p : {s.tip.data(), s.previous_tip.data()}) {
+        const glm::vec3 x = rotation * glm::vec3(p[slot], p[S + slot], p[2 * S + slot]) + translation;
+        p[slot] = x.x, p[S + slot] = x.y, p[2 * S + slot] = x.z;
+      }
+      float* v = s.tip_velocity.data();
+      const glm::vec3 w = rotation * glm::vec3(v[slot], v[S + slot], v[2 * S + slot]);
+      v[slot] = w.x, v[S + slot] = w.y, v[2 * S + slot] = w.z;
+    }
+  for (glm::vec3& r : s.root) r = rotation * r + translation;
+}
+
 void apply_follow_through(const Skeleton& skeleton, FollowThrough& s, float dt, Pose& pose) {
   const int chains = static_cast<int>(s.start.size()) - 1;
   if (chains <= 0) return;
@@ -371,6 +388,10 @@ BoneSquash make_bone_squash(const Skeleton& skeleton, std::span<const int> joint
 void reset(BoneSquash& s) {
   s.started = false;
   s.accumulator = 0.f;
+}
+
+void carry(BoneSquash& s, const glm::quat& rotation, const glm::vec3& translation) {
+  for (glm::vec3& p : s.previous) p = rotation * p + translation;
 }
 
 void apply_bone_squash(const Skeleton& skeleton, BoneSquash& s, float dt, Pose& pose) {

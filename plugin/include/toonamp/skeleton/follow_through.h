@@ -5,6 +5,7 @@
 // internal timestep with an accumulator: the result does not depend on the frame rate. A jump
 // of the chain's root farther than `teleport_distance` resets the chain instead of whipping it.
 
+#include <glm/gtc/quaternion.hpp>
 #include <glm/mat4x4.hpp>
 #include <span>
 #include <vector>
@@ -67,6 +68,13 @@ std::vector<int> chain_between(const Skeleton& skeleton, int base, int tip);
 // teleport the game knows about).
 void reset(FollowThrough& state);
 
+// Takes the state and a rigid move x -> rotation * x + translation (a teleport the game makes,
+// or the jump of the body at a loop seam), `rotation` a unit quaternion; moves the chains'
+// simulated state with it (the tips now and one internal step ago, and the roots the teleport
+// test compares with) and turns the tips' velocities, so a swing in progress goes on where the
+// chains are now and the teleport test sees no jump. O(chain bones); no allocation.
+void carry(FollowThrough& state, const glm::quat& rotation, const glm::vec3& translation);
+
 // Takes the skeleton, the state, the seconds since the last update and the animated local pose;
 // replaces the rotations of the chain joints so each bone points at its spring-simulated tip.
 // Costs forward kinematics of the chain bases' ancestors, O(chain bones) per internal step and
@@ -104,6 +112,10 @@ struct BoneSquash {
 BoneSquash make_bone_squash(const Skeleton& skeleton, std::span<const int> joints,
                             const BoneSquashSettings& settings = {});
 void reset(BoneSquash& state);
+// Takes the state and a rigid move as carry(FollowThrough&, ...) does; moves the bones' last tip
+// positions with it, so the move reads as no speed (no stretch, no teleport reset) and the
+// stretch in progress goes on. O(bones); no allocation.
+void carry(BoneSquash& state, const glm::quat& rotation, const glm::vec3& translation);
 
 // Takes the skeleton, the state, seconds since the last update and the local pose; writes the
 // bones' stretch: into pose.scales (s along the bone, 1/sqrt(s) across) when the bone lies
