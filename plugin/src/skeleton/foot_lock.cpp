@@ -38,6 +38,152 @@ std::vector<glm::vec3> all_positions(const Skeleton& skeleton, const Clip& clip)
   }
   return out;
 }
+
+// Every joint's position at every frame (all_positions), read by frame and joint.
+struct Positions {
+  std::vector<glm::vec3> p;
+  int joints = 0;
+  glm::vec3 operator()(int frame, int joint) const { return p[static_cast<size_t>(frame) * joints + joint]; }
+};
+
+// One ankle over the clip: its height, horizontal velocity (central differences) and whether
+// each frame is low: within the leg's height_tolerance, or height_range_tolerance of the
+// window's range, of the lowest height over the window around it.
+struct AnkleTrack {
+  float length = 0.f;  // the leg's, hip to knee to ankle at frame 0
+  std::vector<float> height;
+  std::vector<glm::vec3> velocity;
+  std::vector<char> low;
+};
+
+AnkleTrack track_ankle(const Positions& at, int frames, double dt, const Limb& leg, const glm::vec3& up,
+                       const FootLockSettings& settings) {
+  AnkleTrack t;
+  t.length = glm::length(at(0, leg.middle) - at(0, leg.upper)) + glm::length(at(0, leg.end) - at(0, leg.middle));
+  t.height.resize(static_cast<size_t>(frames));
+  t.velocity.resize(t.height.size());
+  t.low.resize(t.height.size());
+  for (int f = 0; f < frames; ++f) {
+    t.height[f] = glm::dot(at(f, leg.end), up);
+    const int a = std::max(0, f - 1), b = std::min(frames - 1, f + 1);
+    t.velocity[f] = b > a ? horizontal(at(b, leg.end) - at(a, leg.end), up) / static_cast<float>((b - a) * dt) : glm::vec3(0.f);
+  }
+  const int half_window = std::max(1, static_cast<int>(std::lround(0.5 * settings.window / dt)));
+  for (int f = 0; f < frames; ++f) {
+    float lowest = t.height[f], highest = t.height[f];
+    for (int g = std::max(0, f - half_window); g <= std::min(frames - 1, f + half_window); ++g) {
+      lowest = std::min(lowest, t.height[g]);
+      highest = std::max(highest, t.height[g]);
+    }
+    const float tolerance =
+        std::max(settings.height_tolerance * t.length, settings.height_range_tolerance * (highest - lowest));
+    t.low[f] = t.height[f] <= lowest + tolerance;
+  }
+  return t;
+}
+
+// A run of low frames of one ankle, with its median horizontal velocity (what the ground under
+// it does when the clip walks in place).
+struct LowRun {
+  size_t leg = 0;
+  int first = 0, last = 0;
+  glm::vec3 slide{0.f};
+  int frames() const { return last - first + 1; }
+};
+
+void add_low_runs(const AnkleTrack& t, size_t leg, std::vector<float>& scratch, std::vector<LowRun>& out) {
+  const int frames = static_cast<int>(t.low.size());
+  for (int first = 0; first < frames;) {
+    if (!t.low[first]) {
+      ++first;
+      continue;
+    }
+    int last = first;
+    while (last + 1 < frames && t.low[last + 1]) ++last;
+    LowRun run{leg, first, last, glm::vec3(0.f)};
+    for (int c = 0; c < 3; ++c) {
+      scratch.clear();
+      for (int f = first; f <= last; ++f) scratch.push_back(t.velocity[f][c]);
+      std::nth_element(scratch.begin(), scratch.begin() + scratch.size() / 2, scratch.end());
+      run.slide[c] = scratch[scratch.size() / 2];
+    }
+    out.push_back(run);
+    first = last + 1;
+  }
+}
+
+// The way the ground slides when the clip walks in place, as on a treadmill (unit; zero when it
+// does not): the body (the hips) travels less than a quarter of the feet's mean path, most low
+// frames slide (faster than speed_tolerance) and they slide one way (their summed velocity at
+// least 0.3 of their summed speed). A dance's few slides go every way; on still ground the feet
+// travel with the body.
+glm::vec3 belt_direction(const Positions& at, int frames, std::span<const Limb> legs, std::span<const AnkleTrack> tracks,
+                         std::span<const LowRun> runs, const glm::vec3& up, const FootLockSettings& settings) {
+  glm::vec3 travel(0.f);
+  double path = 0.0;
+  for (const Limb& leg : legs) {
+    travel += horizontal(at(frames - 1, leg.upper) - at(0, leg.upper), up);
+    for (int f = 0; f + 1 < frames; ++f) path += glm::length(horizontal(at(f + 1, leg.end) - at(f, leg.end), up));
+  }
+  glm::vec3 belt(0.f);
+  double belt_speed = 0.0, sliding = 0.0, low = 0.0;
+  for (const LowRun& r : runs) {
+    low += r.frames();
+    if (glm::length(r.slide) > settings.speed_tolerance * tracks[r.leg].length) {
+      sliding += r.frames();
+      belt += r.slide * static_cast<float>(r.frames());
+      belt_speed += glm::length(r.slide) * r.frames();
+    }
+  }
+  const bool in_place = glm::length(travel) < 0.25 * path && sliding >= 0.5 * low && belt_speed > 0.0 &&
+                        glm::length(belt) >= 0.3 * belt_speed;
+  return in_place ? glm::normalize(belt) : glm::vec3(0.f);
+}
+
+// The least-squares horizontal velocity of a joint over frames [first, last].
+glm::vec3 fitted_velocity(const Positions& at, int joint, int first, int last, double dt, const glm::vec3& up) {
+  const double mid = 0.5 * (first + last);
+  glm::dvec3 mean(0.0), slope(0.0);
+  for (int k = first; k <= last; ++k) mean += glm::dvec3(at(k, joint));
+  mean /= static_cast<double>(last - first + 1);
+  double spread = 0.0;
+  for (int k = first; k <= last; ++k) {
+    slope += (k - mid) * (glm::dvec3(at(k, joint)) - mean);
+    spread += (k - mid) * (k - mid);
+  }
+  return horizontal(glm::vec3(slope / (spread * dt)), up);
+}
+
+// The contacts in a run of low frames: its stretches of at least two frames that move with the
+// ground under it (`ground`: zero, or the run's slide on a treadmill), each on the ground's
+// fitted velocity over it.
+void add_contacts(const Positions& at, const AnkleTrack& t, const LowRun& run, const glm::vec3& ground, double dt,
+                  const glm::vec3& up, const FootLockSettings& settings, LockedFoot& foot) {
+  const float tolerance = std::max(settings.speed_tolerance * t.length, glm::length(ground));
+  const auto planted = [&](int f) { return glm::length(t.velocity[f] - ground) <= tolerance; };
+  for (int f = run.first; f <= run.last;) {
+    if (!planted(f)) {
+      ++f;
+      continue;
+    }
+    int g = f;
+    while (g + 1 <= run.last && planted(g + 1)) ++g;
+    if (g > f) {
+      Contact c;
+      c.first = f;
+      c.last = g;
+      c.lowest = f;
+      for (int k = f; k <= g; ++k)
+        if (t.height[k] < t.height[c.lowest]) c.lowest = k;
+      c.anchor = at(c.lowest, foot.leg.end);
+      // An animated belt is uneven: the fit keeps the held foot on the original's way.
+      if (ground != glm::vec3(0.f)) c.ground_velocity = fitted_velocity(at, foot.leg.end, f, g, dt, up);
+      foot.contacts.push_back(c);
+    }
+    f = g + 1;
+  }
+}
+
 }  // namespace
 
 std::vector<Limb> find_legs(const Skeleton& skeleton) {
@@ -63,8 +209,7 @@ FootLock prepare_foot_lock(const Skeleton& skeleton, const Clip& clip, std::span
   lock.frame_time = clip.frame_time;
   const int nf = clip.frame_count, nj = skeleton.size();
   if (nf == 0 || legs.empty()) return lock;
-  const std::vector<glm::vec3> p = all_positions(skeleton, clip);
-  auto at = [&](int f, int j) { return p[static_cast<size_t>(f) * nj + j]; };
+  const Positions at{all_positions(skeleton, clip), nj};
 
   if (glm::dot(settings.up, settings.up) > 0.f) {
     lock.up = glm::normalize(settings.up);
@@ -80,43 +225,26 @@ FootLock prepare_foot_lock(const Skeleton& skeleton, const Clip& clip, std::span
     lock.up[axis] = sum[axis] >= 0.f ? 1.f : -1.f;
   }
 
+  // Contacts: the runs of low frames of each ankle, then in each the frames that move with the
+  // ground, which slides under the runs that slide the treadmill's way when the clip walks in
+  // place and stands still otherwise.
   const double dt = clip.frame_time;
-  const int half_window = std::max(1, static_cast<int>(std::lround(0.5 * settings.window / dt)));
-  std::vector<float> height(nf), speed(nf);
-  std::vector<char> planted(nf);
-  for (const Limb& leg : legs) {
+  std::vector<AnkleTrack> tracks;
+  std::vector<LowRun> runs;
+  std::vector<float> scratch;
+  for (size_t l = 0; l < legs.size(); ++l) {
+    tracks.push_back(track_ankle(at, nf, dt, legs[l], lock.up, settings));
+    add_low_runs(tracks.back(), l, scratch, runs);
+  }
+  const glm::vec3 belt = belt_direction(at, nf, legs, tracks, runs, lock.up, settings);
+  for (size_t l = 0; l < legs.size(); ++l) {
     LockedFoot foot;
-    foot.leg = leg;
-    const float length = glm::length(at(0, leg.middle) - at(0, leg.upper)) +
-                         glm::length(at(0, leg.end) - at(0, leg.middle));
-    for (int f = 0; f < nf; ++f) {
-      height[f] = glm::dot(at(f, leg.end), lock.up);
-      const int a = std::max(0, f - 1), b = std::min(nf - 1, f + 1);
-      speed[f] = b > a ? glm::length(horizontal(at(b, leg.end) - at(a, leg.end), lock.up)) /
-                             static_cast<float>((b - a) * dt)
-                       : 0.f;
-    }
-    for (int f = 0; f < nf; ++f) {
-      float lowest = height[f];
-      for (int g = std::max(0, f - half_window); g <= std::min(nf - 1, f + half_window); ++g)
-        lowest = std::min(lowest, height[g]);
-      planted[f] = height[f] <= lowest + settings.height_tolerance * length &&
-                   speed[f] <= settings.speed_tolerance * length;
-    }
-    for (int f = 0; f < nf;) {
-      if (!planted[f]) {
-        ++f;
-        continue;
-      }
-      int g = f;
-      while (g + 1 < nf && planted[g + 1]) ++g;
-      if (g > f) {
-        int low = f;
-        for (int k = f; k <= g; ++k)
-          if (height[k] < height[low]) low = k;
-        foot.contacts.push_back({f, g, at(low, leg.end)});
-      }
-      f = g + 1;
+    foot.leg = legs[l];
+    for (const LowRun& r : runs) {
+      if (r.leg != l) continue;
+      const float slide = glm::length(r.slide);
+      const bool on_belt = slide > settings.speed_tolerance * tracks[l].length && glm::dot(r.slide, belt) > 0.7f * slide;
+      add_contacts(at, tracks[l], r, on_belt ? r.slide : glm::vec3(0.f), dt, lock.up, settings, foot);
     }
     lock.feet.push_back(std::move(foot));
   }
@@ -160,8 +288,10 @@ FootLock prepare_foot_lock(const Skeleton& skeleton, const Clip& clip, std::span
   return lock;
 }
 
-glm::vec3 locked_position(const FootLock& lock, const Contact& contact) {
-  return contact.anchor + contact.inward * std::clamp(lock.settings.feet_together, 0.f, 1.f);
+glm::vec3 locked_position(const FootLock& lock, const Contact& contact, double time) {
+  const float since = static_cast<float>(time - contact.lowest * lock.frame_time);
+  return contact.anchor + contact.inward * std::clamp(lock.settings.feet_together, 0.f, 1.f) +
+         contact.ground_velocity * since;
 }
 
 double feet_lateral_separation(const Skeleton& skeleton, const Clip& clip, const FootLock& lock) {
@@ -219,7 +349,7 @@ void apply_foot_lock(const Skeleton& skeleton, const FootLock& lock, double time
     const glm::vec3 ankle = position_of(state.world[foot.leg.end]);
     // Bend the knee where it bent before: a pole in front of the knee, off the hip-ankle line.
     const glm::vec3 pole = knee + (knee - 0.5f * (hip + ankle));
-    apply_two_bone_ik(skeleton, pose, state.world, foot.leg, locked_position(lock, foot.contacts[contact]), pole, w);
+    apply_two_bone_ik(skeleton, pose, state.world, foot.leg, locked_position(lock, foot.contacts[contact], time), pole, w);
   }
 }
 
@@ -228,11 +358,13 @@ double foot_skate(const Skeleton& skeleton, const Clip& clip, const FootLock& lo
   const int nj = skeleton.size();
   double travel = 0.0;
   for (const LockedFoot& foot : lock.feet)
-    for (const Contact& c : foot.contacts)
+    for (const Contact& c : foot.contacts) {
+      const glm::vec3 ground_step = c.ground_velocity * static_cast<float>(clip.frame_time);
       for (int f = c.first; f < c.last && f + 1 < clip.frame_count; ++f)
         travel += glm::length(horizontal(p[static_cast<size_t>(f + 1) * nj + foot.leg.end] -
-                                             p[static_cast<size_t>(f) * nj + foot.leg.end],
+                                             p[static_cast<size_t>(f) * nj + foot.leg.end] - ground_step,
                                          lock.up));
+    }
   return travel;
 }
 

@@ -1,8 +1,13 @@
 #pragma once
 // Foot lock: while a foot bears weight it stays where it landed; two-bone IK on the leg keeps
 // it there and the lock blends in and out (paper §3.5). Contacts come from the
-// original clip (the ankle near its local height minimum and slow), so they do not depend on
-// how strongly the clip is exaggerated, and the lock can follow a live C.
+// original clip (the ankle near its local height minimum and moving with the ground), so they do
+// not depend on how strongly the clip is exaggerated, and the lock can follow a live C.
+//
+// The ground is still for a clip that travels. A clip that walks in place (the body stays while
+// the planted feet slide back, as on a treadmill: game clips, a fox's walk) has a moving ground
+// under each contact, the planted foot's own mean velocity; the lock then holds the foot on that
+// moving ground instead of at one spot.
 
 #include <glm/mat4x4.hpp>
 #include <span>
@@ -18,11 +23,15 @@ namespace toonamp TOONAMP_VISIBLE {
 struct FootLockSettings {
   // Up direction; zero = detect from the clip (the axis from the feet to the hips).
   glm::vec3 up{0.f};
-  // A frame is a contact when the ankle is within this fraction of the leg's length of its
-  // lowest height over the surrounding `window` seconds...
+  // A frame is a contact when the ankle is within this fraction of the leg's length, or within
+  // `height_range_tolerance` of the foot's own height range over the surrounding `window`
+  // seconds (whichever is larger: a paw's stance is tall against its lift), of its lowest
+  // height over that window...
   float height_tolerance = 0.06f;
+  float height_range_tolerance = 0.15f;
   float window = 0.6f;
-  // ...and moves horizontally slower than this many leg lengths per second.
+  // ...and moves horizontally, against the ground, slower than this many leg lengths per second
+  // (or the ground's own speed under it, whichever is larger: an animated belt is uneven).
   float speed_tolerance = 0.6f;
   // Seconds over which the lock blends in before a contact and out after it.
   float blend_time = 0.12f;
@@ -36,10 +45,13 @@ struct FootLockSettings {
 };
 
 // One contact: frames [first, last] of the original clip with the foot planted at `anchor`
-// (the original ankle position at its lowest frame of the contact).
+// (the original ankle position at its lowest frame of the contact, `lowest`) on a ground that
+// moves at `ground_velocity` (units per second, horizontal; zero unless the clip walks in place).
 struct Contact {
   int first = 0, last = 0;
   glm::vec3 anchor{0.f};
+  int lowest = 0;
+  glm::vec3 ground_velocity{0.f};
   // The walk's centre line at this contact (the hips' midpoint averaged over a second around
   // it), the sideways axis (from this leg's hip to its partner's, horizontal, unit; zero with
   // a single leg) and the sideways vector from the anchor to the line: feet_together moves the
@@ -69,7 +81,14 @@ struct FootLock {
 std::vector<Limb> find_legs(const Skeleton& skeleton);
 
 // Takes a skeleton, its original (un-exaggerated) clip, the legs and settings; returns the
-// contacts of every leg. Costs forward kinematics on every frame once; allocates.
+// contacts of every leg: the runs of frames where the ankle is near its local height minimum
+// (relative to the leg's length and to the foot's own range) and moves with the ground. The
+// ground moves when the clip walks in place: the body (the legs' hips) travels less than a
+// quarter of the feet's mean path, most low frames slide (faster than speed_tolerance) and they
+// slide one way. A run of low frames sliding that way then has a ground moving at its median
+// velocity (for the test of which frames move with it), and each contact in it the least-squares
+// velocity of the ankle over the contact. Costs forward kinematics on every frame once plus
+// O(frames · window) per leg; allocates.
 FootLock prepare_foot_lock(const Skeleton& skeleton, const Clip& clip, std::span<const Limb> legs,
                            const FootLockSettings& settings = {});
 
@@ -85,14 +104,15 @@ FootLockState make_foot_lock_state(const Skeleton& skeleton);
 
 // Takes the prepared lock, a time on the original clip's timeline and the local pose for that
 // time (e.g. an exaggerated sample); moves each locked leg so its ankle goes to the contact's
-// locked_position by the lock weight, the knee bending towards where it bent before. Costs one
-// forward kinematics pass plus an IK solve per locked foot; no allocation.
+// locked_position at that time by the lock weight, the knee bending towards where it bent
+// before. Costs one forward kinematics pass plus an IK solve per locked foot; no allocation.
 void apply_foot_lock(const Skeleton& skeleton, const FootLock& lock, double time, Pose& pose,
                      FootLockState& state);
 
-// Takes the lock and a contact; returns where the lock holds that foot: the anchor moved by
-// feet_together (clamped to [0, 1]) times the contact's inward vector.
-glm::vec3 locked_position(const FootLock& lock, const Contact& contact);
+// Takes the lock, a contact and a time on the original clip's timeline; returns where the lock
+// holds that foot then: the anchor moved by feet_together (clamped to [0, 1]) times the
+// contact's inward vector, and with the ground since the anchor's frame.
+glm::vec3 locked_position(const FootLock& lock, const Contact& contact, double time);
 
 // Feet's lateral separation during contacts: twice the mean, over the frames inside contacts,
 // of the ankle's sideways distance from the walk's centre line (Contact::centre and side, from
@@ -100,8 +120,9 @@ glm::vec3 locked_position(const FootLock& lock, const Contact& contact);
 // single leg. The measure of feet_together. Costs forward kinematics on every frame.
 double feet_lateral_separation(const Skeleton& skeleton, const Clip& clip, const FootLock& lock);
 
-// Foot skate: the summed horizontal travel of the ankle over consecutive frames that are both
-// inside contacts (the contacts of `lock`), for a clip: what the foot lock's tests measure.
+// Foot skate: the summed horizontal travel of the ankle over the ground (the contact's
+// ground_velocity taken off) over consecutive frames that are both inside contacts (the contacts
+// of `lock`), for a clip: what the foot lock's tests measure.
 double foot_skate(const Skeleton& skeleton, const Clip& clip, const FootLock& lock);
 
 }  // namespace toonamp
