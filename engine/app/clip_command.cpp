@@ -137,7 +137,10 @@ scene::ClipSource load(const ClipOptions& o) {
 
 void note_legs(const scene::AmplifiedClip& clip, const ClipOptions& o) {
   if (o.settings.foot_lock && !clip.has_legs())
-    std::fprintf(stderr, "toonamp: note: %s: no joint named foot or ankle; --foot-lock does nothing\n", o.input.c_str());
+    std::fprintf(stderr,
+                 "toonamp: note: %s: no legs found, by joint name (foot, ankle) or by the skeleton's shape (two end "
+                 "chains that reach the floor); --foot-lock does nothing\n",
+                 o.input.c_str());
 }
 
 // "rendering [=====     ]  45%" on stderr, only when stderr is a terminal and the work takes

@@ -232,7 +232,7 @@ bool Editor::toggle_foot_lock() {
   next.foot_lock = !next.foot_lock;
   if (!set_clip_settings(next)) return false;
   if (next.foot_lock && s.clip_loaded && !s.clip_loaded->amplified->has_legs())
-    s.status = "foot lock on, but the skeleton has no joint named foot or ankle: it does nothing";
+    s.status = "foot lock on, but no legs were found (by joint name or by the skeleton's shape): it does nothing";
   else
     s.status = next.foot_lock ? "foot lock on" : "foot lock off";
   return true;

@@ -138,7 +138,7 @@ void draw_clip_tab(Editor& e, State& s, const std::function<void(const char*)>& 
   if (ImGui::Checkbox("foot lock (F)", &lock)) e.toggle_foot_lock();
   remember("foot lock (F)");
   if (s.clip_loaded && !s.clip_loaded->amplified->has_legs()) {
-    ImGui::TextDisabled("(no joint named foot or ankle)");
+    ImGui::TextDisabled("(no legs found, by joint name or by the skeleton's shape)");
   } else if (s.clip.settings.foot_lock) {
     // The paper's stylised walk (§3.3.3): the anchored feet brought closer together.
     scene::ClipSettings next = s.clip.settings;
