@@ -13,9 +13,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include <glm/geometric.hpp>
 
 #include "clip_render.h"
 #include "toonamp/render/device.h"
@@ -31,7 +35,8 @@ using app::ClipFrames;
 struct ClipOptions {
   std::string input, gif, out, png;
   float phase = 0.f;  // --phase, for --out FRAME.png
-  scene::ClipSettings settings;  // C (--exaggerate), mode, foot lock, time shift, cartoon filter
+  // C (--exaggerate), mode, foot lock, time shift, cartoon filter, springs, bone squash
+  scene::ClipSettings settings;
   std::string clip_name;
   Size size{640, 300};
 };
@@ -45,6 +50,27 @@ float number_of(const std::string& text, const std::string& flag, float lo, floa
     throw UsageError(flag + " " + text + ": expected a number from " + range);
   }
   return v;
+}
+
+// JOINTS of --springs / --bone-squash: names separated by commas (spaces around them dropped);
+// NAME:TIP only where `tips` (a spring chain's end).
+std::vector<std::string> joint_list(const std::string& text, const std::string& flag, bool tips) {
+  std::vector<std::string> names;
+  std::size_t from = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', from);
+    std::string name = text.substr(from, comma == std::string::npos ? std::string::npos : comma - from);
+    name.erase(0, name.find_first_not_of(" \t"));
+    name.erase(name.find_last_not_of(" \t") + 1);
+    const std::size_t colon = name.find(':');
+    if (name.empty() || colon == 0 || (colon != std::string::npos && colon + 1 == name.size()))
+      throw UsageError(flag + " " + text + ": expected joint names separated by commas" +
+                       (tips ? " (NAME or NAME:TIP)" : ""));
+    if (colon != std::string::npos && !tips) throw UsageError(flag + " " + name + ": a joint name, without :TIP");
+    names.push_back(std::move(name));
+    if (comma == std::string::npos) return names;
+    from = comma + 1;
+  }
 }
 
 // Bad input found before any work: the output file must not exist afterwards either.
@@ -90,6 +116,16 @@ ClipOptions parse(Args& args, const std::string& command) {
       o.settings.time_shift = number_of(args.value_of(a), a, -scene::kMaxTimeShift, scene::kMaxTimeShift);
     } else if (a == "--cartoon-filter") {
       o.settings.cartoon_filter = number_of(args.value_of(a), a, -scene::kMaxCartoonFilter, scene::kMaxCartoonFilter);
+    } else if (a == "--springs") {
+      o.settings.springs = joint_list(args.value_of(a), a, true);
+    } else if (a == "--spring-stiffness") {
+      o.settings.spring_stiffness = number_of(args.value_of(a), a, scene::kMinSpringStiffness, scene::kMaxSpringStiffness);
+    } else if (a == "--spring-damping") {
+      o.settings.spring_damping = number_of(args.value_of(a), a, 0.f, scene::kMaxSpringDamping);
+    } else if (a == "--bone-squash") {
+      o.settings.bone_squash = joint_list(args.value_of(a), a, false);
+    } else if (a == "--squash-strength") {
+      o.settings.squash_strength = number_of(args.value_of(a), a, 0.f, scene::kMaxSquashStrength);
     } else if (a == "--clip") {
       o.clip_name = args.value_of(a);
     } else if (a == "--size" && command == "clip") {
@@ -135,12 +171,52 @@ scene::ClipSource load(const ClipOptions& o) {
   }
 }
 
+// The joints --springs and --bone-squash name, checked against the clip's skeleton: a name it
+// lacks (listing the close ones), a root, a joint with no bone is bad input (exit 2).
+void check_joints(const scene::ClipSource& source, const ClipOptions& o) {
+  std::string bad = scene::check_clip_joints(source.skeleton, o.settings);
+  if (bad.empty()) return;
+  for (const auto& [field, flag] : {std::pair{"springs: ", "--springs: "}, std::pair{"bone_squash: ", "--bone-squash: "}})
+    if (bad.rfind(field, 0) == 0) bad = flag + bad.substr(std::string(field).size());
+  throw UsageError(o.input + ": " + bad);
+}
+
+// Prepares the clip; what the Character refuses in the settings is bad input too.
+std::unique_ptr<scene::AmplifiedClip> amplify(const scene::ClipSource& source, const ClipOptions& o) {
+  check_joints(source, o);
+  try {
+    return std::make_unique<scene::AmplifiedClip>(source, o.settings);
+  } catch (const scene::ClipError& e) {
+    throw UsageError(e.what());
+  }
+}
+
 void note_legs(const scene::AmplifiedClip& clip, const ClipOptions& o) {
   if (o.settings.foot_lock && !clip.has_legs())
     std::fprintf(stderr,
                  "toonamp: note: %s: no legs found, by joint name (foot, ankle) or by the skeleton's shape (two end "
                  "chains that reach the floor); --foot-lock does nothing\n",
                  o.input.c_str());
+}
+
+// A BVH stores no scales, and positions only where a joint has position channels: the bake
+// loses the squash of a bone drawn by scale (one along a local axis) or whose tip has none.
+void note_squash_in_bake(const scene::ClipSource& source, const ClipOptions& o) {
+  std::string lost;
+  for (const std::string& name : o.settings.bone_squash) {
+    const int j = source.skeleton.find(name);
+    int child = -1;
+    for (int k = j + 1; k < source.skeleton.size() && child < 0; ++k)
+      if (source.skeleton.joints[k].parent == j) child = k;
+    if (j < 0 || child < 0) continue;
+    const glm::vec3 offset = source.skeleton.joints[child].rest_offset;
+    bool along_axis = false;
+    for (int a = 0; a < 3; ++a) along_axis = along_axis || std::fabs(offset[a]) > 0.99f * glm::length(offset);
+    if (along_axis || !source.curves->layout[child].has_position()) lost += (lost.empty() ? "" : ", ") + name;
+  }
+  if (!lost.empty())
+    std::fprintf(stderr, "toonamp: note: --bone-squash: a BVH has no scale channels; the bake leaves out the squash of %s\n",
+                 lost.c_str());
 }
 
 // "rendering [=====     ]  45%" on stderr, only when stderr is a terminal and the work takes
@@ -183,7 +259,8 @@ class Progress {
 int clip_command(Args& args) {
   const ClipOptions o = parse(args, "clip");
   const scene::ClipSource source = load(o);
-  scene::AmplifiedClip amplified(source, o.settings);
+  const std::unique_ptr<scene::AmplifiedClip> clip = amplify(source, o);
+  scene::AmplifiedClip& amplified = *clip;
   note_legs(amplified, o);
   std::vector<std::string> notes;
   ClipCharacters characters = app::make_clip_characters(source, &notes);
@@ -209,8 +286,10 @@ int clip_command(Args& args) {
 int bake_command(Args& args) {
   const ClipOptions o = parse(args, "bake");
   const scene::ClipSource source = load(o);
-  scene::AmplifiedClip amplified(source, o.settings);
+  const std::unique_ptr<scene::AmplifiedClip> clip = amplify(source, o);
+  scene::AmplifiedClip& amplified = *clip;
   note_legs(amplified, o);
+  note_squash_in_bake(source, o);
   Progress progress("baking");
   scene::bake_to_bvh(amplified, o.out, [&](int done, int total) { progress.step(done, total); });
   progress.finish();

@@ -59,15 +59,19 @@ ClipExtent measure_clip(ClipCharacters& c, scene::AmplifiedClip& clip) {
   const double duration = std::max(original.duration(), clip.duration());
   Pose pose = rest_pose(skeleton);
   size_weights(original, pose);  // the morph weights too (the amplified clip keeps their layout)
+  // With springs the amplified character is played (stepped), at most 1/30 s a step, as drawn.
+  clip.rewind();
+  const double frame = std::min(1.0 / 30.0, duration / 63.0);
   for (int i = 0; i < 64; ++i) {
     const double t = duration * i / 63.0;
     clip.original_at(t, pose);
     c.original.set_pose(pose);
     c.original.add_to(e.original);
-    clip.pose_at(std::min(t, clip.duration()), pose);
+    clip.play_to(t, frame, pose);
     c.amplified.set_pose(pose);
     c.amplified.add_to(e.amplified);
   }
+  clip.rewind();
   // Look across the way the character travels (its root from the first frame to the last),
   // when it travels at all.
   const int root = std::max(0, c.motion_root);
@@ -142,11 +146,15 @@ ClipFrames render_clip_frames(render::StrokeRenderer& renderer, scene::Amplified
   out.images.reserve(static_cast<std::size_t>(last - first));
   Pose pose = rest_pose(clip.source().skeleton);
   size_weights(original, pose);
+  // The amplified character is stepped frame by frame as a game steps it (Character::step), so
+  // its springs and bone squash swing; one frame alone (`only`) is played up to its time the
+  // same way, so it is the loop's frame.
+  clip.rewind();
   for (int i = first; i < last; ++i) {
     const double t = i * step;
     clip.original_at(t, pose);
     characters.original.set_pose(pose);
-    clip.pose_at(std::min(t, clip.duration()), pose);
+    clip.play_to(t, step, pose);
     characters.amplified.set_pose(pose);
     const render::Image left = draw(characters.original), right = draw(characters.amplified);
     render::Image both{half * 2, height, std::vector<std::uint8_t>(std::size_t(half) * 2 * height * 4)};

@@ -54,7 +54,21 @@ commands:
                               offset to the original, keeping its detail (default)
         --cartoon-filter A    the cartoon animation filter x - A*LoG(x) after exaggeration
         --time-shift S        slow down (S > 0) or speed up (S < 0) near the root's extremes
-        --foot-lock           keep planted feet where they landed (two-bone IK)
+        --foot-lock           keep planted feet where they landed (two-bone IK); the legs
+                              are found by joint name or by the skeleton's shape
+        --feet-together F     with --foot-lock: move the planted feet F of the way to the
+                              walk's centre line, 0 to 1 (default 0)
+        --jump                C also raises the root's apexes and deepens its landings
+        --springs JOINTS      spring chains (follow-through) starting at these joints, names
+                              separated by commas, each down to its chain's end (NAME:TIP: to
+                              joint TIP); they lag, overshoot and settle as the body moves
+        --spring-stiffness HZ how quickly the springs catch up, 0.1 to 20 Hz (default 2.5)
+        --spring-damping R    the springs' damping ratio, 0 to 2 (default 0.35; below 1 they
+                              overshoot)
+        --bone-squash JOINTS  these joints' bones (to their first child) stretch with their
+                              speed and squash when they stop, names separated by commas
+        --squash-strength S   stretch per bone length per second of speed, 0 to 1 (default 0.04)
+      An unknown joint name is bad input (exit 2); the message lists the close names.
   version
       Print the version.
 

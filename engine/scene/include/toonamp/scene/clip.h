@@ -2,14 +2,16 @@
 // The clip pipeline the CLI (`toonamp clip`, `toonamp bake`) and the editor's Clip panel share
 // (docs/ARCHITECTURE.md, Skeletons): load a BVH or glTF clip -> prepare it once -> pose it at any
 // time with the settings live (C, mode, foot lock, time shift, cartoon filter), no re-bake when
-// they change. The preparing and posing is the plugin's toonamp::Character (toonamp/character.h),
+// they change, or play it frame by frame with spring chains and bone squash on chosen joints.
+// The preparing, posing and playing is the plugin's toonamp::Character (toonamp/character.h),
 // the runtime a game steps:
 //
 // Amplified pose at output time t:  s = the time shift's source time of t (or t);
 //   pose = exaggerated clip at s (live C, paper or detail-preserving); jump: the root's height
 //          exaggerated by the same C;
 //   cartoon filter: the filter's change of the original pose at s, layered on top (live A);
-//   foot lock at s, on the original timeline.
+//   foot lock at s, on the original timeline;
+// then, played (play_to), the springs and bone squash at the Character's fixed internal step.
 
 #include <functional>
 #include <optional>
@@ -71,6 +73,17 @@ struct ClipSettings {
   // Jump (paper §3.3.2): C also raises the root's apexes and deepens its landings, with a
   // rebound; the highest apex rises by C / 90 deg of the root's median height.
   bool jump = false;
+  // Spring chains (follow-through): each entry names the joint a chain starts at; the chain runs
+  // down its first children to the end, or to joint TIP when written "NAME:TIP". Every chain
+  // shares the spring's stiffness (Hz: how quickly it catches up) and damping ratio (below 1 it
+  // overshoots).
+  std::vector<std::string> springs;
+  float spring_stiffness = 2.5f;
+  float spring_damping = 0.35f;
+  // Bone squash & stretch by velocity on these joints' bones (each to its first child), by
+  // `squash_strength` of stretch per bone length per second of speed.
+  std::vector<std::string> bone_squash;
+  float squash_strength = 0.04f;
   friend bool operator==(const ClipSettings&, const ClipSettings&) = default;
 };
 
@@ -78,23 +91,38 @@ struct ClipSettings {
 inline constexpr float kMaxExaggerate = 360.f;
 inline constexpr float kMaxTimeShift = 0.9f;
 inline constexpr float kMaxCartoonFilter = 10.f;
+inline constexpr float kMinSpringStiffness = 0.1f, kMaxSpringStiffness = 20.f;  // Hz
+inline constexpr float kMaxSpringDamping = 2.f;
+inline constexpr float kMaxSquashStrength = 1.f;
+
+// Takes a skeleton and settings; returns what is wrong with the joints the springs and bone
+// squash name ("" when nothing is): a name the skeleton lacks (with the joints of close names),
+// a root as a chain's start, a tip not below its start, a joint with no bone. The message starts
+// with the setting ("springs: ", "bone_squash: ").
+std::string check_clip_joints(const Skeleton& skeleton, const ClipSettings& settings);
+// Takes a skeleton and a name; returns up to `most` joint names that look like it (any case:
+// one contains the other, or a few letters differ), closest first.
+std::vector<std::string> close_joint_names(const Skeleton& skeleton, const std::string& name, int most = 5);
 
 // A source prepared for live amplification: a thin user of the plugin's toonamp::Character, so
 // the CLI and the editor pose a clip with the very code a game steps. Keeps a reference to the
 // source: it must outlive this.
 class AmplifiedClip {
  public:
-  // Prepares both exaggeration modes, the cartoon filter and the foot lock once (allocates).
-  // Throws ClipError (naming the source's path) when the clip does not fit its skeleton or a
-  // setting is not finite.
+  // Prepares both exaggeration modes, the cartoon filter, the foot lock and the springs once
+  // (allocates). Throws ClipError (naming the source's path) when the clip does not fit its
+  // skeleton, a setting is not finite or a joint cannot carry what the settings put on it
+  // (check_clip_joints).
   explicit AmplifiedClip(const ClipSource& source, const ClipSettings& settings = {});
   AmplifiedClip(const AmplifiedClip&) = delete;
   AmplifiedClip& operator=(const AmplifiedClip&) = delete;
 
-  // New settings take effect at the next pose_at. C, mode, foot lock and A cost nothing; a new
-  // time-shift amount rebuilds the retiming table (O(frames * extremes), no clip is re-baked).
-  // Returns false, keeping the previous settings, for a setting that is not finite.
-  bool set(const ClipSettings& settings);
+  // New settings take effect at the next pose_at or play_to. C, mode, foot lock, A and the
+  // springs' and squash's numbers cost nothing; a new time-shift amount rebuilds the retiming
+  // table (O(frames * extremes), no clip is re-baked); new spring or squash joints rebuild those
+  // and rewind the playing. Returns false, keeping the previous settings, for a setting that is
+  // not finite or joints that cannot carry it; then `error` (if given) says why.
+  bool set(const ClipSettings& settings, std::string* error = nullptr);
   const ClipSettings& settings() const { return settings_; }
 
   // Seconds of the amplified clip (a time shift may change it; kept by default).
@@ -104,6 +132,21 @@ class AmplifiedClip {
   void pose_at(double t, Pose& pose) { character_.amplified_pose_at(t, pose); }
   // The original clip's pose at t (clamped), for the side-by-side preview. No allocation.
   void original_at(double t, Pose& pose) const { character_.original_pose_at(t, pose); }
+
+  // True when the settings put spring chains or bone squash on joints: a pose then depends on
+  // the motion before it (play_to), not on its time alone (pose_at).
+  bool has_springs() const { return !settings_.springs.empty() || !settings_.bone_squash.empty(); }
+  // Takes an output time in [0, duration] (clamped) and the seconds between frames; writes the
+  // amplified pose with the springs and bone squash, as a game stepping the Character
+  // (Character::step) `frame_seconds` at a time shows it, the clip looping. After rewind() (and
+  // at first) it starts at rest and plays one loop to warm up, so a loop's frames join without a
+  // jump and the same calls give the same poses; a later time steps on from the last call, an
+  // earlier one wraps on through the loop seam when that is a few frames ahead, else rewinds.
+  // Without springs it is pose_at(t), bit for bit. No allocation; O(joints) per internal step
+  // played.
+  void play_to(double t, double frame_seconds, Pose& pose);
+  // Forgets the playing: the next play_to starts at rest with its warm-up loop.
+  void rewind() { played_ = false; }
 
   // False when the skeleton has no legs, by joint name (foot, ankle) or by shape (the foot lock
   // does nothing).
@@ -116,8 +159,9 @@ class AmplifiedClip {
   // The runtime underneath, for a caller that steps it as a game would.
   Character& character() { return character_; }
 
-  // The amplified clip with one key per original frame time over duration() (what bake writes);
-  // `progress` (if set) hears (keys done, keys) after each key.
+  // The amplified clip with one key per original frame time over duration() (what bake writes),
+  // the springs played as play_to plays them (rewound first); `progress` (if set) hears (keys
+  // done, keys) after each key.
   using Progress = std::function<void(int done, int total)>;
   Clip bake(const Progress& progress = {});
 
@@ -126,6 +170,10 @@ class AmplifiedClip {
   ClipSettings settings_;
   CharacterSettings character_settings_;  // settings_ in the Character's terms (kept: no allocation)
   Character character_;
+  // play_to's state: whether it has played since rewind, the frame it steps by, the clip time
+  // of its last pose.
+  bool played_ = false;
+  double played_frame_ = 0.0, played_time_ = 0.0;
 };
 
 // Writes the amplified clip as BVH, atomically (io::write_bvh), in the source's channel layout.
