@@ -89,7 +89,8 @@ const ShellContent::CanvasMeshes* ClipPreview::update(const editor::Editor::Clip
     strokes = clip_strokes(c, c.original, camera_, ground_, float(fb_width), fb_scale, strokes_, strokes);
   }
   if (amplified) {
-    v.clip->pose_at(std::min(t, v.clip->duration()), pose_);
+    // Played as a game steps it, so the springs and bone squash swing (a scrub back replays).
+    v.clip->play_to(t, 1.0 / 60.0, pose_);
     shift_roots(v.source->skeleton, pose_, shift_);
     c.amplified.set_pose(pose_);
     draws_.insert(draws_.end(), c.amplified.draws().begin(), c.amplified.draws().end());

@@ -44,13 +44,22 @@ bool sync_clip(State& s, const ClipDocument& target, std::string& error) {
     s.clip_cache[cache_key(target)] = cached;
     s.clip_cache[cache_key({target.path, cached->source->animation, {}})] = cached;
   }
+  const std::shared_ptr<LoadedClip> before = s.clip_loaded;
   if (s.clip_loaded != cached) {
     s.clip_loaded = cached;
     s.clip_time = 0.0;
     ++s.clip_settings_version;
   }
   if (!(s.clip_loaded->amplified->settings() == target.settings)) {
-    s.clip_loaded->amplified->set(target.settings);
+    // Refused (springs that overlap, a joint with no bone): the clip keeps its settings and the
+    // clip that played plays on.
+    if (!s.clip_loaded->amplified->set(target.settings, &error)) {
+      if (s.clip_loaded != before) {
+        s.clip_loaded = before;
+        ++s.clip_settings_version;
+      }
+      return false;
+    }
     if (!s.live_edit) ++s.clip_settings_version;
   }
   return true;
@@ -90,6 +99,16 @@ void write_clip_sidecar(const std::string& scene_path, const ClipDocument& clip)
   j.add("jump", io::Json::make_bool(st.jump));
   j.add("time_shift", io::Json::make_float(st.time_shift));
   j.add("cartoon_filter", io::Json::make_float(st.cartoon_filter));
+  const auto names = [](const std::vector<std::string>& list) {
+    std::vector<io::Json> items;
+    for (const std::string& n : list) items.push_back(io::Json::make_string(n));
+    return io::Json::make_array(std::move(items));
+  };
+  j.add("springs", names(st.springs));
+  j.add("spring_stiffness", io::Json::make_float(st.spring_stiffness));
+  j.add("spring_damping", io::Json::make_float(st.spring_damping));
+  j.add("bone_squash", names(st.bone_squash));
+  j.add("squash_strength", io::Json::make_float(st.squash_strength));
   io::write_file_atomic(clip_sidecar_path(scene_path), io::write_json(j));
 }
 
@@ -126,6 +145,24 @@ std::optional<ClipDocument> read_clip_sidecar(const std::string& scene_path) {
   if (const io::Json* v = r.optional("cartoon_filter"))
     st.cartoon_filter =
         float(io::read_number(file, *v, "cartoon_filter", -scene::kMaxCartoonFilter, scene::kMaxCartoonFilter));
+  // Springs and bone squash came later: a sidecar without them has none.
+  const auto names = [&](const io::Json& v, const char* what) {
+    std::vector<std::string> out;
+    for (const io::Json& item : io::read_array(file, v, what, 0, 10000)) {
+      out.push_back(io::read_string(file, item, what));
+      if (out.back().empty()) io::fail_at(file, item, std::string(what) + ": an empty joint name");
+    }
+    return out;
+  };
+  if (const io::Json* v = r.optional("springs")) st.springs = names(*v, "springs");
+  if (const io::Json* v = r.optional("spring_stiffness"))
+    st.spring_stiffness =
+        float(io::read_number(file, *v, "spring_stiffness", scene::kMinSpringStiffness, scene::kMaxSpringStiffness));
+  if (const io::Json* v = r.optional("spring_damping"))
+    st.spring_damping = float(io::read_number(file, *v, "spring_damping", 0.0, scene::kMaxSpringDamping));
+  if (const io::Json* v = r.optional("bone_squash")) st.bone_squash = names(*v, "bone_squash");
+  if (const io::Json* v = r.optional("squash_strength"))
+    st.squash_strength = float(io::read_number(file, *v, "squash_strength", 0.0, scene::kMaxSquashStrength));
   r.finish();
   return c;
 }
@@ -156,6 +193,10 @@ bool Editor::open_clip(const std::string& path, std::string& error, const std::s
   next.path = ec ? path : absolute.lexically_normal().string();
   next.animation = animation;
   next.settings = s.clip.path.empty() ? scene::ClipSettings{} : s.clip.settings;  // keep the handles
+  if (next.path != s.clip.path) {  // but not the joints: they belong to the other skeleton
+    next.settings.springs.clear();
+    next.settings.bone_squash.clear();
+  }
   // A glTF's first animation is named in the document, so the picker shows it.
   std::string load_error;
   if (!detail::sync_clip(s, next, load_error)) {

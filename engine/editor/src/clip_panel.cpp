@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <string_view>
 #include <vector>
 
 #include <imgui.h>
@@ -47,6 +48,79 @@ void draw_handle(ImDrawList* dl, glm::vec2 p, ClipHandle h, bool hot) {
 }
 
 std::string file_name(const std::string& path) { return std::filesystem::path(path).filename().string(); }
+
+bool has_child(const Skeleton& skeleton, int j) {
+  for (int k = j + 1; k < skeleton.size(); ++k)
+    if (skeleton.joints[k].parent == j) return true;
+  return false;
+}
+
+// The joint a springs entry starts at ("NAME" or "NAME:TIP").
+std::string_view chain_base(const std::string& entry) { return std::string_view(entry).substr(0, entry.find(':')); }
+
+// The skeleton's joints below a root that have a bone, a tick box each, in a scrolled box: the
+// setting `field` holds the ticked ones (`name_of` gives an entry's joint). A tick is one undo
+// step: the settings with the joint added to or removed from `field` go to set_clip_settings,
+// which refuses (the status bar says why) a joint that cannot carry it.
+template <class NameOf>
+void joint_ticks(Editor& e, State& s, const char* id, const char* label_prefix, const std::vector<std::string>& picked,
+                 std::vector<std::string> scene::ClipSettings::*field, NameOf name_of,
+                 const std::function<void(const char*)>& remember) {
+  const Skeleton& skeleton = s.clip_loaded->source->skeleton;
+  ImGui::BeginChild(id, ImVec2(150.f, 6.f * ImGui::GetFrameHeightWithSpacing()), true, ImGuiWindowFlags_HorizontalScrollbar);
+  std::string label;
+  for (int j = 0; j < skeleton.size(); ++j) {
+    const Joint& joint = skeleton.joints[j];
+    if (joint.parent < 0 || joint.end_site || !has_child(skeleton, j)) continue;
+    auto at = std::find_if(picked.begin(), picked.end(), [&](const std::string& p) { return name_of(p) == joint.name; });
+    bool on = at != picked.end();
+    label.assign(joint.name).append("##").append(label_prefix);
+    if (ImGui::Checkbox(label.c_str(), &on)) {
+      scene::ClipSettings next = s.clip.settings;
+      std::vector<std::string>& list = next.*field;
+      if (on) list.push_back(joint.name);
+      else list.erase(list.begin() + (at - picked.begin()));
+      if (!e.set_clip_settings(next)) break;  // refused: the status bar says why
+    }
+    remember(label.c_str());
+  }
+  ImGui::EndChild();
+}
+
+// A slider of the clip settings, live while it moves and one undo step on release.
+void clip_slider(Editor& e, State& s, const char* label, float scene::ClipSettings::*field, float lo, float hi,
+                 const char* format, ImGuiSliderFlags flags, const std::function<void(const char*)>& remember) {
+  scene::ClipSettings next = s.clip.settings;
+  const bool moved = ImGui::SliderFloat(label, &(next.*field), lo, hi, format, flags);
+  remember(label);
+  if (moved) e.edit_clip_settings(next);
+  if (ImGui::IsItemDeactivatedAfterEdit()) e.end_clip_edit();
+}
+
+// Springs (follow-through) and bone squash on joints picked from the skeleton, side by side,
+// and their sliders.
+void draw_pose_amplifiers(Editor& e, State& s, const std::function<void(const char*)>& remember) {
+  if (!s.clip_loaded) return;
+  ImGui::TextUnformatted("springs from:");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Follow-through: a chain from each ticked joint down lags behind the body, overshoots when it "
+                      "stops, then settles");
+  ImGui::SameLine(165.f);
+  ImGui::TextUnformatted("bone squash on:");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Each ticked bone stretches with its speed and squashes when it stops");
+  joint_ticks(e, s, "##spring_joints", "spring", s.clip.settings.springs, &scene::ClipSettings::springs, chain_base, remember);
+  ImGui::SameLine();
+  joint_ticks(e, s, "##squash_joints", "squash", s.clip.settings.bone_squash, &scene::ClipSettings::bone_squash,
+              [](const std::string& name) { return std::string_view(name); }, remember);
+  ImGui::PushItemWidth(150.f);
+  clip_slider(e, s, "spring stiffness##clip", &scene::ClipSettings::spring_stiffness, scene::kMinSpringStiffness,
+              scene::kMaxSpringStiffness, "%.2f Hz", ImGuiSliderFlags_Logarithmic, remember);
+  clip_slider(e, s, "spring damping##clip", &scene::ClipSettings::spring_damping, 0.f, scene::kMaxSpringDamping, "%.2f",
+              ImGuiSliderFlags_None, remember);
+  clip_slider(e, s, "squash strength##clip", &scene::ClipSettings::squash_strength, 0.f, scene::kMaxSquashStrength, "%.3f",
+              ImGuiSliderFlags_Logarithmic, remember);
+  ImGui::PopItemWidth();
+}
 
 }  // namespace
 
@@ -177,6 +251,8 @@ void draw_clip_tab(Editor& e, State& s, const std::function<void(const char*)>& 
   if (ImGui::Button("Export clip GIF...")) open_clip_export_prompt(s);
   remember("Export clip GIF...");
   ImGui::Separator();
+  draw_pose_amplifiers(e, s, remember);
+  ImGui::Separator();
   ImGui::TextWrapped("The curve's handles (paper section 3.4): red, up/down: amplitude C of the extremes. "
                      "Orange, left/right: time near the extremes (right lingers there, left rushes "
                      "through). Purple, down: the cartoon filter's anticipation and follow-through.");
@@ -244,8 +320,9 @@ void draw_clip_curve(Editor& e, State& s, glm::vec2 win, float toolbar_width) {
   ImGui::TextColored(ImVec4(0.95f, 0.65f, 0.2f, 1.f), "time shift = %+.2f (%s)", st.time_shift,
                      st.time_shift > 0.f ? "slower at the extremes" : st.time_shift < 0.f ? "faster at the extremes" : "off");
   ImGui::TextColored(ImVec4(0.7f, 0.5f, 0.95f, 1.f), "cartoon filter A = %.2f", st.cartoon_filter);
-  ImGui::Text("%s%s%s", st.mode == ExaggerateMode::paper ? "paper mode" : "detail-preserving",
-              st.foot_lock ? ", foot lock on" : "", st.jump ? ", jump" : "");
+  ImGui::Text("%s%s%s%s%s", st.mode == ExaggerateMode::paper ? "paper mode" : "detail-preserving",
+              st.foot_lock ? ", foot lock on" : "", st.jump ? ", jump" : "", st.springs.empty() ? "" : ", springs",
+              st.bone_squash.empty() ? "" : ", bone squash");
   const ImVec2 wpos = ImGui::GetWindowPos();
   ImGui::End();
   // The characters are framed in the canvas left of the toolbar and above this panel.
