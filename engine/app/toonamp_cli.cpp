@@ -62,7 +62,7 @@ commands:
         --springs JOINTS      spring chains (follow-through) starting at these joints, names
                               separated by commas, each down to its chain's end (NAME:TIP: to
                               joint TIP); they lag, overshoot and settle as the body moves
-        --spring-stiffness HZ how quickly the springs catch up, 0.1 to 20 Hz (default 2.5)
+        --spring-stiffness HZ how quickly the springs catch up, 0.1 to 8 Hz (default 2.5)
         --spring-damping R    the springs' damping ratio, 0 to 2 (default 0.35; below 1 they
                               overshoot)
         --bone-squash JOINTS  these joints' bones (to their first child) stretch with their

@@ -61,7 +61,7 @@ expect tip_not_below    "--springs: Neck:LeftHand: 'LeftHand' is not below 'Neck
 expect overlap          "--springs: the chain from 'LeftForeArm' overlaps another chain at 'LeftForeArm'" "$o" clip "$walk" --gif "$o" --springs LeftArm,LeftForeArm
 expect empty_name       "--springs Neck,,Head: expected joint names separated by commas" "$o" clip "$walk" --gif "$o" --springs Neck,,Head
 expect squash_tip       "--bone-squash Spine:Chest: a joint name, without :TIP"     "$o" clip "$walk" --gif "$o" --bone-squash Spine:Chest
-expect stiffness_range  "--spring-stiffness 50: expected a number from 0\.1 to 20"  "$o" clip "$walk" --gif "$o" --springs Neck --spring-stiffness 50
+expect stiffness_range  "--spring-stiffness 9: expected a number from 0\.1 to 8"    "$o" clip "$walk" --gif "$o" --springs Neck --spring-stiffness 9
 expect damping_range    "--spring-damping -1: expected a number from 0 to 2"        "$o" clip "$walk" --gif "$o" --springs Neck --spring-damping -1
 expect strength_range   "--squash-strength 3: expected a number from 0 to 1"        "$o" clip "$walk" --gif "$o" --bone-squash Spine --squash-strength 3
 expect springs_value    "--springs needs a value"                                   "$o" clip "$walk" --gif "$o" --springs
@@ -72,7 +72,7 @@ run plain "$tmp/plain.gif" clip "$walk" --gif "$tmp/plain.gif" "${common[@]}" &&
   run springs "$tmp/springs.gif" clip "$walk" --gif "$tmp/springs.gif" "${common[@]}" --springs LeftArm,RightArm,Neck &&
   differ "--springs changes the GIF" "$tmp/plain.gif" "$tmp/springs.gif"
 run stiff "$tmp/stiff.gif" clip "$walk" --gif "$tmp/stiff.gif" "${common[@]}" --springs LeftArm,RightArm,Neck \
-    --spring-stiffness 12 --spring-damping 1.5 &&
+    --spring-stiffness 7 --spring-damping 1.5 &&
   differ "--spring-stiffness and --spring-damping change the GIF" "$tmp/springs.gif" "$tmp/stiff.gif"
 run squash "$tmp/squash.gif" clip "$walk" --gif "$tmp/squash.gif" "${common[@]}" --bone-squash Spine,LeftUpLeg,RightUpLeg --squash-strength 0.5 &&
   differ "--bone-squash changes the GIF" "$tmp/plain.gif" "$tmp/squash.gif"
@@ -119,7 +119,7 @@ fi
 
 # --help lists the options with their ranges.
 help="$("$cli" --help)"
-for line in "--springs JOINTS" "--spring-stiffness HZ .*0\.1 to 20 Hz" "--spring-damping R .*0 to 2" "--bone-squash JOINTS" \
+for line in "--springs JOINTS" "--spring-stiffness HZ .*0\.1 to 8 Hz" "--spring-damping R .*0 to 2" "--bone-squash JOINTS" \
             "--squash-strength S .*0 to 1" "NAME:TIP" "close names"; do
   if grep -Eq -- "$line" <<<"$help"; then echo "ok   --help: $line"; else fail "--help does not list '$line'"; fi
 done

@@ -91,7 +91,9 @@ struct ClipSettings {
 inline constexpr float kMaxExaggerate = 360.f;
 inline constexpr float kMaxTimeShift = 0.9f;
 inline constexpr float kMaxCartoonFilter = 10.f;
-inline constexpr float kMinSpringStiffness = 0.1f, kMaxSpringStiffness = 20.f;  // Hz
+// The springs step at the Character's 1/120 s: up to 8 Hz they stay stable at every damping
+// here (semi-implicit Euler needs (h w)^2 + 4 zeta h w < 4: at damping 2, below 9 Hz).
+inline constexpr float kMinSpringStiffness = 0.1f, kMaxSpringStiffness = 8.f;  // Hz
 inline constexpr float kMaxSpringDamping = 2.f;
 inline constexpr float kMaxSquashStrength = 1.f;
 
