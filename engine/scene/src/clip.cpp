@@ -143,6 +143,9 @@ bool same_joints(const ClipSettings& a, const ClipSettings& b) {
   return a.springs == b.springs && a.bone_squash == b.bone_squash;
 }
 
+// How long play_to plays before its first pose, at least (whole loops).
+constexpr double kWarmUpSeconds = 4.0;
+
 // A shared pointer that does not own: the source outlives the clip that poses it.
 template <class T>
 std::shared_ptr<const T> borrowed(const T& object) {
@@ -253,7 +256,10 @@ void AmplifiedClip::play_to(double t, double frame_seconds, Pose& pose) {
     character_.reset();  // clip time 0, the springs at rest
     played_ = true;
     played_frame_ = frame;
-    ahead = duration + target;  // a loop to warm up, then on to the time
+    // Whole loops to warm up, at least a few seconds (a soft spring on a short loop takes more
+    // than one to settle into its swing), then on to the time.
+    const double loops = std::clamp(std::ceil(kWarmUpSeconds / std::max(duration, 1e-3)), 1.0, 100.0);
+    ahead = loops * duration + target;
   }
   // Whole frames, then the rest: the same calls step the same dt sequence (deterministic).
   while (ahead > eps) {

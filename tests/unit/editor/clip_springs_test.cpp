@@ -3,6 +3,7 @@
 // as undo steps, and the sidecar keeps them (older sidecars load without them).
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 
 #include <glm/gtc/quaternion.hpp>
@@ -75,6 +76,13 @@ TEST(ClipSprings, PlayToSwingsTheChainsOnlyAndIsTheSameFramePlayedAlone) {
       else elsewhere = std::max(elsewhere, d);
     }
   }
+  // The loop joins: played on through the seam, its first frame comes back as it was.
+  Pose again = rest_pose(s);
+  clip.play_to(0.0, frame, again);
+  float seam = 0.f;
+  for (int j = 0; j < s.size(); ++j) seam = std::max(seam, angle_between(again.rotations[j], played[0].rotations[j]));
+  std::printf("  springs swing up to %.3f rad; the loop's first frame comes back within %.3g rad\n", swing, seam);
+  EXPECT_LT(seam, 0.01f);
   EXPECT_GT(swing, 0.05f) << "the springs do not swing";
   // Outside the chains only the Character's clock (a sum of float frames) can differ.
   EXPECT_LT(elsewhere, 1e-4f) << "a joint outside the chains moved";

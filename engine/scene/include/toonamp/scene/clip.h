@@ -141,8 +141,8 @@ class AmplifiedClip {
   // Takes an output time in [0, duration] (clamped) and the seconds between frames; writes the
   // amplified pose with the springs and bone squash, as a game stepping the Character
   // (Character::step) `frame_seconds` at a time shows it, the clip looping. After rewind() (and
-  // at first) it starts at rest and plays one loop to warm up, so a loop's frames join without a
-  // jump and the same calls give the same poses; a later time steps on from the last call, an
+  // at first) it starts at rest and plays whole loops, at least four seconds, to warm up, so a
+  // loop's frames join without a jump and the same calls give the same poses; a later time steps on from the last call, an
   // earlier one wraps on through the loop seam when that is a few frames ahead, else rewinds.
   // Without springs it is pose_at(t), bit for bit. No allocation; O(joints) per internal step
   // played.
