@@ -21,7 +21,7 @@ void GoalColumns::clear(int columns) {
   std::fill(qy, qy + columns, 0.f);
 }
 
-void rigid_columns(const LatticeGrid& grid, const Rigid2& frame, GoalColumns& g) {
+TOONAMP_HOT void rigid_columns(const LatticeGrid& grid, const Rigid2& frame, GoalColumns& g) {
   const Transform place(frame);
   const glm::vec2 down = place.rotate({0.f, grid.cell_size});
   const int row = grid.line_of_action_row();
@@ -45,7 +45,7 @@ void add_columns_to(const LatticeGrid& grid, const GoalColumns& g, std::span<flo
   }
 }
 
-void projection_range(const LatticeGrid& grid, const GoalColumns& g, glm::vec2 tangent, float& lo, float& hi) {
+TOONAMP_HOT void projection_range(const LatticeGrid& grid, const GoalColumns& g, glm::vec2 tangent, float& lo, float& hi) {
   // Along a column the goal is linear in the row, so the side columns reach their extremes in
   // the first and last rows: those two rows are the whole boundary's range.
   const float d0 = float(-grid.line_of_action_row()), d1 = float(grid.ny - 1 - grid.line_of_action_row());
@@ -141,7 +141,7 @@ inline __attribute__((always_inline)) void fill_squash(const LatticeGrid& grid, 
 
 }  // namespace
 
-TOONAMP_CLONES void fill_goal(const LatticeGrid& grid, GoalColumns& g, const NodeStages& stages, float* tx,
+TOONAMP_HOT TOONAMP_CLONES void fill_goal(const LatticeGrid& grid, GoalColumns& g, const NodeStages& stages, float* tx,
                               float* ty) {
   for (int j = 0; j < kGoalBlock; ++j) {  // the first columns again after the last (see fill)
     const int c = j < grid.nx ? j : j - grid.nx;

@@ -31,7 +31,7 @@ TOONAMP_CLONES void blend_toward_rest(const Rigid2& frame, float lambda, const f
 
 }  // namespace
 
-GuardAction guard_goal_shape(const GuardedLattice& l, const Rigid2& frame, bool& folded) {
+TOONAMP_HOT GuardAction guard_goal_shape(const GuardedLattice& l, const Rigid2& frame, bool& folded) {
   const auto thin = [&] { return count_thin_cells(l.grid, l.tx.data(), l.ty.data(), l.cell_valid, kMinTargetRatio); };
   if (!folded && thin() == 0) return GuardAction::kNone;
   // Each cell's area is quadratic in λ, so one pass tells which of the first blends unfold every
@@ -59,7 +59,7 @@ GuardAction guard_goal_shape(const GuardedLattice& l, const Rigid2& frame, bool&
   return GuardAction::kBlended;
 }
 
-GuardAction guard_lattice(const GuardedLattice& l, const Rigid2& frame, const float* fixed, std::span<float> scratch) {
+TOONAMP_HOT GuardAction guard_lattice(const GuardedLattice& l, const Rigid2& frame, const float* fixed, std::span<float> scratch) {
   const LatticeGrid& g = l.grid;
   const auto thin = [&] { return count_thin_cells(g, l.x.data(), l.y.data(), l.cell_valid, kMinCellAreaRatio); };
   const std::size_t n = l.x.size();
@@ -88,7 +88,7 @@ GuardAction guard_lattice(const GuardedLattice& l, const Rigid2& frame, const fl
   return GuardAction::kSnapped;
 }
 
-TOONAMP_CLONES int count_thin_cells(const LatticeGrid& g, const float* __restrict x, const float* __restrict y,
+TOONAMP_HOT TOONAMP_CLONES int count_thin_cells(const LatticeGrid& g, const float* __restrict x, const float* __restrict y,
                      const float* __restrict valid, float min_ratio) {
   const std::size_t n = std::size_t(g.node_count()), nx = std::size_t(g.nx);
   const float limit = min_ratio * g.cell_size * g.cell_size;
@@ -102,7 +102,7 @@ TOONAMP_CLONES int count_thin_cells(const LatticeGrid& g, const float* __restric
   return thin;
 }
 
-TOONAMP_CLONES int first_unfolded_blend(const LatticeGrid& g, float c, float s, const float* __restrict x,
+TOONAMP_HOT TOONAMP_CLONES int first_unfolded_blend(const LatticeGrid& g, float c, float s, const float* __restrict x,
                                            const float* __restrict y, const float* __restrict valid,
                                            float min_ratio, bool& sure) {
   sure = false;
@@ -167,7 +167,7 @@ TOONAMP_CLONES int first_unfolded_blend(const LatticeGrid& g, float c, float s, 
 // that jumps (arcs turning the row round) thins cells faster than part of the way can follow.
 // The areas come from one vectorised pass; only thin cells, and the cells after one whose nodes
 // moved, are looked at again.
-TOONAMP_CLONES int release_thin_cells(const LatticeGrid& g, Release how, float limit, float want,
+TOONAMP_HOT TOONAMP_CLONES int release_thin_cells(const LatticeGrid& g, Release how, float limit, float want,
                                        const float* __restrict valid, const float* __restrict fixed,
                                        const float* __restrict tx, const float* __restrict ty, float* __restrict x,
                                        float* __restrict y, float* __restrict vx, float* __restrict vy,

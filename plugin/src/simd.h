@@ -7,6 +7,10 @@
 // same bits.
 // TOONAMP_IVDEP: the loop writes arrays it does not read at other indices; without it GCC's runtime
 // alias checks exceed their limit and it falls back to scalar code.
+// TOONAMP_HOT: a function of the per-step path. GCC puts these in .text.hot, which the linker
+// gathers in one place: a world of many small objects runs the whole path once per object, and
+// its code, spread over the library in link order, overflows the L1 instruction cache (docs/
+// PERFORMANCE.md, "The world split by job").
 //
 // Files with hot loops also say `#pragma GCC optimize("O3", "no-trapping-math")`: -O2's
 // vectoriser refuses runtime trip counts, and if-conversion of selects needs no-trapping-math.
@@ -16,6 +20,12 @@
 #define TOONAMP_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
 #else
 #define TOONAMP_CLONES
+#endif
+
+#if defined(__GNUC__) || defined(__clang__)
+#define TOONAMP_HOT __attribute__((hot))
+#else
+#define TOONAMP_HOT
 #endif
 
 #if defined(__GNUC__) && !defined(__clang__)

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "numeric.h"
+#include "simd.h"
 #include "world/prefetch.h"
 #include "world/world_impl.h"
 
@@ -211,7 +212,7 @@ Status World::clear_parent(ObjectId child) {
   return {};
 }
 
-void World::step(float dt) {
+TOONAMP_HOT void World::step(float dt) {
   Impl& w = *impl_;
   if (!std::isfinite(dt) || dt < 0.f) dt = 0.f;
   const double h = w.h();

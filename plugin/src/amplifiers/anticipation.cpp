@@ -15,6 +15,7 @@
 
 #include "../line_of_action.h"
 #include "../numeric.h"
+#include "../simd.h"
 
 namespace toonamp::anticipation {
 namespace {
@@ -25,13 +26,13 @@ float smoothstep(float t) {
 float finite_or(float v, float d) { return std::isfinite(v) ? v : d; }
 }  // namespace
 
-float pull_curve(float p) {
+TOONAMP_HOT float pull_curve(float p) {
   if (!(p > 0.f) || !(p < 1.f)) return 0.f;
   constexpr float kPeak = 0.75f;
   return p < kPeak ? smoothstep(p / kPeak) : 1.f - smoothstep((p - kPeak) / (1.f - kPeak));
 }
 
-Phase timing(const AnticipationSettings& settings, float tau) {
+TOONAMP_HOT Phase timing(const AnticipationSettings& settings, float tau) {
   tau = detail::clamp01(tau);
   const float lead = std::clamp(finite_or(settings.lead, 0.2f), 0.f, 0.9f);
   if (!settings.enabled || lead <= 0.f) return {tau, 0.f};
@@ -79,7 +80,7 @@ void trigger(AnticipationContext& ctx, glm::vec2 direction, float turn, float du
   ctx.trigger_active = true;
 }
 
-float advance(AnticipationContext& ctx, float h) {
+TOONAMP_HOT float advance(AnticipationContext& ctx, float h) {
   if (!ctx.trigger_active) return 0.f;
   ctx.trigger_elapsed += h;
   if (ctx.trigger_elapsed >= ctx.trigger_duration) {
@@ -89,7 +90,7 @@ float advance(AnticipationContext& ctx, float h) {
   return pull_curve(ctx.trigger_elapsed / ctx.trigger_duration);
 }
 
-Rigid2 pullback(const AnticipationSettings& settings, float pull, float object_size,
+TOONAMP_HOT Rigid2 pullback(const AnticipationSettings& settings, float pull, float object_size,
                 glm::vec2 direction, float turn, glm::vec2 pivot) {
   if (!(pull > 0.f)) return {};
   if (turn != 0.f) {
@@ -100,7 +101,7 @@ Rigid2 pullback(const AnticipationSettings& settings, float pull, float object_s
   return {0.f, -d * detail::safe_normalize(direction, glm::vec2(0.f))};
 }
 
-void add_columns(const AnticipationSettings& settings, const AnticipationContext& ctx, const LatticeGrid& grid,
+TOONAMP_HOT void add_columns(const AnticipationSettings& settings, const AnticipationContext& ctx, const LatticeGrid& grid,
                  const Rigid2& frame, float pull, detail::GoalColumns& g) {
   const float k = std::clamp(finite_or(settings.strength, 0.f), 0.f, 1.f) * std::clamp(pull, 0.f, 1.f);
   if (k == 0.f || ctx.pose.size() != std::size_t(grid.nx)) return;

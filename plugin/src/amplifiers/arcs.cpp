@@ -13,6 +13,7 @@
 
 #include "../line_of_action.h"
 #include "../numeric.h"
+#include "../simd.h"
 
 namespace toonamp::arcs {
 
@@ -21,7 +22,7 @@ void mark_line_of_action(const LatticeGrid& grid, std::span<NodeRole> roles) {
   for (int c = 0; c < grid.nx; ++c) roles[std::size_t(grid.index(c, row))] = NodeRole::kRigid;
 }
 
-void add_columns(const ArcsSettings& settings, const LatticeGrid& grid, const Rigid2& frame, glm::vec2 tangent,
+TOONAMP_HOT void add_columns(const ArcsSettings& settings, const LatticeGrid& grid, const Rigid2& frame, glm::vec2 tangent,
                  const CentrePath& path, detail::GoalColumns& g) {
   const float k = std::isfinite(settings.strength) ? std::clamp(settings.strength, 0.f, 1.f) : 0.f;
   if (k == 0.f) return;

@@ -216,7 +216,7 @@ inline __attribute__((always_inline)) void integrate_w(int w, const detail::Shap
 
 }  // namespace
 
-TOONAMP_CLONES int step(const FollowThroughSettings& settings, const SolverSettings& solver,
+TOONAMP_HOT TOONAMP_CLONES int step(const FollowThroughSettings& settings, const SolverSettings& solver,
           const LatticeGrid& grid, float object_size, float h, LatticeNodes nodes,
           FollowThroughContext& ctx) {
   const std::size_t n = std::size_t(grid.node_count());

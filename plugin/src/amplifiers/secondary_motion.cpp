@@ -25,7 +25,7 @@ int nearest_node(const LatticeGrid& grid, glm::vec2 point) {
   return grid.index(i, j);
 }
 
-Rigid2 node_frame(const LatticeGrid& grid, std::span<const float> x, std::span<const float> y, int node) {
+TOONAMP_HOT Rigid2 node_frame(const LatticeGrid& grid, std::span<const float> x, std::span<const float> y, int node) {
   const int i = node % grid.nx, j = node / grid.nx;
   const int i0 = std::max(i - 1, 0), i1 = std::min(i + 1, grid.nx - 1);
   const int j0 = std::max(j - 1, 0), j1 = std::min(j + 1, grid.ny - 1);

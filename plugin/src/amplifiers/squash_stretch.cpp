@@ -6,6 +6,7 @@
 
 #include "toonamp/amplifiers/squash_stretch.h"
 
+#include "../simd.h"
 #include "squash_stretch_stage.h"
 
 #include <algorithm>
@@ -21,16 +22,16 @@ void prepare(const SquashStretchSettings& settings, SquashStretchContext& contex
   context.table = bake(settings.profile);
 }
 
-float amount(const SquashStretchSettings& settings, const SquashStretchContext& context, float u) {
+TOONAMP_HOT float amount(const SquashStretchSettings& settings, const SquashStretchContext& context, float u) {
   return clamp_v(finite_or(settings.strength, 0.f) * context.table.at(u));
 }
 
-float amount_driven(const SquashStretchSettings& settings, float speed) {
+TOONAMP_HOT float amount_driven(const SquashStretchSettings& settings, float speed) {
   const float full = std::max(finite_or(settings.driven_full_speed, 900.f), 1e-3f);
   return clamp_v(finite_or(settings.strength, 0.f) * std::clamp(finite_or(speed, 0.f) / full, 0.f, 1.f));
 }
 
-bool make_stage(float v, glm::vec2 centre, glm::vec2 tangent, NodeStage& out) {
+TOONAMP_HOT bool make_stage(float v, glm::vec2 centre, glm::vec2 tangent, NodeStage& out) {
   v = clamp_v(v);
   const float len2 = tangent.x * tangent.x + tangent.y * tangent.y;
   if (v == 0.f || !(std::fabs(len2 - 1.f) < 1e-3f)) return false;

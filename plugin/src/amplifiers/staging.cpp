@@ -13,6 +13,7 @@
 #include <cstring>
 
 #include "../numeric.h"
+#include "../simd.h"
 
 namespace toonamp::staging {
 namespace {
@@ -79,7 +80,7 @@ void reserve(const StagingSettings& settings, StagingContext& ctx) {
   }
 }
 
-void record(const StagingSettings& settings, const LatticeGrid& g, std::span<const float> x,
+TOONAMP_HOT void record(const StagingSettings& settings, const LatticeGrid& g, std::span<const float> x,
             std::span<const float> y, const Rigid2& frame, glm::vec2 tangent, float speed,
             StagingContext& ctx) {
   if (!settings.enabled || ctx.capacity == 0 || ctx.boundary.empty()) {
@@ -164,7 +165,7 @@ void shift(StagingContext& ctx, const Rigid2& delta) {
     }
 }
 
-int collect(const StagingSettings& settings, const StagingContext& ctx, glm::vec2 tangent,
+TOONAMP_HOT int collect(const StagingSettings& settings, const StagingContext& ctx, glm::vec2 tangent,
             std::span<glm::vec2> points, std::span<Trail> trails) {
   if (!settings.enabled || !ctx.visible || ctx.capacity == 0) return 0;
   const int density = clamp_density(settings);

@@ -8,6 +8,7 @@
 
 #include "toonamp/amplifiers/time_warp.h"
 
+#include "../simd.h"
 #include "time_warp_stage.h"
 
 #include <algorithm>
@@ -15,11 +16,11 @@
 
 namespace toonamp::time_warp {
 
-bool active(const TimeWarpSettings& settings, bool arcs, bool slow_in_out, bool squash_stretch) {
+TOONAMP_HOT bool active(const TimeWarpSettings& settings, bool arcs, bool slow_in_out, bool squash_stretch) {
   return settings.enabled && arcs && slow_in_out && squash_stretch;
 }
 
-bool make_stage(const TimeWarpSettings& settings, glm::vec2 tangent, const CentrePath& path, float lo, float hi,
+TOONAMP_HOT bool make_stage(const TimeWarpSettings& settings, glm::vec2 tangent, const CentrePath& path, float lo, float hi,
                 NodeStage& out) {
   const float lag = std::isfinite(settings.lag) ? std::clamp(settings.lag, 0.f, 1.f) : 0.f;
   if (lag == 0.f || !(hi - lo > 1e-6f) || !std::isfinite(hi - lo)) return false;

@@ -8,11 +8,12 @@
 #include <algorithm>
 
 #include "../inversion_guard.h"
+#include "../simd.h"
 #include "world_impl.h"
 
 namespace toonamp {
 
-void World::Impl::write_outputs(Object& o, float alpha) {
+TOONAMP_HOT void World::Impl::write_outputs(Object& o, float alpha) {
   const std::size_t n = o.n();
   if (alpha >= 1.f) {  // at a step: prev_x/prev_y may be older (see World::step)
     std::copy(o.x.begin(), o.x.end(), o.out_x.begin());

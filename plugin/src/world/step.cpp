@@ -35,12 +35,12 @@ using detail::Timing;
 using detail::timing_at;
 
 // What the lattice guards act on.
-detail::GuardedLattice guarded(Object& o) {
+TOONAMP_HOT detail::GuardedLattice guarded(Object& o) {
   return {o.grid, o.cell_valid, o.rest_x, o.rest_y, o.tx, o.ty, o.x, o.y, o.vx, o.vy};
 }
 
 // What a guard did, in the counters.
-void tally(detail::GuardAction action, StepStats& stats) {
+TOONAMP_HOT void tally(detail::GuardAction action, StepStats& stats) {
   switch (action) {
     case detail::GuardAction::kNone: return;
     case detail::GuardAction::kBlended: ++stats.goal_blends; break;
@@ -51,7 +51,7 @@ void tally(detail::GuardAction action, StepStats& stats) {
 }
 
 // No follow-through: the lattice takes the goal shape; velocities follow from the move.
-TOONAMP_CLONES void take_targets(const float* __restrict tx, const float* __restrict ty, float* __restrict x,
+TOONAMP_HOT TOONAMP_CLONES void take_targets(const float* __restrict tx, const float* __restrict ty, float* __restrict x,
                                  float* __restrict y, float* __restrict vx, float* __restrict vy, std::size_t n,
                                  float inv_h) {
   for (std::size_t i = 0; i < n; ++i) {
@@ -62,7 +62,7 @@ TOONAMP_CLONES void take_targets(const float* __restrict tx, const float* __rest
   }
 }
 
-Rigid2 lerp_frame(const Rigid2& a, const Rigid2& b, float t) {
+TOONAMP_HOT Rigid2 lerp_frame(const Rigid2& a, const Rigid2& b, float t) {
   return {a.angle + t * (b.angle - a.angle), a.translation + t * (b.translation - a.translation)};
 }
 
@@ -94,7 +94,7 @@ struct StepState {
 };
 
 // 1. Inputs: the game's transform for this internal step (driven), the parent's lock.
-void inputs(const World::Impl& w, Object& o, float driven_t, StepState& s) {
+TOONAMP_HOT void inputs(const World::Impl& w, Object& o, float driven_t, StepState& s) {
   if (o.driven()) o.driven_now = lerp_frame(o.driven_from, o.driven_to, driven_t);
   if (o.amps.secondary_motion.enabled && o.parent_node >= 0)
     if (const Object* p = w.get(o.parent)) s.lock = secondary_motion::node_frame(p->grid, p->x, p->y, o.parent_node);
@@ -103,7 +103,7 @@ void inputs(const World::Impl& w, Object& o, float driven_t, StepState& s) {
 
 // 2. Timing: loop phase → anticipation → slow-in/out → u (a recording); a driven anticipation's
 // own clock.
-void timing(Object& o, StepState& s) {
+TOONAMP_HOT void timing(Object& o, StepState& s) {
   if (o.recorded()) {
     o.phase += double(s.h) / double(o.baked.period);
     if (o.phase >= 1.0) {
@@ -120,7 +120,7 @@ void timing(Object& o, StepState& s) {
 
 // A driven object's motion from the game's transforms: the centre's smoothed velocity, its
 // direction, and the history (with arc lengths back from now) its path answers from.
-void follow_the_game(Object& o, glm::vec2 c, float h) {
+TOONAMP_HOT void follow_the_game(Object& o, glm::vec2 c, float h) {
   if (o.stepped) {
     const glm::vec2 v = (c - o.history_at(0)) / h;
     o.driven_velocity += 0.35f * (v - o.driven_velocity);  // light smoothing of the game's input
@@ -135,7 +135,7 @@ void follow_the_game(Object& o, glm::vec2 c, float h) {
 }
 
 // 3. Rigid frame: the recorded or driven transform, preceded by the anticipation pull-back.
-void rigid_frame(Object& o, StepState& s) {
+TOONAMP_HOT void rigid_frame(Object& o, StepState& s) {
   Rigid2 own{};
   glm::vec2 turn_pivot = o.baked.pivot;
   if (o.recorded()) {
@@ -163,7 +163,7 @@ void rigid_frame(Object& o, StepState& s) {
 }
 
 // The per-node stages of the goal shape, each its amplifier's (the columns are already laid).
-detail::NodeStages node_stages(const Object& o, const StepState& s, const CentrePath& path,
+TOONAMP_HOT detail::NodeStages node_stages(const Object& o, const StepState& s, const CentrePath& path,
                                const detail::GoalColumns& cols) {
   const AmplifierSettings& amps = o.amps;
   detail::NodeStages stages;
@@ -189,7 +189,7 @@ detail::NodeStages node_stages(const Object& o, const StepState& s, const Centre
 // the nodes (goal_shape.h): the rigid frame, anticipation and arcs as column lines, then per node
 // the time warp, squash & stretch and the secondary-motion lock. Then the goal-shape guard, where
 // an amplifier that bends may have folded it (the rigid frame and squash & stretch cannot).
-detail::GuardAction goal_shape(Object& o, const StepState& s) {
+TOONAMP_HOT detail::GuardAction goal_shape(Object& o, const StepState& s) {
   const AmplifierSettings& amps = o.amps;
   detail::GoalColumns cols;
   detail::rigid_columns(o.grid, s.frame, cols);
@@ -208,7 +208,7 @@ detail::GuardAction goal_shape(Object& o, const StepState& s) {
 
 // The roles the dynamics see: the painted ones, the line of action rigid under arcs, an anchor
 // under follow-through. Rebuilt only when one of those changed.
-void effective_roles(Object& o, bool arcs_rigid, bool follow) {
+TOONAMP_HOT void effective_roles(Object& o, bool arcs_rigid, bool follow) {
   if (!o.roles_dirty && arcs_rigid == o.roles_arcs && follow == o.roles_follow) return;
   std::copy(o.roles.begin(), o.roles.end(), o.roles_eff.begin());
   if (arcs_rigid) arcs::mark_line_of_action(o.grid, o.roles_eff);
@@ -221,7 +221,7 @@ void effective_roles(Object& o, bool arcs_rigid, bool follow) {
 
 // 5. Dynamics: follow-through over the goal shape, or the goal shape itself. Then the lattice
 // guard, for the thin cells the dynamics report (kinematic nodes on checked targets cannot fold).
-detail::GuardAction dynamics(Object& o, const StepState& s, std::span<float> guard_scratch) {
+TOONAMP_HOT detail::GuardAction dynamics(Object& o, const StepState& s, std::span<float> guard_scratch) {
   const bool follow = o.amps.follow_through.enabled;
   effective_roles(o, o.amps.arcs.enabled && s.moving, follow);
   if (!follow) {
@@ -241,7 +241,7 @@ detail::GuardAction dynamics(Object& o, const StepState& s, std::span<float> gua
 
 // 6. Bookkeeping: the lock this step used, the centre's speed (staging threshold) and the trails'
 // history.
-void bookkeeping(Object& o, const StepState& s) {
+TOONAMP_HOT void bookkeeping(Object& o, const StepState& s) {
   o.lock = s.lock;
   const glm::vec2 c{o.tx[o.mid()], o.ty[o.mid()]};
   if (o.stepped && !s.wrapped) o.speed = glm::length(c - o.centre_prev) / s.h;
@@ -254,7 +254,7 @@ void bookkeeping(Object& o, const StepState& s) {
 
 }  // namespace
 
-void World::Impl::step_object(Object& o, float h, float driven_t, bool keep_previous) {
+TOONAMP_HOT void World::Impl::step_object(Object& o, float h, float driven_t, bool keep_previous) {
   if (keep_previous) {
     std::copy(o.x.begin(), o.x.end(), o.prev_x.begin());
     std::copy(o.y.begin(), o.y.end(), o.prev_y.begin());
