@@ -31,9 +31,8 @@ TOONAMP_CLONES void blend_toward_rest(const Rigid2& frame, float lambda, const f
 
 }  // namespace
 
-TOONAMP_HOT GuardAction guard_goal_shape(const GuardedLattice& l, const Rigid2& frame, bool& folded) {
+TOONAMP_HOT GuardAction unfold_goal_shape(const GuardedLattice& l, const Rigid2& frame, bool& folded) {
   const auto thin = [&] { return count_thin_cells(l.grid, l.tx.data(), l.ty.data(), l.cell_valid, kMinTargetRatio); };
-  if (!folded && thin() == 0) return GuardAction::kNone;
   // Each cell's area is quadratic in λ, so one pass tells which of the first blends unfold every
   // cell: start there, and count again unless the margin is clear. Each blend is relative to the
   // last one.

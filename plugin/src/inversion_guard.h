@@ -68,7 +68,7 @@ enum class GuardAction {
 // of the last step (whether it blended): a goal that did not fold seldom folds now, so it counts
 // first; one that did goes straight to the estimate. Returns kNone or kBlended. O(nodes) per
 // blend tried; usually one count.
-GuardAction guard_goal_shape(const GuardedLattice& lattice, const Rigid2& frame, bool& folded);
+inline GuardAction guard_goal_shape(const GuardedLattice& lattice, const Rigid2& frame, bool& folded);
 
 // Defence 3, on the state, after the dynamics reported thin cells: releases the free nodes of
 // cells at or below kMinCellAreaRatio toward their targets (`fixed`: per node, 0 where the node is
@@ -152,5 +152,17 @@ enum class Release { kPartOfTheWay, kToTargets };
 int release_thin_cells(const LatticeGrid& g, Release how, float limit, float want, const float* valid,
                        const float* fixed, const float* tx, const float* ty, float* x, float* y, float* vx,
                        float* vy, float* scratch);
+
+// --- guard_goal_shape's common case, inline: a goal that did not fold and does not now ----------
+
+// The rest of guard_goal_shape (inversion_guard.cpp).
+GuardAction unfold_goal_shape(const GuardedLattice& lattice, const Rigid2& frame, bool& folded);
+
+inline GuardAction guard_goal_shape(const GuardedLattice& lattice, const Rigid2& frame, bool& folded) {
+  if (!folded && count_thin_cells(lattice.grid, lattice.tx.data(), lattice.ty.data(), lattice.cell_valid,
+                                  kMinTargetRatio) == 0)
+    return GuardAction::kNone;
+  return unfold_goal_shape(lattice, frame, folded);
+}
 
 }  // namespace toonamp::detail

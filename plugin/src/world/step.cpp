@@ -66,8 +66,9 @@ TOONAMP_HOT Rigid2 lerp_frame(const Rigid2& a, const Rigid2& b, float t) {
   return {a.angle + t * (b.angle - a.angle), a.translation + t * (b.translation - a.translation)};
 }
 
-// Moves the dynamic state rigidly by `d` (a loop that jumps back to its start).
-void shift_state(Object& o, const Rigid2& d) {
+// Moves the dynamic state rigidly by `d` (a loop that jumps back to its start). Rare: kept out of
+// the hot path's code.
+__attribute__((cold, noinline)) void shift_state(Object& o, const Rigid2& d) {
   const float c = std::cos(d.angle), s = std::sin(d.angle);
   const detail::Transform move(d);
   for (std::size_t i = 0; i < o.n(); ++i) {
@@ -80,6 +81,10 @@ void shift_state(Object& o, const Rigid2& d) {
   o.centre_prev = apply(d, o.centre_prev);
   staging::shift(o.staging, d);
 }
+
+// The stages below are each called once, from step_object: inlined there, as one function, so
+// what they hand each other stays in registers.
+#define TOONAMP_STAGE TOONAMP_HOT inline __attribute__((always_inline))
 
 // What one internal step of an object carries from stage to stage.
 struct StepState {
@@ -94,7 +99,7 @@ struct StepState {
 };
 
 // 1. Inputs: the game's transform for this internal step (driven), the parent's lock.
-TOONAMP_HOT void inputs(const World::Impl& w, Object& o, float driven_t, StepState& s) {
+TOONAMP_STAGE void inputs(const World::Impl& w, Object& o, float driven_t, StepState& s) {
   if (o.driven()) o.driven_now = lerp_frame(o.driven_from, o.driven_to, driven_t);
   if (o.amps.secondary_motion.enabled && o.parent_node >= 0)
     if (const Object* p = w.get(o.parent)) s.lock = secondary_motion::node_frame(p->grid, p->x, p->y, o.parent_node);
@@ -103,7 +108,7 @@ TOONAMP_HOT void inputs(const World::Impl& w, Object& o, float driven_t, StepSta
 
 // 2. Timing: loop phase → anticipation → slow-in/out → u (a recording); a driven anticipation's
 // own clock.
-TOONAMP_HOT void timing(Object& o, StepState& s) {
+TOONAMP_STAGE void timing(Object& o, StepState& s) {
   if (o.recorded()) {
     o.phase += double(s.h) / double(o.baked.period);
     if (o.phase >= 1.0) {
@@ -120,7 +125,7 @@ TOONAMP_HOT void timing(Object& o, StepState& s) {
 
 // A driven object's motion from the game's transforms: the centre's smoothed velocity, its
 // direction, and the history (with arc lengths back from now) its path answers from.
-TOONAMP_HOT void follow_the_game(Object& o, glm::vec2 c, float h) {
+TOONAMP_STAGE void follow_the_game(Object& o, glm::vec2 c, float h) {
   if (o.stepped) {
     const glm::vec2 v = (c - o.history_at(0)) / h;
     o.driven_velocity += 0.35f * (v - o.driven_velocity);  // light smoothing of the game's input
@@ -135,7 +140,7 @@ TOONAMP_HOT void follow_the_game(Object& o, glm::vec2 c, float h) {
 }
 
 // 3. Rigid frame: the recorded or driven transform, preceded by the anticipation pull-back.
-TOONAMP_HOT void rigid_frame(Object& o, StepState& s) {
+TOONAMP_STAGE void rigid_frame(Object& o, StepState& s) {
   Rigid2 own{};
   glm::vec2 turn_pivot = o.baked.pivot;
   if (o.recorded()) {
@@ -163,7 +168,7 @@ TOONAMP_HOT void rigid_frame(Object& o, StepState& s) {
 }
 
 // The per-node stages of the goal shape, each its amplifier's (the columns are already laid).
-TOONAMP_HOT detail::NodeStages node_stages(const Object& o, const StepState& s, const CentrePath& path,
+TOONAMP_STAGE detail::NodeStages node_stages(const Object& o, const StepState& s, const CentrePath& path,
                                const detail::GoalColumns& cols) {
   const AmplifierSettings& amps = o.amps;
   detail::NodeStages stages;
@@ -189,7 +194,7 @@ TOONAMP_HOT detail::NodeStages node_stages(const Object& o, const StepState& s, 
 // the nodes (goal_shape.h): the rigid frame, anticipation and arcs as column lines, then per node
 // the time warp, squash & stretch and the secondary-motion lock. Then the goal-shape guard, where
 // an amplifier that bends may have folded it (the rigid frame and squash & stretch cannot).
-TOONAMP_HOT detail::GuardAction goal_shape(Object& o, const StepState& s) {
+TOONAMP_STAGE detail::GuardAction goal_shape(Object& o, const StepState& s) {
   const AmplifierSettings& amps = o.amps;
   detail::GoalColumns cols;
   detail::rigid_columns(o.grid, s.frame, cols);
@@ -208,7 +213,7 @@ TOONAMP_HOT detail::GuardAction goal_shape(Object& o, const StepState& s) {
 
 // The roles the dynamics see: the painted ones, the line of action rigid under arcs, an anchor
 // under follow-through. Rebuilt only when one of those changed.
-TOONAMP_HOT void effective_roles(Object& o, bool arcs_rigid, bool follow) {
+TOONAMP_STAGE void effective_roles(Object& o, bool arcs_rigid, bool follow) {
   if (!o.roles_dirty && arcs_rigid == o.roles_arcs && follow == o.roles_follow) return;
   std::copy(o.roles.begin(), o.roles.end(), o.roles_eff.begin());
   if (arcs_rigid) arcs::mark_line_of_action(o.grid, o.roles_eff);
@@ -221,7 +226,7 @@ TOONAMP_HOT void effective_roles(Object& o, bool arcs_rigid, bool follow) {
 
 // 5. Dynamics: follow-through over the goal shape, or the goal shape itself. Then the lattice
 // guard, for the thin cells the dynamics report (kinematic nodes on checked targets cannot fold).
-TOONAMP_HOT detail::GuardAction dynamics(Object& o, const StepState& s, std::span<float> guard_scratch) {
+TOONAMP_STAGE detail::GuardAction dynamics(Object& o, const StepState& s, std::span<float> guard_scratch) {
   const bool follow = o.amps.follow_through.enabled;
   effective_roles(o, o.amps.arcs.enabled && s.moving, follow);
   if (!follow) {
@@ -241,7 +246,7 @@ TOONAMP_HOT detail::GuardAction dynamics(Object& o, const StepState& s, std::spa
 
 // 6. Bookkeeping: the lock this step used, the centre's speed (staging threshold) and the trails'
 // history.
-TOONAMP_HOT void bookkeeping(Object& o, const StepState& s) {
+TOONAMP_STAGE void bookkeeping(Object& o, const StepState& s) {
   o.lock = s.lock;
   const glm::vec2 c{o.tx[o.mid()], o.ty[o.mid()]};
   if (o.stepped && !s.wrapped) o.speed = glm::length(c - o.centre_prev) / s.h;
@@ -268,5 +273,7 @@ TOONAMP_HOT void World::Impl::step_object(Object& o, float h, float driven_t, bo
   tally(dynamics(o, s, release_scratch), stats);
   bookkeeping(o, s);
 }
+
+#undef TOONAMP_STAGE
 
 }  // namespace toonamp
