@@ -46,4 +46,12 @@ struct Transform {
   glm::vec2 operator()(glm::vec2 p) const { return rotate(p) + t; }
 };
 
+// The frame t of the way from a to b (t beyond [0,1] goes on at the same rate): translations
+// lerped, the angle along the shorter turn (a game that wraps its angle at ±π does not spin the
+// object round). O(1).
+inline Rigid2 lerp_frame(const Rigid2& a, const Rigid2& b, float t) {
+  const float turn = std::remainder(b.angle - a.angle, 6.28318530718f);
+  return {a.angle + t * turn, a.translation + t * (b.translation - a.translation)};
+}
+
 }  // namespace toonamp::detail

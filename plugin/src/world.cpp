@@ -172,9 +172,68 @@ Status World::set_transform(ObjectId id, const Rigid2& transform) {
     m.kind = MotionKind::kDriven;
     if (Status s = set_motion(id, m); !s) return s;
   }
-  // The transform rotates about the rest centre: as a Rigid2 on canvas points.
-  o->driven_to = about_pivot(transform.angle, o->grid.centre(), transform.translation);
-  if (!o->stepped) o->driven_from = o->driven_now = o->driven_to;
+  // Kept as the game gave it (rotation about the rest centre), for the time the next step()
+  // takes the clock to; the internal steps place the object at the game's transform at their
+  // own time (world/step.cpp), the outputs exactly at it (world/outputs.cpp).
+  o->driven_next = transform;
+  o->driven_fresh = true;
+  if (!o->stepped) {
+    o->driven_before = o->driven_from = o->driven_to = transform;
+    o->driven_now = about_pivot(transform.angle, o->grid.centre(), transform.translation);
+  }
+  return {};
+}
+
+Status World::teleport(ObjectId id, const Rigid2& transform) {
+  Object* o = impl_->get(id);
+  if (!o) return not_found("teleport");
+  if (!finite_frame(transform)) return {StatusCode::kInvalidArgument, "teleport: the transform is not finite"};
+  if (!o->driven()) {
+    Motion m;
+    m.kind = MotionKind::kDriven;
+    if (Status s = set_motion(id, m); !s) return s;
+  }
+  impl_->jump_to(*o, transform);
+  return {};
+}
+
+Status World::reset(ObjectId id) {
+  Object* o = impl_->get(id);
+  if (!o) return not_found("reset");
+  impl_->rest_in_place(*o);
+  return {};
+}
+
+Status World::impact(ObjectId id, glm::vec2 normal, float speed) {
+  Object* o = impl_->get(id);
+  if (!o) return not_found("impact");
+  if (!detail::finite(normal) || !std::isfinite(speed))
+    return {StatusCode::kInvalidArgument, "impact: the normal and the speed must be finite"};
+  if (!(glm::length(normal) > 1e-6f))
+    return {StatusCode::kInvalidArgument, "impact: the normal is zero; give the direction away from what was hit"};
+  const ImpactSettings& settings = o->amps.impact;
+  if (!settings.enabled || impact::squash_for(settings, speed) <= 0.f) return {};
+  // How far the rest shape reaches from its centre toward what it hit: the side that touched
+  // stays where it is while the rest squashes onto it.
+  const glm::vec2 n = glm::normalize(normal);
+  const glm::vec2 toward = rotate(Rigid2{-o->placed_now.angle, {}}, -n);
+  const glm::vec2 c = o->grid.centre();
+  float reach = 0.f;
+  bool any = false;
+  for (const Stroke& s : o->strokes)
+    for (const StrokePoint& p : s.points) {
+      reach = std::max(reach, glm::dot(p.position - c, toward) + 0.5f * std::max(p.width, 0.f));
+      any = true;
+    }
+  if (o->sprite)
+    for (const glm::vec2 corner : {o->sprite->min, o->sprite->max, glm::vec2(o->sprite->min.x, o->sprite->max.y),
+                                   glm::vec2(o->sprite->max.x, o->sprite->min.y)}) {
+      reach = std::max(reach, glm::dot(corner - c, toward));
+      any = true;
+    }
+  if (!any) reach = 0.5f * o->size;
+  impact::trigger(settings, o->impact, n, speed, reach);
+  ++impl_->stats.impacts;
   return {};
 }
 
@@ -212,6 +271,27 @@ Status World::clear_parent(ObjectId child) {
   return {};
 }
 
+// A driven object's transforms for this step() call: the one the game gave since the last call
+// is for the clock's new time, the one before for its time; without a new one the last holds
+// from now on. A jump further than teleport_distance object sizes is a teleport, not a sweep.
+TOONAMP_HOT void World::Impl::take_sample(Object& o) {
+  o.driven_before = o.driven_from;
+  o.driven_before_time = o.driven_from_time;
+  o.driven_from = o.driven_to;
+  o.driven_from_time = o.driven_to_time;
+  o.driven_to_time = clock;
+  if (!o.driven_fresh) {
+    o.driven_before = o.driven_from;
+    o.driven_before_time = o.driven_from_time = clock;
+    return;
+  }
+  o.driven_fresh = false;
+  o.driven_to = o.driven_next;
+  const float limit = settings.teleport_distance * o.size;
+  if (o.stepped && limit > 0.f && glm::length(o.driven_to.translation - o.driven_from.translation) > limit)
+    jump_to(o, o.driven_to);
+}
+
 TOONAMP_HOT void World::step(float dt) {
   Impl& w = *impl_;
   if (!std::isfinite(dt) || dt < 0.f) dt = 0.f;
@@ -238,8 +318,8 @@ TOONAMP_HOT void World::step(float dt) {
     o.output_alpha = o.stepped ? alpha : 1.f;
   };
   for (int s = 0; s < steps; ++s) {
-    const float driven_t = float(s + 1) / float(steps);
     const bool last = s + 1 == steps;
+    const double t = double(w.stats.internal_steps + 1) * h;
     for (std::size_t k = 0; k < w.order.size(); ++k) {
       // (The slot's pointer unchecked: get() would read the object, the very miss to hide.)
       if (k + 2 < w.order.size())
@@ -247,15 +327,19 @@ TOONAMP_HOT void World::step(float dt) {
       if (k + 1 < w.order.size())
         if (const Object* next = w.get(w.order[k + 1])) detail::prefetch_tables(*next, float(h));
       if (Object* o = w.get(w.order[k])) {
-        w.step_object(*o, float(h), driven_t, between && last);
-        if (last) o->driven_from = o->driven_to, done(*o);
+        if (s == 0 && o->driven()) w.take_sample(*o);
+        w.step_object(*o, float(h), t, between && last);
+        if (last) done(*o);
       }
     }
     ++w.stats.internal_steps;
   }
   if (steps == 0)
     for (const ObjectId id : w.order)
-      if (Object* o = w.get(id)) done(*o);
+      if (Object* o = w.get(id)) {
+        if (o->driven()) w.take_sample(*o);
+        done(*o);
+      }
 }
 
 std::size_t World::stroke_count(ObjectId id) const {

@@ -7,6 +7,7 @@
 #include "toonamp/amplifiers/anticipation.h"
 #include "toonamp/amplifiers/arcs.h"
 #include "toonamp/amplifiers/follow_through.h"
+#include "toonamp/amplifiers/impact.h"
 #include "toonamp/amplifiers/secondary_motion.h"
 #include "toonamp/amplifiers/slow_in_out.h"
 #include "toonamp/amplifiers/squash_stretch.h"

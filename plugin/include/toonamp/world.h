@@ -26,6 +26,7 @@
 #include "toonamp/amplifiers/anticipation.h"
 #include "toonamp/amplifiers/arcs.h"
 #include "toonamp/amplifiers/follow_through.h"
+#include "toonamp/amplifiers/impact.h"
 #include "toonamp/amplifiers/secondary_motion.h"
 #include "toonamp/amplifiers/slow_in_out.h"
 #include "toonamp/amplifiers/squash_stretch.h"
@@ -66,6 +67,7 @@ struct AmplifierSettings {
   AnticipationSettings anticipation;
   StagingSettings staging;
   TimeWarpSettings time_warp;
+  ImpactSettings impact;  // acts on World::impact()
   friend bool operator==(const AmplifierSettings&, const AmplifierSettings&) = default;
 };
 
@@ -85,6 +87,9 @@ struct WorldSettings {
   float fixed_dt = 1.f / 120.f;  // the internal step (s), clamped into [1/1000, 1/15]
   int max_substeps = 12;         // internal steps one step() may run; time beyond is dropped
                                  // (so a 0.5 s spike costs at most this many)
+  float teleport_distance = 8.f; // a driven object whose transform moves further than this many
+                                 // of its own sizes (the longer side of its box) from one step()
+                                 // call to the next is teleported, not swept (0: never)
 };
 
 // Where the yellow control point is: its parameter and its place on the path.
@@ -112,6 +117,8 @@ struct StepStats {
   std::uint64_t lattice_repairs = 0; // the dynamics left a cell too thin: its free nodes moved
   std::uint64_t lattice_snaps = 0;   // of those, the ones local moves could not fix: the whole
                                      // lattice took its goal shape (a visible pop)
+  std::uint64_t teleports = 0;       // teleport() calls and jumps found by teleport_distance
+  std::uint64_t impacts = 0;         // impact() calls that squashed
 };
 
 class World {
@@ -155,6 +162,23 @@ class World {
   // Driven mode: the object's transform this frame (rotation about its rest centre, then
   // translation). The motion becomes kDriven if it was not. O(1).
   Status set_transform(ObjectId id, const Rigid2& transform);
+  // Driven mode: puts the object at `transform` (as set_transform) and moves its whole state with
+  // it (nodes, velocities, the centre's history, trails), so nothing smears or springs and no
+  // trail crosses the jump; the motion becomes kDriven if it was not. A set_transform that jumps
+  // further than WorldSettings::teleport_distance does this by itself. Fails with
+  // kInvalidArgument (and changes nothing) for a non-finite transform. O(nodes + trail points).
+  Status teleport(ObjectId id, const Rigid2& transform);
+  // The rest shape where the object is now, with no velocity: follow-through's wobble, trails, a
+  // driven anticipation and an impact in flight are dropped. The motion, its phase and the
+  // game's transform stay. O(nodes).
+  Status reset(ObjectId id);
+  // A collision: the object squashes against `normal` (pointing away from what it hit, any
+  // length) about its side that touched, by impact.strength · speed / impact.full_speed, its
+  // area kept, and springs back within impact.recovery seconds (amplifiers().impact). A new
+  // impact while a harder one is still squashing more turns it to the new normal. Does nothing
+  // with impact.enabled off or speed ≤ 0. Fails with kInvalidArgument (and changes nothing) for
+  // a zero or non-finite normal or a non-finite speed. O(points).
+  Status impact(ObjectId id, glm::vec2 normal, float speed);
   // Driven mode: start an anticipation against `direction` (the coming motion) lasting
   // `duration` seconds; `turn` (+1/−1) anticipates a coming rotation instead. O(1).
   Status anticipate(ObjectId id, glm::vec2 direction, float duration, float turn = 0.f);

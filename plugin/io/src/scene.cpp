@@ -239,6 +239,15 @@ void fields(F& f, TimeWarpSettings& s) {
   f("lag", s.lag, 0.0, 1.0);
 }
 template <class F>
+void fields(F& f, ImpactSettings& s) {
+  f("enabled", s.enabled);
+  f("strength", s.strength, 0.0, 10.0);
+  f("full_speed", s.full_speed, 1e-3, 1e7);
+  f("max_squash", s.max_squash, 0.0, 0.9);
+  f("recovery", s.recovery, 1.0 / 120.0, 10.0);
+  f("wobble", s.wobble, 0.0, 8.0);
+}
+template <class F>
 void fields(F& f, AmplifierSettings& s) {
   f("slow_in_out", s.slow_in_out);
   f("squash_stretch", s.squash_stretch);
@@ -248,6 +257,7 @@ void fields(F& f, AmplifierSettings& s) {
   f("anticipation", s.anticipation);
   f("staging", s.staging);
   f("time_warp", s.time_warp);
+  f("impact", s.impact);
 }
 template <class F>
 void fields(F& f, LatticeSettings& s) {

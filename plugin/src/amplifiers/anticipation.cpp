@@ -80,6 +80,11 @@ void trigger(AnticipationContext& ctx, glm::vec2 direction, float turn, float du
   ctx.trigger_active = true;
 }
 
+void cancel(AnticipationContext& ctx) {
+  ctx.trigger_active = false;
+  ctx.trigger_elapsed = 0.f;
+}
+
 TOONAMP_HOT float advance(AnticipationContext& ctx, float h) {
   if (!ctx.trigger_active) return 0.f;
   ctx.trigger_elapsed += h;

@@ -165,6 +165,11 @@ void shift(StagingContext& ctx, const Rigid2& delta) {
     }
 }
 
+void clear(StagingContext& ctx) {
+  std::fill(ctx.count.begin(), ctx.count.end(), 0);
+  ctx.visible = false;
+}
+
 TOONAMP_HOT int collect(const StagingSettings& settings, const StagingContext& ctx, glm::vec2 tangent,
             std::span<glm::vec2> points, std::span<Trail> trails) {
   if (!settings.enabled || !ctx.visible || ctx.capacity == 0) return 0;

@@ -56,8 +56,11 @@ class DrivenPath final : public CentrePath {
     const int count = o_.history_count;
     int lo = 0, hi = count - 1;
     if (want >= o_.history_arc[std::size_t(hi)]) {
+      // On back along the oldest segment; while the history is too short for its direction to
+      // mean anything (a start from rest), back along the motion's direction.
       const glm::vec2 last = o_.history_at(hi), before = o_.history_at(std::max(hi - 1, 0));
-      const glm::vec2 dir = safe_normalize(last - before, -o_.tangent);
+      const bool known = glm::length(last - before) > 1e-3f * o_.size;
+      const glm::vec2 dir = known ? safe_normalize(last - before, -o_.tangent) : -o_.tangent;
       return last + (want - o_.history_arc[std::size_t(hi)]) * dir;
     }
     while (hi - lo > 1) {

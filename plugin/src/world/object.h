@@ -51,6 +51,7 @@ struct Object {
   FollowThroughContext follow;
   AnticipationContext anticipation;
   StagingContext staging;
+  ImpactContext impact;
 
   // State (the node arrays above).
   double phase = 0.0;  // loop phase τ ∈ [0,1)
@@ -62,8 +63,17 @@ struct Object {
   bool stepped = false;
   bool goal_folded = false;  // the goal-shape guard had to blend last step
 
-  // Driven mode.
-  Rigid2 driven_from{}, driven_to{}, driven_now{};
+  // Where the rest shape was placed (lock ∘ anticipation ∘ own frame, all told) and the own frame
+  // alone, at the last internal step and the one before: the outputs interpolate the shape in
+  // these frames, not across them (world/outputs.cpp).
+  Rigid2 placed_now{}, placed_prev{}, own_now{}, own_prev{};
+
+  // Driven mode: the game's last two transforms and the clock times they are for; the internal
+  // steps take the transform at their own time (world/step.cpp). `driven_next` is the one given
+  // since the last step() call (`driven_fresh`).
+  Rigid2 driven_before{}, driven_from{}, driven_to{}, driven_now{}, driven_next{};
+  double driven_before_time = 0.0, driven_from_time = 0.0, driven_to_time = 0.0;
+  bool driven_fresh = false;
   glm::vec2 driven_velocity{0.f};
   std::vector<glm::vec2> history;  // ring of centre positions, one per internal step
   std::vector<float> history_arc;  // scratch: arc length back from now
@@ -102,5 +112,10 @@ struct Object {
   // The k-th newest centre position of a driven object (0 = now).
   glm::vec2 history_at(int k) const { return history[std::size_t((history_head - k + kHistory) % kHistory)]; }
 };
+
+// Moves the object's dynamic state rigidly by `d` (world space): nodes, previous nodes, last
+// targets, velocities, the centre and its history, the trails and the frames the outputs
+// interpolate in (an open loop jumping back to its start; a teleport). O(nodes + trail points).
+void move_state(Object& o, const Rigid2& d);
 
 }  // namespace toonamp::detail

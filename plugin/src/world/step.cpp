@@ -62,24 +62,42 @@ TOONAMP_HOT TOONAMP_CLONES void take_targets(const float* __restrict tx, const f
   }
 }
 
-TOONAMP_HOT Rigid2 lerp_frame(const Rigid2& a, const Rigid2& b, float t) {
-  return {a.angle + t * (b.angle - a.angle), a.translation + t * (b.translation - a.translation)};
-}
-
-// Moves the dynamic state rigidly by `d` (a loop that jumps back to its start). Rare: kept out of
-// the hot path's code.
-__attribute__((cold, noinline)) void shift_state(Object& o, const Rigid2& d) {
-  const float c = std::cos(d.angle), s = std::sin(d.angle);
-  const detail::Transform move(d);
-  for (std::size_t i = 0; i < o.n(); ++i) {
-    const glm::vec2 p = move({o.x[i], o.y[i]}), q = move({o.prev_x[i], o.prev_y[i]});
-    o.x[i] = p.x, o.y[i] = p.y, o.prev_x[i] = q.x, o.prev_y[i] = q.y;
-    const float vx = o.vx[i], vy = o.vy[i];
-    o.vx[i] = c * vx - s * vy, o.vy[i] = s * vx + c * vy;
+// The game's transform at time t, as a frame on the canvas: between the last two it gave, a
+// cubic that leaves the older with the speed the last three give there (a game's samples are a
+// polyline: its corners would kick the springs differently at each frame rate), and past the
+// newer (an internal step that runs ahead of the clock) on at the last segment's speed.
+TOONAMP_HOT Rigid2 driven_at(const Object& o, double t) {
+  const double span = o.driven_to_time - o.driven_from_time;
+  Rigid2 game = o.driven_to;
+  if (span > 1e-6) {
+    const float u = float((t - o.driven_from_time) / span);
+    const Rigid2 chord = detail::lerp_frame(o.driven_from, o.driven_to, 1.f);  // the angle unwrapped
+    if (u >= 1.f) {
+      game = detail::lerp_frame(o.driven_from, chord, u);
+    } else {
+      // The speed at `from` (per span), exact for a parabola through the three: the two
+      // segments' speeds weighted by the other's length.
+      const double back = o.driven_from_time - o.driven_before_time;
+      Rigid2 lead = detail::lerp_frame(o.driven_from, chord, 1.f);
+      lead = {lead.angle - o.driven_from.angle, lead.translation - o.driven_from.translation};
+      Rigid2 start = lead;
+      if (back > 1e-6) {
+        const Rigid2 before = detail::lerp_frame(o.driven_from, o.driven_before, 1.f);
+        const float wb = float(span / (span + back)), wf = float(back / (span + back));
+        const float k = float(span / back);
+        start.angle = wf * lead.angle + wb * k * (o.driven_from.angle - before.angle);
+        start.translation = wf * lead.translation + wb * k * (o.driven_from.translation - before.translation);
+      }
+      // The speed at `to`: the parabola's too (2·chord − start).
+      const Rigid2 end{2.f * lead.angle - start.angle, 2.f * lead.translation - start.translation};
+      const float u2 = u * u, u3 = u2 * u;
+      const float h01 = 3.f * u2 - 2.f * u3, h10 = u3 - 2.f * u2 + u, h11 = u3 - u2;
+      game.angle = o.driven_from.angle + h01 * lead.angle + h10 * start.angle + h11 * end.angle;
+      game.translation = o.driven_from.translation + h01 * lead.translation + h10 * start.translation +
+                         h11 * end.translation;
+    }
   }
-  follow_through::carry(o.follow, d);
-  o.centre_prev = apply(d, o.centre_prev);
-  staging::shift(o.staging, d);
+  return about_pivot(game.angle, o.grid.centre(), game.translation);
 }
 
 // The stages below are each called once, from step_object: inlined there, as one function, so
@@ -92,15 +110,16 @@ struct StepState {
   Rigid2 lock{};             // inputs: the parent node's frame (secondary motion)
   float pull = 0.f;          // timing: anticipation's pull-back now, 0..1
   bool wrapped = false;      // timing: the loop passed its end in this step
+  Rigid2 own{};              // rigid frame: the recorded or driven transform alone
   Rigid2 pre{}, frame{};     // rigid frame: anticipation's pull-back, and the whole frame after it
   glm::vec2 centre{0.f};     // the lattice centre in that frame
   bool moving = false;       // a recorded or driven motion (path amplifiers need one)
   Rigid2 placed() const { return compose(lock, frame); }  // where the rest shape is, all told
 };
 
-// 1. Inputs: the game's transform for this internal step (driven), the parent's lock.
-TOONAMP_STAGE void inputs(const World::Impl& w, Object& o, float driven_t, StepState& s) {
-  if (o.driven()) o.driven_now = lerp_frame(o.driven_from, o.driven_to, driven_t);
+// 1. Inputs: the game's transform at this internal step's time t (driven), the parent's lock.
+TOONAMP_STAGE void inputs(const World::Impl& w, Object& o, double t, StepState& s) {
+  if (o.driven()) o.driven_now = driven_at(o, t);
   if (o.amps.secondary_motion.enabled && o.parent_node >= 0)
     if (const Object* p = w.get(o.parent)) s.lock = secondary_motion::node_frame(p->grid, p->x, p->y, o.parent_node);
   s.moving = o.recorded() || o.driven();
@@ -149,7 +168,7 @@ TOONAMP_STAGE void rigid_frame(Object& o, StepState& s) {
     if (s.wrapped && !o.baked.closed) {
       // An open loop jumps back to its start: carry the lattice along so nothing springs.
       const Rigid2 jump = compose(own, inverse(detail::frame_at(o.baked, 1.f)));
-      shift_state(o, compose(s.lock, compose(jump, inverse(o.lock))));
+      detail::move_state(o, compose(s.lock, compose(jump, inverse(o.lock))));
     }
   } else if (o.driven()) {
     own = o.driven_now;
@@ -163,6 +182,7 @@ TOONAMP_STAGE void rigid_frame(Object& o, StepState& s) {
     const float turn = o.recorded() ? o.baked.start_turn : o.anticipation.trigger_turn;
     s.pre = anticipation::pullback(ant, s.pull, o.size, dir, turning ? turn : 0.f, turn_pivot);
   }
+  s.own = own;
   s.frame = compose(s.pre, own);
   s.centre = apply(s.frame, o.grid.centre());
 }
@@ -190,6 +210,27 @@ TOONAMP_STAGE detail::NodeStages node_stages(const Object& o, const StepState& s
   return stages;
 }
 
+// The squash of an impact in flight, about the side that touched (a scale with positive factors:
+// it cannot fold the goal). Rare: kept out of the hot path's code.
+__attribute__((cold, noinline)) void impact_squash(Object& o, const StepState& s) {
+  const float a = o.amps.impact.enabled ? impact::advance(o.amps.impact, o.impact, s.h) : 0.f;
+  if (!o.amps.impact.enabled) impact::cancel(o.impact);
+  const glm::vec2 contact = apply(s.placed(), o.grid.centre()) - o.impact.reach * o.impact.normal;
+  impact::apply(a, contact, o.impact.normal, o.tx, o.ty);
+}
+
+// Arcs as they act now. A driven object has no path to follow while it stands still, and the
+// direction of a crawl is noise: its arc fades in with its speed, full from two of its sizes a
+// second (else a start from rest swings the object round to whatever way it first moved).
+TOONAMP_STAGE ArcsSettings arcs_now(const Object& o) {
+  ArcsSettings a = o.amps.arcs;
+  if (o.driven()) {
+    const float f = std::min(glm::length(o.driven_velocity) / (2.f * o.size), 1.f);
+    a.strength *= std::isfinite(f) ? f * f * (3.f - 2.f * f) : 0.f;
+  }
+  return a;
+}
+
 // 4. Goal shape: the rest shape in the frame, bent and scaled by the amplifiers, in one pass over
 // the nodes (goal_shape.h): the rigid frame, anticipation and arcs as column lines, then per node
 // the time warp, squash & stretch and the secondary-motion lock. Then the goal-shape guard, where
@@ -203,8 +244,9 @@ TOONAMP_STAGE detail::GuardAction goal_shape(Object& o, const StepState& s) {
   const RecordedPath recorded_path(o, o.u, s.pre);
   const DrivenPath driven_path(o, s.centre, s.h);
   const CentrePath& path = o.driven() ? static_cast<const CentrePath&>(driven_path) : recorded_path;
-  if (amps.arcs.enabled && s.moving) arcs::add_columns(amps.arcs, o.grid, s.frame, o.tangent, path, cols);
+  if (amps.arcs.enabled && s.moving) arcs::add_columns(arcs_now(o), o.grid, s.frame, o.tangent, path, cols);
   detail::fill_goal(o.grid, cols, node_stages(o, s, path, cols), o.tx.data(), o.ty.data());
+  if (o.impact.active) impact_squash(o, s);
   const bool warps = time_warp::active(amps.time_warp, amps.arcs.enabled, amps.slow_in_out.enabled,
                                        amps.squash_stretch.enabled);
   const bool may_fold = (amps.arcs.enabled || (amps.anticipation.enabled && s.pull > 0.f) || warps) && s.moving;
@@ -248,6 +290,8 @@ TOONAMP_STAGE detail::GuardAction dynamics(Object& o, const StepState& s, std::s
 // history.
 TOONAMP_STAGE void bookkeeping(Object& o, const StepState& s) {
   o.lock = s.lock;
+  o.placed_now = s.placed();
+  o.own_now = s.own;
   const glm::vec2 c{o.tx[o.mid()], o.ty[o.mid()]};
   if (o.stepped && !s.wrapped) o.speed = glm::length(c - o.centre_prev) / s.h;
   if (!std::isfinite(o.speed)) o.speed = 0.f;
@@ -259,14 +303,16 @@ TOONAMP_STAGE void bookkeeping(Object& o, const StepState& s) {
 
 }  // namespace
 
-TOONAMP_HOT void World::Impl::step_object(Object& o, float h, float driven_t, bool keep_previous) {
+TOONAMP_HOT void World::Impl::step_object(Object& o, float h, double t, bool keep_previous) {
   if (keep_previous) {
     std::copy(o.x.begin(), o.x.end(), o.prev_x.begin());
     std::copy(o.y.begin(), o.y.end(), o.prev_y.begin());
+    o.placed_prev = o.placed_now;
+    o.own_prev = o.own_now;
   }
   StepState s;
   s.h = h;
-  inputs(*this, o, driven_t, s);
+  inputs(*this, o, t, s);
   timing(o, s);
   rigid_frame(o, s);
   tally(goal_shape(o, s), stats);

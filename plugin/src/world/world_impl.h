@@ -67,10 +67,25 @@ struct World::Impl {
   // Takes new amplifier settings, keeping the object where it is on its path.
   void apply_amplifiers(Object& o, const AmplifierSettings& a);
 
-  // step.cpp: one internal step of h seconds. driven_t: how far through this step() call's
-  // driven transforms (0..1]. keep_previous: copy the state before this step to prev_x/prev_y
-  // (the outputs interpolate from it when a step() call ends between two internal steps).
-  void step_object(Object& o, float h, float driven_t, bool keep_previous);
+  // step.cpp: one internal step of h seconds, ending at time t (s, on the world's clock; a
+  // driven object takes the game's transform at t). keep_previous: copy the state before this
+  // step to prev_x/prev_y (the outputs interpolate from it when a step() call ends between two
+  // internal steps).
+  void step_object(Object& o, float h, double t, bool keep_previous);
+
+  // world.cpp: takes the game's transform given since the last step() call (driven objects), at
+  // the start of the call, after the clock moved on. O(1).
+  void take_sample(Object& o);
+
+  // teleport.cpp: moves a driven object's whole state (nodes, velocities, the last targets,
+  // history, trails, the frames its outputs interpolate in) rigidly to the game's transform
+  // `game` (about the rest centre), which it then holds from the clock's time on: nothing smears
+  // and no trail crosses the jump. O(nodes + trail points).
+  void jump_to(Object& o, const Rigid2& game);
+  // The rest shape in the object's present frame, with no velocity, and the amplifiers' memory
+  // of the motion (follow-through, trails, a driven anticipation, an impact, the history)
+  // cleared. O(nodes).
+  void rest_in_place(Object& o);
 
   // outputs.cpp: the outputs at `alpha` of the way from the last internal step but one to the last.
   void write_outputs(Object& o, float alpha);

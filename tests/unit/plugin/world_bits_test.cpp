@@ -14,6 +14,10 @@
 // build types; they would differ with another libm's cos, sin or atan2.
 //
 // The constant's changes, newest first (each with the commit that made it and why):
+// - a58c67efe769e17f: game mode without lag. Driven objects take the game's transform at each
+//   internal step's own time (a cubic through the game's last three), the outputs interpolate the
+//   shape in the frames the steps placed it in and show it in the game's frame now, and arcs fade
+//   in with a driven object's speed. Every driven and rotating object's bits change.
 // - ae3196c74ef6dd44: taken when this test was written; the split of the world into files by job
 //   kept it.
 #include <gtest/gtest.h>
@@ -196,7 +200,7 @@ std::uint64_t run() {
 }
 
 TEST(WorldBits, TheSceneGivesThePinnedBits) {
-  constexpr std::uint64_t kPinned = 0xae3196c74ef6dd44ull;
+  constexpr std::uint64_t kPinned = 0xa58c67efe769e17full;
   EXPECT_EQ(run(), kPinned);
 }
 

@@ -67,6 +67,9 @@ void trigger(AnticipationContext& context, glm::vec2 direction, float turn, floa
 // Advances a driven trigger by h seconds and returns its pull now. O(1).
 float advance(AnticipationContext& context, float h);
 
+// Drops a driven anticipation in flight (the object was reset): the next advance() pulls 0. O(1).
+void cancel(AnticipationContext& context);
+
 // The pull-back as a rigid transform to put before the object's frame: a translation of
 // −distance·object_size·pull along unit `direction`, or, if `turn` ≠ 0, a rotation of
 // −sign(turn)·angle·pull about `pivot`. O(1).

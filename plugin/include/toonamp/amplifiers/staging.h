@@ -81,6 +81,10 @@ void record(const StagingSettings& settings, const LatticeGrid& grid, std::span<
 // Moves every recorded point by `delta` (used when a loop jumps back to its start). O(points).
 void shift(StagingContext& context, const Rigid2& delta);
 
+// Forgets every recorded point (the object was reset): no trail until new steps record one.
+// O(slots), no allocation.
+void clear(StagingContext& context);
+
 // Writes the visible trails: none below the threshold, `density` above it (or fewer if the
 // object has fewer boundary nodes). Points go to `points` (capacity ≥ kMaxTrails ·
 // (kMaxTrailLength + 1)); returns the number of trails written to `trails`. O(points),
