@@ -62,7 +62,7 @@ struct SceneData {
     a.squash_stretch.enabled = a.follow_through.enabled = a.staging.enabled = a.anticipation.enabled = true;
     a.arcs.enabled = true;
     a.arcs.strength = 0.6f;
-    a.staging.threshold = 120.f;
+    a.staging.threshold = 60.f;
     a.staging.seed = 7;
     a.anticipation.pose = pose.data();
     a.anticipation.pose_count = pose.size();
@@ -197,7 +197,7 @@ inline void build(const SceneData& d, CppScene& s) {
   a.squash_stretch.enabled = a.follow_through.enabled = a.staging.enabled = a.anticipation.enabled = true;
   a.arcs.enabled = true;
   a.arcs.strength = 0.6f;
-  a.staging.threshold = 120.f;
+  a.staging.threshold = 60.f;
   a.staging.seed = 7;
   for (toonamp_vec2 p : d.pose) a.anticipation.pose.push_back({p.x, p.y});
   ASSERT_TRUE(s.world.create_object(ball, s.ball).ok());
