@@ -107,14 +107,20 @@ function Jelly:create_object()
   self.place_transform = ffi.new("toonamp_rigid2")
 end
 
--- Puts the jelly back at rest where it was made (a new object: a teleport would read as a very
--- fast move). Allocates.
+-- Puts the jelly back at rest where it was made: a teleport (its wobble and trails go with it,
+-- nothing sweeps across the screen), then a reset (no wobble left). No allocation.
 function Jelly:reset()
-  self.T.check(self.C.toonamp_world_destroy_object(self.world, self.id), "remove the jelly")
-  self:create_object()
-  for k, on in ipairs(self.enabled) do
-    if not on then self.enabled[k] = true; self:toggle(k) end
-  end
+  self.place_transform.angle = 0
+  self.place_transform.translation.x, self.place_transform.translation.y = 0, 0
+  self.T.check(self.C.toonamp_world_teleport(self.world, self.id, self.place_transform), "teleport the jelly")
+  self.T.check(self.C.toonamp_world_reset(self.world, self.id), "reset the jelly")
+end
+
+-- The jelly hit the ground at `speed` (px/s, downward): toonamp squashes it against the floor and
+-- lets it spring back. No allocation.
+function Jelly:impact(speed)
+  if speed <= 0 then return end
+  self.T.check(self.C.toonamp_world_impact(self.world, self.id, ffi.new("toonamp_vec2", 0, -1), speed), "impact")
 end
 
 -- Switches amplifier `k` of Jelly.TOGGLES on or off; returns its new state. Allocates.

@@ -102,8 +102,9 @@ end
 -- One fixed step: the game's physics, then toonamp: place, step, read the deformed jelly.
 local function step()
   local input = read_input()
-  state.game:step(input, state.jelly)
+  local event = state.game:step(input, state.jelly)
   state.jelly:place(state.game.x, state.game.y)
+  if event == "landed" then state.jelly:impact(state.game.last_landing_speed) end
   state.toonamp.check(state.toonamp.C.toonamp_world_step(state.world, Game.DT), "step the world")
   state.jelly:read()
   if state.walker then state.walker:step(Game.DT) end

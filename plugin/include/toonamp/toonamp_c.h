@@ -142,6 +142,8 @@ typedef struct toonamp_world toonamp_world;
 typedef struct toonamp_world_settings {
   float fixed_dt;        // the internal step (s), [1/1000, 1/15]; default 1/120
   int32_t max_substeps;  // internal steps one step() may run, [1, 1000]; time beyond is dropped
+  float teleport_distance;  // a driven object whose transform moves further than this many of its
+                            // sizes from one step to the next is teleported, [0, 1e6]; 8 (0: never)
 } toonamp_world_settings;
 
 // One sample of a stroke: position (|x|, |y| <= TOONAMP_MAX_COORDINATE) and full width (pressure),
@@ -295,6 +297,16 @@ typedef struct toonamp_time_warp_settings {
   float lag;     // seconds the back end trails the front, [0, 1]; 0.12
 } toonamp_time_warp_settings;
 
+// Impact: the squash toonamp_world_impact gives, against the normal, area kept, and back.
+typedef struct toonamp_impact_settings {
+  bool enabled;      // true (it acts only when the game calls toonamp_world_impact)
+  float strength;    // squash at full_speed, [0, 10]; 0.35
+  float full_speed;  // px/s, [0.001, 1e7]; 1500
+  float max_squash;  // the most any impact squashes, [0, 0.9]; 0.6
+  float recovery;    // s until the shape is back, [1/120, 10]; 0.4
+  float wobble;      // overshoots on the way back, [0, 8]; 1.5
+} toonamp_impact_settings;
+
 // Every amplifier's settings; switch any at any moment.
 typedef struct toonamp_amplifier_settings {
   toonamp_slow_in_out_settings slow_in_out;
@@ -305,6 +317,7 @@ typedef struct toonamp_amplifier_settings {
   toonamp_anticipation_settings anticipation;
   toonamp_staging_settings staging;
   toonamp_time_warp_settings time_warp;
+  toonamp_impact_settings impact;
 } toonamp_amplifier_settings;
 
 // Everything an object is made from. The default is valid: an empty, still object with a 3×3
@@ -345,6 +358,8 @@ typedef struct toonamp_step_stats {
   uint64_t goal_blends;      // an amplifier folded the goal shape: bent back toward rest
   uint64_t lattice_repairs;  // the dynamics left a cell too thin: its free nodes moved
   uint64_t lattice_snaps;    // of those, the whole lattice took its goal shape (a visible pop)
+  uint64_t teleports;        // toonamp_world_teleport calls and jumps found by teleport_distance
+  uint64_t impacts;          // toonamp_world_impact calls that squashed
 } toonamp_step_stats;
 
 // The defaults of every struct above, field for field the C++ API's. No allocation; O(1).
@@ -364,6 +379,7 @@ TOONAMP_API toonamp_secondary_motion_settings toonamp_default_secondary_motion_s
 TOONAMP_API toonamp_anticipation_settings toonamp_default_anticipation_settings(void);
 TOONAMP_API toonamp_staging_settings toonamp_default_staging_settings(void);
 TOONAMP_API toonamp_time_warp_settings toonamp_default_time_warp_settings(void);
+TOONAMP_API toonamp_impact_settings toonamp_default_impact_settings(void);
 TOONAMP_API toonamp_amplifier_settings toonamp_default_amplifier_settings(void);
 TOONAMP_API toonamp_object_desc toonamp_default_object_desc(void);
 
@@ -451,6 +467,26 @@ TOONAMP_API toonamp_result toonamp_world_set_roles(toonamp_world* world, toonamp
 // The motion becomes TOONAMP_MOTION_DRIVEN if it was not. O(1), no allocation.
 TOONAMP_API toonamp_result toonamp_world_set_transform(toonamp_world* world, toonamp_object_id id,
                                                       toonamp_rigid2 transform);
+
+// Driven mode: puts the object at `transform` (as set_transform) and moves its whole state with
+// it (nodes, velocities, history, trails): nothing smears and no trail crosses the jump. A
+// set_transform further than the world's teleport_distance does this by itself. Fails with
+// TOONAMP_ERROR_INVALID_ARGUMENT (and changes nothing) for a non-finite or out-of-range
+// transform. O(nodes + trail points), no allocation.
+TOONAMP_API toonamp_result toonamp_world_teleport(toonamp_world* world, toonamp_object_id id,
+                                                 toonamp_rigid2 transform);
+
+// The rest shape where the object is now, with no velocity; wobble, trails, a driven anticipation
+// and an impact in flight are dropped. O(nodes), no allocation.
+TOONAMP_API toonamp_result toonamp_world_reset(toonamp_world* world, toonamp_object_id id);
+
+// A collision: the object squashes against `normal` (pointing away from what it hit, any
+// nonzero length) about its side that touched, by impact.strength · speed / impact.full_speed
+// (speed in px/s, [0, 1e7]; 0 does nothing), area kept, and springs back within
+// impact.recovery seconds. Fails with TOONAMP_ERROR_INVALID_ARGUMENT (and changes nothing) for a
+// zero or non-finite normal or a speed out of range. O(points), no allocation.
+TOONAMP_API toonamp_result toonamp_world_impact(toonamp_world* world, toonamp_object_id id, toonamp_vec2 normal,
+                                               float speed);
 
 // Driven mode: starts an anticipation of a coming move toward `direction` (normalised here; zero
 // keeps the last direction) lasting `duration` seconds, [1/120, 10]; `turn` in [-1, 1] anticipates

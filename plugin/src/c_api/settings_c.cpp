@@ -53,7 +53,7 @@ toonamp_profile to_c(const Profile& p, std::vector<toonamp_profile_knot>& storag
 
 // --- C to C++ -----------------------------------------------------------------------------------
 
-WorldSettings to_cpp(const toonamp_world_settings& s) { return {s.fixed_dt, s.max_substeps}; }
+WorldSettings to_cpp(const toonamp_world_settings& s) { return {s.fixed_dt, s.max_substeps, s.teleport_distance}; }
 
 LatticeSettings to_cpp(const toonamp_lattice_settings& s) { return {s.resolution, s.cell_size, s.margin}; }
 
@@ -115,6 +115,8 @@ AmplifierSettings to_cpp(const toonamp_amplifier_settings& a) {
   const toonamp_staging_settings& st = a.staging;
   out.staging = {st.enabled, st.threshold, st.density, st.length, st.width, st.jitter, st.seed};
   out.time_warp = {a.time_warp.enabled, a.time_warp.lag};
+  const toonamp_impact_settings& im = a.impact;
+  out.impact = {im.enabled, im.strength, im.full_speed, im.max_squash, im.recovery, im.wobble};
   return out;
 }
 
@@ -140,7 +142,7 @@ ObjectDesc to_cpp(const toonamp_object_desc& d) {
 
 // --- C++ to C -----------------------------------------------------------------------------------
 
-toonamp_world_settings to_c(const WorldSettings& s) { return {s.fixed_dt, s.max_substeps}; }
+toonamp_world_settings to_c(const WorldSettings& s) { return {s.fixed_dt, s.max_substeps, s.teleport_distance}; }
 
 toonamp_lattice_settings to_c(const LatticeSettings& s) { return {s.resolution, s.cell_size, s.margin}; }
 
@@ -160,6 +162,9 @@ toonamp_staging_settings to_c(const StagingSettings& s) {
   return {s.enabled, s.threshold, s.density, s.length, s.width, s.jitter, s.seed};
 }
 toonamp_time_warp_settings to_c(const TimeWarpSettings& s) { return {s.enabled, s.lag}; }
+toonamp_impact_settings to_c(const ImpactSettings& s) {
+  return {s.enabled, s.strength, s.full_speed, s.max_squash, s.recovery, s.wobble};
+}
 }  // namespace
 
 void to_c(const AmplifierSettings& a, AmplifierArrays& arrays, toonamp_amplifier_settings& out) {
@@ -188,6 +193,7 @@ void to_c(const AmplifierSettings& a, AmplifierArrays& arrays, toonamp_amplifier
   c.anticipation.pose_count = arrays.pose.size();
   c.staging = to_c(a.staging);
   c.time_warp = to_c(a.time_warp);
+  c.impact = to_c(a.impact);
   out = c;
 }
 
@@ -249,12 +255,14 @@ toonamp_secondary_motion_settings toonamp_default_secondary_motion_settings(void
 toonamp_anticipation_settings toonamp_default_anticipation_settings(void) { return to_c(AnticipationSettings{}); }
 toonamp_staging_settings toonamp_default_staging_settings(void) { return to_c(StagingSettings{}); }
 toonamp_time_warp_settings toonamp_default_time_warp_settings(void) { return to_c(TimeWarpSettings{}); }
+toonamp_impact_settings toonamp_default_impact_settings(void) { return to_c(ImpactSettings{}); }
 
 toonamp_amplifier_settings toonamp_default_amplifier_settings(void) {
   return {toonamp_default_slow_in_out_settings(),  toonamp_default_squash_stretch_settings(),
           toonamp_default_follow_through_settings(), toonamp_default_arcs_settings(),
           toonamp_default_secondary_motion_settings(), toonamp_default_anticipation_settings(),
-          toonamp_default_staging_settings(),       toonamp_default_time_warp_settings()};
+          toonamp_default_staging_settings(),       toonamp_default_time_warp_settings(),
+          toonamp_default_impact_settings()};
 }
 
 toonamp_object_desc toonamp_default_object_desc(void) {

@@ -32,6 +32,7 @@ void check_profile(Check& c, const char* at, const char* field, const toonamp_pr
 void check_world_settings(Check& c, const char* at, const toonamp_world_settings& s) {
   c.number(s.fixed_dt, double(1.f / 1000.f), double(1.f / 15.f), "%s.fixed_dt", at);
   c.integer(s.max_substeps, 1, 1000, "%s.max_substeps", at);
+  c.number(s.teleport_distance, 0.0, 1e6, "%s.teleport_distance", at);
 }
 
 void check_lattice(Check& c, const char* at, const toonamp_lattice_settings& s) {
@@ -109,6 +110,14 @@ void check_amplifiers(Check& c, const char* at, const toonamp_amplifier_settings
 
   check_bool(c, a.time_warp.enabled, at, ".time_warp.enabled");
   c.number(a.time_warp.lag, 0.0, 1.0, "%s.time_warp.lag", at);
+
+  const toonamp_impact_settings& im = a.impact;
+  check_bool(c, im.enabled, at, ".impact.enabled");
+  c.number(im.strength, 0.0, 10.0, "%s.impact.strength", at);
+  c.number(im.full_speed, 1e-3, 1e7, "%s.impact.full_speed", at);
+  c.number(im.max_squash, 0.0, 0.9, "%s.impact.max_squash", at);
+  c.number(im.recovery, double(1.f / 120.f), 10.0, "%s.impact.recovery", at);
+  c.number(im.wobble, 0.0, 8.0, "%s.impact.wobble", at);
 }
 
 void check_object_desc(Check& c, const char* at, const toonamp_object_desc& d) {

@@ -77,7 +77,7 @@ toonamp_result toonamp_world_get_stats(const toonamp_world* world, toonamp_step_
   return value_out(__func__, world, "world", out, "out", [&] {
     const StepStats& s = cpp(world).stats();
     return toonamp_step_stats{s.internal_steps, s.dropped_steps, s.guard_events, s.goal_blends,
-                              s.lattice_repairs, s.lattice_snaps};
+                              s.lattice_repairs, s.lattice_snaps, s.teleports, s.impacts};
   });
 }
 
@@ -199,6 +199,39 @@ toonamp_result toonamp_world_set_transform(toonamp_world* world, toonamp_object_
     if (live(c, world, id)) check_transform(c, "transform", transform);
     if (!c.ok()) return c.result();
     return from_status(fn, cpp(world).set_transform(to_cpp(id), to_cpp(transform)));
+  });
+}
+
+toonamp_result toonamp_world_teleport(toonamp_world* world, toonamp_object_id id, toonamp_rigid2 transform) {
+  static constexpr const char* fn = "toonamp_world_teleport";
+  return guarded(fn, [&] {
+    Check c(fn);
+    if (live(c, world, id)) check_transform(c, "transform", transform);
+    if (!c.ok()) return c.result();
+    return from_status(fn, cpp(world).teleport(to_cpp(id), to_cpp(transform)));
+  });
+}
+
+toonamp_result toonamp_world_reset(toonamp_world* world, toonamp_object_id id) {
+  static constexpr const char* fn = "toonamp_world_reset";
+  return guarded(fn, [&] {
+    Check c(fn);
+    live(c, world, id);
+    if (!c.ok()) return c.result();
+    return from_status(fn, cpp(world).reset(to_cpp(id)));
+  });
+}
+
+toonamp_result toonamp_world_impact(toonamp_world* world, toonamp_object_id id, toonamp_vec2 normal, float speed) {
+  static constexpr const char* fn = "toonamp_world_impact";
+  return guarded(fn, [&] {
+    Check c(fn);
+    if (live(c, world, id)) {
+      c.position(normal, "normal");
+      c.number(speed, 0.0, 1e7, "speed");
+    }
+    if (!c.ok()) return c.result();
+    return from_status(fn, cpp(world).impact(to_cpp(id), to_cpp(normal), speed));
   });
 }
 
