@@ -124,6 +124,27 @@ def bouncing_ball():
     scene("bouncing_ball", 480, 480, "#fdf6e3", ground, [obj])
 
 
+def impact():
+    # Game mode: the ball is thrown by a game's physics (the scene's "bounce" motion: a free
+    # flight, no energy lost, so it loops; two frames on the floor at each landing) and squashes
+    # on each landing through World::impact, then stretches as it takes off and along its flight
+    # by speed (driven squash & stretch).
+    ball = [stroke(circle(240, 388, 36, w=5), "#1c7ed6"),
+            stroke(curve(lambda t: (240 + 22 * math.cos(t), 388 + 22 * math.sin(t)), 3.6, 4.6, n=12, w=5, taper=True), "#ffffff")]
+    ground = [stroke(line([(40, 426), (440, 426)], w=4, taper=True), "#5c4033")]
+    obj = {
+        "name": "ball",
+        "strokes": ball,
+        "lattice": {"resolution": 10},
+        "motion": {"kind": "bounce", "height": 260, "gravity": 2600, "contact": 0.08, "normal": [0, -1]},
+        "amplifiers": {
+            "squash_stretch": {"enabled": True, "strength": 0.2, "driven_full_speed": 1200},
+            "impact": {"enabled": True, "strength": 0.55, "full_speed": 1160, "recovery": 0.5, "wobble": 1},
+        },
+    }
+    scene("impact", 480, 480, "#f1f8ff", ground, [obj])
+
+
 def rocket():
     period = 2.0
     cx, base = 200, 440
@@ -384,5 +405,5 @@ def sprite():
 if __name__ == "__main__":
     os.makedirs(SCENES, exist_ok=True)
     os.makedirs(SPRITES, exist_ok=True)
-    for make in (bouncing_ball, rocket, flower_pot, bird, fox, cart, snake, sprite):
+    for make in (bouncing_ball, rocket, flower_pot, bird, fox, cart, snake, sprite, impact):
         make()

@@ -26,7 +26,8 @@ constexpr float kPhases[] = {0.f, 1.f / 3.f, 2.f / 3.f};
 
 const std::vector<std::string>& samples() {
   static const std::vector<std::string> names = {"bouncing_ball", "rocket", "flower_pot", "bird",
-                                                 "fox",           "cart",   "snake",      "sprite"};
+                                                 "fox",           "cart",   "snake",      "sprite",
+                                                 "impact"};
   return names;
 }
 

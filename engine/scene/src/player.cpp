@@ -91,11 +91,25 @@ Player::Player(const io::Scene& scene, const std::string& scene_dir)
     d.rows = o.desc.sprite->rows;
     sprites_.push_back(d);
   }
+  // A bouncing object starts on its floor, landing.
+  for (std::size_t i = 0; i < scene_.objects.size(); ++i)
+    if (const auto& b = scene_.objects[i].bounce)
+      if (const Status s = world_.impact(ids_[i], b->normal, b->speed()); !s) throw std::runtime_error(s.message());
 }
 
 void Player::step(float dt) {
+  // The scene's "game": each bouncing object placed where its flight has it at the frame's end,
+  // and an impact on each landing the frame passes (World::impact, as a game's physics would).
+  const double before = time_, after = time_ + double(dt);
+  for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
+    const auto& b = scene_.objects[i].bounce;
+    if (!b) continue;
+    world_.set_transform(ids_[i], Rigid2{0.f, b->lift(after) * b->normal});
+    const double T = double(b->period());
+    if (std::floor(after / T) > std::floor(before / T)) world_.impact(ids_[i], b->normal, b->speed());
+  }
   world_.step(dt);
-  time_ += dt;
+  time_ = after;
 }
 
 void Player::preroll(float seconds, float fps) {

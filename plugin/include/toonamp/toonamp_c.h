@@ -304,7 +304,7 @@ typedef struct toonamp_impact_settings {
   float full_speed;  // px/s, [0.001, 1e7]; 1500
   float max_squash;  // the most any impact squashes, [0, 0.9]; 0.6
   float recovery;    // s until the shape is back, [1/120, 10]; 0.4
-  float wobble;      // overshoots on the way back, [0, 8]; 1.5
+  float wobble;      // overshoots on the way back (cycles over the recovery), [0, 8]; 1
 } toonamp_impact_settings;
 
 // Every amplifier's settings; switch any at any moment.

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <glm/geometric.hpp>
+
 #include "toonamp/io/json.h"
 
 namespace toonamp::io {
@@ -378,9 +380,11 @@ Json fields_json(S value) {
 
 // ---- motion -------------------------------------------------------------------------------
 
-Motion read_motion(const std::string& file, const Json& v, const SceneLimits& limits) {
+void read_motion(const std::string& file, const Json& v, const SceneLimits& limits, SceneObject& o) {
   JsonObjectReader r(file, v, "the motion");
-  Motion m;
+  Motion& m = o.desc.motion;
+  m = Motion{};
+  o.bounce.reset();
   const std::string& kind = read_string(file, r.required("kind"), "the motion kind");
   if (const Json* p = r.optional("period"))
     m.period = to_float(file, *p, read_number(file, *p, "the period", 0.0, 3600.0));
@@ -389,6 +393,20 @@ Motion read_motion(const std::string& file, const Json& v, const SceneLimits& li
     m.kind = MotionKind::kNone;
   } else if (kind == "driven") {
     m.kind = MotionKind::kDriven;
+  } else if (kind == "bounce") {
+    m.kind = MotionKind::kDriven;
+    Bounce b;
+    if (const Json* p = r.optional("height")) b.height = to_float(file, *p, read_number(file, *p, "the height", 1.0, 1e5));
+    if (const Json* p = r.optional("gravity"))
+      b.gravity = to_float(file, *p, read_number(file, *p, "the gravity", 1.0, 1e7));
+    if (const Json* p = r.optional("contact"))
+      b.contact = to_float(file, *p, read_number(file, *p, "the contact time", 0.0, 10.0));
+    if (const Json* p = r.optional("normal")) {
+      const glm::vec2 n = read_vec2(file, *p, "the floor's normal", 1e6);
+      if (!(glm::length(n) > 1e-6f)) fail_at(file, *p, "the floor's normal is zero; give the direction away from the floor");
+      b.normal = glm::normalize(n);
+    }
+    o.bounce = b;
   } else if (kind == "translation") {
     m.kind = MotionKind::kTranslation;
     for (const Json& s : read_array(file, r.required("samples"), "the samples", 1, limits.max_samples)) {
@@ -407,14 +425,22 @@ Motion read_motion(const std::string& file, const Json& v, const SceneLimits& li
     }
   } else {
     fail_at(file, r.required("kind"),
-            "unknown motion kind '" + kind + "' (kinds: none, translation, rotation, driven)");
+            "unknown motion kind '" + kind + "' (kinds: none, translation, rotation, driven, bounce)");
   }
   r.finish();
-  return m;
 }
 
-Json motion_json(const Motion& m) {
+Json motion_json(const SceneObject& object) {
+  const Motion& m = object.desc.motion;
   Json o = Json::make_object();
+  if (const auto& b = object.bounce) {
+    o.add("kind", Json::make_string("bounce"));
+    o.add("height", Json::make_float(b->height));
+    o.add("gravity", Json::make_float(b->gravity));
+    o.add("contact", Json::make_float(b->contact));
+    o.add("normal", vec2_json(b->normal));
+    return o;
+  }
   switch (m.kind) {
     case MotionKind::kNone: o.add("kind", Json::make_string("none")); break;
     case MotionKind::kDriven: o.add("kind", Json::make_string("driven")); break;
@@ -470,7 +496,7 @@ SceneObject read_object(const std::string& file, const Json& v, const SceneLimit
   }
   if (const Json* l = r.optional("lattice")) read_fields(file, *l, "the lattice", limits, o.desc.lattice);
   if (const Json* s = r.optional("solver")) read_fields(file, *s, "the solver", limits, o.desc.solver);
-  if (const Json* m = r.optional("motion")) o.desc.motion = read_motion(file, *m, limits);
+  if (const Json* m = r.optional("motion")) read_motion(file, *m, limits, o);
   if (const Json* a = r.optional("amplifiers"))
     read_fields(file, *a, "the amplifiers", limits, o.desc.amplifiers);
   if (const Json* roles = r.optional("roles")) {
@@ -513,7 +539,7 @@ Json object_json(const SceneObject& o) {
   }
   j.add("lattice", fields_json(o.desc.lattice));
   j.add("solver", fields_json(o.desc.solver));
-  j.add("motion", motion_json(o.desc.motion));
+  j.add("motion", motion_json(o));
   j.add("amplifiers", fields_json(o.desc.amplifiers));
   if (!o.roles.empty()) {
     Json& roles = j.add("roles", Json::make_array());
@@ -561,7 +587,15 @@ bool operator==(const SceneObject& a, const SceneObject& b) {
   return a.name == b.name && a.desc.strokes == b.desc.strokes && a.desc.sprite == b.desc.sprite &&
          a.desc.lattice == b.desc.lattice && a.desc.solver == b.desc.solver &&
          a.desc.motion == b.desc.motion && a.desc.amplifiers == b.desc.amplifiers &&
-         a.sprite_image == b.sprite_image && a.roles == b.roles && a.parent == b.parent;
+         a.sprite_image == b.sprite_image && a.roles == b.roles && a.parent == b.parent && a.bounce == b.bounce;
+}
+
+float Bounce::period() const { return contact + 2.f * std::sqrt(2.f * height / gravity); }
+float Bounce::speed() const { return std::sqrt(2.f * gravity * height); }
+float Bounce::lift(double t) const {
+  const double T = double(period());
+  const double tau = std::max(t - std::floor(t / T) * T - double(contact), 0.0);  // time in the air
+  return float(std::max(double(speed()) * tau - 0.5 * double(gravity) * tau * tau, 0.0));
 }
 
 float loop_seconds(const Scene& scene) {
@@ -574,6 +608,7 @@ float loop_seconds(const Scene& scene) {
       period = m.translation.back().t - m.translation.front().t;
     if (period <= 0.f && m.kind == MotionKind::kRotation && m.rotation.size() > 1)
       period = m.rotation.back().t - m.rotation.front().t;
+    if (o.bounce) period = o.bounce->period();
     longest = std::max(longest, period);
   }
   return longest > 0.f ? longest : 1.f;

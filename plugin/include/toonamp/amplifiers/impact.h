@@ -20,7 +20,7 @@ struct ImpactSettings {
   float full_speed = 1500.f;  // px/s
   float max_squash = 0.6f;    // the most any impact squashes, clamped into [0, 0.9]
   float recovery = 0.4f;      // s until the shape is back at rest, clamped into [1/120, 10]
-  float wobble = 1.5f;        // overshoots on the way back (cycles over the recovery), [0, 8]
+  float wobble = 1.f;         // overshoots on the way back (cycles over the recovery), [0, 8]
   friend bool operator==(const ImpactSettings&, const ImpactSettings&) = default;
 };
 

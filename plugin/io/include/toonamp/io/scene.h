@@ -25,6 +25,7 @@
 // field by field with the runtime's names; fields left out keep the runtime's defaults.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,25 @@ struct RolePaint {
   friend bool operator==(const RolePaint&, const RolePaint&) = default;
 };
 
+// A game's physics in a sample scene, played by the scene's player (motion kind "bounce"): the
+// object, drawn standing on a floor, stays on it for `contact` s, is thrown up to `height` px
+// above it under `gravity` (px/s²) and lands again, for ever (no energy lost, so it loops); the
+// player sets its transform each frame and calls World::impact on each landing with the landing
+// speed, as a game would.
+struct Bounce {
+  float height = 200.f;          // px, [1, 1e5]
+  float gravity = 2400.f;        // px/s², [1, 1e7]
+  float contact = 0.f;           // s on the floor at each landing, [0, 10]
+  glm::vec2 normal{0.f, -1.f};   // the floor's, away from it (up on a y-down canvas); unit
+  // One bounce, landing to landing (s): contact + 2·√(2·height/gravity). O(1).
+  float period() const;
+  // The landing speed (px/s): √(2·gravity·height). O(1).
+  float speed() const;
+  // How far above the floor the object is `t` s after a landing. O(1).
+  float lift(double t) const;
+  friend bool operator==(const Bounce&, const Bounce&) = default;
+};
+
 // An animated object as the file holds it: the runtime's ObjectDesc plus what only a file
 // needs (a name for parent links, the sprite's image path, painted roles).
 struct SceneObject {
@@ -66,6 +86,7 @@ struct SceneObject {
   std::string sprite_image;  // as written in the file (relative to the scene file's folder)
   std::vector<RolePaint> roles;
   std::string parent;  // name of the parent object, empty for none
+  std::optional<Bounce> bounce;  // motion kind "bounce" (desc.motion is then kDriven)
 };
 bool operator==(const SceneObject& a, const SceneObject& b);
 
@@ -77,7 +98,8 @@ struct Scene {
   friend bool operator==(const Scene&, const Scene&) = default;
 };
 
-// The loop length export uses: playback.seconds, else the longest motion period, else 1 s.
+// The loop length export uses: playback.seconds, else the longest motion period (a bounce: one
+// flight), else 1 s.
 float loop_seconds(const Scene& scene);
 
 // Builds the scene's objects into `world` (in file order; ids[i] is objects[i]), paints their
