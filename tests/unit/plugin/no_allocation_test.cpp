@@ -48,6 +48,10 @@ TEST(NoAllocation, StepAndPerFrameCallsDoNotAllocate) {
     if (f == 100) {
       ASSERT_TRUE(w.anticipate(ids[2], {1.f, 0.f}, 0.3f).ok());
     }
+    if (f % 40 == 20) ASSERT_TRUE(w.impact(ids[f / 40 % 4], {0.f, -1.f}, 900.f).ok());
+    if (f == 150) ASSERT_TRUE(w.teleport(ids[2], Rigid2{0.f, {-4000.f, 200.f}}).ok());
+    if (f == 170) ASSERT_TRUE(w.set_transform(ids[2], Rigid2{0.f, {9000.f, 0.f}}).ok());  // a jump: found
+    if (f == 200) ASSERT_TRUE(w.reset(ids[f % 4]).ok());
     w.step(f % 50 == 49 ? 0.5f : (f % 3 ? 1.f / 60.f : 1.f / 144.f));
     for (ObjectId id : ids) {
       const LatticeView v = w.lattice(id);
@@ -57,6 +61,8 @@ TEST(NoAllocation, StepAndPerFrameCallsDoNotAllocate) {
     ASSERT_TRUE(w.read_deformed_stroke(ids[0], 0, buffer).ok());
   }
   EXPECT_EQ(window.allocations(), 0u);
+  EXPECT_EQ(w.stats().teleports, 4u);  // 150 and 170, and the jumps back on the frames after
+  EXPECT_GT(w.stats().impacts, 5u);
   EXPECT_TRUE(std::isfinite(checksum));
   EXPECT_GT(w.trails(ids[0]).size() + w.trails(ids[1]).size(), 0u);  // the staging path ran too
 }
