@@ -6,8 +6,9 @@
 //
 // The amplified pose at clip time t (the order of the second paper's pipeline):
 //   time shift (s = the source time of t) -> exaggerated clip at s (live C, paper or
-//   detail-preserving) -> jump (the root's height exaggerated by the same C) -> cartoon filter
-//   (its change of the original pose at s, layered on top, live A) -> foot lock at s;
+//   detail-preserving) -> jump (the root's height exaggerated by the same C) -> style (the
+//   stylised walk's change of the original pose at s, layered on top, live amount) -> cartoon
+//   filter (its change of the original pose at s, layered on top, live A) -> foot lock at s;
 // then the pose amplifiers at a fixed internal timestep: spring chains (follow-through on tails,
 // ears, hair) and bone squash & stretch by velocity, so their motion does not depend on the
 // frame rate.
@@ -28,6 +29,7 @@
 #include "toonamp/skeleton/pose.h"
 #include "toonamp/skeleton/skeleton.h"
 #include "toonamp/skeleton/skinning.h"
+#include "toonamp/skeleton/style.h"
 #include "toonamp/skeleton/two_bone_ik.h"
 #include "toonamp/status.h"
 
@@ -64,6 +66,17 @@ struct LegJoints {
   friend bool operator==(const LegJoints&, const LegJoints&) = default;
 };
 
+// The stylised walk (paper §3.3.3): per-channel coefficients learned (learn_style) from a
+// neutral and a stylised walk, applied to the Character's clip with a live amount. The clip is
+// read in `layout`'s Euler channels (to_channel_curves), each learned channel moved by
+// amount · ((gain − 1)(x − mean x) + bias), and the change of each joint's rotation layered on
+// the exaggerated pose.
+struct CharacterStyle {
+  StyleCoefficients coefficients;     // empty (no channels) = no style
+  std::vector<JointChannels> layout;  // the channels they were learned in, one per joint
+  float amount = 1.f;                 // 0 = the clip as it is, 1 = the learned style (live)
+};
+
 // Where the game puts the character: its model space, rotated then moved into the world.
 struct CharacterPlacement {
   glm::vec3 position{0.f};
@@ -90,6 +103,9 @@ struct CharacterSettings {
   // The legs the foot lock holds. Empty = found from the skeleton and clip: the end chains that
   // reach the floor (find_legs_from_topology), else the joints named foot or ankle (find_legs).
   std::vector<LegJoints> legs;
+  // The stylised walk; its amount is live, new coefficients or layout rebuild its curves
+  // (O(frames · channels)).
+  CharacterStyle style;
 
   // --- the pose amplifiers (frame-rate independent) ---
   std::vector<SpringChain> springs;
@@ -118,11 +134,12 @@ class TOONAMP_API Character {
 
   // Takes a skeleton, a clip of it (copied: the caller's objects need not outlive the
   // Character) and settings; prepares every stage once (both exaggeration modes, the jump, the
-  // cartoon filter, the foot lock's contacts, the time-shift table, the springs) and writes the
-  // Character, posed at time 0, to `out`. Fails with kInvalidArgument, naming what and where, for
-  // a skeleton whose parents are out of order, a clip that does not fit it (validate) or has
-  // fewer than two keys, a non-finite or out-of-range setting, or a joint name or index that is
-  // not in the skeleton; `out` is then unchanged. Allocates; O(keys · joints) plus the medians.
+  // cartoon filter, the foot lock's contacts, the time-shift table, the style's curves, the
+  // springs) and writes the Character, posed at time 0, to `out`. Fails with kInvalidArgument,
+  // naming what and where, for a skeleton whose parents are out of order, a clip that does not
+  // fit it (validate) or has fewer than two keys, a non-finite or out-of-range setting, a joint
+  // name or index that is not in the skeleton, or a style learned for another channel layout;
+  // `out` is then unchanged. Allocates; O(keys · joints) plus the medians.
   static Status create(const Skeleton& skeleton, const Clip& clip, const CharacterSettings& settings,
                        Character& out);
   // The same sharing the skeleton and clip instead of copying them (they must not change while
@@ -136,8 +153,9 @@ class TOONAMP_API Character {
   // --- settings and inputs (any moment; the clip keeps playing) --------------------------------
 
   // Takes new settings; they take effect at the next step. C, mode, jump, A, the foot lock,
-  // feet_together, wrap and speed cost nothing (no allocation); a new time-shift amount rebuilds
-  // its table (O(frames · extremes)); new legs re-find the contacts; changed spring chains or
+  // feet_together, the style's amount, wrap and speed cost nothing (no allocation); a new
+  // time-shift amount rebuilds its table (O(frames · extremes)); a new style (coefficients or
+  // layout) rebuilds its curves; new legs re-find the contacts; changed spring chains or
   // bone-squash joints rebuild those and start them at rest (new spring stiffness or damping on
   // the same chains does not). Fails as create() does and then changes nothing.
   Status set_settings(const CharacterSettings& settings);

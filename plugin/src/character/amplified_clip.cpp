@@ -47,6 +47,7 @@ AmplifiedClip prepare_amplified_clip(std::shared_ptr<const Skeleton> skeleton_pt
   a.filtered = a.original;
   // The extremes the time shift centres on: from a table at any amount (they do not depend on it).
   a.extremes = prepare_time_shift(skeleton, clip, {}).extremes;
+  a.style = prepare_character_style(skeleton, clip, settings.style);
   a.shift = prepare_shift(a, settings.time_shift);
   a.shift_amount = a.shift ? std::clamp(settings.time_shift, -kMaxTimeShift, kMaxTimeShift) : 0.f;
   return a;
@@ -57,6 +58,12 @@ std::optional<TimeShift> prepare_shift(const AmplifiedClip& a, float amount) {
   TimeShiftSettings ts;
   ts.amount = std::clamp(amount, -kMaxTimeShift, kMaxTimeShift);
   return prepare_time_shift(*a.skeleton, *a.clip, ts);
+}
+
+std::optional<ExaggeratedClip> prepare_character_style(const Skeleton& skeleton, const Clip& clip,
+                                                       const CharacterStyle& style) {
+  if (style.coefficients.gain.empty()) return std::nullopt;
+  return prepare_style(skeleton, to_channel_curves(skeleton, clip, style.layout), style.coefficients);
 }
 
 double amplified_duration(const AmplifiedClip& a) { return a.shift ? a.shift->duration : a.clip->duration(); }
@@ -72,6 +79,14 @@ void amplified_pose(AmplifiedClip& a, const CharacterSettings& settings, double 
   sample(a.exaggerated[mode], settings.exaggerate, s, pose);
   const JumpExaggeration& jump = a.jump[mode];
   if (settings.jump && jump.root >= 0) apply_jump(jump, settings.exaggerate * a.jump_units_per_degree, s, pose);
+  if (a.style && settings.style.amount != 0.f) {
+    // The style's turn of each joint from the clip, both read in the style's own channels (so
+    // their rounding cancels), layered on the exaggerated pose: C and the amount stay separate.
+    sample(*a.style, 0.f, s, a.original);
+    sample(*a.style, settings.style.amount, s, a.filtered);
+    for (int j = 0; j < pose.size(); ++j)
+      pose.rotations[j] = glm::normalize(pose.rotations[j] * (glm::inverse(a.original.rotations[j]) * a.filtered.rotations[j]));
+  }
   if (settings.cartoon_filter != 0.f) {
     // The filter's anticipation and follow-through of the original motion, layered on the
     // exaggerated pose as a change per joint: each handle keeps doing one thing.

@@ -199,6 +199,13 @@ Status Character::set_settings(const CharacterSettings& settings) {
     if (Status st = detail::check_settings(skeleton, settings, &joints); !st) return st;
     resolved = true;
   }
+  const bool new_style = !detail::same_style(m.settings.style, settings.style);
+  std::optional<ExaggeratedClip> style;
+  if (new_style) {
+    if (!resolved)
+      if (Status st = detail::check_style(skeleton, settings.style); !st) return st;
+    style = detail::prepare_character_style(skeleton, *m.amplified.clip, settings.style);
+  }
   std::optional<TimeShift> shift;
   const float amount = std::clamp(settings.time_shift, -0.9f, 0.9f);
   const bool new_shift = amount != m.amplified.shift_amount;
@@ -233,6 +240,7 @@ Status Character::set_settings(const CharacterSettings& settings) {
     m.amplified.shift = std::move(shift);
     m.amplified.shift_amount = m.amplified.shift ? amount : 0.f;
   }
+  if (new_style) m.amplified.style = std::move(style);
   if (legs) {
     m.amplified.legs = std::move(*legs);
     m.amplified.lock = std::move(*lock);

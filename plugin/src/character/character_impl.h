@@ -49,6 +49,10 @@ Status check_numbers(const CharacterSettings& settings);
 bool same_chains(const CharacterSettings& a, const CharacterSettings& b);
 bool same_squash(const CharacterSettings& a, const CharacterSettings& b);
 bool same_spring_parameters(const CharacterSettings& a, const CharacterSettings& b);
+// The style's coefficients and layout fit the skeleton (its amount is one of the numbers).
+Status check_style(const Skeleton& skeleton, const CharacterStyle& style);
+// Whether two styles have the same coefficients and layout (their amounts may differ).
+bool same_style(const CharacterStyle& a, const CharacterStyle& b);
 
 // The clip prepared for live amplification: time shift -> exaggeration -> jump -> cartoon
 // filter -> foot lock (the order of toonamp/character.h).
@@ -65,8 +69,11 @@ struct AmplifiedClip {
   std::optional<TimeShift> shift;
   float shift_amount = 0.f;  // the clamped amount `shift` was built with (0: none)
   std::vector<int> extremes;
+  // The clip in the style's Euler channels with its offset per unit of amount (prepare_style);
+  // empty without a style.
+  std::optional<ExaggeratedClip> style;
   std::vector<glm::vec3> rest_scales;  // per joint: the pose's scales where the clip has none
-  Pose original, filtered;  // scratch of the cartoon filter's layer
+  Pose original, filtered;  // scratch of the style's and the cartoon filter's layers
 };
 
 // Takes a skeleton and clip that fit (validated), the legs (empty: find them) and the settings;
@@ -75,6 +82,10 @@ AmplifiedClip prepare_amplified_clip(std::shared_ptr<const Skeleton> skeleton, s
                                      std::vector<Limb> legs, const CharacterSettings& settings);
 // Takes a time-shift amount; returns the table for it (empty for 0). Allocates.
 std::optional<TimeShift> prepare_shift(const AmplifiedClip& clip, float amount);
+// Takes the skeleton, clip and a style that fits them (check_style); returns its prepared curves
+// (empty for no style). Allocates; O(frames · channels).
+std::optional<ExaggeratedClip> prepare_character_style(const Skeleton& skeleton, const Clip& clip,
+                                                       const CharacterStyle& style);
 // The legs for the foot lock when none are named: from the skeleton's shape, else by joint name.
 std::vector<Limb> find_character_legs(const Skeleton& skeleton, const Clip& clip);
 double amplified_duration(const AmplifiedClip& clip);

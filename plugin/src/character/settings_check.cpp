@@ -98,6 +98,7 @@ Status check_numbers(const CharacterSettings& s) {
   if (Status st = finite("time_shift", s.time_shift); !st) return st;
   if (Status st = finite("cartoon_filter", s.cartoon_filter); !st) return st;
   if (Status st = finite("feet_together", s.feet_together); !st) return st;
+  if (Status st = finite("style.amount", s.style.amount); !st) return st;
   if (s.wrap != Wrap::loop && s.wrap != Wrap::clamp) return invalid("wrap", "is not loop or clamp");
   if (Status st = finite("speed", s.speed); !st) return st;
   if (Status st = in_range([] { return std::string("step"); }, s.step, 1e-4f, 0.1f); !st) return st;
@@ -110,8 +111,41 @@ Status check_numbers(const CharacterSettings& s) {
   return {};
 }
 
+Status check_style(const Skeleton& skeleton, const CharacterStyle& style) {
+  const StyleCoefficients& c = style.coefficients;
+  if (c.gain.empty() && c.bias.empty() && c.learned.empty()) return {};
+  if (style.layout.size() != static_cast<size_t>(skeleton.size()))
+    return invalid("style.layout", "has " + std::to_string(style.layout.size()) + " joints; the skeleton has " +
+                                       std::to_string(skeleton.size()));
+  size_t channels = 0;
+  for (size_t j = 0; j < style.layout.size(); ++j) {
+    const JointChannels& jc = style.layout[j];
+    if (jc.count > 6) return invalid("style.layout[" + std::to_string(j) + "]", "lists " + std::to_string(jc.count) + " channels; a joint has at most 6");
+    for (int k = 0; k < jc.count; ++k)
+      if (jc.channels[k] > Channel::z_rotation)
+        return invalid("style.layout[" + std::to_string(j) + "]", "lists a channel that is not a position or rotation");
+    channels += jc.count;
+  }
+  if (c.gain.size() != channels || c.bias.size() != channels || c.learned.size() != channels)
+    return invalid("style.coefficients", "have " + std::to_string(c.gain.size()) + " gains, " + std::to_string(c.bias.size()) +
+                                             " biases and " + std::to_string(c.learned.size()) +
+                                             " learned flags; the layout has " + std::to_string(channels) +
+                                             " channels (learned for another layout?)");
+  for (size_t k = 0; k < channels; ++k)
+    if (!std::isfinite(c.gain[k]) || !std::isfinite(c.bias[k]))
+      return invalid("style.coefficients", "channel " + std::to_string(k) + " has gain " + number(c.gain[k]) + " and bias " +
+                                               number(c.bias[k]) + "; both must be finite");
+  return {};
+}
+
+bool same_style(const CharacterStyle& a, const CharacterStyle& b) {
+  return a.layout == b.layout && a.coefficients.gain == b.coefficients.gain && a.coefficients.bias == b.coefficients.bias &&
+         a.coefficients.learned == b.coefficients.learned;
+}
+
 Status check_settings(const Skeleton& skeleton, const CharacterSettings& s, ResolvedJoints* out) {
   if (Status st = check_numbers(s); !st) return st;
+  if (Status st = check_style(skeleton, s.style); !st) return st;
 
   ResolvedJoints r;
   std::vector<char> turned(static_cast<size_t>(skeleton.size()), 0);
