@@ -55,7 +55,9 @@ struct SpringChain {
   JointRef tip;   // the chain's last joint; empty = down the first children to a joint with none
   // Stiffness (frequency), damping, strength and the teleport distance (a chain base moving
   // farther than that many chain lengths in one internal step restarts the chain at rest). Its
-  // `step` and `max_steps` are not read: the Character's own fixed step drives every spring.
+  // `step` and `max_steps` are not read: the Character's own fixed step drives every spring, and
+  // the frequency must be stable at that step (below max_stable_frequency(damping, step): 27.10 Hz
+  // at the default damping and step, 9.01 Hz at damping 2).
   ChainFollowThroughSettings spring{};
 };
 
@@ -116,7 +118,8 @@ struct CharacterSettings {
   Wrap wrap = Wrap::loop;  // loop, or hold the last pose
   float speed = 1.f;       // clip seconds per game second (negative plays backwards)
   // Seconds of the fixed internal step of the springs and bone squash, and the most internal
-  // steps one step(dt) runs: a longer hitch restarts them at rest instead of replaying it.
+  // steps one step(dt) runs: a longer hitch restarts them at rest instead of replaying it. Every
+  // spring's and the squash's frequency must be stable at this step (max_stable_frequency).
   float step = 1.f / 120.f;
   int max_substeps = 24;
 };
@@ -137,8 +140,9 @@ class TOONAMP_API Character {
   // cartoon filter, the foot lock's contacts, the time-shift table, the style's curves, the
   // springs) and writes the Character, posed at time 0, to `out`. Fails with kInvalidArgument,
   // naming what and where, for a skeleton whose parents are out of order, a clip that does not
-  // fit it (validate) or has fewer than two keys, a non-finite or out-of-range setting, a joint
-  // name or index that is not in the skeleton, or a style learned for another channel layout;
+  // fit it (validate) or has fewer than two keys, a non-finite or out-of-range setting, a spring
+  // too stiff to be stable at `step` (naming the largest stable frequency), a joint name or index
+  // that is not in the skeleton, or a style learned for another channel layout;
   // `out` is then unchanged. Allocates; O(keys · joints) plus the medians.
   static Status create(const Skeleton& skeleton, const Clip& clip, const CharacterSettings& settings,
                        Character& out);

@@ -665,7 +665,10 @@ typedef enum toonamp_wrap {
 } toonamp_wrap;
 
 // A chain of bones that swings behind the animation (follow-through): a tail, an ear, a braid.
-// The chains of one character turn distinct joints.
+// The chains of one character turn distinct joints. Its frequency must be stable at the
+// character's step h (and the squash's likewise): (h·2π·frequency)² + 4·damping·h·2π·frequency < 4,
+// e.g. below 27.1 Hz at damping 0.35 and h = 1/120 s, below 9.01 Hz at damping 2; a stiffer one
+// is refused (TOONAMP_ERROR_INVALID_ARGUMENT) naming the largest stable frequency.
 typedef struct toonamp_spring_chain {
   int32_t base;             // the first joint that turns; it must have a parent; default -1: set it
   int32_t tip;              // the chain's last joint, below base; -1 = down the first children to a

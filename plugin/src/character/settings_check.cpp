@@ -59,24 +59,45 @@ int first_child(const Skeleton& s, int j) {
   return -1;
 }
 
-// Frequency, damping, strength and teleport distance of chain c's spring.
-Status check_spring(size_t c, const ChainFollowThroughSettings& spring) {
+// A spring that the Character's fixed step would integrate into growing motion is refused,
+// naming the largest frequency that is stable there (follow_through.h, max_stable_frequency).
+Status unstable(const Field& field, const std::string& whose, float frequency, float damping, float step) {
+  // Rounded down, so the number given is itself accepted.
+  const double largest = std::floor(max_stable_frequency(damping, step) * 1000.0) / 1000.0;
+  return invalid(field, "is " + number(frequency) + " Hz" + whose + ": at damping " + number(damping) +
+                            " and the Character's step of " + number(step) +
+                            " s that spring is unstable (its motion grows every step); the largest stable frequency "
+                            "there is " + number(static_cast<float>(largest)) + " Hz (a shorter step allows more)");
+}
+
+std::string joint_ref(const JointRef& ref) {
+  return ref.name.empty() ? "joint " + std::to_string(ref.index) : "'" + ref.name + "'";
+}
+
+// Frequency, damping, strength and teleport distance of chain c's spring, stable at `step`.
+Status check_spring(size_t c, const SpringChain& chain, float step) {
+  const ChainFollowThroughSettings& spring = chain.spring;
   const auto name = [c](const char* what) {
     return [c, what] { return "springs[" + std::to_string(c) + "].spring." + what; };
   };
   if (Status st = in_range(name("frequency"), spring.frequency, 1e-3f, 1e3f); !st) return st;
   if (Status st = in_range(name("damping"), spring.damping, 0.f, 1e3f); !st) return st;
   if (Status st = in_range(name("strength"), spring.strength, 0.f, 1.f); !st) return st;
-  return in_range(name("teleport_distance"), spring.teleport_distance, 1e-3f, 1e9f);
+  if (Status st = in_range(name("teleport_distance"), spring.teleport_distance, 1e-3f, 1e9f); !st) return st;
+  if (stable_spring(spring.frequency, spring.damping, step)) return {};
+  return unstable(name("frequency")(), " (the chain from " + joint_ref(chain.base) + ")", spring.frequency,
+                  spring.damping, step);
 }
 
-Status check_squash(const BoneSquashSettings& b) {
+Status check_squash(const BoneSquashSettings& b, float step) {
   const auto name = [](const char* what) { return [what] { return std::string("squash.") + what; }; };
   if (Status st = in_range(name("strength"), b.strength, 0.f, 1e3f); !st) return st;
   if (Status st = in_range(name("max_stretch"), b.max_stretch, 1.f, 1e3f); !st) return st;
   if (Status st = in_range(name("frequency"), b.frequency, 1e-3f, 1e3f); !st) return st;
   if (Status st = in_range(name("damping"), b.damping, 0.f, 1e3f); !st) return st;
-  return in_range(name("teleport_speed"), b.teleport_speed, 1e-3f, 1e9f);
+  if (Status st = in_range(name("teleport_speed"), b.teleport_speed, 1e-3f, 1e9f); !st) return st;
+  if (stable_spring(b.frequency, b.damping, step)) return {};
+  return unstable("squash.frequency", " (the bone squash)", b.frequency, b.damping, step);
 }
 
 bool same_spring(const ChainFollowThroughSettings& a, const ChainFollowThroughSettings& b) {
@@ -105,9 +126,9 @@ Status check_numbers(const CharacterSettings& s) {
   if (s.max_substeps < 1 || s.max_substeps > 100000)
     return invalid("max_substeps", "is " + std::to_string(s.max_substeps) + ", outside [1, 100000]");
   for (size_t c = 0; c < s.springs.size(); ++c)
-    if (Status st = check_spring(c, s.springs[c].spring); !st) return st;
+    if (Status st = check_spring(c, s.springs[c], s.step); !st) return st;
   if (!s.bone_squash.empty())
-    if (Status st = check_squash(s.squash); !st) return st;
+    if (Status st = check_squash(s.squash, s.step); !st) return st;
   return {};
 }
 

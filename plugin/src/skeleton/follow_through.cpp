@@ -126,6 +126,24 @@ Q4 partial(Q4 turn, float strength) {
 }
 }  // namespace
 
+// Both springs step by semi-implicit Euler: v += h (k (target − x) − c v), then x += h v, with
+// k = ω², c = 2ζω. On a still target the error e = x − target and v obey
+//   (e, v) ← ((1 − h²k) e + h (1 − hc) v,  −hk e + (1 − hc) v),
+// a matrix of trace 2 − h²k − hc and determinant 1 − hc. Both eigenvalues lie inside the unit
+// circle (Jury's test) exactly when 1 − trace + det = h²k > 0, det < 1 and
+// 1 + trace + det = 4 − h²k − 2hc > 0, i.e. (hω)² + 4ζhω < 4, which also gives det > −1. At
+// equality an eigenvalue is −1: the spring flips about its target every step, and above it that
+// flip grows. The chain's length fit projects the tip back onto its sphere but leaves the
+// velocity, so it does not stop the growth.
+double max_stable_frequency(double damping, double step) {
+  return (std::sqrt(damping * damping + 1.0) - damping) / (std::numbers::pi * step);
+}
+
+bool stable_spring(double frequency, double damping, double step) {
+  const double hw = step * 2.0 * std::numbers::pi * frequency;
+  return hw * hw + 4.0 * damping * hw < 4.0;
+}
+
 std::vector<int> chain_between(const Skeleton& skeleton, int base, int tip) {
   std::vector<int> chain;
   for (int j = tip; j >= 0; j = skeleton.joints[j].parent) {
@@ -302,16 +320,22 @@ void apply_follow_through(const Skeleton& skeleton, FollowThrough& s, float dt, 
         V4 velocity = load_v(s.tip_velocity.data() + slot, S);
         store_v(s.previous_tip.data() + slot, S, tip);
         // Semi-implicit Euler on a damped spring towards the animated tip, then the bone's
-        // length is restored (the tip stays on a sphere about its joint).
+        // length is restored (the tip stays on a sphere about its joint) and so is its velocity
+        // (none along the bone, which cannot stretch). Velocity left along the bone would pile
+        // up unseen and, lightly damped, feed back into the swing: at damping 0.02 and 18 Hz a
+        // 1/120 s step flailed at 8 times the animation's speed where 1/960 s did not.
         const V4 pull = sub(add(joint, load_v(s.bone.data() + slot, S)), tip);
         velocity = add(velocity, scale(sub(scale(pull, vk), scale(velocity, vc)), vh));
         V4 p = add(tip, scale(velocity, vh));
         const V4 d = sub(p, joint);
         const F4 len2 = dot(d, d);
-        const F4 fit = load(s.length.data() + slot) / vsqrt(len2);
+        const F4 inv_len = splat(1.f) / vsqrt(len2);
         const I4 ok = len2 > tiny;
-        const V4 fitted = add(joint, scale(d, fit));
+        const V4 fitted = add(joint, scale(d, load(s.length.data() + slot) * inv_len));
+        const V4 along = scale(d, dot(velocity, d) * (inv_len * inv_len));
         p = {ok ? fitted.x : p.x, ok ? fitted.y : p.y, ok ? fitted.z : p.z};
+        velocity = {ok ? velocity.x - along.x : velocity.x, ok ? velocity.y - along.y : velocity.y,
+                    ok ? velocity.z - along.z : velocity.z};
         store_v(s.tip_velocity.data() + slot, S, velocity);
         store_v(s.tip.data() + slot, S, p);
         joint = p;

@@ -25,6 +25,16 @@ struct ChainFollowThroughSettings {
   float teleport_distance = 2.f;
 };
 
+// Takes a spring's damping ratio and the fixed step (seconds) it is integrated at; returns the
+// largest frequency (Hz) at which follow-through's and bone squash's springs are stable there:
+// (2 / h)(sqrt(damping² + 1) − damping) / 2π, the root of (hω)² + 4·damping·hω = 4. At that
+// frequency or above, their motion grows every step without bound (the derivation is at the
+// integrator). O(1).
+double max_stable_frequency(double damping, double step);
+// Whether a spring of that frequency and damping is stable at that step:
+// (hω)² + 4·damping·hω < 4 with ω = 2π·frequency. O(1).
+bool stable_spring(double frequency, double damping, double step);
+
 // Runtime state of a set of chains on one skeleton, sized once at creation. The per-bone state
 // is laid out for SIMD across chains: chains are sorted longest first and padded to a multiple
 // of four lanes, and bone `level` of chain `lane` lives in slot level * lanes + lane; vectors
