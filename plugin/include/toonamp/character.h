@@ -165,6 +165,17 @@ class TOONAMP_API Character {
   Status set_settings(const CharacterSettings& settings);
   const CharacterSettings& settings() const;
 
+  // Takes another clip of the same skeleton (copied; or shared, which must not change while any
+  // Character holds it) and plays it from its start with the same settings: every stage is
+  // prepared again for it as create() does (legs not named are found again), the outputs show its
+  // first pose at once (time() is 0), and the placement and the springs' motion go on (a tail swinging as a walk turns into a run
+  // swings on; the body's jump between the two clips swings it as any movement would, reset()
+  // restarts it at rest). Fails with kInvalidArgument as create() does for a clip that does not
+  // fit the skeleton, has fewer than two keys or is null; the Character is then unchanged.
+  // Allocates; O(keys · joints) plus the medians.
+  Status set_clip(const Clip& clip);
+  Status set_clip(std::shared_ptr<const Clip> clip);
+
   // Takes where the game puts the character this frame. The springs feel the movement (a
   // running character's tail streams behind it), spread over the frame's internal steps; a jump
   // farther than a chain's teleport distance restarts that chain at rest. The outputs stay in
@@ -193,7 +204,7 @@ class TOONAMP_API Character {
   // O(joints · (1 + internal steps)).
   void step(float dt);
 
-  // --- outputs (valid until the next step, set_settings, teleport or reset) -------------------
+  // --- outputs (valid until the next step, set_settings, set_clip, teleport or reset) ---------
 
   // The local pose now (sized to the skeleton; morph weights when the clip has them).
   const Pose& local_pose() const;

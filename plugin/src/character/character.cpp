@@ -29,18 +29,18 @@ Status check_placement(const char* call, const CharacterPlacement& p, detail::Ri
   return {};
 }
 
-Status check_skeleton_and_clip(const Skeleton& skeleton, const Clip& clip) {
-  if (skeleton.size() == 0) return invalid("Character::create: the skeleton has no joints");
-  if (const std::string bad = validate(skeleton); !bad.empty()) return invalid("Character::create: skeleton: " + bad);
+Status check_skeleton_and_clip(const std::string& call, const Skeleton& skeleton, const Clip& clip) {
+  if (skeleton.size() == 0) return invalid(call + ": the skeleton has no joints");
+  if (const std::string bad = validate(skeleton); !bad.empty()) return invalid(call + ": skeleton: " + bad);
   for (const Joint& j : skeleton.joints)
     if (!finite(j.rest_offset) || !finite(j.rest_rotation) || !finite(j.rest_scale))
-      return invalid("Character::create: skeleton: joint '" + j.name + "' has a rest transform that is not finite");
+      return invalid(call + ": skeleton: joint '" + j.name + "' has a rest transform that is not finite");
   if (const std::string bad = validate(skeleton, clip); !bad.empty())
-    return invalid("Character::create: the clip does not fit the skeleton: " + bad);
+    return invalid(call + ": the clip does not fit the skeleton: " + bad);
   if (clip.frame_count < 2)
-    return invalid("Character::create: the clip has " + std::to_string(clip.frame_count) + " keys; it needs at least 2");
+    return invalid(call + ": the clip has " + std::to_string(clip.frame_count) + " keys; it needs at least 2");
   if (!(clip.frame_time > 0.0) || !std::isfinite(clip.frame_time))
-    return invalid("Character::create: the clip's frame_time is " + std::to_string(clip.frame_time) +
+    return invalid(call + ": the clip's frame_time is " + std::to_string(clip.frame_time) +
                    "; it must be a positive number of seconds");
   return {};
 }
@@ -155,7 +155,7 @@ Character& Character::operator=(Character&&) noexcept = default;
 
 Status Character::create(const Skeleton& skeleton, const Clip& clip, const CharacterSettings& settings, Character& out) {
   // Checked before copying: a failure costs no copy of the clip.
-  if (Status st = check_skeleton_and_clip(skeleton, clip); !st) return st;
+  if (Status st = check_skeleton_and_clip("Character::create", skeleton, clip); !st) return st;
   if (Status st = detail::check_settings(skeleton, settings, nullptr); !st) return st;
   return create(std::make_shared<const Skeleton>(skeleton), std::make_shared<const Clip>(clip), settings, out);
 }
@@ -164,7 +164,7 @@ Status Character::create(std::shared_ptr<const Skeleton> skeleton, std::shared_p
                          const CharacterSettings& settings, Character& out) {
   if (!skeleton) return invalid("Character::create: the skeleton is null");
   if (!clip) return invalid("Character::create: the clip is null");
-  if (Status st = check_skeleton_and_clip(*skeleton, *clip); !st) return st;
+  if (Status st = check_skeleton_and_clip("Character::create", *skeleton, *clip); !st) return st;
   detail::ResolvedJoints joints;
   if (Status st = detail::check_settings(*skeleton, settings, &joints); !st) return st;
 
@@ -252,6 +252,38 @@ Status Character::set_settings(const CharacterSettings& settings) {
   } else if (new_parameters) {
     detail::set_spring_parameters(m.rig, settings);
   }
+  return {};
+}
+
+Status Character::set_clip(const Clip& clip) {
+  if (!impl_) return invalid("Character::set_clip: the character is empty (create it first)");
+  // Checked before copying: a failure costs no copy of the clip.
+  if (Status st = check_skeleton_and_clip("Character::set_clip", *impl_->amplified.skeleton, clip); !st) return st;
+  return set_clip(std::make_shared<const Clip>(clip));
+}
+
+Status Character::set_clip(std::shared_ptr<const Clip> clip) {
+  if (!impl_) return invalid("Character::set_clip: the character is empty (create it first)");
+  if (!clip) return invalid("Character::set_clip: the clip is null");
+  Impl& m = *impl_;
+  std::shared_ptr<const Skeleton> skeleton = m.amplified.skeleton;
+  if (Status st = check_skeleton_and_clip("Character::set_clip", *skeleton, *clip); !st) return st;
+  detail::ResolvedJoints joints;
+  if (Status st = detail::check_settings(*skeleton, m.settings, &joints); !st) return st;
+  // Everything new is built first and committed only when all of it succeeded.
+  detail::AmplifiedClip amplified = detail::prepare_amplified_clip(skeleton, clip, std::move(joints.legs), m.settings);
+  Pose pose = rest_pose(*skeleton);
+  size_weights(*clip, pose);
+  const int moving = moving_root(*skeleton, *clip);
+
+  m.amplified = std::move(amplified);
+  m.pose = std::move(pose);
+  m.rig.seam_joint = moving >= 0 ? moving : 0;
+  // The new clip starts now: its time line goes through (clock, 0), in the first loop.
+  m.origin_clock = m.clock;
+  m.origin_time = 0.0;
+  m.rig.cycle = 0.0;
+  m.write_outputs();
   return {};
 }
 

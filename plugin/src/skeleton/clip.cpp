@@ -128,6 +128,9 @@ std::string validate(const Skeleton& skeleton, const Clip& clip) {
       if (!std::isfinite(q.x + q.y + q.z + q.w) || !std::isfinite(t.x + t.y + t.z))
         return "frame " + std::to_string(f) + ", joint '" + skeleton.joints[j].name +
                "' is not finite";
+      if (!(glm::dot(q, q) > 1e-12f))
+        return "frame " + std::to_string(f) + ", joint '" + skeleton.joints[j].name +
+               "' has a zero rotation";
     }
   return {};
 }
