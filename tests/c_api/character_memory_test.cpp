@@ -1,7 +1,8 @@
 // Memory through the skeletal C API: the per-frame calls allocate nothing (placement, teleport,
-// step, every reader, live changes of the clip's amplifiers and playback, and the failures a game
-// may hit every frame), and when an allocation fails the call returns TOONAMP_ERROR_OUT_OF_MEMORY with a
-// message, writing nothing and leaving the character as it was.
+// step, every reader, live changes of the clip's amplifiers, playback and the springs' and
+// squash's numbers, and the failures a game may hit every frame), and when an allocation fails
+// the call returns TOONAMP_ERROR_OUT_OF_MEMORY with a message, writing nothing and leaving the
+// character as it was.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -24,9 +25,11 @@ TEST(CApiCharacterMemory, PerFrameCallsDoNotAllocate) {
   const int32_t joints[3] = {kTail2, kHips, kRightToe};
   toonamp_mat4 inverse[3] = {};
   for (toonamp_mat4& x : inverse) x.m[0] = x.m[5] = x.m[10] = x.m[15] = 1.f;
-  // The settings a game tweaks live: the clip's amplifiers and playback (the springs' and
-  // squash's parameters are not among them: changing those allocates a little, see toonamp_c.h).
+  // The settings a game tweaks live: the clip's amplifiers and playback, and the springs' and
+  // squash's numbers on the same joints (their chains and joints stay: those would rebuild).
+  std::vector<toonamp_spring_chain> springs = d.springs;
   toonamp_character_settings live = d.settings;
+  live.springs = springs.data();
   toonamp_character_settings read{};
   ASSERT_EQ(toonamp_character_get_settings(c.character, &read), TOONAMP_OK);  // sizes its storage
   std::size_t calls = 0, n = 0;
@@ -43,6 +46,15 @@ TEST(CApiCharacterMemory, PerFrameCallsDoNotAllocate) {
       live.jump = f % 30 != 0;
       live.speed = 0.8f + 0.002f * float(f);
       live.wrap = f % 40 ? TOONAMP_WRAP_LOOP : TOONAMP_WRAP_CLAMP;
+      springs[0].frequency = 1.f + 0.03f * float(f);
+      springs[0].damping = 0.1f + 0.004f * float(f);
+      springs[0].strength = 0.5f + 0.002f * float(f);
+      springs[0].teleport_distance = 2.f + 0.01f * float(f);
+      live.squash.strength = 0.02f + 0.0005f * float(f);
+      live.squash.max_stretch = 1.2f + 0.003f * float(f);
+      live.squash.frequency = 2.f + 0.02f * float(f);
+      live.squash.damping = 0.2f + 0.003f * float(f);
+      live.squash.teleport_speed = 100.f + float(f);
       calls += toonamp_character_set_settings(c.character, &live) == TOONAMP_OK;
       calls += toonamp_character_get_settings(c.character, &read) == TOONAMP_OK;
     }
@@ -72,6 +84,11 @@ TEST(CApiCharacterMemory, PerFrameCallsDoNotAllocate) {
   EXPECT_EQ(calls, 195u * 12u + 2u * 19u + 3u);
   EXPECT_EQ(read.speed, live.speed) << "the live settings took";
   EXPECT_EQ(read.exaggerate, live.exaggerate);
+  ASSERT_EQ(read.spring_count, 1u);
+  EXPECT_EQ(read.springs[0].frequency, springs[0].frequency);
+  EXPECT_EQ(read.springs[0].teleport_distance, springs[0].teleport_distance);
+  EXPECT_EQ(read.squash.frequency, live.squash.frequency);
+  EXPECT_EQ(read.squash.teleport_speed, live.squash.teleport_speed);
   destroy(c);
 }
 

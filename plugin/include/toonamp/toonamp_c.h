@@ -577,10 +577,11 @@ TOONAMP_API toonamp_result toonamp_world_read_line_of_action(const toonamp_world
 // - Matrices are 16 floats, column-major (row r, column c at m[4·c + r]; translation in
 //   m[12], m[13], m[14]), as GLM and OpenGL lay them out.
 // - Costs: step, placement, teleport, reset and every reader allocate nothing; changing only C,
-//   mode, jump, the cartoon filter, the foot lock's switch, feet_together, wrap or speed
-//   allocates nothing either. New spring or squash parameters on the same joints make a few
-//   small allocations (no rebuild); creating things, a new time shift, new legs, spring chains
-//   or squash joints allocate more (see each function).
+//   mode, jump, the cartoon filter, the foot lock's switch, feet_together, wrap, speed or the
+//   springs' and squash's numbers on the same joints (frequency, damping, strength, teleport
+//   distance; the squash's strength, max_stretch, frequency, damping, teleport_speed) allocates
+//   nothing either. Creating things, a new time shift, new legs, spring chains or squash joints
+//   allocate (see each function).
 
 #define TOONAMP_MAX_JOINTS 65536                // joints of a skeleton, [1, this]
 #define TOONAMP_MAX_CLIP_KEYS 268435456         // frames × joints of a clip
@@ -792,7 +793,8 @@ TOONAMP_API void toonamp_character_destroy(toonamp_character* character);
 
 // Takes new settings at any moment; the clip keeps playing from where it is and they show at the
 // next step. Changing C, mode, jump, A, the foot lock, feet_together, wrap or speed costs nothing
-// (see Costs above); new spring or squash parameters are taken as they are, the swing going on;
+// (see Costs above); new spring or squash numbers on the same joints are taken as they are, the
+// swing going on, and cost nothing either;
 // a new time shift rebuilds its table (O(frames · extremes)), new legs re-find the contacts, new
 // spring chains or squash joints rebuild those and start them at rest. Fails as create does,
 // changing nothing.
