@@ -161,7 +161,7 @@ ClipOptions parse(Args& args, const std::string& command) {
 }
 
 // Loads the clip through the shared pipeline (scene/clip.h); what cannot play is a usage error
-// (exit 2), malformed files stay io::ParseError (file:line:column).
+// (exit 2), malformed files stay scene::InputError (file:line:column).
 scene::ClipSource load(const ClipOptions& o) {
   try {
     return scene::load_clip(o.input, o.clip_name);

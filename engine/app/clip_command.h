@@ -5,7 +5,7 @@
 // options: --exaggerate C  --mode paper|detail  --foot-lock  --feet-together F  --jump  --time-shift S
 //          --cartoon-filter A
 //          --clip NAME (glTF animation)  --size WxH (clip only)
-// Bad input throws UsageError or io::ParseError ("file:line:col: what"): exit 2, nothing written.
+// Bad input throws UsageError or scene::InputError ("file:line:col: what"): exit 2, nothing written.
 
 #include "cli_args.h"
 

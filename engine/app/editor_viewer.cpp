@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "editor_shell.h"
+#include "toonamp/scene/file_error.h"
 
 namespace toonamp::app {
 
@@ -19,7 +20,7 @@ class Viewer final : public ShellContent {
  public:
   explicit Viewer(const ShellOptions& options) : path_(options.scene) {
     if (!path_.empty()) {
-      scene_ = io::load_scene(path_);
+      scene::check_read(io::load_scene(path_, scene_));
       const auto dir = std::filesystem::path(path_).parent_path();
       player_.emplace(scene_, dir.empty() ? "." : dir.string());
     }

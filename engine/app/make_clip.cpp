@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <functional>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 
 #include <glm/geometric.hpp>
@@ -267,7 +268,8 @@ int main(int argc, char** argv) {
     std::vector<toonamp::JointChannels> layout;
     for (const Joint& j : skeleton.joints)
       layout.push_back(j.end_site ? toonamp::JointChannels{} : j.parent < 0 ? toonamp::root_channels() : toonamp::joint_channels());
-    toonamp::io::write_bvh(argv[2], skeleton, toonamp::to_channel_curves(skeleton, clip, layout));
+    if (const toonamp::Status st = toonamp::io::write_bvh(argv[2], skeleton, toonamp::to_channel_curves(skeleton, clip, layout)); !st)
+      throw std::runtime_error(st.message());
     std::printf("%s\n", argv[2]);
     return 0;
   } catch (const std::exception& e) {

@@ -16,6 +16,7 @@
 #include "cli_args.h"
 #include "clip_command.h"
 #include "toonamp/render/gif.h"
+#include "toonamp/scene/file_error.h"
 #include "toonamp/scene/player.h"
 #include "toonamp/io/scene.h"
 #include "toonamp/render/device.h"
@@ -235,7 +236,8 @@ int render_command(Args& args) {
   if (frames > 0 && gif_path.empty()) throw UsageError("render: --frames needs --gif");
   if (phase && out_path.empty()) throw UsageError("render: --phase needs --out FILE.png");
 
-  const io::Scene scene = io::load_scene(scene_path);
+  io::Scene scene;
+  scene::check_read(io::load_scene(scene_path, scene));
   const Size target = size.value_or(Size{scene.canvas.width, scene.canvas.height});
   if (std::uint64_t(target.width) * target.height > kMaxPixels)
     throw UsageError(scene_path + ": the canvas is larger than " + std::to_string(kMaxPixels) +
@@ -307,7 +309,7 @@ int sheet_command(Args& args) {
   std::vector<io::Scene> loaded;
   SpriteTextures textures;
   for (const std::string& path : scenes) {  // all parse (and their sprites load) first
-    loaded.push_back(io::load_scene(path));
+    scene::check_read(io::load_scene(path, loaded.emplace_back()));
     textures.load(loaded.back(), path);
   }
 
@@ -364,7 +366,7 @@ int main(int argc, char** argv) {
   } catch (const toonamp::cli::UsageError& e) {
     std::fprintf(stderr, "toonamp: %s\n", e.what());
     return 2;
-  } catch (const toonamp::io::ParseError& e) {
+  } catch (const toonamp::scene::InputError& e) {  // file:line:column: what
     std::fprintf(stderr, "toonamp: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {

@@ -12,6 +12,7 @@
 
 #include "toonamp/io/bvh.h"
 #include "toonamp/io/gltf.h"
+#include "io_status.h"
 #include "toonamp/toonamp.h"
 #include "toonamp/toonamp_io_c.h"
 
@@ -87,7 +88,7 @@ TEST(CApiClipLoad, ABvhGivesWhatTheCppReaderReads) {
     toonamp_skeleton* s = nullptr;
     toonamp_clip* c = nullptr;
     ASSERT_EQ(toonamp_clip_load(path.c_str(), nullptr, nullptr, &s, &c), TOONAMP_OK) << toonamp_last_error();
-    const io::Bvh bvh = io::read_bvh(path);
+    const io::Bvh bvh = toonamp::test::load_bvh(path);
     const Clip clip = to_clip(bvh.skeleton, bvh.curves);
     ASSERT_NO_FATAL_FAILURE(expect_same(s, c, bvh.skeleton, clip));
     EXPECT_GT(bvh.skeleton.size(), 10);
@@ -103,7 +104,7 @@ TEST(CApiClipLoad, ACharacterLoadsInOneCall) {
   settings.exaggerate = 20.f;
   toonamp_character* c = nullptr;
   ASSERT_EQ(toonamp_character_load(kWalk.c_str(), "", nullptr, &settings, &c), TOONAMP_OK) << toonamp_last_error();
-  const io::Bvh bvh = io::read_bvh(kWalk);
+  const io::Bvh bvh = toonamp::test::load_bvh(kWalk);
   std::size_t n = 0;
   double duration = 0.0;
   ASSERT_EQ(toonamp_character_joint_count(c, &n), TOONAMP_OK);
@@ -126,7 +127,7 @@ TEST(CApiClipLoad, AGltfGivesWhatTheCppReaderReadsAtTheChosenRate) {
     ASSERT_EQ(toonamp_clip_load(kMorphBox.c_str(), "stretch", &settings, &s, &c), TOONAMP_OK) << toonamp_last_error();
     io::GltfOptions options;
     options.frame_rate = rate;
-    const io::Gltf gltf = io::read_gltf(kMorphBox, options);
+    const io::Gltf gltf = toonamp::test::load_gltf(kMorphBox, options);
     ASSERT_FALSE(gltf.animations.empty());
     ASSERT_NO_FATAL_FAILURE(expect_same(s, c, gltf.skeleton, gltf.animations[0].clip));
     ASSERT_NO_FATAL_FAILURE(expect_same_character(s, c, gltf.skeleton, gltf.animations[0].clip));
@@ -138,7 +139,7 @@ TEST(CApiClipLoad, AGltfGivesWhatTheCppReaderReadsAtTheChosenRate) {
 TEST(CApiClipLoad, AGltfSkinReadsBackForTheBoundPalette) {
   std::size_t skins = 0;
   ASSERT_EQ(toonamp_gltf_skin_count(kMorphBox.c_str(), &skins), TOONAMP_OK) << toonamp_last_error();
-  const io::Gltf gltf = io::read_gltf(kMorphBox);
+  const io::Gltf gltf = toonamp::test::load_gltf(kMorphBox);
   ASSERT_EQ(skins, gltf.skins.size());
   ASSERT_EQ(skins, 1u);
   std::size_t n = 0;
@@ -182,15 +183,12 @@ TEST(CApiClipLoad, AMalformedBvhNamesLineAndColumn) {
   ASSERT_LT(offset, text.find('\n', at)) << "line 8 of walk.bvh has an OFFSET";
   text.replace(offset + 7, 1, "ten");
   const std::string path = write_temp("broken.bvh", text);
-  std::string cpp_message;
-  try {
-    io::read_bvh(path);
-  } catch (const io::ParseError& e) {
-    cpp_message = e.what();
-    EXPECT_EQ(e.line(), 8u);
-    EXPECT_EQ(e.column(), 10u);
-  }
-  ASSERT_FALSE(cpp_message.empty()) << "the C++ reader refuses it too";
+  io::Bvh bvh;
+  const Status st = io::read_bvh(path, bvh);
+  ASSERT_FALSE(st.ok()) << "the C++ reader refuses it too";
+  const std::string cpp_message = st.message();
+  EXPECT_EQ(toonamp::test::error_parts(st).line, 8u);
+  EXPECT_EQ(toonamp::test::error_parts(st).column, 10u);
   toonamp_skeleton* s = reinterpret_cast<toonamp_skeleton*>(0x1);
   toonamp_clip* c = reinterpret_cast<toonamp_clip*>(0x1);
   EXPECT_EQ(toonamp_clip_load(path.c_str(), nullptr, nullptr, &s, &c), TOONAMP_ERROR_FILE);

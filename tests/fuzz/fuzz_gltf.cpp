@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "broken_promise.h"
-#include "toonamp/io/error.h"
 #include "toonamp/io/gltf.h"
 #include "toonamp/skeleton/pose.h"
 
@@ -27,12 +26,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   io::GltfOptions options;
   options.frame_rate = 30.0;
   options.max_bytes = std::size_t{1} << 24;
-  try {
-    g = io::parse_gltf(bytes, "fuzz.gltf", "/nonexistent/toonamp-fuzz", options);
-  } catch (const io::ParseError&) {
+  if (const Status st = io::parse_gltf(bytes, "fuzz.gltf", "/nonexistent/toonamp-fuzz", g, options); !st) {
+    if (st.code() != StatusCode::kParse) broken("error", "not a parse error: " + st.message());
     return 0;
   }
-  if (const std::string e = validate(g.skeleton); !e.empty()) broken("skeleton", e);
+  if (const Status st = validate(g.skeleton); !st) broken("skeleton", st.message());
   for (const io::GltfMesh& m : g.meshes) {
     for (std::uint32_t i : m.mesh.indices)
       if (i >= m.mesh.positions.size()) broken("mesh", "an index past the vertices");
@@ -49,7 +47,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (j < 0 || j >= g.skeleton.size()) broken("skin", "a joint outside the skeleton");
   std::vector<glm::mat4> world(g.skeleton.joints.size());
   for (const io::GltfAnimation& a : g.animations) {
-    if (const std::string e = validate(g.skeleton, a.clip); !e.empty()) broken("clip", e);
+    if (const Status st = validate(g.skeleton, a.clip); !st) broken("clip", st.message());
     Pose pose = rest_pose(g.skeleton);
     size_weights(a.clip, pose);
     sample(a.clip, 0.5 * a.clip.duration(), pose);

@@ -1,5 +1,5 @@
 // Fuzz entry point of the scene reader (see fuzz_bvh.cpp; seeded with the sample scenes). Any
-// bytes must give a scene or a ParseError with a line, never a crash, a hang or another
+// bytes must give a scene or a kParse Status with a line, never a crash, a hang or an
 // exception, and what parses must keep the reader's promises: it writes and reads back equal,
 // it builds into a world (parse_scene refuses what the runtime would), and the world steps with
 // every node and stroke point finite. Tighter limits than the defaults keep each input fast.
@@ -9,12 +9,10 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "broken_promise.h"
-#include "toonamp/io/error.h"
 #include "toonamp/io/scene.h"
 #include "toonamp/toonamp.h"
 
@@ -29,25 +27,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   limits.max_objects = 32;
   limits.max_points_total = 100'000;
   io::Scene scene;
-  try {
-    scene = io::parse_scene(text, "fuzz.json", limits);
-  } catch (const io::ParseError& e) {
-    if (e.line() == 0) broken("error", std::string("no line: ") + e.what());
+  if (const Status st = io::parse_scene(text, "fuzz.json", scene, limits); !st) {
+    // "fuzz.json:line:column: what": a parse error always says where (a line from 1).
+    const std::string& m = st.message();
+    const std::size_t after = std::string("fuzz.json:").size();
+    const bool located = m.rfind("fuzz.json:", 0) == 0 && m.size() > after && m[after] >= '1' && m[after] <= '9';
+    if (st.code() != StatusCode::kParse || !located) broken("error", "no line: " + m);
     return 0;  // a clear error is the right answer to bad input
   }
-  try {
-    if (!(io::parse_scene(io::to_scene_json(scene), "again.json", limits) == scene))
-      broken("round trip", "the written scene reads back different");
-  } catch (const io::ParseError& e) {
-    broken("round trip", e.what());
-  }
+  io::Scene again;
+  if (const Status st = io::parse_scene(io::to_scene_json(scene), "again.json", again, limits); !st)
+    broken("round trip", st.message());
+  if (!(again == scene)) broken("round trip", "the written scene reads back different");
   World world;
   std::vector<ObjectId> ids;
-  try {
-    io::build_world(scene, world, ids);
-  } catch (const std::exception& e) {
-    broken("build", e.what());
-  }
+  if (const Status st = io::build_world(scene, world, ids); !st) broken("build", st.message());
   std::vector<glm::vec2> points;
   for (int frame = 0; frame < 6; ++frame) {
     world.step(frame == 3 ? 0.5f : 1.f / 30.f);  // and one long frame

@@ -16,6 +16,7 @@
 #include "toonamp/io/scene.h"
 #include "toonamp/render/stroke_renderer.h"
 #include "toonamp/scene/player.h"
+#include "io_status.h"
 
 namespace toonamp::render::golden {
 namespace {
@@ -40,7 +41,7 @@ class SampleGolden : public ::testing::TestWithParam<std::string> {
 TEST_P(SampleGolden, ThreePhasesMatchReviewedImages) {
   const std::string name = GetParam();
   const auto scene_path = source("assets/scenes/" + name + ".json");
-  const io::Scene scene = io::load_scene(scene_path.string());
+  const io::Scene scene = toonamp::test::load_scene_file(scene_path.string());
   scene::Player player(scene, scene_path.parent_path().string());
   const float seconds = io::loop_seconds(scene);
   const int frames = scene::loop_frame_count(seconds, scene.playback.fps);

@@ -19,6 +19,7 @@
 #include "toonamp/render/stroke_renderer.h"
 #include "toonamp/skeleton/channels.h"
 #include "toonamp/skeleton/clip.h"
+#include "io_status.h"
 
 namespace toonamp::render::golden {
 namespace {
@@ -70,7 +71,7 @@ class SkeletonGolden : public ::testing::Test {
   void check_gltf(const std::string& file, const std::string& name, int animation) {
     const auto path = shared("data/gltf/" + file);
     if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent (TOONAMP_SHARED_DIR): skipped";
-    const io::Gltf gltf = io::read_gltf(path.string());
+    const io::Gltf gltf = toonamp::test::load_gltf(path.string());
     std::vector<std::string> notes;
     std::vector<SkinnedModel> models = read_gltf_models(path.string(), gltf, &notes);
     EXPECT_TRUE(notes.empty()) << notes.front();
@@ -82,7 +83,7 @@ class SkeletonGolden : public ::testing::Test {
   }
 
   void check_bvh(const std::string& rel, const std::string& name) {
-    const io::Bvh bvh = io::read_bvh(source(rel).string());
+    const io::Bvh bvh = toonamp::test::load_bvh(source(rel).string());
     const Clip clip = to_clip(bvh.skeleton, bvh.curves);
     SkinnedCharacter character(bvh.skeleton, {cartoon_body(bvh.skeleton, moving_root(bvh.skeleton, clip))});
     check(name, character, clip, true);

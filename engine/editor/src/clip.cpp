@@ -6,7 +6,9 @@
 
 #include "clip_curve.h"
 #include "editor_state.h"
+#include "toonamp/io/file.h"
 #include "toonamp/io/json.h"
+#include "toonamp/scene/file_error.h"
 
 namespace toonamp::editor::detail {
 
@@ -36,7 +38,7 @@ bool sync_clip(State& s, const ClipDocument& target, std::string& error) {
       loaded->amplified = std::make_unique<scene::AmplifiedClip>(*loaded->source, target.settings);
       loaded->version = s.next_clip_version++;
       cached = std::move(loaded);
-    } catch (const std::exception& e) {  // io::ParseError: file:line:column: message
+    } catch (const std::exception& e) {  // scene::InputError: file:line:column: message
       error = e.what();
       return false;
     }
@@ -109,62 +111,85 @@ void write_clip_sidecar(const std::string& scene_path, const ClipDocument& clip)
   j.add("spring_damping", io::Json::make_float(st.spring_damping));
   j.add("bone_squash", names(st.bone_squash));
   j.add("squash_strength", io::Json::make_float(st.squash_strength));
-  io::write_file_atomic(clip_sidecar_path(scene_path), io::write_json(j));
+  scene::check_written(io::write_file_atomic(clip_sidecar_path(scene_path), io::write_json(j)));
 }
 
-std::optional<ClipDocument> read_clip_sidecar(const std::string& scene_path) {
+Status read_clip_sidecar(const std::string& scene_path, std::optional<ClipDocument>& out) {
   const std::string file = clip_sidecar_path(scene_path);
-  if (!std::filesystem::exists(file)) return std::nullopt;
-  const io::Json j = io::parse_json(io::read_file(file, 1u << 20), file);
-  if (j.kind != io::Json::Kind::object) io::fail_at(file, j, "expected an object");
+  if (!std::filesystem::exists(file)) {
+    out.reset();
+    return {};
+  }
+  std::string text;
+  if (Status st = io::read_file(file, 1u << 20, text); !st) return st;
+  io::Json j;
+  if (Status st = io::parse_json(text, file, j); !st) return st;
   io::JsonObjectReader r(file, j, "the clip file");
-  const io::Json& version = r.required("toonamp_clip");
-  if (io::read_integer(file, version, "toonamp_clip", 1, 1000) != 1)
-    io::fail_at(file, version, "unknown clip file version; this build reads version 1");
+  if (Status st = r.check(); !st) return st;
+  const io::Json* version = nullptr;
+  std::int64_t number = 0;
+  if (Status st = r.required("toonamp_clip", version); !st) return st;
+  if (Status st = io::read_integer(file, *version, "toonamp_clip", 1, 1000, number); !st) return st;
+  if (number != 1) return io::error_at(file, *version, "unknown clip file version; this build reads version 1");
   ClipDocument c;
-  c.path = io::read_string(file, r.required("path"), "path");
+  const io::Json* path = nullptr;
+  if (Status st = r.required("path", path); !st) return st;
+  if (Status st = io::read_string(file, *path, "path", c.path); !st) return st;
   // Written as opened (absolute); a relative one is the scene folder's.
   if (const std::filesystem::path p(c.path); p.is_relative())
     c.path = (std::filesystem::path(scene_path).parent_path() / p).lexically_normal().string();
-  if (const io::Json* a = r.optional("animation")) c.animation = io::read_string(file, *a, "animation");
+  if (const io::Json* a = r.optional("animation"))
+    if (Status st = io::read_string(file, *a, "animation", c.animation); !st) return st;
   scene::ClipSettings& st = c.settings;
-  if (const io::Json* v = r.optional("exaggerate"))
-    st.exaggerate = float(io::read_number(file, *v, "exaggerate", -scene::kMaxExaggerate, scene::kMaxExaggerate));
+  // The optional numbers: each read into its float when present.
+  const auto number_field = [&](const char* name, double lo, double hi, float& into) -> Status {
+    const io::Json* v = r.optional(name);
+    if (!v) return {};
+    double x = 0.0;
+    if (Status s = io::read_number(file, *v, name, lo, hi, x); !s) return s;
+    into = float(x);
+    return {};
+  };
+  const auto bool_field = [&](const char* name, bool& into) -> Status {
+    const io::Json* v = r.optional(name);
+    return v ? io::read_bool(file, *v, name, into) : Status{};
+  };
+  // Springs and bone squash came later: a sidecar without them has none.
+  const auto names_field = [&](const char* name, std::vector<std::string>& into) -> Status {
+    const io::Json* v = r.optional(name);
+    if (!v) return {};
+    const std::vector<io::Json>* items = nullptr;
+    if (Status s = io::read_array(file, *v, name, 0, 10000, items); !s) return s;
+    std::vector<std::string> names(items->size());
+    for (size_t k = 0; k < items->size(); ++k) {
+      if (Status s = io::read_string(file, (*items)[k], name, names[k]); !s) return s;
+      if (names[k].empty()) return io::error_at(file, (*items)[k], std::string(name) + ": an empty joint name");
+    }
+    into = std::move(names);
+    return {};
+  };
+  if (Status s = number_field("exaggerate", -scene::kMaxExaggerate, scene::kMaxExaggerate, st.exaggerate); !s) return s;
   if (const io::Json* v = r.optional("mode")) {
-    const std::string& m = io::read_string(file, *v, "mode");
+    std::string m;
+    if (Status s = io::read_string(file, *v, "mode", m); !s) return s;
     if (m == "paper") st.mode = ExaggerateMode::paper;
     else if (m == "detail") st.mode = ExaggerateMode::detail_preserving;
-    else io::fail_at(file, *v, "mode '" + m + "': expected paper or detail");
+    else return io::error_at(file, *v, "mode '" + m + "': expected paper or detail");
   }
-  if (const io::Json* v = r.optional("foot_lock")) st.foot_lock = io::read_bool(file, *v, "foot_lock");
-  if (const io::Json* v = r.optional("feet_together"))
-    st.feet_together = float(io::read_number(file, *v, "feet_together", 0.0, 1.0));
-  if (const io::Json* v = r.optional("jump")) st.jump = io::read_bool(file, *v, "jump");
-  if (const io::Json* v = r.optional("time_shift"))
-    st.time_shift = float(io::read_number(file, *v, "time_shift", -scene::kMaxTimeShift, scene::kMaxTimeShift));
-  if (const io::Json* v = r.optional("cartoon_filter"))
-    st.cartoon_filter =
-        float(io::read_number(file, *v, "cartoon_filter", -scene::kMaxCartoonFilter, scene::kMaxCartoonFilter));
-  // Springs and bone squash came later: a sidecar without them has none.
-  const auto names = [&](const io::Json& v, const char* what) {
-    std::vector<std::string> out;
-    for (const io::Json& item : io::read_array(file, v, what, 0, 10000)) {
-      out.push_back(io::read_string(file, item, what));
-      if (out.back().empty()) io::fail_at(file, item, std::string(what) + ": an empty joint name");
-    }
-    return out;
-  };
-  if (const io::Json* v = r.optional("springs")) st.springs = names(*v, "springs");
-  if (const io::Json* v = r.optional("spring_stiffness"))
-    st.spring_stiffness =
-        float(io::read_number(file, *v, "spring_stiffness", scene::kMinSpringStiffness, scene::kMaxSpringStiffness));
-  if (const io::Json* v = r.optional("spring_damping"))
-    st.spring_damping = float(io::read_number(file, *v, "spring_damping", 0.0, scene::kMaxSpringDamping));
-  if (const io::Json* v = r.optional("bone_squash")) st.bone_squash = names(*v, "bone_squash");
-  if (const io::Json* v = r.optional("squash_strength"))
-    st.squash_strength = float(io::read_number(file, *v, "squash_strength", 0.0, scene::kMaxSquashStrength));
-  r.finish();
-  return c;
+  // Each read in the file format's order; the first failure is the answer.
+  for (const Status& s :
+       {bool_field("foot_lock", st.foot_lock), number_field("feet_together", 0.0, 1.0, st.feet_together),
+        bool_field("jump", st.jump),
+        number_field("time_shift", -scene::kMaxTimeShift, scene::kMaxTimeShift, st.time_shift),
+        number_field("cartoon_filter", -scene::kMaxCartoonFilter, scene::kMaxCartoonFilter, st.cartoon_filter),
+        names_field("springs", st.springs),
+        number_field("spring_stiffness", scene::kMinSpringStiffness, scene::kMaxSpringStiffness, st.spring_stiffness),
+        number_field("spring_damping", 0.0, scene::kMaxSpringDamping, st.spring_damping),
+        names_field("bone_squash", st.bone_squash),
+        number_field("squash_strength", 0.0, scene::kMaxSquashStrength, st.squash_strength), r.finish()})
+    if (!s) return s;
+  out = std::move(c);
+  return {};
 }
 
 }  // namespace toonamp::editor::detail

@@ -5,7 +5,8 @@
 #include <stdexcept>
 
 #include "editor_state.h"
-#include "toonamp/io/error.h"
+#include "toonamp/io/file.h"
+#include "toonamp/scene/file_error.h"
 
 namespace toonamp::editor::detail {
 
@@ -198,10 +199,8 @@ using detail::commit;
 bool Editor::open(const std::string& file, std::string& error) {
   State& s = *state_;
   io::Scene loaded;
-  try {
-    loaded = io::load_scene(file);
-  } catch (const std::exception& e) {  // io::ParseError reads file:line:column: message
-    error = e.what();
+  if (const Status st = io::load_scene(file, loaded); !st) {  // file:line:column: message
+    error = st.message();
     s.status = error;
     return false;
   }
@@ -222,11 +221,9 @@ bool Editor::open(const std::string& file, std::string& error) {
   // The clip saved beside the scene, if any; one that cannot come back leaves the scene open.
   std::string clip_note;
   ClipDocument clip;
-  try {
-    if (auto saved = detail::read_clip_sidecar(file)) clip = std::move(*saved);
-  } catch (const std::exception& e) {
-    clip_note = "; clip not restored: " + std::string(e.what());
-  }
+  std::optional<ClipDocument> saved;
+  if (const Status st = detail::read_clip_sidecar(file, saved); !st) clip_note = "; clip not restored: " + st.message();
+  else if (saved) clip = std::move(*saved);
   std::string clip_error;
   if (!detail::sync_clip(s, clip, clip_error)) {
     clip_note = "; clip not restored: " + clip_error;
@@ -272,7 +269,7 @@ bool Editor::save(const std::string& file, std::string& error) {
                      std::filesystem::path(new_dir).lexically_normal();
   if (moved) absolutize_sprites(out, old_dir);
   try {
-    io::save_scene(file, out);
+    scene::check_written(io::save_scene(file, out));
     // The clip rides beside the scene (io::Scene has no place for it); none: no stale sidecar.
     detail::write_clip_sidecar(file, s.clip);
   } catch (const std::exception& e) {
@@ -336,7 +333,7 @@ bool Editor::autosave_now(std::string& error) {
     if (!parent.empty()) std::filesystem::create_directories(parent);
     io::Scene out = s.doc;
     if (s.path.empty()) absolutize_sprites(out, detail::scene_dir_of(s));
-    io::write_file_atomic(file, io::to_scene_json(out));
+    scene::check_written(io::write_file_atomic(file, io::to_scene_json(out)));
     // The clip's settings beside it, as save() does (opening the autosave brings them back).
     detail::write_clip_sidecar(file, s.clip);
   } catch (const std::exception& e) {

@@ -142,10 +142,11 @@ bool commit_clip(State& s, ClipDocument candidate, const std::string& what);
 // The clip sidecar saved beside a scene file: <scene>.clip.json.
 std::string clip_sidecar_path(const std::string& scene_path);
 // Writes / reads the sidecar ({"toonamp_clip": 1, ...}); with no clip (empty path) write removes
-// any sidecar instead. read returns nullopt when there is none; throws io::ParseError
-// (file:line:column) for a bad one.
+// any sidecar instead, and throws std::runtime_error naming the file when it cannot write. read
+// gives nullopt when there is none, and fails with the kParse Status (file:line:column) of a bad
+// one or the kIo Status of one that cannot be read.
 void write_clip_sidecar(const std::string& scene_path, const ClipDocument& clip);
-std::optional<ClipDocument> read_clip_sidecar(const std::string& scene_path);
+Status read_clip_sidecar(const std::string& scene_path, std::optional<ClipDocument>& out);
 
 // The object's box at rest (strokes and sprite), canvas pixels.
 Box rest_box(const io::SceneObject& object);

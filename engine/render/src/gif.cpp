@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "toonamp/io/error.h"
+#include "toonamp/io/file.h"
 #include "toonamp/render/error.h"
 
 namespace toonamp::render {
@@ -269,11 +269,7 @@ std::string encode_gif(std::span<const Image> frames, const GifOptions& options)
 
 void write_gif(const std::string& path, std::span<const Image> frames, const GifOptions& options) {
   const std::string bytes = encode_gif(frames, options);
-  try {
-    io::write_file_atomic(path, bytes);
-  } catch (const std::exception& e) {
-    throw Error(e.what());
-  }
+  if (const Status st = io::write_file_atomic(path, bytes); !st) throw Error(st.message());
 }
 
 }  // namespace toonamp::render

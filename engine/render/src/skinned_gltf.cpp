@@ -11,7 +11,9 @@
 #include <optional>
 
 #include "toonamp/io/base64.h"
+#include "toonamp/io/file.h"
 #include "toonamp/io/json.h"
+#include "toonamp/render/error.h"
 #include "toonamp/render/skinned_model.h"
 
 #if __has_include(<stb/stb_image.h>)
@@ -63,7 +65,7 @@ class Appearance {
   Appearance(const std::string& path, std::vector<std::string>* notes) : path_(path), notes_(notes) {
     const std::filesystem::path p(path);
     base_dir_ = p.has_parent_path() ? p.parent_path().string() : ".";
-    bytes_ = io::read_file(path, std::size_t(1) << 30);
+    if (const Status st = io::read_file(path, std::size_t(1) << 30, bytes_); !st) throw Error(st.message());
     std::string_view json = bytes_;
     if (bytes_.size() >= 20 && u32(bytes_, 0) == 0x46546C67) {
       // .glb: header, JSON chunk, optional BIN chunk (io::read_gltf checked the layout).
@@ -73,7 +75,7 @@ class Appearance {
       if (bin_at + 8 <= bytes_.size() && u32(bytes_, bin_at + 4) == 0x004E4942)
         bin_ = std::string_view(bytes_).substr(bin_at + 8, std::min<std::size_t>(u32(bytes_, bin_at), bytes_.size() - bin_at - 8));
     }
-    root_ = io::parse_json(json, path);
+    if (const Status st = io::parse_json(json, path, root_); !st) throw Error(st.message());
   }
 
   // The placed triangle primitives, in io::read_gltf's order.
@@ -183,14 +185,10 @@ class Appearance {
   bool load_uri(const std::string& uri, std::string& out) {
     if (uri.rfind("data:", 0) == 0) {
       const std::size_t comma = uri.find(',');
-      return comma != std::string::npos && uri.find(";base64") < comma && io::decode_base64(std::string_view(uri).substr(comma + 1), out);
+      return comma != std::string::npos && uri.find(";base64") < comma &&
+             io::decode_base64(std::string_view(uri).substr(comma + 1), out).ok();
     }
-    try {
-      out = io::read_file((std::filesystem::path(base_dir_) / uri).string(), std::size_t(1) << 30);
-      return true;
-    } catch (const io::ParseError&) {
-      return false;
-    }
+    return io::read_file((std::filesystem::path(base_dir_) / uri).string(), std::size_t(1) << 30, out).ok();
   }
 
   const Image* decoded(int image) {

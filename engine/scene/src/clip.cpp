@@ -33,13 +33,15 @@ ClipSource load_clip(const std::string& path, const std::string& animation) {
   const std::string ext = lower_extension(path);
   if (ext == ".bvh") {
     if (!animation.empty()) throw ClipError(path + ": a BVH has one clip (no animation " + animation + ")");
-    io::Bvh bvh = io::read_bvh(path);
+    io::Bvh bvh;
+    check_read(io::read_bvh(path, bvh));
     if (bvh.curves.frame_count < 2) throw ClipError(path + ": the clip has fewer than 2 frames");
     s.skeleton = std::move(bvh.skeleton);
     s.clip = to_clip(s.skeleton, bvh.curves);
     s.curves = std::move(bvh.curves);
   } else if (ext == ".gltf" || ext == ".glb") {
-    io::Gltf gltf = io::read_gltf(path);
+    io::Gltf gltf;
+    check_read(io::read_gltf(path, gltf));
     if (gltf.animations.empty()) throw ClipError(path + ": the file has no animation");
     const io::GltfAnimation* chosen = animation.empty() ? &gltf.animations.front() : nullptr;
     std::string names;
@@ -57,7 +59,7 @@ ClipSource load_clip(const std::string& path, const std::string& animation) {
   } else {
     throw ClipError(path + ": expected a .bvh, .gltf or .glb file");
   }
-  if (const std::string bad = validate(s.skeleton, s.clip); !bad.empty()) throw ClipError(path + ": " + bad);
+  if (const Status st = validate(s.skeleton, s.clip); !st) throw ClipError(path + ": " + st.message());
   return s;
 }
 
@@ -299,7 +301,7 @@ void bake_to_bvh(AmplifiedClip& clip, const std::string& out_path, const Amplifi
   const ClipSource& s = clip.source();
   if (!s.curves) throw ClipError(s.path + ": bake reads a .bvh file");
   const Clip baked = clip.bake(progress);
-  io::write_bvh(out_path, s.skeleton, to_channel_curves(s.skeleton, baked, s.curves->layout));
+  check_written(io::write_bvh(out_path, s.skeleton, to_channel_curves(s.skeleton, baked, s.curves->layout)));
 }
 
 }  // namespace toonamp::scene

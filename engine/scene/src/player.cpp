@@ -79,7 +79,8 @@ int loop_frame_count(float seconds, float fps) {
 
 Player::Player(const io::Scene& scene, const std::string& scene_dir)
     : scene_(scene), scene_dir_(scene_dir) {
-  io::build_world(scene_, world_, ids_);
+  // A parsed scene builds (parse_scene refuses what the runtime would); a refusal is a bug here.
+  if (const Status st = io::build_world(scene_, world_, ids_); !st) throw std::runtime_error(st.message());
   for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
     const io::SceneObject& o = scene_.objects[i];
     if (!o.desc.sprite) continue;

@@ -1,6 +1,7 @@
 #pragma once
-// Status: how a toonamp call that can fail says what went wrong (docs/ARCHITECTURE.md, Errors: a
-// clear error naming what and where, never a crash). Calls that cannot fail return nothing.
+// Status: how every toonamp call that can fail says what went wrong, in the core and in
+// toonamp::io alike (docs/API.md, Errors: a clear error naming what and where, never a crash and
+// never an exception of toonamp's). Calls that cannot fail return nothing.
 
 #include <string>
 #include <utility>
@@ -14,6 +15,9 @@ enum class StatusCode {
   kInvalidArgument,  // an argument is out of range, empty where it may not be, NaN, ...
   kNotFound,         // a handle that does not name a live object (destroyed or never made)
   kCycle,            // a parent link that would make an object its own ancestor
+  kParse,            // malformed input text or bytes; the message reads "file:line:column: what"
+                     // (line and column left out where they mean nothing; "file: byte N: what")
+  kIo,               // a file that cannot be opened, read or written; the message names the path
 };
 
 // The result of a fallible call: ok(), or a code and a message naming the argument at fault.

@@ -5,10 +5,14 @@
 
 #include <charconv>
 #include <cmath>
-#include <stdexcept>
 #include <system_error>
 
+#include "failure.h"
+#include "toonamp/io/file.h"
+
 namespace toonamp::io {
+
+using detail::ParseError;
 
 namespace {
 
@@ -427,23 +431,23 @@ void write_joint(std::string& out, const Skeleton& s, const ChannelCurves& c,
 
 }  // namespace
 
-Bvh parse_bvh(std::string_view text, const std::string& file_name) {
-  return Parser(text, file_name).run();
+Status parse_bvh(std::string_view text, const std::string& file_name, Bvh& out) {
+  return detail::guarded([&] { out = Parser(text, file_name).run(); });
 }
 
-Bvh read_bvh(const std::string& path) {
-  const std::string bytes = read_file(path, std::size_t{1} << 30);
-  return parse_bvh(bytes, path);
+Status read_bvh(const std::string& path, Bvh& out) {
+  return detail::guarded([&] { out = Parser(detail::read_whole_file(path, std::size_t{1} << 30), path).run(); });
 }
 
-std::string format_bvh(const Skeleton& skeleton, const ChannelCurves& curves) {
+Status format_bvh(const Skeleton& skeleton, const ChannelCurves& curves, std::string& text) {
   const int n = skeleton.size();
   if (static_cast<int>(curves.layout.size()) != n ||
       static_cast<int>(curves.first_channel.size()) != n ||
       curves.values.size() != static_cast<size_t>(curves.frame_count) * curves.channel_count)
-    throw std::invalid_argument("format_bvh: channel curves do not match the skeleton");
-  if (const std::string bad = validate(skeleton); !bad.empty())
-    throw std::invalid_argument("format_bvh: " + bad);
+    return {StatusCode::kInvalidArgument, "format_bvh: the channel curves do not match the skeleton (" +
+                                              std::to_string(curves.layout.size()) + " joints' channels, " +
+                                              std::to_string(n) + " joints)"};
+  if (Status st = validate(skeleton); !st) return {StatusCode::kInvalidArgument, "format_bvh: " + st.message()};
   std::vector<std::vector<int>> children(static_cast<size_t>(n));
   for (int j = 0; j < n; ++j)
     if (skeleton.joints[j].parent >= 0) children[skeleton.joints[j].parent].push_back(j);
@@ -466,11 +470,14 @@ std::string format_bvh(const Skeleton& skeleton, const ChannelCurves& curves) {
     }
     out += '\n';
   }
-  return out;
+  text = std::move(out);
+  return {};
 }
 
-void write_bvh(const std::string& path, const Skeleton& skeleton, const ChannelCurves& curves) {
-  write_file_atomic(path, format_bvh(skeleton, curves));
+Status write_bvh(const std::string& path, const Skeleton& skeleton, const ChannelCurves& curves) {
+  std::string text;
+  if (Status st = format_bvh(skeleton, curves, text); !st) return st;
+  return write_file_atomic(path, text);
 }
 
 }  // namespace toonamp::io

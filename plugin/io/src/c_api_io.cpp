@@ -38,14 +38,17 @@ toonamp_result fail(toonamp_result code, const char* function, const char* forma
   return toonamp_set_last_error(code, message);
 }
 
-// Runs body() so that no exception leaves: a reader's ParseError is a file error (its message
-// names file, line and column), no memory is out of memory, anything else internal.
+// A reader's failure as a file error: its message names the file and, for a malformed one, the
+// line and column.
+toonamp_result file_error(const char* function, const Status& st) {
+  return fail(TOONAMP_ERROR_FILE, function, "%s", st.message().c_str());
+}
+
+// Runs body() so that no exception leaves: no memory is out of memory, anything else internal.
 template <class Body>
 toonamp_result guarded(const char* function, Body&& body) noexcept {
   try {
     return body();
-  } catch (const io::ParseError& e) {
-    return fail(TOONAMP_ERROR_FILE, function, "%s", e.what());
   } catch (const std::bad_alloc&) {
     return fail(TOONAMP_ERROR_OUT_OF_MEMORY, function, "out of memory");
   } catch (const std::length_error&) {
@@ -140,7 +143,8 @@ toonamp_result load(const char* function, const char* path, const char* animatio
     if (named)
       return fail(TOONAMP_ERROR_INVALID_ARGUMENT, function,
                   "animation = '%s', but a BVH file has one clip (pass NULL or \"\")", animation);
-    const io::Bvh bvh = io::read_bvh(path);
+    io::Bvh bvh;
+    if (Status st = io::read_bvh(path, bvh); !st) return file_error(function, st);
     if (bvh.curves.frame_count < 2)
       return fail(TOONAMP_ERROR_FILE, function, "%s: the clip has %d frame(s); it needs at least 2", path,
                   bvh.curves.frame_count);
@@ -148,7 +152,8 @@ toonamp_result load(const char* function, const char* path, const char* animatio
   }
   io::GltfOptions options;
   options.frame_rate = s.gltf_frame_rate;
-  const io::Gltf gltf = io::read_gltf(path, options);
+  io::Gltf gltf;
+  if (Status st = io::read_gltf(path, gltf, options); !st) return file_error(function, st);
   if (gltf.animations.empty()) return fail(TOONAMP_ERROR_FILE, function, "%s: the file has no animation", path);
   const io::GltfAnimation* chosen = named ? nullptr : &gltf.animations.front();
   std::string names;
@@ -214,7 +219,9 @@ toonamp_result toonamp_gltf_skin_count(const char* path, size_t* count) {
   return guarded(fn, [&] {
     if (!gltf_path(fn, path)) return TOONAMP_ERROR_INVALID_ARGUMENT;
     if (!count) return fail(TOONAMP_ERROR_INVALID_ARGUMENT, fn, "count is NULL");
-    *count = io::read_gltf(path).skins.size();
+    io::Gltf gltf;
+    if (Status st = io::read_gltf(path, gltf); !st) return file_error(fn, st);
+    *count = gltf.skins.size();
     return TOONAMP_OK;
   });
 }
@@ -227,7 +234,8 @@ toonamp_result toonamp_gltf_read_skin(const char* path, size_t skin, int32_t* jo
     if (capacity > 0 && !joints) return fail(TOONAMP_ERROR_INVALID_ARGUMENT, fn, "joints is NULL but the capacity is %zu", capacity);
     if (capacity > 0 && !inverse_bind)
       return fail(TOONAMP_ERROR_INVALID_ARGUMENT, fn, "inverse_bind is NULL but the capacity is %zu", capacity);
-    const io::Gltf gltf = io::read_gltf(path);
+    io::Gltf gltf;
+    if (Status st = io::read_gltf(path, gltf); !st) return file_error(fn, st);
     if (skin >= gltf.skins.size())
       return fail(TOONAMP_ERROR_INVALID_ARGUMENT, fn, "skin = %zu but %s has %zu skin(s)", skin, path, gltf.skins.size());
     const SkinBinding& b = gltf.skins[skin].binding;

@@ -10,10 +10,13 @@
 #include <glm/gtx/matrix_decompose.hpp>
 #include <limits>
 
+#include "json_read.h"
 #include "toonamp/io/base64.h"
-#include "toonamp/io/json.h"
+#include "toonamp/io/file.h"
 
 namespace toonamp::io {
+
+using namespace detail;
 
 namespace {
 
@@ -32,6 +35,19 @@ std::uint32_t read_u32(std::string_view b, size_t at) {
 
 [[noreturn]] void fail_byte(const std::string& file, size_t byte, const std::string& message) {
   throw ParseError(file, 0, 0, "byte " + std::to_string(byte) + ": " + message);
+}
+
+// Takes a quaternion as the file gives it; writes it at unit length to `out` and returns true, or
+// returns false when it is zero or not finite. Scaled by its largest component first, so a huge
+// one (1e30: its length overflows a float) is a rotation too, not a zero after normalising.
+bool unit_rotation(const glm::quat& q, glm::quat& out) {
+  const float largest = std::max({std::fabs(q.x), std::fabs(q.y), std::fabs(q.z), std::fabs(q.w)});
+  if (!(largest > 0.f) || !std::isfinite(largest)) return false;
+  const glm::quat s(q.w / largest, q.x / largest, q.y / largest, q.z / largest);
+  const float length = glm::length(s);
+  if (!(length > 1e-6f)) return false;
+  out = glm::quat(s.w / length, s.x / length, s.y / length, s.z / length);
+  return true;
 }
 
 std::string percent_decode(std::string_view s) {
@@ -209,14 +225,15 @@ class Reader {
           const size_t comma = u.find(',');
           if (comma == std::string::npos || u.substr(0, comma).find(";base64") == std::string::npos)
             fail_at(file_, *uri, "a data: URI must be base64 ('data:...;base64,...')");
-          if (!decode_base64(std::string_view(u).substr(comma + 1), data))
-            fail_at(file_, *uri, "the base64 data of buffer " + std::to_string(i) + " is not valid base64");
+          if (Status st = decode_base64(std::string_view(u).substr(comma + 1), data); !st)
+            fail_at(file_, *uri, "the base64 data of buffer " + std::to_string(i) + " is not valid base64 (" + st.message() + ")");
         } else {
           const std::string path = (std::filesystem::path(base_dir_) / percent_decode(u)).string();
-          try {
-            data = read_file(path, options_.max_bytes);
-          } catch (const ParseError& e) {
-            fail_at(file_, *uri, "buffer " + std::to_string(i) + " '" + u + "' cannot be read: " + e.message());
+          if (Status st = read_file(path, options_.max_bytes, data); !st) {
+            // The reason alone: the message names the buffer's URI already.
+            const std::string& m = st.message();
+            const std::string reason = m.rfind(path + ": ", 0) == 0 ? m.substr(path.size() + 2) : m;
+            fail_at(file_, *uri, "buffer " + std::to_string(i) + " '" + u + "' cannot be read: " + reason);
           }
         }
       }
@@ -438,8 +455,7 @@ class Reader {
       float q[4];
       numbers(*r, "node.rotation", 4, q);
       const glm::quat rq(q[3], q[0], q[1], q[2]);
-      if (!(glm::length(rq) > 1e-6f)) fail_at(file_, *r, "node.rotation is not a rotation (zero quaternion)");
-      j.rest_rotation = glm::normalize(rq);
+      if (!unit_rotation(rq, j.rest_rotation)) fail_at(file_, *r, "node.rotation is not a rotation (zero quaternion)");
     }
   }
 
@@ -769,8 +785,9 @@ class Reader {
         evaluate(c, f * clip.frame_time, v.data());
         switch (c.path) {
           case kRotation: {
-            const glm::quat q(v[3], v[0], v[1], v[2]);
-            clip.rotation(f, c.joint) = glm::length(q) > 1e-6f ? glm::normalize(q) : s.joints[c.joint].rest_rotation;
+            // A key that is no rotation (zero, or not finite between keys) holds the rest pose.
+            if (!unit_rotation(glm::quat(v[3], v[0], v[1], v[2]), clip.rotation(f, c.joint)))
+              clip.rotation(f, c.joint) = s.joints[c.joint].rest_rotation;
             break;
           }
           case kTranslation: clip.translation(f, c.joint) = glm::vec3(v[0], v[1], v[2]); break;
@@ -798,14 +815,16 @@ class Reader {
 
 }  // namespace
 
-Gltf parse_gltf(std::string_view bytes, const std::string& file_name, const std::string& base_dir,
-                const GltfOptions& options) {
-  return Reader(file_name, base_dir, options).run(bytes);
+Status parse_gltf(std::string_view bytes, const std::string& file_name, const std::string& base_dir, Gltf& out,
+                  const GltfOptions& options) {
+  return guarded([&] { out = Reader(file_name, base_dir, options).run(bytes); });
 }
 
-Gltf read_gltf(const std::string& path, const GltfOptions& options) {
-  const std::string bytes = read_file(path, options.max_bytes);
-  return parse_gltf(bytes, path, std::filesystem::path(path).parent_path().string(), options);
+Status read_gltf(const std::string& path, Gltf& out, const GltfOptions& options) {
+  return guarded([&] {
+    const std::string bytes = read_whole_file(path, options.max_bytes);
+    out = Reader(path, std::filesystem::path(path).parent_path().string(), options).run(bytes);
+  });
 }
 
 }  // namespace toonamp::io

@@ -4,7 +4,11 @@
 #include <cmath>
 #include <cstring>
 
+#include "json_read.h"
+
 namespace toonamp::io {
+
+using detail::ParseError;
 
 Json Json::make_number(double v) {
   Json j;
@@ -434,8 +438,8 @@ void write_value(std::string& out, const Json& v, int indent) {
 
 }  // namespace
 
-Json parse_json(std::string_view text, const std::string& file, const JsonLimits& limits) {
-  return Parser(text, file, limits).document();
+Status parse_json(std::string_view text, const std::string& file, Json& out, const JsonLimits& limits) {
+  return detail::guarded([&] { out = Parser(text, file, limits).document(); });
 }
 
 std::string write_json(const Json& value) {
@@ -451,29 +455,33 @@ std::string number_text(double v) {
   return out;
 }
 
-void fail_at(const std::string& file, const Json& at, const std::string& message) {
-  throw ParseError(file, at.line, at.column, message);
+Status error_at(const std::string& file, const Json& at, const std::string& message) {
+  return {StatusCode::kParse, detail::locate(file, at.line, at.column, message)};
 }
 
 JsonObjectReader::JsonObjectReader(const std::string& file, const Json& object, std::string what)
-    : file_(file), object_(object), what_(std::move(what)) {
-  if (object.kind != Json::Kind::object)
-    fail_at(file, object,
-            what_ + " must be an object, not " + Json::kind_name(object.kind));
+    : file_(file), object_(object), what_(std::move(what)) {}
+
+Status JsonObjectReader::check() const {
+  if (object_.kind == Json::Kind::object) return {};
+  return error_at(file_, object_, what_ + " must be an object, not " + Json::kind_name(object_.kind));
 }
 
 const Json* JsonObjectReader::optional(std::string_view key) {
   asked_.push_back(key);
-  return object_.find(key);
+  return object_.kind == Json::Kind::object ? object_.find(key) : nullptr;
 }
 
-const Json& JsonObjectReader::required(std::string_view key) {
+Status JsonObjectReader::required(std::string_view key, const Json*& out) {
+  if (Status st = check(); !st) return st;
   const Json* v = optional(key);
-  if (!v) fail_at(file_, object_, what_ + " is missing the field '" + std::string(key) + "'");
-  return *v;
+  if (!v) return error_at(file_, object_, what_ + " is missing the field '" + std::string(key) + "'");
+  out = v;
+  return {};
 }
 
-void JsonObjectReader::finish() const {
+Status JsonObjectReader::finish() const {
+  if (Status st = check(); !st) return st;
   for (const auto& [key, value] : object_.members) {
     bool known = false;
     for (const auto a : asked_) known = known || a == key;
@@ -481,54 +489,113 @@ void JsonObjectReader::finish() const {
     std::string expected;
     for (std::size_t i = 0; i < asked_.size(); ++i)
       expected += (i ? ", " : "") + std::string(asked_[i]);
-    throw ParseError(file_, value.key_line, value.key_column,
-            "unknown field '" + key + "' in " + what_ + " (known fields: " + expected + ")");
+    return {StatusCode::kParse, detail::locate(file_, value.key_line, value.key_column,
+                                               "unknown field '" + key + "' in " + what_ + " (known fields: " + expected + ")")};
   }
+  return {};
 }
 
-double read_number(const std::string& file, const Json& v, std::string_view what, double lo,
-                   double hi) {
+Status read_number(const std::string& file, const Json& v, std::string_view what, double lo, double hi, double& out) {
   if (v.kind != Json::Kind::number)
-    fail_at(file, v, std::string(what) + " must be a number, not " + Json::kind_name(v.kind));
+    return error_at(file, v, std::string(what) + " must be a number, not " + Json::kind_name(v.kind));
   if (!(v.number >= lo && v.number <= hi))
-    fail_at(file, v,
-            std::string(what) + " is " + number_text(v.number) + " but must be between " +
-                number_text(lo) + " and " + number_text(hi));
-  return v.number;
+    return error_at(file, v,
+                    std::string(what) + " is " + number_text(v.number) + " but must be between " + number_text(lo) +
+                        " and " + number_text(hi));
+  out = v.number;
+  return {};
 }
 
-std::int64_t read_integer(const std::string& file, const Json& v, std::string_view what,
-                          std::int64_t lo, std::int64_t hi) {
+Status read_integer(const std::string& file, const Json& v, std::string_view what, std::int64_t lo, std::int64_t hi,
+                    std::int64_t& out) {
   if (v.kind != Json::Kind::number || v.number != std::floor(v.number))
-    fail_at(file, v, std::string(what) + " must be a whole number");
+    return error_at(file, v, std::string(what) + " must be a whole number");
   if (!(v.number >= static_cast<double>(lo) && v.number <= static_cast<double>(hi)))
-    fail_at(file, v,
-            std::string(what) + " is " + number_text(v.number) + " but must be between " + std::to_string(lo) + " and " + std::to_string(hi));
-  return static_cast<std::int64_t>(v.number);
+    return error_at(file, v,
+                    std::string(what) + " is " + number_text(v.number) + " but must be between " + std::to_string(lo) +
+                        " and " + std::to_string(hi));
+  out = static_cast<std::int64_t>(v.number);
+  return {};
+}
+
+Status read_bool(const std::string& file, const Json& v, std::string_view what, bool& out) {
+  if (v.kind != Json::Kind::boolean)
+    return error_at(file, v, std::string(what) + " must be true or false, not " + Json::kind_name(v.kind));
+  out = v.boolean;
+  return {};
+}
+
+Status read_string(const std::string& file, const Json& v, std::string_view what, std::string& out) {
+  if (v.kind != Json::Kind::string)
+    return error_at(file, v, std::string(what) + " must be a string, not " + Json::kind_name(v.kind));
+  out = v.string;
+  return {};
+}
+
+Status read_array(const std::string& file, const Json& v, std::string_view what, std::size_t lo, std::size_t hi,
+                  const std::vector<Json>*& out) {
+  if (v.kind != Json::Kind::array)
+    return error_at(file, v, std::string(what) + " must be an array, not " + Json::kind_name(v.kind));
+  if (v.items.size() < lo || v.items.size() > hi)
+    return error_at(file, v,
+                    std::string(what) + " has " + std::to_string(v.items.size()) + " items; it must have " +
+                        (lo == hi ? std::to_string(lo) : "between " + std::to_string(lo) + " and " + std::to_string(hi)));
+  out = &v.items;
+  return {};
+}
+
+namespace detail {
+
+Json parse_json(std::string_view text, const std::string& file, const JsonLimits& limits) {
+  return Parser(text, file, limits).document();
+}
+
+void fail_at(const std::string& file, const Json& at, const std::string& message) {
+  throw ParseError(file, at.line, at.column, message);
+}
+
+ObjectFields::ObjectFields(const std::string& file, const Json& object, std::string what)
+    : reader_(file, object, std::move(what)) {
+  rethrow(reader_.check());
+}
+
+const Json& ObjectFields::required(std::string_view key) {
+  const Json* v = nullptr;
+  rethrow(reader_.required(key, v));
+  return *v;
+}
+
+double read_number(const std::string& file, const Json& v, std::string_view what, double lo, double hi) {
+  double out = 0.0;
+  rethrow(io::read_number(file, v, what, lo, hi, out));
+  return out;
+}
+
+std::int64_t read_integer(const std::string& file, const Json& v, std::string_view what, std::int64_t lo,
+                          std::int64_t hi) {
+  std::int64_t out = 0;
+  rethrow(io::read_integer(file, v, what, lo, hi, out));
+  return out;
 }
 
 bool read_bool(const std::string& file, const Json& v, std::string_view what) {
-  if (v.kind != Json::Kind::boolean)
-    fail_at(file, v, std::string(what) + " must be true or false, not " + Json::kind_name(v.kind));
-  return v.boolean;
+  bool out = false;
+  rethrow(io::read_bool(file, v, what, out));
+  return out;
 }
 
 const std::string& read_string(const std::string& file, const Json& v, std::string_view what) {
-  if (v.kind != Json::Kind::string)
-    fail_at(file, v, std::string(what) + " must be a string, not " + Json::kind_name(v.kind));
+  if (v.kind != Json::Kind::string) fail_at(file, v, std::string(what) + " must be a string, not " + Json::kind_name(v.kind));
   return v.string;
 }
 
-const std::vector<Json>& read_array(const std::string& file, const Json& v, std::string_view what,
-                                    std::size_t lo, std::size_t hi) {
-  if (v.kind != Json::Kind::array)
-    fail_at(file, v, std::string(what) + " must be an array, not " + Json::kind_name(v.kind));
-  if (v.items.size() < lo || v.items.size() > hi)
-    fail_at(file, v,
-            std::string(what) + " has " + std::to_string(v.items.size()) + " items; it must have " +
-                (lo == hi ? std::to_string(lo)
-                          : "between " + std::to_string(lo) + " and " + std::to_string(hi)));
-  return v.items;
+const std::vector<Json>& read_array(const std::string& file, const Json& v, std::string_view what, std::size_t lo,
+                                    std::size_t hi) {
+  const std::vector<Json>* out = nullptr;
+  rethrow(io::read_array(file, v, what, lo, hi, out));
+  return *out;
 }
+
+}  // namespace detail
 
 }  // namespace toonamp::io

@@ -4,9 +4,12 @@
 #include <cmath>
 #include <cstdio>
 
-#include "toonamp/io/json.h"
+#include "json_read.h"
+#include "toonamp/io/file.h"
 
 namespace toonamp::io {
+
+using namespace detail;
 
 namespace {
 
@@ -49,7 +52,7 @@ float to_float(const std::string& file, const Json& v, double value) {
 
 Stroke read_stroke(const std::string& file, const Json& v, const SceneLimits& limits,
                    std::size_t& points_total) {
-  JsonObjectReader r(file, v, "a stroke");
+  ObjectFields r(file, v, "a stroke");
   Stroke stroke;
   if (const Json* c = r.optional("color")) stroke.color = read_color(file, *c, "the stroke colour");
   float width = 4.f;
@@ -145,7 +148,7 @@ Profile read_profile(const std::string& file, const Json& v, const SceneLimits& 
     if (v.string == "ramp") return Profile::ramp();
     fail_at(file, v, "unknown profile '" + v.string + "' (built-ins: bell, flat, ramp)");
   }
-  JsonObjectReader r(file, v, "a profile");
+  ObjectFields r(file, v, "a profile");
   const Json* knots = r.optional("knots");
   const Json* sketch = r.optional("sketch");
   r.finish();
@@ -313,7 +316,7 @@ class FieldReader {
   }
 
  private:
-  JsonObjectReader r_;
+  ObjectFields r_;
   const std::string& file_;
   const SceneLimits& limits_;
 };
@@ -369,7 +372,7 @@ Json fields_json(S value) {
 // ---- motion -------------------------------------------------------------------------------
 
 Motion read_motion(const std::string& file, const Json& v, const SceneLimits& limits) {
-  JsonObjectReader r(file, v, "the motion");
+  ObjectFields r(file, v, "the motion");
   Motion m;
   const std::string& kind = read_string(file, r.required("kind"), "the motion kind");
   if (const Json* p = r.optional("period"))
@@ -438,14 +441,14 @@ const char* role_name(NodeRole r) {
 
 SceneObject read_object(const std::string& file, const Json& v, const SceneLimits& limits,
                         std::size_t& points_total) {
-  JsonObjectReader r(file, v, "an object");
+  ObjectFields r(file, v, "an object");
   SceneObject o;
   if (const Json* n = r.optional("name")) o.name = read_string(file, *n, "the object's name");
   if (const Json* s = r.optional("strokes"))
     for (const Json& item : read_array(file, *s, "the object's strokes", 0, limits.max_strokes))
       o.desc.strokes.push_back(read_stroke(file, item, limits, points_total));
   if (const Json* sp = r.optional("sprite")) {
-    JsonObjectReader sr(file, *sp, "the sprite");
+    ObjectFields sr(file, *sp, "the sprite");
     o.sprite_image = read_string(file, sr.required("image"), "the sprite image");
     if (o.sprite_image.empty()) fail_at(file, *sp, "the sprite image path is empty");
     SpriteDesc d;
@@ -465,7 +468,7 @@ SceneObject read_object(const std::string& file, const Json& v, const SceneLimit
     read_fields(file, *a, "the amplifiers", limits, o.desc.amplifiers);
   if (const Json* roles = r.optional("roles")) {
     for (const Json& item : read_array(file, *roles, "the roles", 0, limits.max_samples)) {
-      JsonObjectReader rr(file, item, "a role painting");
+      ObjectFields rr(file, item, "a role painting");
       const Json& role = rr.required("role");
       const std::string& name = read_string(file, role, "the role");
       RolePaint paint;
@@ -569,30 +572,37 @@ float loop_seconds(const Scene& scene) {
   return longest > 0.f ? longest : 1.f;
 }
 
-void build_world(const Scene& scene, World& world, std::vector<ObjectId>& ids) {
-  ids.assign(scene.objects.size(), ObjectId{});
+Status build_world(const Scene& scene, World& world, std::vector<ObjectId>& ids) {
+  std::vector<ObjectId> made(scene.objects.size(), ObjectId{});
+  // A refusal takes back what this call built, so the world is as it was.
+  const auto refuse = [&](const Status& s, const std::string& label) {
+    for (const ObjectId id : made)
+      if (world.valid(id)) (void)world.destroy_object(id);
+    return Status(s.code(), label + ": " + s.message());
+  };
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const SceneObject& o = scene.objects[i];
     const std::string label = o.name.empty() ? "object " + std::to_string(i + 1) : "object '" + o.name + "'";
-    if (const Status s = world.create_object(o.desc, ids[i]); !s)
-      throw std::runtime_error(label + ": " + s.message());
+    if (const Status s = world.create_object(o.desc, made[i]); !s) return refuse(s, label);
     for (const RolePaint& paint : o.roles)
-      if (const Status s = world.paint_roles(ids[i], paint.polygon, paint.role); !s)
-        throw std::runtime_error(label + ": " + s.message());
+      if (const Status s = world.paint_roles(made[i], paint.polygon, paint.role); !s) return refuse(s, label);
   }
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const SceneObject& o = scene.objects[i];
     if (o.parent.empty()) continue;
     for (std::size_t k = 0; k < scene.objects.size(); ++k)
       if (scene.objects[k].name == o.parent)
-        if (const Status s = world.set_parent(ids[i], ids[k]); !s)
-          throw std::runtime_error("object '" + o.name + "': " + s.message());
+        if (const Status s = world.set_parent(made[i], made[k]); !s) return refuse(s, "object '" + o.name + "'");
   }
+  ids = std::move(made);
+  return {};
 }
 
-Scene parse_scene(const std::string& text, const std::string& file, const SceneLimits& limits) {
+namespace {
+
+Scene read_scene(const std::string& text, const std::string& file, const SceneLimits& limits) {
   const Json root = parse_json(text, file);
-  JsonObjectReader r(file, root, "the scene");
+  ObjectFields r(file, root, "the scene");
   const Json& version = r.required("toonamp");
   if (version.kind != Json::Kind::number || version.number != std::floor(version.number))
     fail_at(file, version, "\"toonamp\" must be the scene format version, a whole number");
@@ -604,7 +614,7 @@ Scene parse_scene(const std::string& text, const std::string& file, const SceneL
   Scene scene;
   std::size_t points_total = 0;
   if (const Json* c = r.optional("canvas")) {
-    JsonObjectReader cr(file, *c, "the canvas");
+    ObjectFields cr(file, *c, "the canvas");
     const auto side = static_cast<std::int64_t>(limits.max_canvas_side);
     if (const Json* w = cr.optional("width"))
       scene.canvas.width = static_cast<std::uint32_t>(read_integer(file, *w, "the canvas width", 1, side));
@@ -620,7 +630,7 @@ Scene parse_scene(const std::string& text, const std::string& file, const SceneL
     for (const Json& item : items) scene.strokes.push_back(read_stroke(file, item, limits, points_total));
   }
   if (const Json* p = r.optional("playback")) {
-    JsonObjectReader pr(file, *p, "the playback");
+    ObjectFields pr(file, *p, "the playback");
     if (const Json* f = pr.optional("fps")) scene.playback.fps = to_float(file, *f, read_number(file, *f, "fps", 1.0, 100.0));
     if (const Json* d = pr.optional("seconds"))
       scene.playback.seconds = to_float(file, *d, read_number(file, *d, "the loop length in seconds", 0.0, 600.0));
@@ -635,8 +645,14 @@ Scene parse_scene(const std::string& text, const std::string& file, const SceneL
   return scene;
 }
 
-Scene load_scene(const std::string& path, const SceneLimits& limits) {
-  return parse_scene(read_file(path, limits.max_file_bytes), path, limits);
+}  // namespace
+
+Status parse_scene(const std::string& text, const std::string& file, Scene& out, const SceneLimits& limits) {
+  return guarded([&] { out = read_scene(text, file, limits); });
+}
+
+Status load_scene(const std::string& path, Scene& out, const SceneLimits& limits) {
+  return guarded([&] { out = read_scene(read_whole_file(path, limits.max_file_bytes), path, limits); });
 }
 
 std::string to_scene_json(const Scene& scene) {
@@ -658,8 +674,6 @@ std::string to_scene_json(const Scene& scene) {
   return write_json(root);
 }
 
-void save_scene(const std::string& path, const Scene& scene) {
-  write_file_atomic(path, to_scene_json(scene));
-}
+Status save_scene(const std::string& path, const Scene& scene) { return write_file_atomic(path, to_scene_json(scene)); }
 
 }  // namespace toonamp::io

@@ -16,8 +16,8 @@ bool fits(Check& c, const Skeleton& skeleton, const Clip& clip) {
               "the clip has %d joints but the skeleton has %d: the clip does not fit it", clip.joint_count,
               skeleton.size()))
     return false;
-  const std::string bad = validate(skeleton, clip);
-  return c.that(bad.empty(), TOONAMP_ERROR_INVALID_ARGUMENT, "the clip does not fit the skeleton: %s", bad.c_str());
+  const Status st = validate(skeleton, clip);
+  return c.that(st.ok(), TOONAMP_ERROR_INVALID_ARGUMENT, "the clip does not fit the skeleton: %s", st.message().c_str());
 }
 
 // The whole of a C function that places the character by `move` (set_placement or teleport):
@@ -51,8 +51,8 @@ toonamp_result toonamp_skeleton_create(const toonamp_joint_desc* joints, size_t 
     check_joints(c, joints, joint_count);
     if (!c.ok()) return c.result();
     auto skeleton = std::make_shared<const Skeleton>(to_cpp(joints, joint_count));
-    if (const std::string bad = validate(*skeleton); !bad.empty())  // the checks above cover it; kept as a guard
-      return fail(TOONAMP_ERROR_INTERNAL, "%s: %s", fn, bad.c_str());
+    if (const Status st = validate(*skeleton); !st)  // the checks above cover it; kept as a guard
+      return fail(TOONAMP_ERROR_INTERNAL, "%s: %s", fn, st.message().c_str());
     *out = new toonamp_skeleton{std::move(skeleton)};
     return TOONAMP_OK;
   });

@@ -51,6 +51,8 @@ toonamp_result from_status(const char* function, const Status& status) {
     case StatusCode::kInvalidArgument: code = TOONAMP_ERROR_INVALID_ARGUMENT; break;
     case StatusCode::kNotFound: code = TOONAMP_ERROR_NOT_FOUND; break;
     case StatusCode::kCycle: code = TOONAMP_ERROR_CYCLE; break;
+    case StatusCode::kParse:
+    case StatusCode::kIo: code = TOONAMP_ERROR_FILE; break;
   }
   return fail(code, "%s: %s", function, status.message().c_str());
 }

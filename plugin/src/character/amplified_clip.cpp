@@ -20,8 +20,8 @@ std::vector<Limb> find_character_legs(const Skeleton& skeleton, const Clip& clip
   return legs;
 }
 
-AmplifiedClip prepare_amplified_clip(std::shared_ptr<const Skeleton> skeleton_ptr, std::shared_ptr<const Clip> clip_ptr,
-                                     std::vector<Limb> legs, const CharacterSettings& settings) {
+Status prepare_amplified_clip(std::shared_ptr<const Skeleton> skeleton_ptr, std::shared_ptr<const Clip> clip_ptr,
+                              std::vector<Limb> legs, const CharacterSettings& settings, AmplifiedClip& out) {
   AmplifiedClip a;
   a.skeleton = std::move(skeleton_ptr);
   a.clip = std::move(clip_ptr);
@@ -47,10 +47,11 @@ AmplifiedClip prepare_amplified_clip(std::shared_ptr<const Skeleton> skeleton_pt
   a.filtered = a.original;
   // The extremes the time shift centres on: from a table at any amount (they do not depend on it).
   a.extremes = prepare_time_shift(skeleton, clip, {}).extremes;
-  a.style = prepare_character_style(skeleton, clip, settings.style);
+  if (Status st = prepare_character_style(skeleton, clip, settings.style, a.style); !st) return st;
   a.shift = prepare_shift(a, settings.time_shift);
   a.shift_amount = a.shift ? std::clamp(settings.time_shift, -kMaxTimeShift, kMaxTimeShift) : 0.f;
-  return a;
+  out = std::move(a);
+  return {};
 }
 
 std::optional<TimeShift> prepare_shift(const AmplifiedClip& a, float amount) {
@@ -60,10 +61,17 @@ std::optional<TimeShift> prepare_shift(const AmplifiedClip& a, float amount) {
   return prepare_time_shift(*a.skeleton, *a.clip, ts);
 }
 
-std::optional<ExaggeratedClip> prepare_character_style(const Skeleton& skeleton, const Clip& clip,
-                                                       const CharacterStyle& style) {
-  if (style.coefficients.gain.empty()) return std::nullopt;
-  return prepare_style(skeleton, to_channel_curves(skeleton, clip, style.layout), style.coefficients);
+Status prepare_character_style(const Skeleton& skeleton, const Clip& clip, const CharacterStyle& style,
+                               std::optional<ExaggeratedClip>& out) {
+  if (style.coefficients.gain.empty()) {
+    out.reset();
+    return {};
+  }
+  ExaggeratedClip prepared;
+  if (Status st = prepare_style(skeleton, to_channel_curves(skeleton, clip, style.layout), style.coefficients, prepared); !st)
+    return st;
+  out = std::move(prepared);
+  return {};
 }
 
 double amplified_duration(const AmplifiedClip& a) { return a.shift ? a.shift->duration : a.clip->duration(); }

@@ -31,12 +31,12 @@ Status check_placement(const char* call, const CharacterPlacement& p, detail::Ri
 
 Status check_skeleton_and_clip(const std::string& call, const Skeleton& skeleton, const Clip& clip) {
   if (skeleton.size() == 0) return invalid(call + ": the skeleton has no joints");
-  if (const std::string bad = validate(skeleton); !bad.empty()) return invalid(call + ": skeleton: " + bad);
+  if (const Status st = validate(skeleton); !st) return invalid(call + ": skeleton: " + st.message());
   for (const Joint& j : skeleton.joints)
     if (!finite(j.rest_offset) || !finite(j.rest_rotation) || !finite(j.rest_scale))
       return invalid(call + ": skeleton: joint '" + j.name + "' has a rest transform that is not finite");
-  if (const std::string bad = validate(skeleton, clip); !bad.empty())
-    return invalid(call + ": the clip does not fit the skeleton: " + bad);
+  if (const Status st = validate(skeleton, clip); !st)
+    return invalid(call + ": the clip does not fit the skeleton: " + st.message());
   if (clip.frame_count < 2)
     return invalid(call + ": the clip has " + std::to_string(clip.frame_count) + " keys; it needs at least 2");
   if (!(clip.frame_time > 0.0) || !std::isfinite(clip.frame_time))
@@ -177,7 +177,10 @@ Status Character::create(std::shared_ptr<const Skeleton> skeleton, std::shared_p
   forward_kinematics(*skeleton, m->pose, m->model);
   m->inverse_rest.resize(m->model.size());
   for (size_t j = 0; j < m->model.size(); ++j) m->inverse_rest[j] = glm::inverse(m->model[j]);
-  m->amplified = detail::prepare_amplified_clip(std::move(skeleton), std::move(clip), std::move(joints.legs), settings);
+  if (Status st = detail::prepare_amplified_clip(std::move(skeleton), std::move(clip), std::move(joints.legs), settings,
+                                                m->amplified);
+      !st)
+    return st;
   m->restart_springs();
   out.impl_ = std::move(m);
   return {};
@@ -204,7 +207,7 @@ Status Character::set_settings(const CharacterSettings& settings) {
   if (new_style) {
     if (!resolved)
       if (Status st = detail::check_style(skeleton, settings.style); !st) return st;
-    style = detail::prepare_character_style(skeleton, *m.amplified.clip, settings.style);
+    if (Status st = detail::prepare_character_style(skeleton, *m.amplified.clip, settings.style, style); !st) return st;
   }
   std::optional<TimeShift> shift;
   const float amount = std::clamp(settings.time_shift, -0.9f, 0.9f);
@@ -271,7 +274,9 @@ Status Character::set_clip(std::shared_ptr<const Clip> clip) {
   detail::ResolvedJoints joints;
   if (Status st = detail::check_settings(*skeleton, m.settings, &joints); !st) return st;
   // Everything new is built first and committed only when all of it succeeded.
-  detail::AmplifiedClip amplified = detail::prepare_amplified_clip(skeleton, clip, std::move(joints.legs), m.settings);
+  detail::AmplifiedClip amplified;
+  if (Status st = detail::prepare_amplified_clip(skeleton, clip, std::move(joints.legs), m.settings, amplified); !st)
+    return st;
   Pose pose = rest_pose(*skeleton);
   size_weights(*clip, pose);
   const int moving = moving_root(*skeleton, *clip);

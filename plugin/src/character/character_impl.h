@@ -76,16 +76,18 @@ struct AmplifiedClip {
   Pose original, filtered;  // scratch of the style's and the cartoon filter's layers
 };
 
-// Takes a skeleton and clip that fit (validated), the legs (empty: find them) and the settings;
-// prepares every stage. Allocates.
-AmplifiedClip prepare_amplified_clip(std::shared_ptr<const Skeleton> skeleton, std::shared_ptr<const Clip> clip,
-                                     std::vector<Limb> legs, const CharacterSettings& settings);
+// Takes a skeleton and clip that fit (validated), the legs (empty: find them) and checked
+// settings; prepares every stage into `out`. Fails only as prepare_character_style does.
+// Allocates.
+Status prepare_amplified_clip(std::shared_ptr<const Skeleton> skeleton, std::shared_ptr<const Clip> clip,
+                              std::vector<Limb> legs, const CharacterSettings& settings, AmplifiedClip& out);
 // Takes a time-shift amount; returns the table for it (empty for 0). Allocates.
 std::optional<TimeShift> prepare_shift(const AmplifiedClip& clip, float amount);
-// Takes the skeleton, clip and a style that fits them (check_style); returns its prepared curves
-// (empty for no style). Allocates; O(frames · channels).
-std::optional<ExaggeratedClip> prepare_character_style(const Skeleton& skeleton, const Clip& clip,
-                                                       const CharacterStyle& style);
+// Takes the skeleton, clip and a style that fits them (check_style); writes its prepared curves
+// to `out` (empty for no style). Fails as prepare_style does (not after check_style).
+// Allocates; O(frames · channels).
+Status prepare_character_style(const Skeleton& skeleton, const Clip& clip, const CharacterStyle& style,
+                               std::optional<ExaggeratedClip>& out);
 // The legs for the foot lock when none are named: from the skeleton's shape, else by joint name.
 std::vector<Limb> find_character_legs(const Skeleton& skeleton, const Clip& clip);
 double amplified_duration(const AmplifiedClip& clip);

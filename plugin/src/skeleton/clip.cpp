@@ -99,38 +99,39 @@ int moving_root(const Skeleton& skeleton, const Clip& clip) {
   return best;
 }
 
-std::string validate(const Skeleton& skeleton, const Clip& clip) {
+Status validate(const Skeleton& skeleton, const Clip& clip) {
+  const auto bad = [](std::string what) { return Status(StatusCode::kInvalidArgument, std::move(what)); };
   if (clip.joint_count != skeleton.size())
-    return "clip has " + std::to_string(clip.joint_count) + " joints, skeleton has " +
-           std::to_string(skeleton.size());
+    return bad("clip has " + std::to_string(clip.joint_count) + " joints, skeleton has " +
+           std::to_string(skeleton.size()));
   const size_t keys = static_cast<size_t>(clip.frame_count) * clip.joint_count;
   if (clip.rotations.size() != keys || clip.translations.size() != keys)
-    return "clip key arrays do not match frame_count * joint_count";
+    return bad("clip key arrays do not match frame_count * joint_count");
   if (!clip.scales.empty() && clip.scales.size() != keys)
-    return "clip scales do not match frame_count * joint_count";
+    return bad("clip scales do not match frame_count * joint_count");
   if (clip.weight_count < 0 ||
       clip.weights.size() != static_cast<size_t>(clip.frame_count) * static_cast<size_t>(std::max(0, clip.weight_count)))
-    return "clip morph weights do not match frame_count * weight_count";
+    return bad("clip morph weights do not match frame_count * weight_count");
   for (const MorphTrack& t : clip.morph_tracks)
     if (t.joint < 0 || t.joint >= clip.joint_count || t.first < 0 || t.count < 0 || t.first + t.count > clip.weight_count)
-      return "a morph track of the clip points outside its joints or weights";
+      return bad("a morph track of the clip points outside its joints or weights");
   for (size_t i = 0; i < clip.scales.size(); ++i)
     if (!std::isfinite(clip.scales[i].x + clip.scales[i].y + clip.scales[i].z))
-      return "frame " + std::to_string(i / clip.joint_count) + ", joint '" +
-             skeleton.joints[i % clip.joint_count].name + "' has a scale that is not finite";
+      return bad("frame " + std::to_string(i / clip.joint_count) + ", joint '" +
+             skeleton.joints[i % clip.joint_count].name + "' has a scale that is not finite");
   for (size_t i = 0; i < clip.weights.size(); ++i)
     if (!std::isfinite(clip.weights[i]))
-      return "frame " + std::to_string(i / clip.weight_count) + " has a morph weight that is not finite";
+      return bad("frame " + std::to_string(i / clip.weight_count) + " has a morph weight that is not finite");
   for (int f = 0; f < clip.frame_count; ++f)
     for (int j = 0; j < clip.joint_count; ++j) {
       const glm::quat& q = clip.rotation(f, j);
       const glm::vec3& t = clip.translation(f, j);
       if (!std::isfinite(q.x + q.y + q.z + q.w) || !std::isfinite(t.x + t.y + t.z))
-        return "frame " + std::to_string(f) + ", joint '" + skeleton.joints[j].name +
-               "' is not finite";
+        return bad("frame " + std::to_string(f) + ", joint '" + skeleton.joints[j].name +
+               "' is not finite");
       if (!(glm::dot(q, q) > 1e-12f))
-        return "frame " + std::to_string(f) + ", joint '" + skeleton.joints[j].name +
-               "' has a zero rotation";
+        return bad("frame " + std::to_string(f) + ", joint '" + skeleton.joints[j].name +
+               "' has a zero rotation");
     }
   return {};
 }

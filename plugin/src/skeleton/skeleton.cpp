@@ -8,14 +8,14 @@ int Skeleton::find(std::string_view name) const {
   return -1;
 }
 
-std::string validate(const Skeleton& skeleton) {
+Status validate(const Skeleton& skeleton) {
   for (int j = 0; j < skeleton.size(); ++j) {
     const int p = skeleton.joints[j].parent;
     if (p < -1 || p >= j)
-      return "joint " + std::to_string(j) + " ('" + skeleton.joints[j].name +
-             "') has parent " + std::to_string(p) + ", which is not an earlier joint";
+      return {StatusCode::kInvalidArgument, "joint " + std::to_string(j) + " ('" + skeleton.joints[j].name +
+                                                "') has parent " + std::to_string(p) + ", which is not an earlier joint"};
     if (p >= 0 && skeleton.joints[p].end_site)
-      return "joint '" + skeleton.joints[j].name + "' hangs below an End Site";
+      return {StatusCode::kInvalidArgument, "joint '" + skeleton.joints[j].name + "' hangs below an End Site"};
   }
   return {};
 }

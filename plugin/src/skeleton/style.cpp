@@ -4,13 +4,36 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "toonamp/skeleton/extrema.h"
 
 namespace toonamp {
 
 namespace {
+
+Status invalid(std::string what) { return {StatusCode::kInvalidArgument, std::move(what)}; }
+
+// The curves' arrays agree with their layout (what the per-channel loops index).
+Status fits(const ChannelCurves& c, const std::string& what) {
+  int channels = 0;
+  for (const JointChannels& jc : c.layout) channels += jc.count;
+  if (c.first_channel.size() != c.layout.size() || c.channel_count != channels || c.frame_count < 0 ||
+      c.values.size() != static_cast<size_t>(c.frame_count) * static_cast<size_t>(c.channel_count))
+    return invalid(what + "'s channel curves do not match their layout (set_layout sizes them)");
+  return {};
+}
+
+// The coefficients were learned for the curves' channels.
+Status fits(const ChannelCurves& c, const StyleCoefficients& style, const char* call) {
+  if (Status st = fits(c, std::string(call) + ": the clip"); !st) return st;
+  const size_t n = static_cast<size_t>(c.channel_count);
+  if (style.gain.size() != n || style.bias.size() != n || style.learned.size() != n)
+    return invalid(std::string(call) + ": the coefficients have " + std::to_string(style.gain.size()) +
+                   " channels; the clip has " + std::to_string(n) + " (learned for another channel layout)");
+  return {};
+}
 
 double mean_of(const std::vector<float>& x) {
   double sum = 0.0;
@@ -65,13 +88,17 @@ std::vector<int> foot_cycles(const Skeleton& skeleton, const Clip& clip, const L
   return starts;
 }
 
-StyleCoefficients learn_style(const ChannelCurves& neutral, std::span<const int> neutral_cycles,
-                              const ChannelCurves& stylised, std::span<const int> stylised_cycles,
-                              int phase_samples) {
+Status learn_style(const ChannelCurves& neutral, std::span<const int> neutral_cycles,
+                   const ChannelCurves& stylised, std::span<const int> stylised_cycles, StyleCoefficients& out,
+                   int phase_samples) {
   if (neutral.layout != stylised.layout)
-    throw std::invalid_argument("learn_style: the neutral and stylised clips have different channel layouts");
-  if (neutral_cycles.size() < 2 || stylised_cycles.size() < 2)
-    throw std::invalid_argument("learn_style: each clip needs at least one whole foot cycle");
+    return invalid("learn_style: the neutral and stylised clips have different channel layouts");
+  for (const auto& [name, cycles] : {std::pair{"neutral", neutral_cycles}, std::pair{"stylised", stylised_cycles}})
+    if (cycles.size() < 2)
+      return invalid(std::string("learn_style: the ") + name + " clip has " + std::to_string(cycles.size()) +
+                     " cycle boundaries; it needs at least two (one whole foot cycle)");
+  if (Status st = fits(neutral, "learn_style: the neutral clip"); !st) return st;
+  if (Status st = fits(stylised, "learn_style: the stylised clip"); !st) return st;
   phase_samples = std::max(phase_samples, 8);
   StyleCoefficients s;
   const int n = neutral.channel_count;
@@ -103,12 +130,12 @@ StyleCoefficients learn_style(const ChannelCurves& neutral, std::span<const int>
     s.bias[ch] = static_cast<float>(mb - ma);
     s.learned[ch] = 1;
   }
-  return s;
+  out = std::move(s);
+  return {};
 }
 
-ChannelCurves apply_style(const ChannelCurves& curves, const StyleCoefficients& style, float amount) {
-  if (style.gain.size() != static_cast<size_t>(curves.channel_count))
-    throw std::invalid_argument("apply_style: coefficients were learned for another channel layout");
+Status apply_style(const ChannelCurves& curves, const StyleCoefficients& style, ChannelCurves& styled, float amount) {
+  if (Status st = fits(curves, style, "apply_style"); !st) return st;
   ChannelCurves out = curves;
   for (int ch = 0; ch < curves.channel_count; ++ch) {
     if (!style.learned[ch]) continue;
@@ -118,14 +145,16 @@ ChannelCurves apply_style(const ChannelCurves& curves, const StyleCoefficients& 
       out.value(f, ch) = static_cast<float>(
           x[f] + amount * ((style.gain[ch] - 1.0) * (x[f] - mean) + style.bias[ch]));
   }
-  return out;
+  styled = std::move(out);
+  return {};
 }
 
-ExaggeratedClip prepare_style(const Skeleton& skeleton, const ChannelCurves& curves,
-                              const StyleCoefficients& style) {
-  if (style.gain.size() != static_cast<size_t>(curves.channel_count) ||
-      curves.layout.size() != skeleton.joints.size())
-    throw std::invalid_argument("prepare_style: coefficients were learned for another channel layout");
+Status prepare_style(const Skeleton& skeleton, const ChannelCurves& curves, const StyleCoefficients& style,
+                     ExaggeratedClip& out) {
+  if (curves.layout.size() != skeleton.joints.size())
+    return invalid("prepare_style: the curves have " + std::to_string(curves.layout.size()) +
+                   " joints' channels; the skeleton has " + std::to_string(skeleton.joints.size()) + " joints");
+  if (Status st = fits(curves, style, "prepare_style"); !st) return st;
   // The clip in its own Euler channels with nothing exaggerated: base = the original angles.
   ExaggerateSettings settings;
   settings.space = RotationSpace::euler_channels;
@@ -148,7 +177,8 @@ ExaggeratedClip prepare_style(const Skeleton& skeleton, const ChannelCurves& cur
             static_cast<float>((style.gain[ch] - 1.0) * (x[f] - mean) + style.bias[ch]) * kDegToRad;
     }
   }
-  return e;
+  out = std::move(e);
+  return {};
 }
 
 }  // namespace toonamp

@@ -12,6 +12,7 @@
 #include "editor_test_util.h"
 #include "toonamp/io/bvh.h"
 #include "toonamp/skeleton/clip.h"
+#include "io_status.h"
 
 namespace toonamp::editor {
 namespace {
@@ -242,7 +243,7 @@ TEST(EditorClip, BakeWritesABvhThatReadsBackAsTheAmplifiedClip) {
   ASSERT_TRUE(e.set_clip_settings(st));
   const std::string out = dir.file("walk_amplified.bvh");
   ASSERT_TRUE(e.bake_clip(out, error)) << error;
-  const io::Bvh baked = io::read_bvh(out);
+  const io::Bvh baked = toonamp::test::load_bvh(out);
   const Clip clip = to_clip(baked.skeleton, baked.curves);
   auto v = e.clip_view();
   ASSERT_EQ(clip.frame_count, v->source->clip.frame_count);

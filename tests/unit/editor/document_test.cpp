@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "editor_test_util.h"
+#include "io_status.h"
 
 namespace toonamp::editor {
 namespace {
@@ -109,7 +110,7 @@ TEST(EditorFile, SaveIsAtomicAndAFailedSaveLosesNothing) {
   ASSERT_TRUE(e.save(file, error)) << error;
   EXPECT_FALSE(e.dirty());
   EXPECT_EQ(e.path(), file);
-  EXPECT_EQ(io::load_scene(file), e.scene());
+  EXPECT_EQ(toonamp::test::load_scene_file(file), e.scene());
   // No temporary left beside it.
   std::size_t entries = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir.path())) entries += entry.is_regular_file();
@@ -156,7 +157,7 @@ TEST(EditorFile, OpenReplacesTheDocumentAndStartsAFreshHistory) {
   o.name = "ball";
   o.desc.strokes.push_back(Stroke{{{{100.f, 100.f}, 3.f}, {{140.f, 120.f}, 3.f}}, {}});
   scene.objects.push_back(o);
-  io::save_scene(file, scene);
+  ASSERT_TRUE(io::save_scene(file, scene).ok());
   Editor e;
   e.add_stroke(Stroke{{{{1.f, 1.f}, 2.f}}, {}});
   std::string error;
@@ -182,9 +183,9 @@ TEST(EditorFile, AutosaveWritesAfterTheDirtyInterval) {
   EXPECT_FALSE(std::filesystem::exists(e.autosave_path()));
   e.update(0.3);
   ASSERT_TRUE(std::filesystem::exists(e.autosave_path()));
-  EXPECT_EQ(io::load_scene(e.autosave_path()), e.scene());
+  EXPECT_EQ(toonamp::test::load_scene_file(e.autosave_path()), e.scene());
   EXPECT_TRUE(e.dirty());  // an autosave is not a save
-  EXPECT_NE(io::load_scene(file), e.scene());
+  EXPECT_NE(toonamp::test::load_scene_file(file), e.scene());
 }
 
 TEST(EditorFile, AutosaveOfANeverSavedDocumentGoesToTheCache) {
@@ -197,7 +198,7 @@ TEST(EditorFile, AutosaveOfANeverSavedDocumentGoesToTheCache) {
   e.add_stroke(Stroke{{{{5.f, 5.f}, 2.f}}, {}});
   std::string error;
   EXPECT_TRUE(e.autosave_now(error)) << error;
-  EXPECT_EQ(io::load_scene(dir.file("toonamp/autosave.json")), e.scene());
+  EXPECT_EQ(toonamp::test::load_scene_file(dir.file("toonamp/autosave.json")), e.scene());
   if (old) setenv("XDG_CACHE_HOME", keep.c_str(), 1);
   else unsetenv("XDG_CACHE_HOME");
 }
@@ -237,7 +238,7 @@ TEST(EditorQuit, SaveAndQuitWritesTheFile) {
   ASSERT_TRUE(e.quit_prompt_open());
   EXPECT_TRUE(e.answer_quit_prompt(Editor::QuitAnswer::save, error)) << error;
   EXPECT_TRUE(e.wants_quit());
-  EXPECT_EQ(io::load_scene(dir.file("a.json")), e.scene());
+  EXPECT_EQ(toonamp::test::load_scene_file(dir.file("a.json")), e.scene());
 }
 
 TEST(EditorExport, ARequestIsTakenOnce) {

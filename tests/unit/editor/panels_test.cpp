@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "editor_test_util.h"
+#include "io_status.h"
 
 namespace toonamp::editor {
 namespace {
@@ -137,7 +138,7 @@ TEST(EditorShortcuts, CtrlSWithAFileSavesIt) {
   gui.frame(e);
   gui.press(e, 'S', true);
   EXPECT_FALSE(e.dirty());
-  EXPECT_EQ(io::load_scene(dir.file("s.json")), e.scene());
+  EXPECT_EQ(toonamp::test::load_scene_file(dir.file("s.json")), e.scene());
 }
 
 TEST(EditorHelp, ListsEveryShortcutTheIssueNames) {

@@ -14,6 +14,7 @@
 #include "toonamp/skeleton/foot_lock.h"
 #include "toonamp/skeleton/style.h"
 
+#include "io_status.h"
 #include "shared_data.h"
 
 namespace toonamp::io {
@@ -58,7 +59,7 @@ TEST(ExaggerateMocap, ExtremaAreRobustOnEveryClip) {
   SKIP_WITHOUT_MOCAP();
   for (const fs::path& file : mocap_files()) {
     SCOPED_TRACE(file.filename().string());
-    const Bvh b = read_bvh(file.string());
+    const Bvh b = test::load_bvh(file.string());
     const ChannelCurves& c = b.curves;
     long naive = 0, robust = 0;
     int busiest = 0;
@@ -85,7 +86,7 @@ TEST(ExaggerateMocap, ExtremaAreRobustOnEveryClip) {
 // Eq. (1) exact at every extreme of every rotation channel of a real walk, both modes.
 TEST(ExaggerateMocap, EquationOneExactOnRealChannels) {
   SKIP_WITHOUT_MOCAP();
-  const Bvh b = read_bvh((mocap_dir() / "cmu_12_01_walk.bvh").string());
+  const Bvh b = test::load_bvh((mocap_dir() / "cmu_12_01_walk.bvh").string());
   const ChannelCurves& c = b.curves;
   std::vector<float> curve(c.frame_count), base(c.frame_count), offset(c.frame_count);
   int checked = 0;
@@ -115,7 +116,7 @@ TEST(ExaggerateMocap, FootLockCutsSkateOnEveryClip) {
   int clips_with_contacts = 0;
   for (const fs::path& file : mocap_files()) {
     SCOPED_TRACE(file.filename().string());
-    const Bvh b = read_bvh(file.string());
+    const Bvh b = test::load_bvh(file.string());
     const std::vector<Limb> legs = find_legs(b.skeleton);
     if (legs.size() < 2) {
       std::printf("  %s: no legs found by name, foot lock not applicable\n",
@@ -128,7 +129,7 @@ TEST(ExaggerateMocap, FootLockCutsSkateOnEveryClip) {
     const ExaggeratedClip e = prepare_exaggeration(b.skeleton, clip, &b.curves);
     const Clip loose = bake(e, C);
     const Clip locked = foot_locked(b.skeleton, e, C, lock, loose);
-    ASSERT_TRUE(validate(b.skeleton, locked).empty()) << validate(b.skeleton, locked);
+    ASSERT_TRUE(validate(b.skeleton, locked).ok()) << validate(b.skeleton, locked).message();
     size_t contacts = 0;
     for (const LockedFoot& foot : lock.feet) contacts += foot.contacts.size();
     const double original = foot_skate(b.skeleton, clip, lock);
@@ -154,7 +155,7 @@ TEST(ExaggerateMocap, FeetTogetherShrinksTheirSeparationByTheAmount) {
   if (walks.size() == 1) std::printf("  shared mocap absent: feet together checked on our own walk only\n");
   for (const fs::path& file : walks) {
     SCOPED_TRACE(file.filename().string());
-    const Bvh b = read_bvh(file.string());
+    const Bvh b = test::load_bvh(file.string());
     const std::vector<Limb> legs = find_legs(b.skeleton);
     ASSERT_EQ(legs.size(), 2u);
     const Clip clip = to_clip(b.skeleton, b.curves);
@@ -188,11 +189,10 @@ TEST(ExaggerateMocap, BakedExaggerationRoundTripsThroughBvh) {
   SKIP_WITHOUT_MOCAP();
   for (const fs::path& file : mocap_files()) {
     SCOPED_TRACE(file.filename().string());
-    const Bvh b = read_bvh(file.string());
+    const Bvh b = test::load_bvh(file.string());
     const Clip clip = to_clip(b.skeleton, b.curves);
     const Clip baked = bake(prepare_exaggeration(b.skeleton, clip, &b.curves), 10.f);
-    const Bvh back = parse_bvh(format_bvh(b.skeleton, to_channel_curves(b.skeleton, baked, b.curves.layout)),
-                               "baked.bvh");
+    const Bvh back = test::bvh_of(test::bvh_text(b.skeleton, to_channel_curves(b.skeleton, baked, b.curves.layout)), "baked.bvh");
     const Clip again = to_clip(back.skeleton, back.curves);
     ASSERT_EQ(again.rotations.size(), baked.rotations.size());
     float worst = 0.f;
@@ -224,17 +224,19 @@ double spread(const ChannelCurves& c, int ch) {
 // feminine one; applied to another clip (the "giant" walk) it runs and stays finite.
 TEST(StyleMocap, NeutralToFeminineWalk) {
   SKIP_WITHOUT_MOCAP();
-  const Bvh neutral = read_bvh((mocap_dir() / "bandai_walk_normal_001.bvh").string());
-  const Bvh feminine = read_bvh((mocap_dir() / "bandai_walk_feminine_001.bvh").string());
-  const Bvh giant = read_bvh((mocap_dir() / "bandai_walk_giant_001.bvh").string());
+  const Bvh neutral = test::load_bvh((mocap_dir() / "bandai_walk_normal_001.bvh").string());
+  const Bvh feminine = test::load_bvh((mocap_dir() / "bandai_walk_feminine_001.bvh").string());
+  const Bvh giant = test::load_bvh((mocap_dir() / "bandai_walk_giant_001.bvh").string());
   const std::vector<Limb> legs = find_legs(neutral.skeleton);
   ASSERT_EQ(legs.size(), 2u);
   const std::vector<int> nc = foot_cycles(neutral.skeleton, to_clip(neutral.skeleton, neutral.curves), legs[0]);
   const std::vector<int> fc = foot_cycles(feminine.skeleton, to_clip(feminine.skeleton, feminine.curves), legs[0]);
   ASSERT_GE(nc.size(), 3u);
   ASSERT_GE(fc.size(), 3u);
-  const StyleCoefficients style = learn_style(neutral.curves, nc, feminine.curves, fc);
-  const ChannelCurves styled = apply_style(neutral.curves, style);
+  StyleCoefficients style;
+  ASSERT_TRUE(learn_style(neutral.curves, nc, feminine.curves, fc, style).ok());
+  ChannelCurves styled, giant_styled;
+  ASSERT_TRUE(apply_style(neutral.curves, style, styled).ok());
   double before = 0.0, after = 0.0;
   for (int ch = 0; ch < neutral.curves.channel_count; ++ch) {
     if (!style.learned[ch]) continue;
@@ -244,8 +246,9 @@ TEST(StyleMocap, NeutralToFeminineWalk) {
   std::printf("  swing mismatch to the feminine walk: neutral %.1f, styled %.1f (degrees, summed)\n",
               before, after);
   EXPECT_LT(after, 0.6 * before);
-  const Clip on_giant = to_clip(giant.skeleton, apply_style(giant.curves, style));
-  EXPECT_TRUE(validate(giant.skeleton, on_giant).empty());
+  ASSERT_TRUE(apply_style(giant.curves, style, giant_styled).ok());
+  const Clip on_giant = to_clip(giant.skeleton, giant_styled);
+  EXPECT_TRUE(validate(giant.skeleton, on_giant).ok());
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "toonamp/skeleton/clip.h"
 #include "toonamp/skeleton/pose.h"
 
+#include "io_status.h"
 #include "shared_data.h"
 
 namespace toonamp::io {
@@ -36,18 +37,21 @@ int real_joints(const Skeleton& s) {
   return n;
 }
 
-// Expects parse_bvh(text) to throw a ParseError at `line` whose message contains `words`.
+// Expects parse_bvh(text) to fail with kParse at `line` with a message containing `words`.
 void expect_error(const std::string& text, std::uint32_t line, const std::string& words) {
-  try {
-    parse_bvh(text, "broken.bvh");
+  Bvh b;
+  const Status st = parse_bvh(text, "broken.bvh", b);
+  if (st.ok()) {
     ADD_FAILURE() << "no error; expected one on line " << line << " about '" << words << "'";
-  } catch (const ParseError& e) {
-    EXPECT_EQ(e.line(), line) << e.what();
-    EXPECT_GT(e.column(), 0u) << e.what();
-    EXPECT_NE(e.message().find(words), std::string::npos) << e.what();
-    const std::string prefix = "broken.bvh:" + std::to_string(line) + ":";
-    EXPECT_EQ(std::string(e.what()).rfind(prefix, 0), 0u) << e.what();
+    return;
   }
+  const test::ErrorParts e = test::error_parts(st);
+  EXPECT_EQ(st.code(), StatusCode::kParse) << st.message();
+  EXPECT_EQ(e.line, line) << st.message();
+  EXPECT_GT(e.column, 0u) << st.message();
+  EXPECT_NE(e.message.find(words), std::string::npos) << st.message();
+  const std::string prefix = "broken.bvh:" + std::to_string(line) + ":";
+  EXPECT_EQ(st.message().rfind(prefix, 0), 0u) << st.message();
 }
 
 // Line number (1-based) of the first line that starts with `s` after CR/LF normalisation.
@@ -69,7 +73,7 @@ std::uint32_t line_of(const std::string& text, const std::string& s) {
 
 TEST(BvhEdgeCases, RotationBeforePositionOnTheRoot) {
   SKIP_WITHOUT_MOCAP();
-  const Bvh b = read_bvh((mocap_dir() / "edge_cases/edge_pybvh_rotation_first_root.bvh").string());
+  const Bvh b = test::load_bvh((mocap_dir() / "edge_cases/edge_pybvh_rotation_first_root.bvh").string());
   ASSERT_EQ(real_joints(b.skeleton), 4);
   const JointChannels& root = b.curves.layout[0];
   ASSERT_EQ(root.count, 6);
@@ -89,16 +93,16 @@ TEST(BvhEdgeCases, RotationBeforePositionOnTheRoot) {
 TEST(BvhEdgeCases, FullPrecisionFrameTimeIsKept) {
   SKIP_WITHOUT_MOCAP();
   const Bvh b =
-      read_bvh((mocap_dir() / "edge_cases/edge_pybvh_full_precision_frame_time.bvh").string());
+      test::load_bvh((mocap_dir() / "edge_cases/edge_pybvh_full_precision_frame_time.bvh").string());
   EXPECT_EQ(b.curves.frame_time, 0.0417083750417);
   EXPECT_EQ(b.curves.frame_count, 3);
-  const Bvh again = parse_bvh(format_bvh(b.skeleton, b.curves), "again.bvh");
+  const Bvh again = test::bvh_of(test::bvh_text(b.skeleton, b.curves), "again.bvh");
   EXPECT_EQ(again.curves.frame_time, 0.0417083750417);
 }
 
 TEST(BvhEdgeCases, RareRotationOrders) {
   SKIP_WITHOUT_MOCAP();
-  const Bvh b = read_bvh((mocap_dir() / "edge_cases/edge_pybvh_mixed_rotation_orders.bvh").string());
+  const Bvh b = test::load_bvh((mocap_dir() / "edge_cases/edge_pybvh_mixed_rotation_orders.bvh").string());
   EXPECT_EQ(real_joints(b.skeleton), 24);
   EXPECT_EQ(b.curves.frame_count, 75);
   int xzy = 0;
@@ -113,7 +117,7 @@ TEST(BvhEdgeCases, RareRotationOrders) {
 
 TEST(BvhEdgeCases, SmallestFile) {
   SKIP_WITHOUT_MOCAP();
-  const Bvh b = read_bvh((mocap_dir() / "edge_cases/edge_bvh_anim_test_simple.bvh").string());
+  const Bvh b = test::load_bvh((mocap_dir() / "edge_cases/edge_bvh_anim_test_simple.bvh").string());
   EXPECT_EQ(real_joints(b.skeleton), 2);
   EXPECT_EQ(b.skeleton.size(), 3);  // plus one End Site
   EXPECT_TRUE(b.skeleton.joints[2].end_site);
@@ -122,7 +126,7 @@ TEST(BvhEdgeCases, SmallestFile) {
 
 TEST(BvhEdgeCases, HundredNineteenPointEightSevenFiveFps) {
   SKIP_WITHOUT_MOCAP();
-  const Bvh b = read_bvh((mocap_dir() / "ad_fair1_jumping.bvh").string());
+  const Bvh b = test::load_bvh((mocap_dir() / "ad_fair1_jumping.bvh").string());
   EXPECT_NEAR(1.0 / b.curves.frame_time, 119.875, 0.01);
 }
 
@@ -134,12 +138,12 @@ TEST(BvhEveryClip, ParsesFinitePosesAndRoundTrips) {
   ASSERT_GE(files.size(), 20u);
   for (const fs::path& file : files) {
     SCOPED_TRACE(file.filename().string());
-    const Bvh b = read_bvh(file.string());
-    ASSERT_TRUE(validate(b.skeleton).empty());
+    const Bvh b = test::load_bvh(file.string());
+    ASSERT_TRUE(validate(b.skeleton).ok());
     ASSERT_GT(b.curves.frame_count, 0);
     ASSERT_EQ(b.curves.values.size(), size_t(b.curves.frame_count) * b.curves.channel_count);
     const Clip clip = to_clip(b.skeleton, b.curves);
-    ASSERT_TRUE(validate(b.skeleton, clip).empty()) << validate(b.skeleton, clip);
+    ASSERT_TRUE(validate(b.skeleton, clip).ok()) << validate(b.skeleton, clip).message();
     Pose pose = rest_pose(b.skeleton);
     std::vector<glm::mat4> world(b.skeleton.joints.size());
     for (int f = 0; f < clip.frame_count; ++f) {
@@ -152,7 +156,7 @@ TEST(BvhEveryClip, ParsesFinitePosesAndRoundTrips) {
     }
     // Bake the quaternion clip back to Euler channels in the file's own layout.
     const ChannelCurves baked = to_channel_curves(b.skeleton, clip, b.curves.layout);
-    const Bvh back = parse_bvh(format_bvh(b.skeleton, baked), "roundtrip.bvh");
+    const Bvh back = test::bvh_of(test::bvh_text(b.skeleton, baked), "roundtrip.bvh");
     ASSERT_EQ(back.skeleton.size(), b.skeleton.size());
     EXPECT_EQ(back.curves.frame_time, b.curves.frame_time);
     const Clip again = to_clip(back.skeleton, back.curves);
@@ -175,8 +179,8 @@ TEST(BvhEveryClip, ParsesFinitePosesAndRoundTrips) {
 // root paths agree after one uniform scale (and an offset).
 TEST(BvhEveryClip, TwoSkeletonLayoutsGiveTheSameRootPath) {
   SKIP_WITHOUT_MOCAP();
-  const Bvh mb = read_bvh((mocap_dir() / "cmu_05_20_dance_mb.bvh").string());
-  const Bvh daz = read_bvh((mocap_dir() / "cmu_05_20_dance_daz.bvh").string());
+  const Bvh mb = test::load_bvh((mocap_dir() / "cmu_05_20_dance_mb.bvh").string());
+  const Bvh daz = test::load_bvh((mocap_dir() / "cmu_05_20_dance_daz.bvh").string());
   EXPECT_EQ(real_joints(mb.skeleton), 31);
   EXPECT_EQ(real_joints(daz.skeleton), 43);
   ASSERT_EQ(mb.curves.frame_count, daz.curves.frame_count);
@@ -245,7 +249,8 @@ class BvhBroken : public ::testing::Test {
     if (!fs::is_directory(mocap_dir()))
       GTEST_SKIP() << "shared mocap folder absent (" << mocap_dir().string() << ")";
     text_ = slurp(mocap_dir() / "cmu_02_01_walk_mixed_eol.bvh");
-    ASSERT_NO_THROW(parse_bvh(text_, "good.bvh"));
+    Bvh good;
+    ASSERT_TRUE(parse_bvh(text_, "good.bvh", good).ok());
   }
   // Offset just past the first line break after `pos`.
   size_t next_line(size_t pos) const {
@@ -282,17 +287,16 @@ TEST_F(BvhBroken, NonNumericValue) {
   const size_t row = next_line(t.find("Frame Time"));  // first data row
   const size_t second = next_line(row);
   const size_t at = t.find(' ', second) + 1;  // second value of frame 2
-  t.insert(at, "x");
-  try {
-    parse_bvh(t, "broken.bvh");
-    FAIL() << "no error";
-  } catch (const ParseError& e) {
-    EXPECT_EQ(e.line(), line_of(text_, "Frame Time") + 2);
-    EXPECT_EQ(e.column(), at - second + 1);
-    EXPECT_NE(e.message().find("not a finite number"), std::string::npos) << e.what();
-    EXPECT_NE(e.message().find("frame 2"), std::string::npos) << e.what();
-    EXPECT_NE(e.message().find("Hips Yposition"), std::string::npos) << e.what();
-  }
+  t.insert(at, 1, 'x');
+  Bvh b;
+  const Status st = parse_bvh(t, "broken.bvh", b);
+  ASSERT_FALSE(st.ok()) << "no error";
+  const test::ErrorParts e = test::error_parts(st);
+  EXPECT_EQ(e.line, line_of(text_, "Frame Time") + 2);
+  EXPECT_EQ(e.column, at - second + 1);
+  EXPECT_NE(e.message.find("not a finite number"), std::string::npos) << st.message();
+  EXPECT_NE(e.message.find("frame 2"), std::string::npos) << st.message();
+  EXPECT_NE(e.message.find("Hips Yposition"), std::string::npos) << st.message();
   std::string nan = text_;
   nan.replace(nan.find(' ', second) + 1, 1, "nan ");
   expect_error(nan, line_of(text_, "Frame Time") + 2, "not a finite number");
@@ -341,7 +345,7 @@ TEST_F(BvhBroken, BadChannelsAndKeywords) {
   expect_error("HIERARCHY\nROOT a\n{\n OFFSET 0 0 zero\n}\nMOTION\n", 4, "not a number");
 }
 
-// Truncate the file at many places and flip bytes at random: always a ParseError or a valid
+// Truncate the file at many places and flip bytes at random: always a kParse Status or a valid
 // result, never a crash (the ASan build of io tests runs this too when enabled).
 TEST_F(BvhBroken, TruncatedAnywhereOrMutatedNeverCrashes) {
   std::mt19937 rng(42);
@@ -349,11 +353,11 @@ TEST_F(BvhBroken, TruncatedAnywhereOrMutatedNeverCrashes) {
   std::uniform_int_distribution<size_t> pos(0, text_.size() - 1);
   for (int i = 0; i < 300; ++i) {
     const std::string t = text_.substr(0, pos(rng));
-    try {
-      parse_bvh(t, "cut.bvh");
-    } catch (const ParseError& e) {
+    Bvh b;
+    if (const Status st = parse_bvh(t, "cut.bvh", b); !st) {
       ++errors;
-      EXPECT_EQ(std::string(e.what()).rfind("cut.bvh:", 0), 0u);
+      EXPECT_EQ(st.code(), StatusCode::kParse);
+      EXPECT_EQ(st.message().rfind("cut.bvh:", 0), 0u);
     }
   }
   EXPECT_GE(errors, 295);  // only a cut right after a row's line break... still misses rows
@@ -362,11 +366,11 @@ TEST_F(BvhBroken, TruncatedAnywhereOrMutatedNeverCrashes) {
   for (int i = 0; i < 300; ++i) {
     std::string t = text_;
     for (int k = 0; k < 3; ++k) t[pos(rng)] = junk[pick(rng)];
-    try {
-      const Bvh b = parse_bvh(t, "mutated.bvh");
+    Bvh b;
+    if (const Status st = parse_bvh(t, "mutated.bvh", b); st)
       EXPECT_EQ(b.curves.values.size(), size_t(b.curves.frame_count) * b.curves.channel_count);
-    } catch (const ParseError&) {
-    }
+    else
+      EXPECT_EQ(st.code(), StatusCode::kParse) << st.message();
   }
 }
 
@@ -379,13 +383,28 @@ TEST(BvhWrite, WriteIsAtomicAndReadsBack) {
   set_layout(c, {root_channels(), JointChannels{}}, 2);
   for (int i = 0; i < 12; ++i) c.values[i] = 0.1f * i - 0.3f;
   const fs::path p = fs::temp_directory_path() / "toonamp_bvh_write_test.bvh";
-  write_bvh(p.string(), s, c);
-  const Bvh b = read_bvh(p.string());
+  ASSERT_TRUE(write_bvh(p.string(), s, c).ok());
+  const Bvh b = test::load_bvh(p.string());
   EXPECT_EQ(b.curves.frame_time, c.frame_time);
   EXPECT_EQ(b.curves.values, c.values);
   EXPECT_EQ(b.skeleton.joints[1].rest_offset, s.joints[1].rest_offset);
   fs::remove(p);
-  EXPECT_THROW(read_bvh((fs::temp_directory_path() / "no_such_dir/x.bvh").string()), ParseError);
+  Bvh none;
+  const std::string missing = (fs::temp_directory_path() / "no_such_dir/x.bvh").string();
+  const Status st = read_bvh(missing, none);
+  EXPECT_EQ(st.code(), StatusCode::kIo);
+  EXPECT_EQ(st.message().rfind(missing + ": cannot open file", 0), 0u) << st.message();
+  // A write that cannot happen says where and why, and leaves nothing behind.
+  const Status unwritten = write_bvh((fs::temp_directory_path() / "no_such_dir/y.bvh").string(), s, c);
+  EXPECT_EQ(unwritten.code(), StatusCode::kIo);
+  EXPECT_NE(unwritten.message().find("no_such_dir/y.bvh: cannot create a file there"), std::string::npos)
+      << unwritten.message();
+  // Curves for another skeleton are refused before anything is written.
+  ChannelCurves other = c;
+  other.layout.pop_back();
+  std::string text = "untouched";
+  EXPECT_NE(format_bvh(s, other, text).message().find("do not match the skeleton"), std::string::npos);
+  EXPECT_EQ(text, "untouched");
 }
 
 }  // namespace

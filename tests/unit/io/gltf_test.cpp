@@ -17,6 +17,7 @@
 #include "toonamp/skeleton/pose.h"
 #include "toonamp/skeleton/skinning.h"
 #include "base64.h"
+#include "io_status.h"
 
 namespace toonamp::io {
 namespace {
@@ -54,11 +55,11 @@ TEST(GltfRead, EveryCharacterParsesWithItsSkinsAndClips) {
   };
   for (const Expected& e : expected) {
     SCOPED_TRACE(e.file);
-    const Gltf g = read_gltf((gltf_dir() / e.file).string());
+    const Gltf g = test::load_gltf((gltf_dir() / e.file).string());
     ASSERT_EQ(g.skins.size(), e.skins);
     EXPECT_EQ(g.skins[0].binding.joints.size(), e.joints);
     EXPECT_EQ(g.animations.size(), e.animations);
-    EXPECT_TRUE(validate(g.skeleton).empty());
+    EXPECT_TRUE(validate(g.skeleton).ok());
     ASSERT_FALSE(g.meshes.empty());
     bool skinned = false;
     for (const GltfMesh& m : g.meshes) {
@@ -68,7 +69,7 @@ TEST(GltfRead, EveryCharacterParsesWithItsSkinsAndClips) {
     EXPECT_TRUE(skinned);
     for (const GltfAnimation& a : g.animations) {
       EXPECT_GT(a.duration, 0.0) << a.name;
-      EXPECT_TRUE(validate(g.skeleton, a.clip).empty()) << a.name;
+      EXPECT_TRUE(validate(g.skeleton, a.clip).ok()) << a.name;
       EXPECT_NEAR(a.clip.duration(), a.duration, 1e-9);
     }
   }
@@ -76,7 +77,7 @@ TEST(GltfRead, EveryCharacterParsesWithItsSkinsAndClips) {
 
 TEST(GltfRead, FoxClipsHaveTheirNamesAndLengths) {
   SKIP_WITHOUT_GLTF();
-  const Gltf g = read_gltf((gltf_dir() / "Fox.glb").string());
+  const Gltf g = test::load_gltf((gltf_dir() / "Fox.glb").string());
   ASSERT_EQ(g.animations.size(), 3u);
   EXPECT_EQ(g.animations[0].name, "Survey");
   EXPECT_EQ(g.animations[1].name, "Walk");
@@ -90,8 +91,8 @@ TEST(GltfRead, EmbeddedAndBinaryRiggedSimpleAgree) {
   SKIP_WITHOUT_GLTF();
   // Two revisions of one model (base64 .gltf and .glb): different tessellation, same cylinder
   // (bounding boxes), and a two-joint skin in both.
-  const Gltf a = read_gltf((gltf_dir() / "RiggedSimple.glb").string());
-  const Gltf b = read_gltf((gltf_dir() / "RiggedSimple_embedded.gltf").string());
+  const Gltf a = test::load_gltf((gltf_dir() / "RiggedSimple.glb").string());
+  const Gltf b = test::load_gltf((gltf_dir() / "RiggedSimple_embedded.gltf").string());
   ASSERT_EQ(a.meshes.size(), b.meshes.size());
   auto box = [](const SkinnedMesh& m) {
     glm::vec3 lo(1e30f), hi(-1e30f);
@@ -115,7 +116,7 @@ TEST(GltfSkinning, EveryFrameFiniteAndBindPoseIsIdentity) {
   for (const char* file : {"Fox.glb", "CesiumMan.glb", "RiggedFigure.glb", "RiggedSimple.glb",
                            "SimpleSkin.gltf", "RobotExpressive.glb"}) {
     SCOPED_TRACE(file);
-    const Gltf g = read_gltf((gltf_dir() / file).string());
+    const Gltf g = test::load_gltf((gltf_dir() / file).string());
     std::vector<glm::mat4> world(g.skeleton.joints.size());
     Pose pose = rest_pose(g.skeleton);
     for (const GltfMesh& m : g.meshes) {
@@ -147,8 +148,8 @@ TEST(GltfSkinning, EveryFrameFiniteAndBindPoseIsIdentity) {
   }
 }
 
-// Every file in malformed/ (the .bin and .png too, read as if they were glTF) gives a
-// ParseError naming the file, never a crash; the JSON ones name a line and column.
+// Every file in malformed/ (the .bin and .png too, read as if they were glTF) gives a kParse
+// Status naming the file, never a crash; the JSON ones name a line and column.
 TEST(GltfMalformed, EveryFileGetsAClearError) {
   SKIP_WITHOUT_GLTF();
   int files = 0;
@@ -157,16 +158,18 @@ TEST(GltfMalformed, EveryFileGetsAClearError) {
     ++files;
     const std::string path = entry.path().string();
     SCOPED_TRACE(path);
-    try {
-      read_gltf(path);
+    Gltf g;
+    const Status st = read_gltf(path, g);
+    if (st.ok()) {
       ADD_FAILURE() << "no error";
-    } catch (const ParseError& e) {
-      std::printf("  %s\n", e.what());
-      EXPECT_EQ(std::string(e.what()).rfind(path, 0), 0u);
-      EXPECT_FALSE(e.message().empty());
-      if (entry.path().extension() == ".gltf") {
-        EXPECT_GT(e.line(), 0u) << e.what();
-      }
+      continue;
+    }
+    std::printf("  %s\n", st.message().c_str());
+    EXPECT_EQ(st.code(), StatusCode::kParse);
+    EXPECT_EQ(st.message().rfind(path, 0), 0u);
+    EXPECT_FALSE(test::error_parts(st).message.empty());
+    if (entry.path().extension() == ".gltf") {
+      EXPECT_GT(test::error_parts(st).line, 0u) << st.message();
     }
   }
   EXPECT_EQ(files, 14);
@@ -176,12 +179,9 @@ TEST(GltfMalformed, SpecificProblemsAreNamed) {
   SKIP_WITHOUT_GLTF();
   const fs::path m = gltf_dir() / "malformed";
   auto message = [&](const char* f) {
-    try {
-      read_gltf((m / f).string());
-    } catch (const ParseError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    Gltf g;
+    const Status st = read_gltf((m / f).string(), g);
+    return st.ok() ? std::string("no error") : st.message();
   };
   EXPECT_NE(message("json_types/badArray.gltf").find("must be an array"), std::string::npos);
   EXPECT_NE(message("json_types/badExtension.gltf").find("KHR_texture_transform"), std::string::npos);
@@ -195,7 +195,7 @@ TEST(GltfMalformed, SpecificProblemsAreNamed) {
   EXPECT_NE(message("missing_bin/BoxTextured.gltf").find("cannot be read"), std::string::npos);
 }
 
-// Truncated or byte-flipped .glb and .gltf: a ParseError or a valid result, never a crash.
+// Truncated or byte-flipped .glb and .gltf: a kParse Status or a valid result, never a crash.
 TEST(GltfMalformed, TruncatedOrMutatedNeverCrashes) {
   SKIP_WITHOUT_GLTF();
   std::mt19937 rng(5);
@@ -209,11 +209,12 @@ TEST(GltfMalformed, TruncatedOrMutatedNeverCrashes) {
           t[pos(rng)] = static_cast<char>(rng() & 0xFF);
         }
       }
-      try {
-        const Gltf g = parse_gltf(t, f, gltf_dir().string());
+      Gltf g;
+      if (const Status st = parse_gltf(t, f, gltf_dir().string(), g); st) {
         for (const GltfMesh& m : g.meshes)
           for (std::uint32_t idx : m.mesh.indices) ASSERT_LT(idx, m.mesh.positions.size());
-      } catch (const ParseError&) {
+      } else {
+        EXPECT_EQ(st.code(), StatusCode::kParse) << st.message();
       }
     }
   }
@@ -256,10 +257,10 @@ std::string scaled_and_morphed_gltf(float last_key = 1.f) {
 }
 
 TEST(GltfChannels, ScaleAndMorphWeightsAreKeptSampledAndAct) {
-  const Gltf g = parse_gltf(scaled_and_morphed_gltf(), "grow.gltf", ".");
+  const Gltf g = test::gltf_of(scaled_and_morphed_gltf(), "grow.gltf", ".");
   ASSERT_EQ(g.animations.size(), 2u);
   const Clip& clip = g.animations[0].clip;
-  ASSERT_TRUE(validate(g.skeleton, clip).empty()) << validate(g.skeleton, clip);
+  ASSERT_TRUE(validate(g.skeleton, clip).ok()) << validate(g.skeleton, clip).message();
   const int root = g.joint_of_node[0], body = g.joint_of_node[1];
   ASSERT_EQ(clip.scales.size(), clip.rotations.size());
   ASSERT_EQ(clip.weight_count, 2);
@@ -297,12 +298,9 @@ TEST(GltfChannels, ScaleAndMorphWeightsAreKeptSampledAndAct) {
 // number is refused with where and why, before anything is allocated for it.
 TEST(GltfChannels, KeyTimesAreBoundedSoAClipCannotAskForGigabytes) {
   const auto message = [](float last_key) {
-    try {
-      parse_gltf(scaled_and_morphed_gltf(last_key), "grow.gltf", ".");
-    } catch (const ParseError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    Gltf g;
+    const Status st = parse_gltf(scaled_and_morphed_gltf(last_key), "grow.gltf", ".", g);
+    return st.ok() ? std::string("no error") : st.message();
   };
   EXPECT_EQ(message(3000.f), "no error");  // 50 minutes of 2 joints: fine
   for (float key : {1e7f, -1e7f}) {
@@ -318,15 +316,15 @@ TEST(GltfChannels, KeyTimesAreBoundedSoAClipCannotAskForGigabytes) {
 
 TEST(GltfChannels, SharedCharactersKeepScaleAndMorphWeights) {
   SKIP_WITHOUT_GLTF();
-  const Gltf man = read_gltf((gltf_dir() / "CesiumMan.glb").string());
+  const Gltf man = test::load_gltf((gltf_dir() / "CesiumMan.glb").string());
   EXPECT_FALSE(man.animations[0].clip.scales.empty());
-  const Gltf robot = read_gltf((gltf_dir() / "RobotExpressive.glb").string());
+  const Gltf robot = test::load_gltf((gltf_dir() / "RobotExpressive.glb").string());
   // Every one of its 14 clips animates the 3 weights of each of its 3 face meshes (all zero in
   // the file). Their targets are read: at weight 1 the largest (the mouth's) moves a vertex by
   // 4.6 mm, as in the file; normals stay unit.
   int with_weights = 0;
   for (const GltfAnimation& a : robot.animations) {
-    ASSERT_TRUE(validate(robot.skeleton, a.clip).empty()) << a.name;
+    ASSERT_TRUE(validate(robot.skeleton, a.clip).ok()) << a.name;
     if (a.clip.weight_count == 0) continue;
     ++with_weights;
     EXPECT_EQ(a.clip.weight_count, 9) << a.name;

@@ -18,6 +18,7 @@
 #include "toonamp/skeleton/exaggerate.h"
 #include "toonamp/skeleton/foot_lock.h"
 
+#include "io_status.h"
 #include "shared_data.h"
 
 namespace toonamp::io {
@@ -107,7 +108,7 @@ std::pair<double, double> skate(const Skeleton& s, const Clip& clip, const FootL
 
 TEST(LegsFromTopology, CesiumManHasTwoLegsThoughNoJointIsNamedFoot) {
   SKIP_WITHOUT_GLTF();
-  const Gltf g = read_gltf((gltf_dir() / "CesiumMan.glb").string());
+  const Gltf g = test::load_gltf((gltf_dir() / "CesiumMan.glb").string());
   const Clip& clip = g.animations.front().clip;
   EXPECT_TRUE(find_legs(g.skeleton).empty());  // its joints are node0, node1, ...
   const std::vector<Limb> legs = find_legs_from_topology(g.skeleton, &clip);
@@ -120,7 +121,7 @@ TEST(LegsFromTopology, CesiumManHasTwoLegsThoughNoJointIsNamedFoot) {
 
 TEST(LegsFromTopology, FoxHasFourLegsEachItsOwn) {
   SKIP_WITHOUT_GLTF();
-  const Gltf g = read_gltf((gltf_dir() / "Fox.glb").string());
+  const Gltf g = test::load_gltf((gltf_dir() / "Fox.glb").string());
   // By name two joints of each hind leg are "feet" (b_LeftFoot01, b_LeftFoot02) and the front
   // legs are arms: the shape gives four distinct legs, two front and two hind.
   const Clip& clip = animation(g, "Walk").clip;
@@ -155,7 +156,7 @@ TEST(LegsFromTopology, EveryMocapClipHasTheLegsItsNamesGive) {
   int checked = 0;
   for (const fs::path& file : mocap_clips()) {
     SCOPED_TRACE(file.filename().string());
-    const Bvh b = read_bvh(file.string());
+    const Bvh b = test::load_bvh(file.string());
     const Clip clip = to_clip(b.skeleton, b.curves);
     const std::vector<Limb> by_shape = find_legs_from_topology(b.skeleton, &clip);
     const std::vector<Limb> by_name = find_legs(b.skeleton);
@@ -173,7 +174,7 @@ TEST(LegsFromTopology, EveryMocapClipHasTheLegsItsNamesGive) {
 // CesiumMan walks in place: each foot plants once a cycle, on a ground that slides back.
 TEST(FootLockContacts, CesiumMansWalkPlantsBothFeet) {
   SKIP_WITHOUT_GLTF();
-  const Gltf g = read_gltf((gltf_dir() / "CesiumMan.glb").string());
+  const Gltf g = test::load_gltf((gltf_dir() / "CesiumMan.glb").string());
   const Clip& clip = g.animations.front().clip;
   const FootLock lock = prepare_foot_lock(g.skeleton, clip, find_legs_from_topology(g.skeleton, &clip));
   ASSERT_EQ(lock.feet.size(), 2u);
@@ -198,7 +199,7 @@ TEST(FootLockContacts, CesiumMansWalkPlantsBothFeet) {
 // are held within a tenth). Survey stands: every paw planted throughout.
 TEST(FootLockContacts, FoxPlantsEveryPawOnItsWalkAndRun) {
   SKIP_WITHOUT_GLTF();
-  const Gltf g = read_gltf((gltf_dir() / "Fox.glb").string());
+  const Gltf g = test::load_gltf((gltf_dir() / "Fox.glb").string());
   for (const char* name : {"Walk", "Run"}) {
     SCOPED_TRACE(name);
     const Clip& clip = animation(g, name).clip;
@@ -253,7 +254,7 @@ TEST(FootLockContacts, TravellingMocapKeepsAStillGround) {
   SKIP_WITHOUT_MOCAP();
   for (const fs::path& file : mocap_clips()) {
     SCOPED_TRACE(file.filename().string());
-    const Bvh b = read_bvh(file.string());
+    const Bvh b = test::load_bvh(file.string());
     const Clip clip = to_clip(b.skeleton, b.curves);
     const FootLock lock = prepare_foot_lock(b.skeleton, clip, find_legs(b.skeleton));
     for (const LockedFoot& foot : lock.feet) {

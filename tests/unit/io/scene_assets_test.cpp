@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "io_status.h"
 #include "toonamp/io/scene.h"
 
 namespace toonamp::io {
@@ -16,12 +17,12 @@ TEST(SceneAssets, EverySampleParsesBuildsAndAnimates) {
     if (entry.path().extension() != ".json") continue;
     SCOPED_TRACE(entry.path().string());
     ++scenes;
-    const Scene scene = load_scene(entry.path().string());
+    const Scene scene = test::load_scene_file(entry.path().string());
     // The file is what the writer would write back, read again.
-    EXPECT_TRUE(parse_scene(to_scene_json(scene), "again.json") == scene);
+    EXPECT_TRUE(test::scene_of(to_scene_json(scene), "again.json") == scene);
     World world;
     std::vector<ObjectId> ids;
-    build_world(scene, world, ids);
+    ASSERT_TRUE(build_world(scene, world, ids).ok());
     ASSERT_EQ(ids.size(), scene.objects.size());
     const float seconds = loop_seconds(scene);
     for (int frame = 0; frame < static_cast<int>(2 * seconds * 25); ++frame) {

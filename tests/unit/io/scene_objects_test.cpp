@@ -2,19 +2,20 @@
 // links, kinds and fields are reported where they are.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "io_status.h"
 #include "toonamp/io/scene.h"
 
 namespace toonamp::io {
 namespace {
 
-ParseError expect_error(const std::string& text) {
-  try {
-    parse_scene(text, "o.json");
-  } catch (const ParseError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no error for:\n" << text;
-  return ParseError("", 0, 0, "");
+test::Failed expect_error(const std::string& text) {
+  Scene s;
+  Status st = parse_scene(text, "o.json", s);
+  if (st.ok()) ADD_FAILURE() << "no error for:\n" << text;
+  EXPECT_TRUE(st.ok() || st.code() == StatusCode::kParse) << st.message();
+  return test::Failed(std::move(st));
 }
 
 std::string with_objects(const std::string& objects) {
@@ -77,15 +78,14 @@ TEST(SceneObjects, EverySettingRoundTripsExactly) {
   s.objects.push_back(driven);
 
   const std::string text = to_scene_json(s);
-  const Scene back = parse_scene(text, "rt.json");
+  const Scene back = test::scene_of(text, "rt.json");
   EXPECT_TRUE(back == s) << text;
   EXPECT_EQ(to_scene_json(back), text);
 }
 
 TEST(SceneObjects, DefaultsFillWhatIsLeftOut) {
-  const Scene s = parse_scene(with_objects(std::string("{") + kDot +
-                                           R"(, "amplifiers": {"squash_stretch": {"enabled": true}}})"),
-                              "d.json");
+  const Scene s = test::scene_of(with_objects(std::string("{") + kDot +
+                                           R"(, "amplifiers": {"squash_stretch": {"enabled": true}}})"), "d.json");
   ASSERT_EQ(s.objects.size(), 1u);
   const auto& a = s.objects[0].desc.amplifiers;
   EXPECT_TRUE(a.squash_stretch.enabled);
@@ -96,10 +96,8 @@ TEST(SceneObjects, DefaultsFillWhatIsLeftOut) {
 }
 
 TEST(SceneObjects, SketchedProfilesAreFitted) {
-  const Scene s = parse_scene(
-      with_objects(std::string("{") + kDot +
-                   R"(, "amplifiers": {"slow_in_out": {"profile": {"sketch": [[0, 0], [0.25, 0.5], [0.5, 1], [0.75, 0.5], [1, 0]]}}}})"),
-      "p.json");
+  const Scene s = test::scene_of(with_objects(std::string("{") + kDot +
+                   R"(, "amplifiers": {"slow_in_out": {"profile": {"sketch": [[0, 0], [0.25, 0.5], [0.5, 1], [0.75, 0.5], [1, 0]]}}}})"), "p.json");
   const Profile& p = s.objects[0].desc.amplifiers.slow_in_out.profile;
   EXPECT_GE(p.knots.size(), 2u);
   EXPECT_NEAR(p.evaluate(0.5f), 1.f, 0.05f);
@@ -107,7 +105,7 @@ TEST(SceneObjects, SketchedProfilesAreFitted) {
 }
 
 TEST(SceneObjects, LinksAreChecked) {
-  ParseError e = expect_error(with_objects(std::string("{\"name\": \"a\", ") + kDot + ", \"parent\": \"ghost\"}"));
+  test::Failed e = expect_error(with_objects(std::string("{\"name\": \"a\", ") + kDot + ", \"parent\": \"ghost\"}"));
   EXPECT_NE(e.message().find("no object is named 'ghost'"), std::string::npos) << e.what();
   EXPECT_EQ(e.column(), 99u);
 
@@ -124,7 +122,7 @@ TEST(SceneObjects, LinksAreChecked) {
 }
 
 TEST(SceneObjects, BadSettingsArePointedAt) {
-  ParseError e = expect_error(with_objects(std::string("{") + kDot +
+  test::Failed e = expect_error(with_objects(std::string("{") + kDot +
                                            ",\n \"amplifiers\": {\"squash_stretch\": {\"strenght\": 1}}}"));
   EXPECT_NE(e.message().find("unknown field 'strenght' in \"squash_stretch\""), std::string::npos) << e.what();
   EXPECT_EQ(e.line(), 2u);
@@ -162,6 +160,31 @@ TEST(SceneObjects, LoopLengthComesFromTheLongestMotion) {
   EXPECT_EQ(loop_seconds(s), 3.f);
   s.playback.seconds = 2.f;
   EXPECT_EQ(loop_seconds(s), 2.f);
+}
+
+// A scene the runtime refuses (made by hand: parse_scene would refuse it first) fails with the
+// runtime's Status naming the object, and takes back the objects it built before it.
+TEST(SceneObjects, ARefusedObjectLeavesTheWorldAsItWas) {
+  Scene scene = test::scene_of(with_objects(std::string("{\"name\": \"cart\", ") + kDot + "},\n{\"name\": \"wheel\", " + kDot +
+                                            ", \"parent\": \"cart\"}"),
+                               "o.json");
+  World world;
+  std::vector<ObjectId> kept;
+  ASSERT_TRUE(build_world(scene, world, kept).ok());
+  ASSERT_EQ(kept.size(), 2u);
+  scene.objects[1].desc.strokes[0].points[1].position.x = std::nanf("");
+  std::vector<ObjectId> ids = kept;
+  const Status st = build_world(scene, world, ids);
+  EXPECT_EQ(st.code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(st.message().rfind("object 'wheel': ", 0), 0u) << st.message();
+  EXPECT_NE(st.message().find("not finite"), std::string::npos) << st.message();
+  EXPECT_EQ(ids, kept) << "ids unchanged";
+  // Only the first build's two objects are alive: the refused build's cart was destroyed again.
+  std::size_t alive = 0;
+  for (std::uint32_t index = 0; index < 8; ++index)
+    for (std::uint32_t generation = 0; generation < 4; ++generation) alive += world.valid(ObjectId{index, generation});
+  EXPECT_EQ(alive, 2u);
+  EXPECT_TRUE(world.valid(kept[0]) && world.valid(kept[1]));
 }
 
 }  // namespace

@@ -6,24 +6,23 @@
 #include <fstream>
 #include <random>
 
+#include "io_status.h"
 #include "toonamp/io/json.h"
 
 namespace toonamp::io {
 namespace {
 
-// Parses text expecting a ParseError; returns it so tests can check the position and message.
-ParseError expect_error(const std::string& text) {
-  try {
-    parse_scene(text, "scene.json");
-  } catch (const ParseError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no error for:\n" << text;
-  return ParseError("", 0, 0, "");
+// Parses text expecting a kParse Status; returns it so tests can check the position and message.
+test::Failed expect_error(const std::string& text) {
+  Scene s;
+  Status st = parse_scene(text, "scene.json", s);
+  if (st.ok()) ADD_FAILURE() << "no error for:\n" << text;
+  EXPECT_TRUE(st.ok() || st.code() == StatusCode::kParse) << st.message();
+  return test::Failed(std::move(st));
 }
 
 TEST(SceneFile, ReadsStrokesCanvasAndColours) {
-  const Scene s = parse_scene(R"({
+  const Scene s = test::scene_of(R"({
     "toonamp": 1,
     "canvas": {"width": 320, "height": 200, "background": "#102030"},
     "strokes": [
@@ -56,13 +55,13 @@ TEST(SceneFile, RoundTripIsExact) {
     s.strokes.push_back(st);
   }
   const std::string text = to_scene_json(s);
-  const Scene back = parse_scene(text, "rt.json");
+  const Scene back = test::scene_of(text, "rt.json");
   EXPECT_EQ(back, s);
   EXPECT_EQ(to_scene_json(back), text);
 }
 
 TEST(SceneFile, SyntaxErrorsNameLineAndColumn) {
-  ParseError e = expect_error("{\n  \"toonamp\": 1,\n  \"strokes\": [\n    {\"points\": [[1, 2],]}\n  ]\n}");
+  test::Failed e = expect_error("{\n  \"toonamp\": 1,\n  \"strokes\": [\n    {\"points\": [[1, 2],]}\n  ]\n}");
   EXPECT_EQ(e.line(), 4u);
   EXPECT_EQ(e.column(), 24u);
   EXPECT_NE(std::string(e.what()).find("scene.json:4:24: trailing comma"), std::string::npos) << e.what();
@@ -89,7 +88,7 @@ TEST(SceneFile, SyntaxErrorsNameLineAndColumn) {
 }
 
 TEST(SceneFile, VersionIsRequiredAndChecked) {
-  ParseError e = expect_error("{\"strokes\": []}");
+  test::Failed e = expect_error("{\"strokes\": []}");
   EXPECT_NE(e.message().find("missing the field 'toonamp'"), std::string::npos) << e.what();
   e = expect_error("{\n\"toonamp\": 2}");
   EXPECT_EQ(e.line(), 2u);
@@ -101,7 +100,7 @@ TEST(SceneFile, VersionIsRequiredAndChecked) {
 }
 
 TEST(SceneFile, SemanticErrorsPointAtTheValue) {
-  ParseError e = expect_error("{\"toonamp\": 1,\n \"strokes\": [{\"points\": [[1, 2]], \"colour\": \"#fff\"}]}");
+  test::Failed e = expect_error("{\"toonamp\": 1,\n \"strokes\": [{\"points\": [[1, 2]], \"colour\": \"#fff\"}]}");
   EXPECT_EQ(e.line(), 2u);
   EXPECT_EQ(e.column(), 35u);
   EXPECT_NE(e.message().find("unknown field 'colour' in a stroke"), std::string::npos) << e.what();
@@ -127,25 +126,23 @@ TEST(SceneFile, SizesAreBounded) {
   std::string text = "{\"toonamp\": 1, \"strokes\": [";
   for (int i = 0; i < 6; ++i) text += std::string(i ? "," : "") + "{\"points\": [[0,0],[1,1]]}";
   text += "]}";
-  try {
-    parse_scene(text, "big.json", limits);
-    FAIL() << "no error";
-  } catch (const ParseError& e) {
-    EXPECT_NE(e.message().find("more than 10 stroke points"), std::string::npos) << e.what();
-  }
+  Scene big;
+  const Status st = parse_scene(text, "big.json", big, limits);
+  EXPECT_EQ(st.code(), StatusCode::kParse);
+  EXPECT_NE(st.message().find("more than 10 stroke points"), std::string::npos) << st.message();
   // Deep nesting is refused rather than overflowing the stack.
   const std::string deep = "{\"toonamp\": 1, \"x\": " + std::string(100000, '[') + "}";
-  ParseError e = expect_error(deep);
+  test::Failed e = expect_error(deep);
   EXPECT_NE(e.message().find("nesting is deeper"), std::string::npos) << e.what();
 }
 
 TEST(SceneFile, MissingFileIsAClearError) {
-  try {
-    load_scene("/nonexistent/dir/scene.json");
-    FAIL();
-  } catch (const ParseError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("/nonexistent/dir/scene.json: cannot open file", 0), 0u) << e.what();
-  }
+  Scene s;
+  s.canvas.width = 7;
+  const Status st = load_scene("/nonexistent/dir/scene.json", s);
+  EXPECT_EQ(st.code(), StatusCode::kIo);
+  EXPECT_EQ(st.message().rfind("/nonexistent/dir/scene.json: cannot open file", 0), 0u) << st.message();
+  EXPECT_EQ(s.canvas.width, 7u) << "a failed read leaves the output alone";
 }
 
 TEST(SceneFile, SaveIsAtomicAndLeavesNoTemporaries) {
@@ -155,10 +152,12 @@ TEST(SceneFile, SaveIsAtomicAndLeavesNoTemporaries) {
   const auto path = (dir / "s.json").string();
   Scene s;
   s.strokes.push_back({{{{1.f, 2.f}, 3.f}}, {}});
-  save_scene(path, s);
-  EXPECT_EQ(load_scene(path), s);
-  // A save into a missing folder fails and touches nothing.
-  EXPECT_THROW(save_scene((dir / "missing" / "s.json").string(), s), std::runtime_error);
+  ASSERT_TRUE(save_scene(path, s).ok());
+  EXPECT_EQ(test::load_scene_file(path), s);
+  // A save into a missing folder fails, naming it, and touches nothing.
+  const Status st = save_scene((dir / "missing" / "s.json").string(), s);
+  EXPECT_EQ(st.code(), StatusCode::kIo);
+  EXPECT_NE(st.message().find("missing/s.json: cannot create a file there"), std::string::npos) << st.message();
   std::size_t files = 0;
   for (const auto& f : std::filesystem::directory_iterator(dir)) files += f.is_regular_file();
   EXPECT_EQ(files, 1u);
@@ -166,7 +165,7 @@ TEST(SceneFile, SaveIsAtomicAndLeavesNoTemporaries) {
 }
 
 TEST(SceneFile, RandomMutationsNeverCrash) {
-  // Every mutation of a valid file either parses or throws ParseError; nothing else.
+  // Every mutation of a valid file either parses or fails with a located kParse Status.
   const std::string base = R"({"toonamp": 1, "canvas": {"width": 64, "height": 64},
     "strokes": [{"color": "#ff0000", "width": 2, "points": [[1, 2], [3, 4, 5], [6e1, -7.5]]}]})";
   std::mt19937 rng(42);
@@ -182,10 +181,10 @@ TEST(SceneFile, RandomMutationsNeverCrash) {
         default: t.insert(at, 1, alphabet[rng() % alphabet.size()]);
       }
     }
-    try {
-      parse_scene(t, "m.json");
-    } catch (const ParseError& e) {
-      ASSERT_GT(e.line(), 0u) << t;
+    Scene s;
+    if (const Status st = parse_scene(t, "m.json", s); !st) {
+      ASSERT_EQ(st.code(), StatusCode::kParse) << t;
+      ASSERT_GT(test::error_parts(st).line, 0u) << t;
     }
   }
 }

@@ -51,7 +51,7 @@ struct LearnedStyle {
       stylised.value(f, head_x) += kHeadBias;
     }
     const std::vector<int> cycles = {0, 30, 60};
-    coefficients = learn_style(neutral, cycles, stylised, cycles);
+    EXPECT_TRUE(learn_style(neutral, cycles, stylised, cycles, coefficients).ok());
   }
   CharacterStyle style(float amount) const { return {coefficients, layout, amount}; }
 };
@@ -81,7 +81,9 @@ TEST(CharacterStyle, TheStyleChangesThePoseByItsAmount) {
     test::AllocationWindow window;
     ASSERT_TRUE(styled.set_settings(settings).ok());
     EXPECT_EQ(window.allocations(), 0u) << "a new amount is live";
-    const Clip truth = to_clip(s, apply_style(learned.neutral, learned.coefficients, amount));
+    ChannelCurves baked;
+    ASSERT_TRUE(apply_style(learned.neutral, learned.coefficients, baked, amount).ok());
+    const Clip truth = to_clip(s, baked);
     Pose expected = rest_pose(s);
     float worst = 0.f, head_turn = 0.f, spine_turn = 0.f;
     // At the clip's keys: between them the style's curves lerp Euler angles and the baked clip
@@ -114,7 +116,8 @@ TEST(CharacterStyle, TheStyleIsALayerOnTheExaggeration) {
   CharacterSettings settings = plain(25.f);
   settings.style = learned.style(0.8f);
   Character styled = make(s, walk, settings), exaggerated = make(s, walk, plain(25.f));
-  const ExaggeratedClip style = prepare_style(s, learned.neutral, learned.coefficients);
+  ExaggeratedClip style;
+  ASSERT_TRUE(prepare_style(s, learned.neutral, learned.coefficients, style).ok());
   Pose before = rest_pose(s), after = rest_pose(s);
   for (int f = 0; f < 60; ++f) {
     styled.step(1.f / 30.f);

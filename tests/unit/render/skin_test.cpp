@@ -27,6 +27,7 @@
 #include "toonamp/scene/clip.h"
 #include "toonamp/skeleton/clip.h"
 #include "toonamp/skeleton/time_shift.h"
+#include "io_status.h"
 
 namespace toonamp::render {
 namespace {
@@ -174,7 +175,7 @@ TEST_F(SkinTest, GpuSkinningMatchesTheCpuReferenceOnACartoonBody) {
 TEST_F(SkinTest, GpuSkinningMatchesTheCpuReferenceOnCesiumMan) {
   const auto path = std::filesystem::path(TOONAMP_SHARED_DIR) / "data/gltf/CesiumMan.glb";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent (TOONAMP_SHARED_DIR): skipped";
-  const io::Gltf gltf = io::read_gltf(path.string());
+  const io::Gltf gltf = toonamp::test::load_gltf(path.string());
   ASSERT_FALSE(gltf.animations.empty());
   SkinnedCharacter character(gltf.skeleton, read_gltf_models(path.string(), gltf));
   // Four influences are used somewhere.
@@ -315,7 +316,7 @@ TEST_F(SkinTest, MorphTargetsTheClipAnimatesAreDrawnAsTheCpuMorphsAndSkinsThem) 
   std::ifstream fixture(std::string(TOONAMP_SOURCE_DIR) + "/tests/fixtures/gltf/morph_box.gltf", std::ios::binary);
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(fixture), {}), morphing_box_gltf(true, 0.f))
       << "tests/fixtures/gltf/morph_box.gltf is not morphing_box_gltf(true, 0): write it again";
-  const io::Gltf g = io::read_gltf(path);
+  const io::Gltf g = toonamp::test::load_gltf(path);
   ASSERT_EQ(g.animations.size(), 1u);
   const Clip& clip = g.animations[0].clip;
   ASSERT_EQ(clip.morph_tracks.size(), 1u);
@@ -387,7 +388,7 @@ TEST_F(SkinTest, MorphTargetsTheClipAnimatesAreDrawnAsTheCpuMorphsAndSkinsThem) 
 
 TEST_F(SkinTest, AMeshsDefaultMorphWeightsAreDrawnWhereTheClipDoesNotAnimateThem) {
   const std::string path = write_morphing_box("toonamp_morph_default.gltf", false, 0.5f);
-  const io::Gltf g = io::read_gltf(path);
+  const io::Gltf g = toonamp::test::load_gltf(path);
   const Clip& clip = g.animations[0].clip;
   EXPECT_EQ(clip.weight_count, 0);
   SkinnedCharacter character(g.skeleton, read_gltf_models(path, g), clip.morph_tracks);

@@ -11,6 +11,7 @@
 
 #include "toonamp/export.h"
 #include "toonamp/skeleton/pose.h"
+#include "toonamp/status.h"
 
 namespace toonamp TOONAMP_VISIBLE {
 
@@ -99,9 +100,9 @@ void sample_scales_and_weights(std::span<const glm::vec3> scales, int joint_coun
 // or -1 when nothing moves. Costs O(keys).
 int moving_root(const Skeleton& skeleton, const Clip& clip);
 
-// Takes a skeleton and a clip for it; returns an empty string when the sizes agree, every value
-// is finite and no rotation is zero, otherwise a sentence naming the first bad frame and joint.
-// Costs O(keys).
-std::string validate(const Skeleton& skeleton, const Clip& clip);
+// Takes a skeleton and a clip for it; returns ok when the sizes agree, every value is finite and
+// no rotation is zero, otherwise kInvalidArgument with a sentence naming the first bad frame and
+// joint. Costs O(keys); allocates only the message.
+Status validate(const Skeleton& skeleton, const Clip& clip);
 
 }  // namespace toonamp

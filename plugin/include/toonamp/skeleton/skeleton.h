@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "toonamp/export.h"
+#include "toonamp/status.h"
 
 namespace toonamp TOONAMP_VISIBLE {
 
@@ -34,9 +35,10 @@ struct Skeleton {
   int size() const { return static_cast<int>(joints.size()); }
 };
 
-// Takes a skeleton; returns an empty string when every parent index points at an earlier joint,
-// otherwise a sentence naming the first bad joint. Costs O(joints).
-std::string validate(const Skeleton& skeleton);
+// Takes a skeleton; returns ok when every parent index points at an earlier joint that is not an
+// End Site, otherwise kInvalidArgument with a sentence naming the first bad joint. Costs
+// O(joints); allocates only the message.
+Status validate(const Skeleton& skeleton);
 
 // Takes a skeleton and a joint; returns the chain of joint indices from that joint up to its
 // root, joint first. Costs O(depth), allocates the result.

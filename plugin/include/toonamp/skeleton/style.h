@@ -11,6 +11,7 @@
 #include "toonamp/skeleton/channels.h"
 #include "toonamp/skeleton/exaggerate.h"
 #include "toonamp/skeleton/foot_lock.h"
+#include "toonamp/status.h"
 
 namespace toonamp TOONAMP_VISIBLE {
 
@@ -27,29 +28,32 @@ std::vector<int> foot_cycles(const Skeleton& skeleton, const Clip& clip, const L
                              const FootLockSettings& settings = {});
 
 // Takes the neutral and stylised channel curves (same layout) and the cycle boundaries of each
-// (at least two boundaries: one whole cycle); returns the coefficients. Each cycle is resampled
-// to `phase_samples` points of phase, the cycles of a clip averaged, and for every rotation
-// channel gain = swing(s) / swing(n) (standard deviations over the mean cycles, clamped to
-// [0.2, 5]) and bias = mean(s) - mean(n). Throws std::invalid_argument when the layouts differ or a clip has no cycle.
-// Costs O(frames * channels).
-StyleCoefficients learn_style(const ChannelCurves& neutral, std::span<const int> neutral_cycles,
-                              const ChannelCurves& stylised, std::span<const int> stylised_cycles,
-                              int phase_samples = 64);
+// (at least two boundaries: one whole cycle); writes the coefficients to `out`. Each cycle is
+// resampled to `phase_samples` points of phase, the cycles of a clip averaged, and for every
+// rotation channel gain = swing(s) / swing(n) (standard deviations over the mean cycles, clamped
+// to [0.2, 5]) and bias = mean(s) - mean(n). Fails with kInvalidArgument when the layouts differ
+// or a clip has no whole cycle; `out` is then unchanged. Costs O(frames * channels).
+Status learn_style(const ChannelCurves& neutral, std::span<const int> neutral_cycles,
+                   const ChannelCurves& stylised, std::span<const int> stylised_cycles,
+                   StyleCoefficients& out, int phase_samples = 64);
 
 // Takes channel curves (same layout as the learning pair), the coefficients and an amount
-// (0 = unchanged, 1 = the learned style); returns curves where every learned channel is
-// x + amount * ((gain - 1) * (x - mean(x)) + bias). Costs O(frames * channels).
-ChannelCurves apply_style(const ChannelCurves& curves, const StyleCoefficients& style,
-                          float amount = 1.f);
+// (0 = unchanged, 1 = the learned style); writes to `out` curves where every learned channel is
+// x + amount * ((gain - 1) * (x - mean(x)) + bias). Fails with kInvalidArgument when the
+// coefficients were learned for another channel count; `out` is then unchanged. Costs
+// O(frames * channels).
+Status apply_style(const ChannelCurves& curves, const StyleCoefficients& style, ChannelCurves& out,
+                   float amount = 1.f);
 
 // The style with a live amount: takes the skeleton, the channel curves of the clip to style
 // (same layout as the learning pair) and the coefficients; returns the clip prepared in its
 // Euler channels with the style's offset per unit of amount, so that
 // sample(prepared, amount, time, pose) gives apply_style(curves, style, amount)'s poses at any
 // amount, changing every frame if wanted, without re-baking (as the exaggeration's C).
-// bake(prepared, amount) gives the plain clip. Throws std::invalid_argument when the layouts
-// differ. Costs O(frames * channels); allocates.
-ExaggeratedClip prepare_style(const Skeleton& skeleton, const ChannelCurves& curves,
-                              const StyleCoefficients& style);
+// bake(prepared, amount) gives the plain clip. Writes it to `out`; fails with kInvalidArgument
+// when the coefficients or the curves' layout do not fit (then `out` is unchanged). Costs
+// O(frames * channels); allocates.
+Status prepare_style(const Skeleton& skeleton, const ChannelCurves& curves, const StyleCoefficients& style,
+                     ExaggeratedClip& out);
 
 }  // namespace toonamp

@@ -39,7 +39,7 @@ TEST(Clip, ToClipBuildsQuaternionsFromEulerChannels) {
   const Clip clip = to_clip(s, arm_curves());
   ASSERT_EQ(clip.frame_count, 3);
   ASSERT_EQ(clip.joint_count, 3);
-  EXPECT_TRUE(validate(s, clip).empty());
+  EXPECT_TRUE(validate(s, clip).ok());
   const glm::quat expected = glm::angleAxis(glm::radians(90.f), glm::vec3(0, 0, 1));
   EXPECT_GT(std::fabs(glm::dot(clip.rotation(2, 0), expected)), 1.f - 1e-6f);
   EXPECT_FLOAT_EQ(clip.translation(2, 0).x, 2.f);
@@ -88,7 +88,7 @@ TEST(Clip, ScalesAndMorphWeightsAreSampledCarriedAndAct) {
   clip.weight_count = 2;
   clip.morph_tracks = {{1, 0, 2}};
   clip.weights = {0.f, 1.f, 0.5f, 0.5f, 1.f, 0.f};
-  ASSERT_TRUE(validate(s, clip).empty()) << validate(s, clip);
+  ASSERT_TRUE(validate(s, clip).ok()) << validate(s, clip).message();
 
   Pose pose = rest_pose(s);
   size_weights(clip, pose);
@@ -129,7 +129,7 @@ TEST(Clip, ScalesAndMorphWeightsAreSampledCarriedAndAct) {
   identity.frame_time = 0.25;
   identity.source_time = {0.0, 0.25, 0.5, 0.75, 1.0};
   const Clip shifted = apply_time_shift(clip, identity);
-  ASSERT_TRUE(validate(s, shifted).empty()) << validate(s, shifted);
+  ASSERT_TRUE(validate(s, shifted).ok()) << validate(s, shifted).message();
   EXPECT_NEAR(shifted.scale(1, 0).x, 1.5f, 1e-6f);
   EXPECT_NEAR(shifted.weights[3 * 2 + 0], 0.75f, 1e-6f);  // key 3 (t = 0.75), weight 0
 }
@@ -152,11 +152,13 @@ TEST(ForwardKinematics, ChainsParentTransforms) {
 
 TEST(Skeleton, ValidateFindsBadParents) {
   Skeleton s = arm();
-  EXPECT_TRUE(validate(s).empty());
+  EXPECT_TRUE(validate(s).ok());
   EXPECT_EQ(s.find("elbow"), 1);
   EXPECT_EQ(s.find("nope"), -1);
   s.joints[1].parent = 2;
-  EXPECT_FALSE(validate(s).empty());
+  const Status st = validate(s);
+  EXPECT_EQ(st.code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(st.message().find("joint 1 ('elbow') has parent 2"), std::string::npos) << st.message();
 }
 
 }  // namespace

@@ -30,6 +30,21 @@ ChannelCurves walk(int frames, float period, const float gain[3], const float bi
   return c;
 }
 
+StyleCoefficients learned(const ChannelCurves& neutral, const std::vector<int>& nc, const ChannelCurves& stylised,
+                          const std::vector<int>& sc) {
+  StyleCoefficients s;
+  const Status st = learn_style(neutral, nc, stylised, sc, s);
+  EXPECT_TRUE(st.ok()) << st.message();
+  return s;
+}
+
+ChannelCurves styled(const ChannelCurves& curves, const StyleCoefficients& s, float amount = 1.f) {
+  ChannelCurves out;
+  const Status st = apply_style(curves, s, out, amount);
+  EXPECT_TRUE(st.ok()) << st.message();
+  return out;
+}
+
 TEST(Style, CoefficientsRecoveredFromASyntheticPair) {
   const float one[3] = {1.f, 1.f, 1.f}, zero[3] = {0.f, 0.f, 0.f};
   const float gain[3] = {1.8f, 0.6f, 1.25f}, bias[3] = {4.f, -3.f, 10.f};
@@ -37,7 +52,7 @@ TEST(Style, CoefficientsRecoveredFromASyntheticPair) {
   // The stylised walk has a different cadence (40 vs 33 frames a cycle): the foot cycles align it.
   const ChannelCurves neutral = walk(200, 40.f, one, zero, &nc);
   const ChannelCurves stylised = walk(200, 33.f, gain, bias, &sc);
-  const StyleCoefficients s = learn_style(neutral, nc, stylised, sc);
+  const StyleCoefficients s = learned(neutral, nc, stylised, sc);
   EXPECT_FALSE(s.learned[0]);  // a position channel
   for (int r = 0; r < 3; ++r) {
     EXPECT_TRUE(s.learned[3 + r]);
@@ -47,12 +62,12 @@ TEST(Style, CoefficientsRecoveredFromASyntheticPair) {
   // Applied to another neutral clip (other length, other phase) it gives the stylised swing.
   std::vector<int> oc;
   const ChannelCurves other = walk(150, 40.f, one, zero, &oc);
-  const ChannelCurves styled = apply_style(other, s);
+  const ChannelCurves with_style = styled(other, s);
   const ChannelCurves truth = walk(150, 40.f, gain, bias, nullptr);
   for (int f = 0; f < 150; ++f)
-    for (int ch = 3; ch < 6; ++ch) EXPECT_NEAR(styled.value(f, ch), truth.value(f, ch), 0.6f) << f;
+    for (int ch = 3; ch < 6; ++ch) EXPECT_NEAR(with_style.value(f, ch), truth.value(f, ch), 0.6f) << f;
   // Amount 0 leaves it alone.
-  EXPECT_EQ(apply_style(other, s, 0.f).values, other.values);
+  EXPECT_EQ(styled(other, s, 0.f).values, other.values);
 }
 
 // The amount is live: one preparation, then every frame may use another amount, and each pose
@@ -62,11 +77,12 @@ TEST(Style, AmountIsLiveWithoutRebaking) {
   const float gain[3] = {1.8f, 0.6f, 1.25f}, bias[3] = {4.f, -3.f, 10.f};
   std::vector<int> nc, sc;
   const ChannelCurves neutral = walk(200, 40.f, one, zero, &nc), stylised = walk(200, 33.f, gain, bias, &sc);
-  const StyleCoefficients s = learn_style(neutral, nc, stylised, sc);
+  const StyleCoefficients s = learned(neutral, nc, stylised, sc);
   const ChannelCurves other = walk(150, 40.f, one, zero, nullptr);
   Skeleton skeleton;
   skeleton.joints.push_back({"Hips", -1, glm::vec3(0.f), glm::quat(1, 0, 0, 0), false});
-  const ExaggeratedClip live = prepare_style(skeleton, other, s);
+  ExaggeratedClip live;
+  ASSERT_TRUE(prepare_style(skeleton, other, s, live).ok());
   Pose pose = rest_pose(skeleton), truth = rest_pose(skeleton);
   const float amounts[] = {0.f, 1.f, 0.35f, 1.5f, -0.5f};
   float turned = 0.f;
@@ -74,7 +90,7 @@ TEST(Style, AmountIsLiveWithoutRebaking) {
     const float amount = amounts[f % 5];  // changes every frame
     const double t = f * other.frame_time;
     sample(live, amount, t, pose);
-    sample(to_clip(skeleton, apply_style(other, s, amount)), t, truth);
+    sample(to_clip(skeleton, styled(other, s, amount)), t, truth);
     ASSERT_GT(std::fabs(glm::dot(pose.rotations[0], truth.rotations[0])), 1.f - 1e-6f) << f << " amount " << amount;
     ASSERT_NEAR(glm::length(pose.translations[0] - truth.translations[0]), 0.f, 1e-5f) << f;
     sample(to_clip(skeleton, other), t, truth);
@@ -82,12 +98,20 @@ TEST(Style, AmountIsLiveWithoutRebaking) {
   }
   EXPECT_GT(turned, 0.1f);  // the style does turn the hips
   // bake gives the plain clip at one amount.
-  const Clip baked = bake(live, 1.f), rebaked = to_clip(skeleton, apply_style(other, s, 1.f));
+  const Clip baked = bake(live, 1.f), rebaked = to_clip(skeleton, styled(other, s, 1.f));
   for (int f = 0; f < 150; ++f)
     EXPECT_GT(std::fabs(glm::dot(baked.rotation(f, 0), rebaked.rotation(f, 0))), 1.f - 1e-6f) << f;
   Skeleton two = skeleton;
   two.joints.push_back({"Spine", 0, glm::vec3(0.f, 0.1f, 0.f), glm::quat(1, 0, 0, 0), false});
-  EXPECT_THROW(prepare_style(two, other, s), std::invalid_argument);
+  const Status st = prepare_style(two, other, s, live);
+  EXPECT_EQ(st.code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(st.message().find("the curves have 1 joints' channels; the skeleton has 2 joints"), std::string::npos)
+      << st.message();
+  ChannelCurves out;
+  StyleCoefficients short_style = s;
+  short_style.gain.pop_back();
+  EXPECT_NE(apply_style(other, short_style, out).message().find("learned for another channel layout"), std::string::npos);
+  EXPECT_EQ(out.channel_count, 0) << "a refusal writes nothing";
 }
 
 TEST(Style, RefusesMismatchedLayouts) {
@@ -95,8 +119,14 @@ TEST(Style, RefusesMismatchedLayouts) {
   set_layout(a, {root_channels()}, 10);
   set_layout(b, {joint_channels()}, 10);
   const std::vector<int> cycles = {0, 9};
-  EXPECT_THROW(learn_style(a, cycles, b, cycles), std::invalid_argument);
-  EXPECT_THROW(learn_style(a, std::vector<int>{0}, a, cycles), std::invalid_argument);
+  StyleCoefficients out;
+  out.gain = {7.f};
+  Status st = learn_style(a, cycles, b, cycles, out);
+  EXPECT_EQ(st.code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(st.message().find("different channel layouts"), std::string::npos) << st.message();
+  st = learn_style(a, std::vector<int>{0}, a, cycles, out);
+  EXPECT_NE(st.message().find("the neutral clip has 1 cycle boundaries"), std::string::npos) << st.message();
+  EXPECT_EQ(out.gain, std::vector<float>{7.f}) << "a refusal leaves the output alone";
 }
 
 }  // namespace

@@ -37,7 +37,8 @@ SkinnedDraw draw_of(const SkinnedModel& model, std::span<const glm::mat4> palett
 // node. Adds what io::Gltf leaves out: TEXCOORD_0, the material's baseColorFactor and its
 // baseColorTexture (PNG or JPEG, embedded or beside the file), decoded. Normals are computed
 // where the file has none. A texture that cannot be read leaves its model untextured, with a
-// sentence in `notes` (when given). Throws io::ParseError only if the file cannot be read.
+// sentence in `notes` (when given). Throws render::Error (the file's Status message) only if the
+// file cannot be read or its JSON is malformed.
 std::vector<SkinnedModel> read_gltf_models(const std::string& path, const io::Gltf& gltf,
                                            std::vector<std::string>* notes = nullptr);
 

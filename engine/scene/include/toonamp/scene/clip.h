@@ -21,6 +21,7 @@
 
 #include "toonamp/character.h"
 #include "toonamp/io/gltf.h"
+#include "toonamp/scene/file_error.h"
 #include "toonamp/skeleton/channels.h"
 #include "toonamp/skeleton/clip.h"
 #include "toonamp/skeleton/exaggerate.h"
@@ -32,7 +33,7 @@
 
 namespace toonamp::scene {
 
-// A clip file that cannot be used (beyond what io::ParseError reports): "path: what".
+// A clip file that reads but cannot be used (a file that cannot be read is InputError): "path: what".
 struct ClipError : std::runtime_error {
   enum class Kind { unusable, no_such_animation };
   explicit ClipError(const std::string& what, Kind k = Kind::unusable) : std::runtime_error(what), kind(k) {}
@@ -55,9 +56,9 @@ struct ClipSource {
 bool is_clip_path(const std::string& path);
 
 // Takes a .bvh, .gltf or .glb path and, for glTF, the animation's name ("" = the first); returns
-// the clip. Throws io::ParseError (file:line:column) for a malformed file and ClipError for one
-// that parses but cannot play: no animation, no such animation (naming those there are), fewer
-// than two frames, a skeleton and clip that disagree.
+// the clip. Throws InputError (file:line:column) for a malformed or unreadable file and ClipError
+// for one that parses but cannot play: no animation, no such animation (naming those there are),
+// fewer than two frames, a skeleton and clip that disagree.
 ClipSource load_clip(const std::string& path, const std::string& animation = "");
 
 // Every handle and switch of the Clip panel (and the CLI's options).

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "toonamp/export.h"
-#include "toonamp/io/error.h"
+#include "toonamp/status.h"
 #include "toonamp/skeleton/clip.h"
 #include "toonamp/skeleton/skeleton.h"
 #include "toonamp/skeleton/skinning.h"
@@ -56,12 +56,15 @@ struct GltfOptions {
 };
 
 // Takes the bytes of a .gltf or .glb, the name to report and the folder relative URIs are
-// resolved against; returns the scene. Throws ParseError. Costs O(bytes + keys * nodes).
-Gltf parse_gltf(std::string_view bytes, const std::string& file_name, const std::string& base_dir,
-                const GltfOptions& options = {});
+// resolved against; writes the scene to `out`. Fails with kParse naming where ("file:line:column:
+// what" in the JSON, "file: byte N: what" in a .glb's binary parts, a buffer that cannot be read
+// at its URI); `out` is then unchanged. Costs O(bytes + keys * nodes).
+Status parse_gltf(std::string_view bytes, const std::string& file_name, const std::string& base_dir, Gltf& out,
+                  const GltfOptions& options = {});
 
-// Takes a path; reads the file (and the buffers it names) and parses it. Throws ParseError.
-Gltf read_gltf(const std::string& path, const GltfOptions& options = {});
+// Takes a path; reads the file (and the buffers it names) and parses it into `out`. Fails with
+// kIo naming the path when it cannot be read, or as parse_gltf.
+Status read_gltf(const std::string& path, Gltf& out, const GltfOptions& options = {});
 
 }  // namespace io
 }  // namespace toonamp

@@ -29,7 +29,7 @@
 #include <vector>
 
 #include "toonamp/export.h"
-#include "toonamp/io/error.h"
+#include "toonamp/status.h"
 #include "toonamp/stroke.h"
 #include "toonamp/world.h"
 
@@ -81,9 +81,11 @@ struct Scene {
 float loop_seconds(const Scene& scene);
 
 // Builds the scene's objects into `world` (in file order; ids[i] is objects[i]), paints their
-// roles and links parents. Throws std::runtime_error naming the object if the runtime refuses
-// one (parse_scene already refuses unknown parents and cycles, so a parsed scene builds).
-void build_world(const Scene& scene, World& world, std::vector<ObjectId>& ids);
+// roles and links parents. Fails with the runtime's Status, its message prefixed by the object
+// ("object 'ball': ..."), if the runtime refuses one; the objects this call built are then
+// destroyed again and `ids` is unchanged (parse_scene already refuses unknown parents and
+// cycles, so a parsed scene builds). O(objects' strokes and cells).
+Status build_world(const Scene& scene, World& world, std::vector<ObjectId>& ids);
 
 // Bounds a scene may not exceed, so a small file cannot ask for a huge allocation.
 struct SceneLimits {
@@ -98,20 +100,23 @@ struct SceneLimits {
   double max_width = 1e4;
 };
 
-// Parses scene text. `file` only names the source in errors. Throws ParseError with the line
-// and column of the offending value: syntax, a missing or unknown version, unknown fields,
-// wrong types, values out of range, sizes over the limits.
-Scene parse_scene(const std::string& text, const std::string& file, const SceneLimits& = {});
+// Parses scene text into `out`. `file` only names the source in errors. Fails with kParse naming
+// the line and column of the offending value: syntax, a missing or unknown version, unknown
+// fields, wrong types, values out of range, sizes over the limits; `out` is then unchanged.
+// O(size of text).
+Status parse_scene(const std::string& text, const std::string& file, Scene& out, const SceneLimits& = {});
 
-// Reads a scene file (ParseError when it cannot be opened or read; see parse_scene).
-Scene load_scene(const std::string& path, const SceneLimits& = {});
+// Reads a scene file into `out`: kIo naming the path when it cannot be opened or read (or is over
+// max_file_bytes), else as parse_scene.
+Status load_scene(const std::string& path, Scene& out, const SceneLimits& = {});
 
 // Scene -> JSON text. parse_scene(to_scene_json(s)) == s exactly (floats written shortest
 // round-trip; colours as hex when they are exact 8-bit values).
 std::string to_scene_json(const Scene& scene);
 
-// Writes the scene atomically (temp file, fsync, rename): a failed save never loses the old file.
-void save_scene(const std::string& path, const Scene& scene);
+// Writes the scene atomically (temp file, fsync, rename): a failed save (kIo naming the path)
+// never loses the old file.
+Status save_scene(const std::string& path, const Scene& scene);
 
 }  // namespace io
 }  // namespace toonamp
