@@ -1,6 +1,20 @@
 # libtoonamp: the engine-agnostic runtime. Links GLM only.
 file(GLOB_RECURSE TOONAMP_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 
+# The files with hot loops build with -O3 -fno-trapping-math at any build type (GCC): -O2's
+# vectoriser refuses runtime trip counts, and if-conversion of selects needs no-trapping-math.
+# Neither changes a result bit. Options of the whole file, so the inline helpers of the headers
+# it includes get them too (GCC will not inline a function built with other options into the
+# hot loops).
+set(TOONAMP_HOT_SOURCES
+  src/amplifiers/anticipation.cpp src/amplifiers/arcs.cpp src/amplifiers/follow_through.cpp
+  src/amplifiers/secondary_motion.cpp src/amplifiers/squash_stretch.cpp src/amplifiers/staging.cpp
+  src/amplifiers/time_warp.cpp src/embedding.cpp src/goal_shape.cpp src/inversion_guard.cpp
+  src/solver.cpp src/world/outputs.cpp src/world/step.cpp)
+list(TRANSFORM TOONAMP_HOT_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+set_source_files_properties(${TOONAMP_HOT_SOURCES} PROPERTIES
+  COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-O3>;$<$<CXX_COMPILER_ID:GNU>:-fno-trapping-math>")
+
 # The version macros, generated from project(VERSION) into the build tree (and installed).
 set(TOONAMP_GENERATED_INCLUDE ${PROJECT_BINARY_DIR}/generated/include)
 set(TOONAMP_GENERATED_INCLUDE ${TOONAMP_GENERATED_INCLUDE} PARENT_SCOPE)

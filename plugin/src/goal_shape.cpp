@@ -1,8 +1,4 @@
 // The goal shape's column lines and its one per-node pass (goal_shape.h).
-// Before any #include (see simd.h): hot loops vectorised at any build type.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC optimize("O3", "no-trapping-math")
-#endif
 
 #include "goal_shape.h"
 

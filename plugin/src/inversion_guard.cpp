@@ -1,9 +1,5 @@
 // The inversion guard (inversion_guard.h): the goal-shape and lattice guards the world calls, and
 // the flat-loop kernels they run.
-// Before any #include (see simd.h): hot loops vectorised at any build type.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC optimize("O3", "no-trapping-math")
-#endif
 
 #include "inversion_guard.h"
 

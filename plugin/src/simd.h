@@ -12,9 +12,9 @@
 // its code, spread over the library in link order, overflows the L1 instruction cache (docs/
 // PERFORMANCE.md, "The world split by job").
 //
-// Files with hot loops also say `#pragma GCC optimize("O3", "no-trapping-math")`: -O2's
-// vectoriser refuses runtime trip counts, and if-conversion of selects needs no-trapping-math.
-// Neither changes a result bit.
+// Files with hot loops also build with -O3 -fno-trapping-math at any build type (GCC;
+// TOONAMP_HOT_SOURCES in plugin/CMakeLists.txt): -O2's vectoriser refuses runtime trip counts,
+// and if-conversion of selects needs no-trapping-math. Neither changes a result bit.
 
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__) && !defined(TOONAMP_NO_TARGET_CLONES)
 #define TOONAMP_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))

@@ -9,11 +9,6 @@
 //
 // Hot loop: shape_match_kernel.h, flat passes over structure-of-arrays floats (in lagging chunks
 // on big lattices).
-// Before any #include, so inline helpers from headers get the same options (else GCC will not
-// inline them into the hot loops). See simd.h.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC optimize("O3", "no-trapping-math")
-#endif
 
 #include "toonamp/solver.h"
 

@@ -1,10 +1,6 @@
 // Anticipation: pull back before the action, bend the line of action toward the anticipation
 // pose, keep the area (paper "IMPLEMENTATION", Fig. 17: p(s) interpolated between
 // the rest row i(s) and the pose resampled at the row's nodes t(s)).
-// Before any #include (see simd.h): hot loops vectorised at any build type.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC optimize("O3", "no-trapping-math")
-#endif
 
 #include "toonamp/amplifiers/anticipation.h"
 

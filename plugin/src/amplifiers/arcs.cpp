@@ -1,8 +1,4 @@
 // Arcs: the line of action laid along the motion path (paper Fig. 16c).
-// Before any #include (see simd.h): hot loops vectorised at any build type.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC optimize("O3", "no-trapping-math")
-#endif
 
 #include "toonamp/amplifiers/arcs.h"
 

@@ -3,11 +3,7 @@
 // rigid nodes are kinematic, stationary nodes stay at rest. The inversion guard ("making the grid
 // stiffer when it is close to being inverted", paper "IMPLEMENTATION") raises α toward 1 and damps
 // the motion relative to the targets in cells that are thin or, at their nodes' velocities, soon
-// will be. Before any #include, so inline helpers from headers get the same options (else GCC will
-// not inline them into the hot loops). See simd.h.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC optimize("O3", "no-trapping-math")
-#endif
+// will be.
 
 #include "toonamp/amplifiers/follow_through.h"
 

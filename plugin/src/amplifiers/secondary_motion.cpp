@@ -1,10 +1,6 @@
 // Secondary motion: the child locked to its parent's nearest lattice node
 // (paper "IMPLEMENTATION": "the global transformation of the child object is determined by the
 // position and orientation of that grid point in the parent grid").
-// Before any #include (see simd.h): hot loops vectorised at any build type.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC optimize("O3", "no-trapping-math")
-#endif
 
 #include "toonamp/amplifiers/secondary_motion.h"
 

@@ -1,8 +1,4 @@
 // Squash & stretch: area-preserving scale along the true motion tangent (docs/ARCHITECTURE.md).
-// Before any #include (see simd.h): hot loops vectorised at any build type.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC optimize("O3", "no-trapping-math")
-#endif
 
 #include "toonamp/amplifiers/squash_stretch.h"
 

@@ -1,10 +1,6 @@
 // Staging: motion trails from the solid boundary facing away from the motion
 // (paper "IMPLEMENTATION", Fig. 18: solid cells, boundary grid points as sources, positions stored
 // over time-frames; thickness, position and length randomised).
-// Before any #include (see simd.h): hot loops vectorised at any build type.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC optimize("O3", "no-trapping-math")
-#endif
 
 #include "toonamp/amplifiers/staging.h"
 

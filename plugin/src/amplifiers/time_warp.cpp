@@ -1,10 +1,6 @@
 // Time warp: the back of the object lives a little in the past. This is the one
 // place that looks at other amplifiers' switches, as the paper prescribes: it applies only when
 // arcs, slow-in/out and squash & stretch are all on.
-// Before any #include (see simd.h): hot loops vectorised at any build type.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC optimize("O3", "no-trapping-math")
-#endif
 
 #include "toonamp/amplifiers/time_warp.h"
 

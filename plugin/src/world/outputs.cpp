@@ -1,9 +1,5 @@
 // The outputs of a step (world/world_impl.h): the lattice between the last two internal steps,
 // strokes and sprite through the embedding, the line of action, the trails.
-// Before any #include (see simd.h): hot loops vectorised at any build type.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC optimize("O3", "no-trapping-math")
-#endif
 
 #include <algorithm>
 

@@ -3,11 +3,6 @@
 //   inputs → timing → rigid frame → goal shape → dynamics → (bookkeeping)
 //
 // each calling the amplifiers that act in it, and the two guards that keep the lattice valid.
-// Before any #include, so inline helpers from headers get the same options (else GCC will not
-// inline them into the hot loops). See simd.h.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC optimize("O3", "no-trapping-math")
-#endif
 
 #include <algorithm>
 #include <cmath>
