@@ -139,6 +139,10 @@ if(TOONAMP_BUILD_ENGINE)
 endif()
 
 file(GLOB_RECURSE BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
+# bench_strokes.cpp times the renderer: it is built only with the engine; the rest needs the core.
+if(NOT TOONAMP_BUILD_ENGINE)
+  list(FILTER BENCH_SOURCES EXCLUDE REGEX "/bench_strokes\\.cpp$")
+endif()
 if(BENCH_SOURCES)
   add_executable(toonamp-bench ${BENCH_SOURCES})
   set(bench_libs toonamp::toonamp tp::benchmark toonamp_test_paths)
