@@ -6,8 +6,9 @@
 //
 // The amplified pose at clip time t (the order of the second paper's pipeline):
 //   time shift (s = the source time of t) -> exaggerated clip at s (live C, paper or
-//   detail-preserving) -> jump (the root's height exaggerated by the same C) -> cartoon filter
-//   (its change of the original pose at s, layered on top, live A) -> foot lock at s;
+//   detail-preserving) -> jump (the root's height exaggerated by the same C) -> style (the
+//   stylised walk's change of the original pose at s, layered on top, live amount) -> cartoon
+//   filter (its change of the original pose at s, layered on top, live A) -> foot lock at s;
 // then the pose amplifiers at a fixed internal timestep: spring chains (follow-through on tails,
 // ears, hair) and bone squash & stretch by velocity, so their motion does not depend on the
 // frame rate.
@@ -28,6 +29,7 @@
 #include "toonamp/skeleton/pose.h"
 #include "toonamp/skeleton/skeleton.h"
 #include "toonamp/skeleton/skinning.h"
+#include "toonamp/skeleton/style.h"
 #include "toonamp/skeleton/two_bone_ik.h"
 #include "toonamp/status.h"
 
@@ -53,7 +55,9 @@ struct SpringChain {
   JointRef tip;   // the chain's last joint; empty = down the first children to a joint with none
   // Stiffness (frequency), damping, strength and the teleport distance (a chain base moving
   // farther than that many chain lengths in one internal step restarts the chain at rest). Its
-  // `step` and `max_steps` are not read: the Character's own fixed step drives every spring.
+  // `step` and `max_steps` are not read: the Character's own fixed step drives every spring, and
+  // the frequency must be stable at that step (below max_stable_frequency(damping, step): 27.10 Hz
+  // at the default damping and step, 9.01 Hz at damping 2).
   ChainFollowThroughSettings spring{};
 };
 
@@ -62,6 +66,17 @@ struct SpringChain {
 struct LegJoints {
   JointRef hip, knee, ankle;
   friend bool operator==(const LegJoints&, const LegJoints&) = default;
+};
+
+// The stylised walk (paper §3.3.3): per-channel coefficients learned (learn_style) from a
+// neutral and a stylised walk, applied to the Character's clip with a live amount. The clip is
+// read in `layout`'s Euler channels (to_channel_curves), each learned channel moved by
+// amount · ((gain − 1)(x − mean x) + bias), and the change of each joint's rotation layered on
+// the exaggerated pose.
+struct CharacterStyle {
+  StyleCoefficients coefficients;     // empty (no channels) = no style
+  std::vector<JointChannels> layout;  // the channels they were learned in, one per joint
+  float amount = 1.f;                 // 0 = the clip as it is, 1 = the learned style (live)
 };
 
 // Where the game puts the character: its model space, rotated then moved into the world.
@@ -90,6 +105,9 @@ struct CharacterSettings {
   // The legs the foot lock holds. Empty = found from the skeleton and clip: the end chains that
   // reach the floor (find_legs_from_topology), else the joints named foot or ankle (find_legs).
   std::vector<LegJoints> legs;
+  // The stylised walk; its amount is live, new coefficients or layout rebuild its curves
+  // (O(frames · channels)).
+  CharacterStyle style;
 
   // --- the pose amplifiers (frame-rate independent) ---
   std::vector<SpringChain> springs;
@@ -100,7 +118,8 @@ struct CharacterSettings {
   Wrap wrap = Wrap::loop;  // loop, or hold the last pose
   float speed = 1.f;       // clip seconds per game second (negative plays backwards)
   // Seconds of the fixed internal step of the springs and bone squash, and the most internal
-  // steps one step(dt) runs: a longer hitch restarts them at rest instead of replaying it.
+  // steps one step(dt) runs: a longer hitch restarts them at rest instead of replaying it. Every
+  // spring's and the squash's frequency must be stable at this step (max_stable_frequency).
   float step = 1.f / 120.f;
   int max_substeps = 24;
 };
@@ -118,11 +137,13 @@ class TOONAMP_API Character {
 
   // Takes a skeleton, a clip of it (copied: the caller's objects need not outlive the
   // Character) and settings; prepares every stage once (both exaggeration modes, the jump, the
-  // cartoon filter, the foot lock's contacts, the time-shift table, the springs) and writes the
-  // Character, posed at time 0, to `out`. Fails with kInvalidArgument, naming what and where, for
-  // a skeleton whose parents are out of order, a clip that does not fit it (validate) or has
-  // fewer than two keys, a non-finite or out-of-range setting, or a joint name or index that is
-  // not in the skeleton; `out` is then unchanged. Allocates; O(keys · joints) plus the medians.
+  // cartoon filter, the foot lock's contacts, the time-shift table, the style's curves, the
+  // springs) and writes the Character, posed at time 0, to `out`. Fails with kInvalidArgument,
+  // naming what and where, for a skeleton whose parents are out of order, a clip that does not
+  // fit it (validate) or has fewer than two keys, a non-finite or out-of-range setting, a spring
+  // too stiff to be stable at `step` (naming the largest stable frequency), a joint name or index
+  // that is not in the skeleton, or a style learned for another channel layout;
+  // `out` is then unchanged. Allocates; O(keys · joints) plus the medians.
   static Status create(const Skeleton& skeleton, const Clip& clip, const CharacterSettings& settings,
                        Character& out);
   // The same sharing the skeleton and clip instead of copying them (they must not change while
@@ -136,12 +157,24 @@ class TOONAMP_API Character {
   // --- settings and inputs (any moment; the clip keeps playing) --------------------------------
 
   // Takes new settings; they take effect at the next step. C, mode, jump, A, the foot lock,
-  // feet_together, wrap and speed cost nothing (no allocation); a new time-shift amount rebuilds
-  // its table (O(frames · extremes)); new legs re-find the contacts; changed spring chains or
+  // feet_together, the style's amount, wrap and speed cost nothing (no allocation); a new
+  // time-shift amount rebuilds its table (O(frames · extremes)); a new style (coefficients or
+  // layout) rebuilds its curves; new legs re-find the contacts; changed spring chains or
   // bone-squash joints rebuild those and start them at rest (new spring stiffness or damping on
   // the same chains does not). Fails as create() does and then changes nothing.
   Status set_settings(const CharacterSettings& settings);
   const CharacterSettings& settings() const;
+
+  // Takes another clip of the same skeleton (copied; or shared, which must not change while any
+  // Character holds it) and plays it from its start with the same settings: every stage is
+  // prepared again for it as create() does (legs not named are found again), the outputs show its
+  // first pose at once (time() is 0), and the placement and the springs' motion go on (a tail swinging as a walk turns into a run
+  // swings on; the body's jump between the two clips swings it as any movement would, reset()
+  // restarts it at rest). Fails with kInvalidArgument as create() does for a clip that does not
+  // fit the skeleton, has fewer than two keys or is null; the Character is then unchanged.
+  // Allocates; O(keys · joints) plus the medians.
+  Status set_clip(const Clip& clip);
+  Status set_clip(std::shared_ptr<const Clip> clip);
 
   // Takes where the game puts the character this frame. The springs feel the movement (a
   // running character's tail streams behind it), spread over the frame's internal steps; a jump
@@ -171,7 +204,7 @@ class TOONAMP_API Character {
   // O(joints · (1 + internal steps)).
   void step(float dt);
 
-  // --- outputs (valid until the next step, set_settings, teleport or reset) -------------------
+  // --- outputs (valid until the next step, set_settings, set_clip, teleport or reset) ---------
 
   // The local pose now (sized to the skeleton; morph weights when the clip has them).
   const Pose& local_pose() const;

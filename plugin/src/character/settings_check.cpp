@@ -59,24 +59,45 @@ int first_child(const Skeleton& s, int j) {
   return -1;
 }
 
-// Frequency, damping, strength and teleport distance of chain c's spring.
-Status check_spring(size_t c, const ChainFollowThroughSettings& spring) {
+// A spring that the Character's fixed step would integrate into growing motion is refused,
+// naming the largest frequency that is stable there (follow_through.h, max_stable_frequency).
+Status unstable(const Field& field, const std::string& whose, float frequency, float damping, float step) {
+  // Rounded down, so the number given is itself accepted.
+  const double largest = std::floor(max_stable_frequency(damping, step) * 1000.0) / 1000.0;
+  return invalid(field, "is " + number(frequency) + " Hz" + whose + ": at damping " + number(damping) +
+                            " and the Character's step of " + number(step) +
+                            " s that spring is unstable (its motion grows every step); the largest stable frequency "
+                            "there is " + number(static_cast<float>(largest)) + " Hz (a shorter step allows more)");
+}
+
+std::string joint_ref(const JointRef& ref) {
+  return ref.name.empty() ? "joint " + std::to_string(ref.index) : "'" + ref.name + "'";
+}
+
+// Frequency, damping, strength and teleport distance of chain c's spring, stable at `step`.
+Status check_spring(size_t c, const SpringChain& chain, float step) {
+  const ChainFollowThroughSettings& spring = chain.spring;
   const auto name = [c](const char* what) {
     return [c, what] { return "springs[" + std::to_string(c) + "].spring." + what; };
   };
   if (Status st = in_range(name("frequency"), spring.frequency, 1e-3f, 1e3f); !st) return st;
   if (Status st = in_range(name("damping"), spring.damping, 0.f, 1e3f); !st) return st;
   if (Status st = in_range(name("strength"), spring.strength, 0.f, 1.f); !st) return st;
-  return in_range(name("teleport_distance"), spring.teleport_distance, 1e-3f, 1e9f);
+  if (Status st = in_range(name("teleport_distance"), spring.teleport_distance, 1e-3f, 1e9f); !st) return st;
+  if (stable_spring(spring.frequency, spring.damping, step)) return {};
+  return unstable(name("frequency")(), " (the chain from " + joint_ref(chain.base) + ")", spring.frequency,
+                  spring.damping, step);
 }
 
-Status check_squash(const BoneSquashSettings& b) {
+Status check_squash(const BoneSquashSettings& b, float step) {
   const auto name = [](const char* what) { return [what] { return std::string("squash.") + what; }; };
   if (Status st = in_range(name("strength"), b.strength, 0.f, 1e3f); !st) return st;
   if (Status st = in_range(name("max_stretch"), b.max_stretch, 1.f, 1e3f); !st) return st;
   if (Status st = in_range(name("frequency"), b.frequency, 1e-3f, 1e3f); !st) return st;
   if (Status st = in_range(name("damping"), b.damping, 0.f, 1e3f); !st) return st;
-  return in_range(name("teleport_speed"), b.teleport_speed, 1e-3f, 1e9f);
+  if (Status st = in_range(name("teleport_speed"), b.teleport_speed, 1e-3f, 1e9f); !st) return st;
+  if (stable_spring(b.frequency, b.damping, step)) return {};
+  return unstable("squash.frequency", " (the bone squash)", b.frequency, b.damping, step);
 }
 
 bool same_spring(const ChainFollowThroughSettings& a, const ChainFollowThroughSettings& b) {
@@ -98,20 +119,54 @@ Status check_numbers(const CharacterSettings& s) {
   if (Status st = finite("time_shift", s.time_shift); !st) return st;
   if (Status st = finite("cartoon_filter", s.cartoon_filter); !st) return st;
   if (Status st = finite("feet_together", s.feet_together); !st) return st;
+  if (Status st = finite("style.amount", s.style.amount); !st) return st;
   if (s.wrap != Wrap::loop && s.wrap != Wrap::clamp) return invalid("wrap", "is not loop or clamp");
   if (Status st = finite("speed", s.speed); !st) return st;
   if (Status st = in_range([] { return std::string("step"); }, s.step, 1e-4f, 0.1f); !st) return st;
   if (s.max_substeps < 1 || s.max_substeps > 100000)
     return invalid("max_substeps", "is " + std::to_string(s.max_substeps) + ", outside [1, 100000]");
   for (size_t c = 0; c < s.springs.size(); ++c)
-    if (Status st = check_spring(c, s.springs[c].spring); !st) return st;
+    if (Status st = check_spring(c, s.springs[c], s.step); !st) return st;
   if (!s.bone_squash.empty())
-    if (Status st = check_squash(s.squash); !st) return st;
+    if (Status st = check_squash(s.squash, s.step); !st) return st;
   return {};
+}
+
+Status check_style(const Skeleton& skeleton, const CharacterStyle& style) {
+  const StyleCoefficients& c = style.coefficients;
+  if (c.gain.empty() && c.bias.empty() && c.learned.empty()) return {};
+  if (style.layout.size() != static_cast<size_t>(skeleton.size()))
+    return invalid("style.layout", "has " + std::to_string(style.layout.size()) + " joints; the skeleton has " +
+                                       std::to_string(skeleton.size()));
+  size_t channels = 0;
+  for (size_t j = 0; j < style.layout.size(); ++j) {
+    const JointChannels& jc = style.layout[j];
+    if (jc.count > 6) return invalid("style.layout[" + std::to_string(j) + "]", "lists " + std::to_string(jc.count) + " channels; a joint has at most 6");
+    for (int k = 0; k < jc.count; ++k)
+      if (jc.channels[k] > Channel::z_rotation)
+        return invalid("style.layout[" + std::to_string(j) + "]", "lists a channel that is not a position or rotation");
+    channels += jc.count;
+  }
+  if (c.gain.size() != channels || c.bias.size() != channels || c.learned.size() != channels)
+    return invalid("style.coefficients", "have " + std::to_string(c.gain.size()) + " gains, " + std::to_string(c.bias.size()) +
+                                             " biases and " + std::to_string(c.learned.size()) +
+                                             " learned flags; the layout has " + std::to_string(channels) +
+                                             " channels (learned for another layout?)");
+  for (size_t k = 0; k < channels; ++k)
+    if (!std::isfinite(c.gain[k]) || !std::isfinite(c.bias[k]))
+      return invalid("style.coefficients", "channel " + std::to_string(k) + " has gain " + number(c.gain[k]) + " and bias " +
+                                               number(c.bias[k]) + "; both must be finite");
+  return {};
+}
+
+bool same_style(const CharacterStyle& a, const CharacterStyle& b) {
+  return a.layout == b.layout && a.coefficients.gain == b.coefficients.gain && a.coefficients.bias == b.coefficients.bias &&
+         a.coefficients.learned == b.coefficients.learned;
 }
 
 Status check_settings(const Skeleton& skeleton, const CharacterSettings& s, ResolvedJoints* out) {
   if (Status st = check_numbers(s); !st) return st;
+  if (Status st = check_style(skeleton, s.style); !st) return st;
 
   ResolvedJoints r;
   std::vector<char> turned(static_cast<size_t>(skeleton.size()), 0);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "io_status.h"
 #include "toonamp/io/scene.h"
 
 namespace toonamp::io {
@@ -14,7 +15,7 @@ const char* kBall = R"({"toonamp": 1, "objects": [{"name": "ball",
   "motion": {"kind": "bounce", "height": 250, "gravity": 2500, "contact": 0.1, "normal": [0, -2]}}]})";
 
 TEST(SceneBounce, ReadsWritesBackAndLoopsOverOneBounce) {
-  const Scene s = parse_scene(kBall, "ball.json");
+  const Scene s = test::scene_of(kBall, "ball.json");
   ASSERT_EQ(s.objects.size(), 1u);
   const SceneObject& o = s.objects[0];
   ASSERT_TRUE(o.bounce.has_value());
@@ -27,18 +28,16 @@ TEST(SceneBounce, ReadsWritesBackAndLoopsOverOneBounce) {
   EXPECT_EQ(o.bounce->lift(0.05), 0.f) << "on the floor while in contact";
   EXPECT_NEAR(o.bounce->lift(0.1 + flight / 2), 250.f, 1e-2f) << "the top of the flight";
   EXPECT_NEAR(o.bounce->lift(o.bounce->period() + 0.1 + flight / 2), 250.f, 1e-2f) << "and again";
-  const Scene back = parse_scene(to_scene_json(s), "back.json");
+  const Scene back = test::scene_of(to_scene_json(s), "back.json");
   EXPECT_EQ(back, s);
 }
 
 TEST(SceneBounce, BadValuesNameTheirPlace) {
   const auto error = [](const std::string& motion) -> std::string {
-    try {
-      parse_scene(R"({"toonamp": 1, "objects": [{"motion": )" + motion + "}]}", "bad.json");
-    } catch (const ParseError& e) {
-      return e.what();
-    }
-    return "no error";
+    Scene s;
+    const Status st = parse_scene(R"({"toonamp": 1, "objects": [{"motion": )" + motion + "}]}", "bad.json", s);
+    EXPECT_EQ(st.code(), StatusCode::kParse);
+    return st.ok() ? "no error" : st.message();
   };
   EXPECT_NE(error(R"({"kind": "bounce", "normal": [0, 0]})").find("normal is zero"), std::string::npos)
       << error(R"({"kind": "bounce", "normal": [0, 0]})");

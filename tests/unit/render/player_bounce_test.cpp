@@ -13,7 +13,8 @@ namespace {
 
 TEST(PlayerBounce, TheImpactSampleSquashesOnTheFloorAtEveryLanding) {
   const auto path = std::filesystem::path(TOONAMP_SOURCE_DIR) / "assets/scenes/impact.json";
-  const io::Scene scene = io::load_scene(path.string());
+  io::Scene scene;
+  ASSERT_TRUE(io::load_scene(path.string(), scene).ok());
   ASSERT_TRUE(scene.objects.at(0).bounce.has_value());
   const io::Bounce bounce = *scene.objects[0].bounce;
   Player player(scene, path.parent_path().string());
