@@ -2,6 +2,7 @@
 // Internal: a Motion built into arc-length tables (the runtime form the step reads).
 
 #include <array>
+#include <memory_resource>
 
 #include <glm/vec2.hpp>
 
@@ -30,9 +31,11 @@ struct BakedMotion {
   TimingTable recorded = uniform_timing();   // the performer's timing
 };
 
-// Builds `motion` for an object whose lattice centre rests at `centre0`. Fails with
-// kInvalidArgument naming the sample on a non-finite value.
-Status bake_motion(const Motion& motion, glm::vec2 centre0, BakedMotion& out);
+// Builds `motion` for an object whose lattice centre rests at `centre0`, its scratch (a sorted copy
+// of the samples) from `scratch`. Fails with kInvalidArgument naming the sample on a non-finite
+// value, leaving `out` as it was. Allocates from `scratch` only (and the message on failure).
+Status bake_motion(const Motion& motion, glm::vec2 centre0, BakedMotion& out,
+                   std::pmr::memory_resource* scratch = std::pmr::get_default_resource());
 
 // The rigid frame at parameter u ∈ [0,1] (clamped). O(1). (Inline: arcs and the time warp ask
 // for many path points per step.)

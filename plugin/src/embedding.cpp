@@ -72,8 +72,8 @@ void bilinear_coefficients(const LatticeGrid& g, std::span<const float> x, std::
   }
 }
 
-std::vector<std::uint32_t> used_cells(const Embedding& e) {
-  std::vector<std::uint32_t> c(e.cell.begin(), e.cell.end());
+std::pmr::vector<std::uint32_t> used_cells(const Embedding& e, std::pmr::memory_resource* memory) {
+  std::pmr::vector<std::uint32_t> c(e.cell.begin(), e.cell.end(), memory);
   std::sort(c.begin(), c.end());
   c.erase(std::unique(c.begin(), c.end()), c.end());
   return c;

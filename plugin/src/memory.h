@@ -1,8 +1,8 @@
 #pragma once
-// Internal: where the plugin's bytes come from. Every object of a world, its node block and its
-// amplifiers' arrays are allocated from one pool per world (WorldMemory), over chunks the kernel
-// may back with huge pages. This is the one place a host allocator would plug in: under `chunks_`,
-// in place of HugeChunks.
+// Internal: where a world's bytes come from. Every object of a world, its node block, its
+// amplifiers' arrays, the shared tables and the world's own lists are allocated from one
+// WorldMemory per world, which takes its chunks from the host's resource (WorldSettings::memory)
+// or the plugin's (huge_page_memory(), memory.cpp).
 
 #include <cstddef>
 #include <cstdint>
@@ -14,17 +14,73 @@
 
 namespace toonamp::detail {
 
-// Memory in 2 MB chunks that the kernel may back with huge pages (a hint; without it, plain
-// pages): a world of a thousand small objects otherwise spreads their state over thousands of
-// 4 KB pages, and most first touches in a step are TLB misses.
-class HugeChunks final : public std::pmr::memory_resource {
+// The plugin's default resource (toonamp::huge_page_memory()): 2 MB pages, hinted huge, for
+// requests of 2 MB and more; aligned operator new below. Stateless, so thread-safe.
+class HugePages final : public std::pmr::memory_resource {
  public:
-  static constexpr std::size_t kChunk = std::size_t(2) << 20;
+  static constexpr std::size_t kPage = std::size_t(2) << 20;
 
  private:
   void* do_allocate(std::size_t bytes, std::size_t align) override;
   void do_deallocate(void* p, std::size_t bytes, std::size_t align) override;
   bool do_is_equal(const std::pmr::memory_resource& o) const noexcept override { return this == &o; }
+};
+
+// One world's memory. Blocks up to kLargest bytes are carved one after another from chunks, so
+// what one object asks for at creation lies together; a freed block waits in its size class's
+// list for the next request of that class (an object made after one destroyed reuses its
+// blocks). Chunks grow with the world: kFirstChunk, then a sixteenth of what it holds, up to
+// kMaxChunk, so a world of one small object takes tens of kilobytes, one of a hundred objects
+// wastes little at its last chunk's end, and a large one takes whole 2 MB chunks (the size huge
+// pages come in). Larger blocks go straight to the upstream and back. Everything returns to the
+// upstream when the WorldMemory goes. Not thread-safe (a World is not).
+class WorldMemory final : public std::pmr::memory_resource {
+ public:
+  static constexpr std::size_t kFirstChunk = std::size_t(16) << 10;
+  static constexpr std::size_t kMaxChunk = std::size_t(2) << 20;
+  static constexpr std::size_t kLargest = std::size_t(64) << 10;
+
+  // Chunks and large blocks from `upstream`, which must outlive this. No allocation.
+  explicit WorldMemory(std::pmr::memory_resource* upstream) : upstream_(upstream) {}
+  ~WorldMemory() override;
+  WorldMemory(const WorldMemory&) = delete;
+  WorldMemory& operator=(const WorldMemory&) = delete;
+
+  std::pmr::memory_resource* resource() { return this; }
+  std::pmr::memory_resource* upstream() const { return upstream_; }
+  // Bytes taken from the upstream in chunks (not the large blocks). O(1).
+  std::size_t chunk_bytes() const { return held_; }
+
+  // Size classes: 16-byte steps to 1 KB, then eight to each doubling (at most 1/8 lost to
+  // rounding); blocks at 16-byte alignment, or 64 where asked for more.
+  static constexpr std::size_t kSmallSteps = 64, kClassesPerDoubling = 8, kDoublings = 6;
+  static constexpr std::size_t kClasses = kSmallSteps + kClassesPerDoubling * kDoublings;
+  struct SizeClass {
+    std::size_t index, bytes;
+  };
+  // The class of a request of `bytes` (1..kLargest). O(1).
+  static SizeClass size_class(std::size_t bytes);
+
+ private:
+  void* do_allocate(std::size_t bytes, std::size_t align) override;
+  void do_deallocate(void* p, std::size_t bytes, std::size_t align) override;
+  bool do_is_equal(const std::pmr::memory_resource& o) const noexcept override { return this == &o; }
+  // A fresh block of `bytes` at `align` from the current chunk, or from a new one.
+  void* carve(std::size_t bytes, std::size_t align);
+
+  struct Chunk {
+    Chunk* next;
+    std::size_t bytes;
+  };
+  struct FreeBlock {
+    FreeBlock* next;
+  };
+  std::pmr::memory_resource* upstream_;
+  Chunk* chunks_ = nullptr;
+  std::byte* cursor_ = nullptr;
+  std::byte* end_ = nullptr;
+  std::size_t held_ = 0;
+  FreeBlock* free_[kClasses][2] = {};  // [class][aligned to 64]
 };
 
 // Deletes a T made by make_in() from the resource it came from.
@@ -52,23 +108,11 @@ PoolPtr<T> make_in(std::pmr::memory_resource* from, Args&&... args) {
   }
 }
 
-// One world's memory: a pool (sizes up to 64 KB) over a monotonic buffer of HugeChunks. Freed
-// blocks go back to the pool for the next object; chunks are returned when the world goes.
-// Not thread-safe (a World is not).
-class WorldMemory {
- public:
-  std::pmr::memory_resource* resource() { return &pool_; }
-
- private:
-  HugeChunks huge_;
-  std::pmr::monotonic_buffer_resource chunks_{HugeChunks::kChunk, &huge_};
-  std::pmr::unsynchronized_pool_resource pool_{{0, 64 * 1024}, &chunks_};
-};
-
 // --- arrays on cache lines -------------------------------------------------------------------
-// The hot arrays start on a cache line (full vector loads from one line). A pool resource may hand
-// back a block less aligned than asked (libstdc++ 12's pools do, for some 72-96 byte requests at
-// 64), so the arrays live in a plain float vector a line longer, from the first float on a line.
+// The hot arrays start on a cache line (full vector loads from one line). A resource may hand back
+// a block less aligned than asked (libstdc++ 12's pools do, for some 72-96 byte requests at 64)
+// and a float vector asks for 4, so the arrays live in a plain float vector a line longer, from
+// the first float on a line.
 
 inline constexpr std::size_t kCacheLine = 64;
 inline constexpr std::size_t kLineFloats = kCacheLine / sizeof(float);

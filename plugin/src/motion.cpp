@@ -1,12 +1,15 @@
 // Motion: rigid transforms, timing tables, and baking recordings into arc-length tables.
 #include <algorithm>
 #include <cmath>
+#include <memory_resource>
 #include <numeric>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "baked_motion.h"
 #include "numeric.h"
+#include "stable_sort.h"
 
 namespace toonamp {
 
@@ -52,7 +55,7 @@ template void invert_monotone<TimingTable::kSamples>(const std::array<float, Tim
 namespace {
 
 // u_of_tau from monotone samples (tau_i, u_i), both running from 0 to 1.
-TimingTable timing_from_samples(const std::vector<float>& tau, const std::vector<float>& u) {
+TimingTable timing_from_samples(std::span<const float> tau, std::span<const float> u) {
   TimingTable t;
   constexpr int K = TimingTable::kSamples;
   std::size_t j = 0;
@@ -71,10 +74,10 @@ TimingTable timing_from_samples(const std::vector<float>& tau, const std::vector
   return t;
 }
 
-// Sorted, finite times spread evenly when they carry no information.
-std::vector<float> normalised_times(std::vector<float> times, float& duration) {
+// Sorted, finite times spread evenly when they carry no information (in times' memory).
+std::pmr::vector<float> normalised_times(const std::pmr::vector<float>& times, float& duration) {
   const std::size_t n = times.size();
-  std::vector<float> tau(n, 0.f);
+  std::pmr::vector<float> tau(n, 0.f, times.get_allocator());
   duration = n > 1 ? times.back() - times.front() : 0.f;
   if (n > 1 && duration > 1e-6f) {
     for (std::size_t i = 0; i < n; ++i) tau[i] = (times[i] - times.front()) / duration;
@@ -88,7 +91,7 @@ std::vector<float> normalised_times(std::vector<float> times, float& duration) {
 
 }  // namespace
 
-Status bake_motion(const Motion& motion, glm::vec2 centre0, BakedMotion& out) {
+Status bake_motion(const Motion& motion, glm::vec2 centre0, BakedMotion& out, std::pmr::memory_resource* scratch) {
   BakedMotion m;
   m.kind = motion.kind;
   m.pivot = motion.pivot;
@@ -101,20 +104,22 @@ Status bake_motion(const Motion& motion, glm::vec2 centre0, BakedMotion& out) {
   float duration = 0.f;
 
   if (motion.kind == MotionKind::kTranslation && !motion.translation.empty()) {
-    std::vector<TranslationSample> s = motion.translation;
-    for (std::size_t i = 0; i < s.size(); ++i)
-      if (!std::isfinite(s[i].t) || !std::isfinite(s[i].position.x) || !std::isfinite(s[i].position.y))
+    for (std::size_t i = 0; i < motion.translation.size(); ++i) {
+      const TranslationSample& q = motion.translation[i];
+      if (!std::isfinite(q.t) || !std::isfinite(q.position.x) || !std::isfinite(q.position.y))
         return {StatusCode::kInvalidArgument,
                 "Motion.translation[" + std::to_string(i) + "] is not finite"};
-    std::stable_sort(s.begin(), s.end(), [](auto& a, auto& b) { return a.t < b.t; });
-    std::vector<float> times(s.size()), arc(s.size(), 0.f);
+    }
+    std::pmr::vector<TranslationSample> s(motion.translation, scratch);
+    stable_sort_by(s, [](const TranslationSample& a) { return a.t; });
+    std::pmr::vector<float> times(s.size(), scratch), arc(s.size(), 0.f, scratch);
     for (std::size_t i = 0; i < s.size(); ++i) times[i] = s[i].t;
     for (std::size_t i = 1; i < s.size(); ++i)
       arc[i] = arc[i - 1] + glm::length(s[i].position - s[i - 1].position);
-    const std::vector<float> tau = normalised_times(times, duration);
+    const std::pmr::vector<float> tau = normalised_times(times, duration);
     m.length = arc.back();
     if (m.length > 1e-4f) {
-      std::vector<float> u(s.size());
+      std::pmr::vector<float> u(s.size(), scratch);
       for (std::size_t i = 0; i < s.size(); ++i) u[i] = arc[i] / m.length;
       u.back() = 1.f;
       m.recorded = timing_from_samples(tau, u);
@@ -129,18 +134,18 @@ Status bake_motion(const Motion& motion, glm::vec2 centre0, BakedMotion& out) {
       m.closed = glm::length(m.offset[K - 1]) < 1e-3f * std::max(m.length, 1.f);
     }
   } else if (motion.kind == MotionKind::kRotation && !motion.rotation.empty()) {
-    std::vector<RotationSample> s = motion.rotation;
-    for (std::size_t i = 0; i < s.size(); ++i)
-      if (!std::isfinite(s[i].t) || !std::isfinite(s[i].angle))
+    for (std::size_t i = 0; i < motion.rotation.size(); ++i)
+      if (!std::isfinite(motion.rotation[i].t) || !std::isfinite(motion.rotation[i].angle))
         return {StatusCode::kInvalidArgument, "Motion.rotation[" + std::to_string(i) + "] is not finite"};
-    std::stable_sort(s.begin(), s.end(), [](auto& a, auto& b) { return a.t < b.t; });
-    std::vector<float> times(s.size()), arc(s.size(), 0.f);
+    std::pmr::vector<RotationSample> s(motion.rotation, scratch);
+    stable_sort_by(s, [](const RotationSample& a) { return a.t; });
+    std::pmr::vector<float> times(s.size(), scratch), arc(s.size(), 0.f, scratch);
     for (std::size_t i = 0; i < s.size(); ++i) times[i] = s[i].t;
     for (std::size_t i = 1; i < s.size(); ++i) arc[i] = arc[i - 1] + std::fabs(s[i].angle - s[i - 1].angle);
-    const std::vector<float> tau = normalised_times(times, duration);
+    const std::pmr::vector<float> tau = normalised_times(times, duration);
     m.turn = arc.back();
     if (m.turn > 1e-6f) {
-      std::vector<float> u(s.size());
+      std::pmr::vector<float> u(s.size(), scratch);
       for (std::size_t i = 0; i < s.size(); ++i) u[i] = arc[i] / m.turn;
       u.back() = 1.f;
       m.recorded = timing_from_samples(tau, u);

@@ -2,6 +2,8 @@
 // polyline (Douglas–Peucker), baking into tables.
 #include "toonamp/profile.h"
 
+#include "stable_sort.h"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -13,7 +15,7 @@ float clamp01(float u) { return std::isfinite(u) ? std::clamp(u, 0.f, 1.f) : 0.f
 float clamp_value(float v) { return std::isfinite(v) ? std::clamp(v, -1.f, 1.f) : 0.f; }
 
 // Fritsch–Carlson tangents for knots sorted by u (strictly increasing).
-float fc_tangent(const std::vector<ProfileKnot>& k, std::size_t i) {
+float fc_tangent(std::span<const ProfileKnot> k, std::size_t i) {
   const std::size_t n = k.size();
   auto secant = [&](std::size_t a) {
     const float du = k[a + 1].u - k[a].u;
@@ -27,7 +29,7 @@ float fc_tangent(const std::vector<ProfileKnot>& k, std::size_t i) {
   return 2.f * d0 * d1 / (d0 + d1);
 }
 
-float evaluate_sorted(const std::vector<ProfileKnot>& k, float u) {
+float evaluate_sorted(std::span<const ProfileKnot> k, float u) {
   if (k.empty()) return 0.f;
   if (k.size() == 1 || u <= k.front().u) return clamp_value(k.front().value);
   if (u >= k.back().u) return clamp_value(k.back().value);
@@ -44,19 +46,20 @@ float evaluate_sorted(const std::vector<ProfileKnot>& k, float u) {
   return clamp_value(v);
 }
 
-bool sorted_strict(const std::vector<ProfileKnot>& k) {
+bool sorted_strict(std::span<const ProfileKnot> k) {
   for (std::size_t i = 1; i < k.size(); ++i)
     if (!(k[i].u > k[i - 1].u)) return false;
   return true;
 }
 
-std::vector<ProfileKnot> normalised(const std::vector<ProfileKnot>& in) {
-  std::vector<ProfileKnot> k;
+// Sorted, clamped, one knot per u; the arrays from the knots' own memory.
+std::pmr::vector<ProfileKnot> normalised(const std::pmr::vector<ProfileKnot>& in) {
+  std::pmr::vector<ProfileKnot> k(in.get_allocator());
   k.reserve(in.size());
   for (const ProfileKnot& p : in) k.push_back({clamp01(p.u), clamp_value(p.value)});
-  std::stable_sort(k.begin(), k.end(), [](const ProfileKnot& a, const ProfileKnot& b) { return a.u < b.u; });
+  detail::stable_sort_by(k, [](const ProfileKnot& p) { return p.u; });
   // Knots at the same u: keep the last one.
-  std::vector<ProfileKnot> out;
+  std::pmr::vector<ProfileKnot> out(in.get_allocator());
   for (const ProfileKnot& p : k) {
     if (!out.empty() && p.u - out.back().u <= 1e-9f) out.back() = p;
     else out.push_back(p);

@@ -74,13 +74,13 @@ detail::ShapeBuffers detail::ShapeMatcherAccess::buffers(ShapeMatcher& m, int w)
 }
 
 void ShapeMatcher::resize(int nx, int ny) {
-  nx_ = std::max(nx, 1);
-  ny_ = std::max(ny, 1);
-  n_ = nx_ * ny_;
+  nx = std::max(nx, 1);
+  ny = std::max(ny, 1);
   // Guard band: w rows (+ w floats) on both sides, rounded to a cache line.
-  pad_ = (kMaxRegionHalfWidth * (nx_ + 1) + 15) / 16 * 16;
-  stride_ = (n_ + 2 * pad_ + 15) / 16 * 16;
-  storage_.assign(std::size_t(stride_) * detail::kShapeSlotCount, 0.f);
+  const int pad = (kMaxRegionHalfWidth * (nx + 1) + 15) / 16 * 16;
+  const int stride = (nx * ny + 2 * pad + 15) / 16 * 16;
+  storage_.assign(std::size_t(stride) * detail::kShapeSlotCount, 0.f);  // first: if it fails, nothing changed
+  nx_ = nx, ny_ = ny, n_ = nx * ny, pad_ = pad, stride_ = stride;
   for (int k = 1; k <= kMaxRegionHalfWidth; ++k) {
     float* plus = buf(detail::kMaskPlus1 + k - 1);
     float* minus = buf(detail::kMaskMinus1 + k - 1);

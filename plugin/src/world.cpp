@@ -3,6 +3,8 @@
 // world/, each job in its file (world/world_impl.h).
 #include "toonamp/world.h"
 
+#include "toonamp/memory.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -26,6 +28,12 @@ bool finite_frame(const Rigid2& f) {
 }  // namespace
 
 ObjectId World::Impl::place(ObjectPtr o) {
+  // Room first, so a resource that refuses leaves the world as it was.
+  const std::size_t room = slots.size() + (free_slots.empty() ? 1 : 0);
+  const auto make_room = [room](auto& v) {
+    if (v.capacity() < room) v.reserve(std::max(room, 2 * v.capacity()));
+  };
+  make_room(order), make_room(order_scratch);
   std::uint32_t index;
   if (!free_slots.empty()) {
     index = free_slots.back();
@@ -47,7 +55,8 @@ ObjectId World::Impl::place(ObjectPtr o) {
 
 void World::Impl::rebuild_order() {
   order.clear();
-  std::vector<std::pair<int, std::uint32_t>> depth;
+  auto& depth = order_scratch;  // (room for every slot: no allocation)
+  depth.clear();
   for (std::uint32_t i = 0; i < slots.size(); ++i) {
     const Object* o = slots[i].get();
     if (!o || !o->alive) continue;
@@ -62,14 +71,28 @@ void World::Impl::rebuild_order() {
 // ---------------------------------------------------------------------------------------------
 // World API.
 
-World::World(WorldSettings settings) : impl_(new Impl) {
+World::Impl::Impl(const WorldSettings& s)
+    : memory(s.memory ? s.memory : huge_page_memory()), settings(s) {}
+
+World::Impl* World::Impl::make(const WorldSettings& settings) {
+  std::pmr::memory_resource* from = settings.memory ? settings.memory : huge_page_memory();
+  return detail::make_in<Impl>(from, settings).release();
+}
+
+void World::Impl::destroy(Impl* impl) {
+  std::pmr::memory_resource* from = impl->memory.upstream();
+  impl->~Impl();
+  from->deallocate(impl, sizeof(Impl), alignof(Impl));
+}
+
+World::World(WorldSettings settings) {
   if (!std::isfinite(settings.fixed_dt)) settings.fixed_dt = 1.f / 120.f;
   settings.fixed_dt = std::clamp(settings.fixed_dt, 1.f / 1000.f, 1.f / 15.f);
   settings.max_substeps = std::clamp(settings.max_substeps, 1, 1000);
-  impl_->settings = settings;
+  impl_ = Impl::make(settings);
 }
-World::~World() { delete impl_; }
-World::World(World&& other) noexcept : impl_(other.impl_) { other.impl_ = new Impl; }
+World::~World() { Impl::destroy(impl_); }
+World::World(World&& other) noexcept : impl_(other.impl_) { other.impl_ = Impl::make(impl_->settings); }
 World& World::operator=(World&& other) noexcept {
   std::swap(impl_, other.impl_);
   return *this;
@@ -87,10 +110,14 @@ Status World::create_object(const ObjectDesc& desc, ObjectId& out) {
 Status World::destroy_object(ObjectId id) {
   Object* o = impl_->get(id);
   if (!o) return {StatusCode::kNotFound, "destroy_object: the handle names no live object"};
+  // What this allocates first (an empty object for the slot, room in the free list): a resource
+  // that refuses leaves the object as it was.
+  auto empty = impl_->new_object();
+  if (impl_->free_slots.capacity() < impl_->slots.size()) impl_->free_slots.reserve(impl_->slots.size());
   o->alive = false;
   // Free its memory now; keep the slot's generation.
   const std::uint32_t gen = o->generation;
-  impl_->slots[id.index] = impl_->new_object();
+  impl_->slots[id.index] = std::move(empty);
   impl_->slots[id.index]->generation = gen;
   impl_->free_slots.push_back(id.index);
   for (auto& s : impl_->slots)
@@ -112,8 +139,15 @@ Status World::set_motion(ObjectId id, const Motion& motion) {
   Object* o = impl_->get(id);
   if (!o) return not_found("set_motion");
   detail::BakedMotion baked;
-  if (Status s = detail::bake_motion(motion, o->grid.centre(), baked); !s) return s;
+  if (Status s = detail::bake_motion(motion, o->grid.centre(), baked, impl_->mem()); !s) return s;
   const bool was_driven = o->driven();
+  // Slow-in/out's timing is made for recorded motions only: one may be due now.
+  const bool recorded = baked.kind == MotionKind::kTranslation || baked.kind == MotionKind::kRotation;
+  if (recorded && o->amps.slow_in_out.enabled && !o->slow_table) {
+    auto table = detail::make_in<TimingTable>(impl_->mem());
+    *table = slow_in_out::bake(o->amps.slow_in_out);
+    o->slow_table = std::move(table);
+  }
   o->motion = motion;
   o->baked = baked;
   World::Impl::record_path(*o);

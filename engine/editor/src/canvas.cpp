@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 #include <glm/geometric.hpp>
 
@@ -31,7 +32,7 @@ float wrap_angle(float a) {
   return a;
 }
 
-std::vector<glm::vec2> positions(const std::vector<StrokePoint>& pts) {
+std::vector<glm::vec2> positions(std::span<const StrokePoint> pts) {
   std::vector<glm::vec2> out;
   out.reserve(pts.size());
   for (const StrokePoint& p : pts) out.push_back(p.position);

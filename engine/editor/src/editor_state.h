@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <memory_resource>
 #include <optional>
 #include <string>
 #include <vector>
@@ -87,9 +88,10 @@ struct Editor::State {
   glm::vec2 last_window{0.f};
   double last_time = 0.0;
   float smoothed_width = 4.f;
-  std::vector<StrokePoint> sketch;  // pen, eraser, lasso, brush, link, pose: canvas points
-  std::vector<TranslationSample> rec_translation;
-  std::vector<RotationSample> rec_rotation;
+  // (The types of Stroke::points and Motion's samples, so the gestures move straight into them.)
+  std::pmr::vector<StrokePoint> sketch;  // pen, eraser, lasso, brush, link, pose: canvas points
+  std::pmr::vector<TranslationSample> rec_translation;
+  std::pmr::vector<RotationSample> rec_rotation;
   double rec_t0 = 0.0;
   glm::vec2 rec_start{0.f};
   float rec_last_raw_angle = 0.f, rec_angle = 0.f;

@@ -3,6 +3,7 @@
 // (docs/ARCHITECTURE.md); the deformed position is the weighted sum of the cell's four nodes.
 
 #include <cstdint>
+#include <memory_resource>
 #include <span>
 #include <vector>
 
@@ -14,10 +15,13 @@
 namespace toonamp TOONAMP_VISIBLE {
 
 // Embedded points in structure-of-arrays form: cell index (i + j·(nx−1)) and the local
-// coordinates (fx, fy) ∈ [0,1]² inside it. Points outside the lattice are clamped onto it.
+// coordinates (fx, fy) ∈ [0,1]² inside it. Points outside the lattice are clamped onto it. The
+// arrays come from `memory` (a world keeps its objects' embeddings in its own memory).
 struct Embedding {
-  std::vector<std::uint32_t> cell;
-  std::vector<float> fx, fy;
+  Embedding() = default;
+  explicit Embedding(std::pmr::memory_resource* memory) : cell(memory), fx(memory), fy(memory) {}
+  std::pmr::vector<std::uint32_t> cell;
+  std::pmr::vector<float> fx, fy;
   std::size_t size() const { return cell.size(); }
 };
 
@@ -31,8 +35,10 @@ void embed_points(const LatticeGrid& grid, std::span<const glm::vec2> points, Em
 void bilinear_coefficients(const LatticeGrid& grid, std::span<const float> x,
                            std::span<const float> y, std::span<float> coeffs);
 
-// The cells `embedding` uses, sorted, each once. Allocates; O(points · log points).
-std::vector<std::uint32_t> used_cells(const Embedding& embedding);
+// The cells `embedding` uses, sorted, each once, in an array from `memory`. Allocates (from
+// `memory` only); O(points · log points).
+std::pmr::vector<std::uint32_t> used_cells(const Embedding& embedding,
+                                           std::pmr::memory_resource* memory = std::pmr::get_default_resource());
 
 // As above for the listed cells only (from used_cells); the rest of `coeffs` is left as it was.
 // O(listed cells), no allocation.

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <memory_resource>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -70,8 +71,8 @@ enum class MotionKind : std::uint8_t {
 // treated as still). The loop period is `period` if > 0, else the recorded duration, else 1 s.
 struct Motion {
   MotionKind kind = MotionKind::kNone;
-  std::vector<TranslationSample> translation;  // kTranslation
-  std::vector<RotationSample> rotation;        // kRotation
+  std::pmr::vector<TranslationSample> translation;  // kTranslation
+  std::pmr::vector<RotationSample> rotation;        // kRotation
   glm::vec2 pivot{0.f};                        // kRotation: canvas point the object turns about
   float period = 0.f;                          // seconds per loop; 0 = as recorded
   friend bool operator==(const Motion&, const Motion&) = default;

@@ -3,6 +3,7 @@
 // Authoring form (Profile: knots) is baked once into a table (ProfileTable) the step reads.
 
 #include <array>
+#include <memory_resource>
 #include <span>
 #include <vector>
 
@@ -22,9 +23,11 @@ struct ProfileKnot {
 
 // A curve through knots, interpolated by monotone cubic Hermite (Fritsch–Carlson): no overshoot
 // between knots, so a sketched dip never rings. Values are clamped to [-1, 1]. An empty knot list
-// evaluates to 0. Plain data: copy, compare, edit the knots freely.
+// evaluates to 0. Plain data: copy, compare, edit the knots freely (a copy's knots come from the
+// default resource; assigning keeps the target's).
 struct Profile {
-  std::vector<ProfileKnot> knots;  // sorted by u (evaluate() tolerates unsorted input by sorting a copy)
+  std::pmr::vector<ProfileKnot> knots;  // sorted by u (evaluate() tolerates unsorted input by
+                                        // sorting a copy, from the knots' own resource)
 
   // The default bell: 0 at both ends, 1 at u = 0.5, smooth (samples of sin²(πu)).
   static Profile bell();

@@ -5,6 +5,7 @@
 // closed-form 2×2 polar decomposition; a node's goal is the average of its regions' predictions.
 
 #include <cstdint>
+#include <memory_resource>
 #include <span>
 #include <vector>
 
@@ -39,10 +40,13 @@ glm::vec2 polar_rotation(float a00, float a01, float a10, float a11);
 
 // Region sums and goals for one lattice, with its scratch sized once (the hot loop of the step).
 // Buffers are structure-of-arrays floats with zero guard bands so every pass is a plain
-// vectorised loop.
+// vectorised loop. The scratch comes from `memory` (a world keeps its matchers in its own
+// memory); a copy takes the default resource, a copy assignment keeps its own.
 class ShapeMatcher {
  public:
-  // Sizes the scratch for an nx × ny lattice. Allocates; call at object creation.
+  explicit ShapeMatcher(std::pmr::memory_resource* memory = std::pmr::get_default_resource()) : storage_(memory) {}
+
+  // Sizes the scratch for an nx × ny lattice. Allocates (from its memory); call at object creation.
   void resize(int nx, int ny);
 
   // Goals (gx, gy) for current positions (x, y) against the reference shape (qx, qy), with
@@ -58,7 +62,7 @@ class ShapeMatcher {
  private:
   friend struct detail::ShapeMatcherAccess;
   int nx_ = 0, ny_ = 0, n_ = 0, pad_ = 0, stride_ = 0, cached_w_ = 0;
-  std::vector<float> storage_;
+  std::pmr::vector<float> storage_;
   float* buf(int k) { return storage_.data() + std::size_t(k) * std::size_t(stride_) + pad_; }
 };
 

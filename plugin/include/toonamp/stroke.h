@@ -3,6 +3,7 @@
 
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
+#include <memory_resource>
 #include <vector>
 
 #include "toonamp/export.h"
@@ -22,9 +23,11 @@ struct StrokePoint {
   friend bool operator==(const StrokePoint&, const StrokePoint&) = default;
 };
 
-// A polyline with per-point width, drawn with round joins and caps.
+// A polyline with per-point width, drawn with round joins and caps. (The points are a
+// std::pmr::vector so a World can keep its copy in its own memory; a copy of a Stroke takes the
+// default resource, like a std::vector.)
 struct Stroke {
-  std::vector<StrokePoint> points;
+  std::pmr::vector<StrokePoint> points;
   Color color{};
   friend bool operator==(const Stroke&, const Stroke&) = default;
 };

@@ -15,6 +15,7 @@
 #include "toonamp/character.h"
 #include "toonamp/embedding.h"
 #include "toonamp/lattice.h"
+#include "toonamp/memory.h"
 #include "toonamp/motion.h"
 #include "toonamp/path.h"
 #include "toonamp/profile.h"

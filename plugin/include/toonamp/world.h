@@ -16,6 +16,7 @@
 // even the const readers mutate: a World is not thread-safe; distinct Worlds are independent.
 
 #include <cstdint>
+#include <memory_resource>
 #include <optional>
 #include <span>
 #include <vector>
@@ -32,6 +33,7 @@
 #include "toonamp/amplifiers/staging.h"
 #include "toonamp/amplifiers/time_warp.h"
 #include "toonamp/lattice.h"
+#include "toonamp/memory.h"
 #include "toonamp/motion.h"
 #include "toonamp/solver.h"
 #include "toonamp/status.h"
@@ -85,6 +87,14 @@ struct WorldSettings {
   float fixed_dt = 1.f / 120.f;  // the internal step (s), clamped into [1/1000, 1/15]
   int max_substeps = 12;         // internal steps one step() may run; time beyond is dropped
                                  // (so a 0.5 s spike costs at most this many)
+  // Where every byte the world holds comes from: its objects and their arrays, the amplifiers'
+  // contexts and tables, the copies of what it is given, its lists and outputs (docs/API.md,
+  // "Memory"). nullptr: huge_page_memory(). The world asks it for chunks that grow from 16 KB to
+  // 2 MB and carves them itself, and for blocks over 64 KB one by one; it gives everything back
+  // when it is destroyed. The resource must outlive the world and is used from the thread that
+  // uses the world. Memory does not change results: the same inputs give the same bits whatever
+  // the resource.
+  std::pmr::memory_resource* memory = nullptr;
 };
 
 // Where the yellow control point is: its parameter and its place on the path.
@@ -116,9 +126,15 @@ struct StepStats {
 
 class World {
  public:
+  // An empty world. Takes its own state (under 2 KB) from settings.memory; throws what that
+  // resource throws (std::bad_alloc) when it has none.
   explicit World(WorldSettings settings = {});
+  // Gives every byte back to the resource it came from. O(objects + their sizes).
   ~World();
+  // The moved-from world is left empty, with the same settings and resource (from which it takes
+  // its state again: a resource that then fails ends the program, as the move cannot throw).
   World(World&&) noexcept;
+  // Swaps the two worlds, resources and all.
   World& operator=(World&&) noexcept;
   World(const World&) = delete;
   World& operator=(const World&) = delete;

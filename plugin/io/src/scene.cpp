@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory_resource>
+#include <span>
 
 #include "toonamp/io/json.h"
 
@@ -130,7 +132,7 @@ std::vector<glm::vec2> read_polyline(const std::string& file, const Json& v, std
   return out;
 }
 
-Json polyline_json(const std::vector<glm::vec2>& points) {
+Json polyline_json(std::span<const glm::vec2> points) {
   Json a = Json::make_array();
   for (const glm::vec2& p : points) a.items.push_back(vec2_json(p));
   return a;
@@ -287,11 +289,14 @@ class FieldReader {
   void operator()(const char* name, Profile& out) {
     if (const Json* v = r_.optional(name)) out = read_profile(file_, *v, limits_);
   }
-  void operator()(const char* name, std::vector<glm::vec2>& out) {
-    if (const Json* v = r_.optional(name)) out = read_polyline(file_, *v, name, 0, limits_);
+  void operator()(const char* name, std::pmr::vector<glm::vec2>& out) {
+    if (const Json* v = r_.optional(name)) {
+      const std::vector<glm::vec2> line = read_polyline(file_, *v, name, 0, limits_);
+      out.assign(line.begin(), line.end());
+    }
   }
-  template <class S>
-  void operator()(const char* name, std::vector<S>& out) {
+  template <class S, class A>
+  void operator()(const char* name, std::vector<S, A>& out) {
     if (const Json* v = r_.optional(name)) {
       out.clear();
       for (const Json& item : read_array(file_, *v, name, 0, limits_.max_samples)) {
@@ -328,9 +333,9 @@ class FieldWriter {
     out_.add(name, Json::make_number(v));
   }
   void operator()(const char* name, Profile& v) { out_.add(name, profile_json(v)); }
-  void operator()(const char* name, std::vector<glm::vec2>& v) { out_.add(name, polyline_json(v)); }
-  template <class S>
-  void operator()(const char* name, std::vector<S>& v) {
+  void operator()(const char* name, std::pmr::vector<glm::vec2>& v) { out_.add(name, polyline_json(v)); }
+  template <class S, class A>
+  void operator()(const char* name, std::vector<S, A>& v) {
     Json& a = out_.add(name, Json::make_array());
     for (S& s : v) {
       Json o = Json::make_object();

@@ -47,7 +47,7 @@ void prepare(const AnticipationSettings& settings, const LatticeGrid& grid, Anti
   const glm::vec2 left = grid.rest(0, row), right = grid.rest(n - 1, row);
   ctx.rest_length = glm::length(right - left);
   // The pose polyline: the sketched one (finite points only), or the row squashed to 80 %.
-  std::vector<glm::vec2> p;
+  std::pmr::vector<glm::vec2> p(ctx.pose.get_allocator());
   for (glm::vec2 q : settings.pose)
     if (detail::finite(q) && (p.empty() || glm::length(q - p.back()) > 1e-6f)) p.push_back(q);
   if (p.size() < 2) {
@@ -58,7 +58,7 @@ void prepare(const AnticipationSettings& settings, const LatticeGrid& grid, Anti
   if (glm::length(p.front() - left) + glm::length(p.back() - right) >
       glm::length(p.back() - left) + glm::length(p.front() - right))
     std::reverse(p.begin(), p.end());
-  std::vector<float> arc(p.size(), 0.f);
+  std::pmr::vector<float> arc(p.size(), 0.f, ctx.pose.get_allocator());
   for (std::size_t i = 1; i < p.size(); ++i) arc[i] = arc[i - 1] + glm::length(p[i] - p[i - 1]);
   ctx.pose_length = arc.back();
   // Uniformly resampled into n − 1 segments (paper: "uniformly segment the anticipation pose").

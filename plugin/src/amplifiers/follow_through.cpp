@@ -72,7 +72,9 @@ using Access = detail::FollowThroughAccess;
 
 FollowThroughContext::FollowThroughContext(const FollowThroughContext& other)
     : kept_(other.kept_), shared_matcher_(other.shared_matcher_), shared_cell_valid_(other.shared_cell_valid_),
-      nodes_(other.nodes_), nx_(other.nx_), block_(other.block_.get_allocator()), matcher_(other.matcher_) {
+      nodes_(other.nodes_), nx_(other.nx_), block_(other.block_.get_allocator()),
+      matcher_(other.block_.get_allocator().resource()) {
+  matcher_ = other.matcher_;  // (assigned: its scratch stays in this context's memory)
   if (other.block_.empty()) return;
   const std::size_t count = other.block_.size() - (detail::kLineFloats - 1);
   std::copy_n(detail::cache_line_start(other.block_), count, detail::assign_on_lines(block_, count));
@@ -95,11 +97,13 @@ FollowThroughContext& FollowThroughContext::operator=(const FollowThroughContext
 
 void FollowThroughContext::resize(const LatticeGrid& grid, ShapeMatcher* shared_matcher,
                                   const float* shared_cell_valid) {
+  // The allocations first: if one fails, the context is as it was.
+  const std::size_t nodes = std::size_t(grid.node_count()), nx = std::size_t(grid.nx);
+  if (!shared_matcher) matcher_.resize(grid.nx, grid.ny);
+  detail::assign_on_lines(block_, Access::block_size(nodes, nx, !shared_cell_valid));
   shared_matcher_ = shared_matcher;
   shared_cell_valid_ = shared_cell_valid;
-  nodes_ = std::size_t(grid.node_count()), nx_ = std::size_t(grid.nx);
-  if (!shared_matcher_) matcher_.resize(grid.nx, grid.ny);
-  detail::assign_on_lines(block_, Access::block_size(nodes_, nx_, !shared_cell_valid_));
+  nodes_ = nodes, nx_ = nx;
   kept_ = Kept{};
   if (shared_cell_valid_) return;
   float* valid = Access::arrays(*this).kind + 3 * detail::whole_lines(nodes_);

@@ -30,7 +30,9 @@ int clamp_density(const StagingSettings& s) { return std::clamp(s.density, 1, kM
 
 // The history is time-major: one step's points of every slot side by side, so a step writes one
 // cache line instead of one per trail.
-std::size_t slot_at(int time, int slot) { return std::size_t(time) * std::size_t(kMaxTrails) + std::size_t(slot); }
+std::size_t slot_at(const StagingContext& ctx, int time, int slot) {
+  return std::size_t(time) * std::size_t(ctx.slots) + std::size_t(slot);
+}
 int clamp_length(const StagingSettings& s) { return std::clamp(s.length, 2, kMaxTrailLength); }
 
 }  // namespace
@@ -59,25 +61,47 @@ void prepare(const LatticeGrid& g, std::span<const std::uint8_t> solid, StagingC
         ctx.normal.push_back(detail::safe_normalize(out, glm::vec2(1.f, 0.f)));
       }
     }
-  ctx.scratch.assign(ctx.boundary.size(), 0);
-  ctx.key.assign(ctx.boundary.size(), 0.f);
   ctx.order.assign(ctx.boundary.size(), 0);
-  ctx.source.assign(kMaxTrails, -1);
-  ctx.slot_width.assign(kMaxTrails, 0.f);
-  ctx.slot_offset.assign(kMaxTrails, 0.f);
-  ctx.slot_length.assign(kMaxTrails, 1.f);
-  ctx.count.assign(kMaxTrails, 0);
+  const std::size_t slots = std::size_t(ctx.slots);
+  ctx.source.assign(slots, -1);
+  ctx.slot_width.assign(slots, 0.f);
+  ctx.slot_offset.assign(slots, 0.f);
+  ctx.slot_length.assign(slots, 1.f);
+  ctx.count.assign(slots, 0);
   ctx.selections = 0;
 }
 
 void reserve(const StagingSettings& settings, StagingContext& ctx) {
   const int cap = clamp_length(settings) + 1;
+  const int slots = std::max(ctx.slots, clamp_density(settings));
+  if (ctx.source.size() < std::size_t(slots)) {  // new slots: no source, nothing recorded
+    ctx.source.resize(std::size_t(slots), -1);
+    ctx.slot_width.resize(std::size_t(slots), 0.f);
+    ctx.slot_offset.resize(std::size_t(slots), 0.f);
+    ctx.slot_length.resize(std::size_t(slots), 1.f);
+    ctx.count.resize(std::size_t(slots), 0);
+  }
   if (cap > ctx.capacity) {
-    ctx.history.assign(std::size_t(kMaxTrails) * std::size_t(cap), glm::vec2(0.f));
+    ctx.history.assign(std::size_t(slots) * std::size_t(cap), glm::vec2(0.f));
     ctx.capacity = cap;
+    ctx.slots = slots;
     ctx.head = 0;
     std::fill(ctx.count.begin(), ctx.count.end(), 0);
+  } else if (slots > ctx.slots) {
+    // More trails than the ring holds: widen each step's row, keeping every recorded point.
+    std::pmr::vector<glm::vec2> wider(std::size_t(slots) * std::size_t(ctx.capacity), glm::vec2(0.f),
+                                      ctx.history.get_allocator());
+    for (int t = 0; t < ctx.capacity; ++t)
+      std::copy_n(ctx.history.begin() + std::ptrdiff_t(slot_at(ctx, t, 0)), ctx.slots,
+                  wider.begin() + std::ptrdiff_t(std::size_t(t) * std::size_t(slots)));
+    ctx.history = std::move(wider);
+    ctx.slots = slots;
   }
+}
+
+std::size_t max_trails(const StagingSettings& settings) { return std::size_t(clamp_density(settings)); }
+std::size_t max_trail_points(const StagingSettings& settings) {
+  return max_trails(settings) * std::size_t(clamp_length(settings) + 1);
 }
 
 TOONAMP_HOT void record(const StagingSettings& settings, const LatticeGrid& g, std::span<const float> x,
@@ -87,49 +111,41 @@ TOONAMP_HOT void record(const StagingSettings& settings, const LatticeGrid& g, s
     ctx.visible = false;
     return;
   }
-  const int density = clamp_density(settings);
+  const int density = std::min(clamp_density(settings), ctx.slots);  // (reserve() makes room for all)
   const float jitter = std::isfinite(settings.jitter) ? std::clamp(settings.jitter, 0.f, 1.f) : 0.f;
   const glm::vec2 dir = detail::safe_normalize(tangent, glm::vec2(1.f, 0.f));
   const bool turned = dir.x * ctx.chosen_for.x + dir.y * ctx.chosen_for.y < 0.866f;
   if (ctx.selections == 0 || turned || ctx.chosen_density != density || ctx.chosen_seed != settings.seed) {
     // Candidates: boundary nodes whose outward normal faces away from the motion, ordered across
-    // the motion so the trails spread over the object's back.
+    // the motion so the trails spread over the object's back. Each is its position across the
+    // motion (the float's bits made to order as integers) above its index, so sorting these
+    // orders by position, ties in candidate order (as a stable sort would), with no allocation.
     std::size_t m = 0;
     const glm::vec2 across{-dir.y, dir.x};
+    const auto candidate = [&](std::size_t k) {
+      const std::size_t node = std::size_t(ctx.boundary[k]);
+      const float key = x[node] * across.x + y[node] * across.y + 0.f;  // −0 → +0: equal keys stay ties
+      std::uint32_t u;
+      std::memcpy(&u, &key, sizeof u);
+      u = (u & 0x80000000u) ? ~u : (u | 0x80000000u);
+      ctx.order[m++] = (std::uint64_t(u) << 32) | std::uint32_t(k);
+    };
     const detail::Transform turn(frame);
     for (std::size_t k = 0; k < ctx.boundary.size(); ++k) {
       const glm::vec2 nrm = turn.rotate(ctx.normal[k]);
-      if (nrm.x * dir.x + nrm.y * dir.y < -0.2f) {
-        const std::size_t node = std::size_t(ctx.boundary[k]);
-        ctx.key[m] = x[node] * across.x + y[node] * across.y;
-        ctx.scratch[m++] = int(k);
-      }
+      if (nrm.x * dir.x + nrm.y * dir.y < -0.2f) candidate(k);
     }
     if (m == 0)  // nothing faces away (a one-cell object): use every boundary node
-      for (std::size_t k = 0; k < ctx.boundary.size(); ++k) {
-        const std::size_t node = std::size_t(ctx.boundary[k]);
-        ctx.key[m] = x[node] * across.x + y[node] * across.y;
-        ctx.scratch[m++] = int(k);
-      }
-    // Sort by key, ties in candidate order (as a stable sort would): the key's bits made to order
-    // as integers, above the candidate's index. No allocation.
-    for (std::size_t a = 0; a < m; ++a) {
-      std::uint32_t u;
-      const float k = ctx.key[a] + 0.f;  // −0 → +0: equal keys stay ties
-      std::memcpy(&u, &k, sizeof u);
-      u = (u & 0x80000000u) ? ~u : (u | 0x80000000u);
-      ctx.order[a] = (std::uint64_t(u) << 32) | std::uint32_t(ctx.scratch[a]);
-    }
+      for (std::size_t k = 0; k < ctx.boundary.size(); ++k) candidate(k);
     std::sort(ctx.order.begin(), ctx.order.begin() + std::ptrdiff_t(m));
-    for (std::size_t a = 0; a < m; ++a) ctx.scratch[a] = int(ctx.order[a] & 0xffffffffu);
     ctx.rng = settings.seed * 2654435761u + ctx.selections * 40503u + 1u;
     if (ctx.rng == 0) ctx.rng = 1;
-    for (int s = 0; s < kMaxTrails; ++s) {
+    for (int s = 0; s < ctx.slots; ++s) {
       int src = -1;
       if (s < density) {
         const float pos = (float(s) + 0.5f + jitter * (next(ctx.rng) - 0.5f)) / float(density);
         const std::size_t idx = std::min(m - 1, std::size_t(std::clamp(pos, 0.f, 1.f) * float(m)));
-        src = ctx.boundary[std::size_t(ctx.scratch[idx])];
+        src = ctx.boundary[std::size_t(ctx.order[idx] & 0xffffffffu)];
         ctx.slot_width[std::size_t(s)] = 1.f + jitter * (next(ctx.rng) - 0.5f) * 2.f;
         ctx.slot_offset[std::size_t(s)] = jitter * (next(ctx.rng) - 0.5f) * g.cell_size;
         ctx.slot_length[std::size_t(s)] = 1.f - 0.5f * jitter * next(ctx.rng);
@@ -146,7 +162,7 @@ TOONAMP_HOT void record(const StagingSettings& settings, const LatticeGrid& g, s
   for (int s = 0; s < density; ++s) {
     const int src = ctx.source[std::size_t(s)];
     if (src < 0) continue;
-    ctx.history[slot_at(ctx.head, s)] =
+    ctx.history[slot_at(ctx, ctx.head, s)] =
         glm::vec2(x[std::size_t(src)], y[std::size_t(src)]);
     ctx.count[std::size_t(s)] = std::min(ctx.count[std::size_t(s)] + 1, ctx.capacity);
   }
@@ -160,7 +176,7 @@ void shift(StagingContext& ctx, const Rigid2& delta) {
   const int cap = ctx.capacity;
   for (std::size_t s = 0; s < ctx.count.size() && cap > 0; ++s)
     for (int k = 0; k < ctx.count[s]; ++k) {
-      glm::vec2& p = ctx.history[slot_at((ctx.head - k + cap) % cap, int(s))];
+      glm::vec2& p = ctx.history[slot_at(ctx, (ctx.head - k + cap) % cap, int(s))];
       p = move(p);
     }
 }
@@ -168,7 +184,7 @@ void shift(StagingContext& ctx, const Rigid2& delta) {
 TOONAMP_HOT int collect(const StagingSettings& settings, const StagingContext& ctx, glm::vec2 tangent,
             std::span<glm::vec2> points, std::span<Trail> trails) {
   if (!settings.enabled || !ctx.visible || ctx.capacity == 0) return 0;
-  const int density = clamp_density(settings);
+  const int density = std::min(clamp_density(settings), ctx.slots);
   const int length = clamp_length(settings);
   const float width = std::isfinite(settings.width) ? std::max(settings.width, 0.f) : 3.f;
   const glm::vec2 dir = detail::safe_normalize(tangent, glm::vec2(1.f, 0.f));
@@ -184,7 +200,7 @@ TOONAMP_HOT int collect(const StagingSettings& settings, const StagingContext& c
     const glm::vec2 off = ctx.slot_offset[std::size_t(s)] * across;
     for (int k = 0; k < len; ++k) {
       const int at = (ctx.head - k + ctx.capacity) % ctx.capacity;
-      points[used + std::size_t(k)] = ctx.history[slot_at(at, s)] + off;
+      points[used + std::size_t(k)] = ctx.history[slot_at(ctx, at, s)] + off;
     }
     trails[std::size_t(written++)] = Trail{points.subspan(used, std::size_t(len)), width * ctx.slot_width[std::size_t(s)]};
     used += std::size_t(len);

@@ -22,14 +22,15 @@ namespace {
 using detail::Object;
 
 // The node arrays in one block, each padded to whole cache lines, in the order a step first reads
-// them; positions, previous positions and outputs start at rest.
-void lay_out_nodes(Object& o) {
+// them; positions, previous positions and outputs start at rest. The targets are the world's,
+// shared by the objects of this size (`targets`: two arrays of whole lines).
+void lay_out_nodes(Object& o, float* targets) {
   const LatticeGrid& g = o.grid;
   const std::size_t n = o.n();
   const std::size_t stride = detail::whole_lines(n);
-  float* base = detail::assign_on_lines(o.node_block, 12 * stride);
-  std::span<float>* arrays[] = {&o.tx, &o.ty, &o.x, &o.y, &o.vx, &o.vy,
-                                &o.rest_x, &o.rest_y, &o.prev_x, &o.prev_y, &o.out_x, &o.out_y};
+  o.tx = {targets, n}, o.ty = {targets + stride, n};
+  float* base = detail::assign_on_lines(o.node_block, 10 * stride);
+  std::span<float>* arrays[] = {&o.x, &o.y, &o.vx, &o.vy, &o.rest_x, &o.rest_y, &o.prev_x, &o.prev_y, &o.out_x, &o.out_y};
   for (std::size_t k = 0; k < std::size(arrays); ++k) *arrays[k] = {base + k * stride, n};
   for (int j = 0; j < g.ny; ++j)
     for (int i = 0; i < g.nx; ++i) {
@@ -42,7 +43,7 @@ void lay_out_nodes(Object& o) {
 }
 
 // Marks the cell under p solid (points outside clamp to the border cells).
-void mark_cell(const LatticeGrid& g, glm::vec2 p, std::vector<std::uint8_t>& solid) {
+void mark_cell(const LatticeGrid& g, glm::vec2 p, std::span<std::uint8_t> solid) {
   const glm::vec2 q = (p - g.origin) / g.cell_size;
   const int i = std::clamp(int(std::floor(q.x)), 0, g.nx - 2), j = std::clamp(int(std::floor(q.y)), 0, g.ny - 2);
   solid[std::size_t(j * (g.nx - 1) + i)] = 1;
@@ -50,7 +51,7 @@ void mark_cell(const LatticeGrid& g, glm::vec2 p, std::vector<std::uint8_t>& sol
 
 // Solid cells: every cell a stroke touches, with its width (samples 0.3 cells apart along each
 // segment, and a width's radius to each side).
-void mark_stroke_cells(const LatticeGrid& g, const std::vector<Stroke>& strokes, std::vector<std::uint8_t>& solid) {
+void mark_stroke_cells(const LatticeGrid& g, std::span<const Stroke> strokes, std::span<std::uint8_t> solid) {
   for (const Stroke& s : strokes)
     for (std::size_t i = 0; i < s.points.size(); ++i) {
       const glm::vec2 a = s.points[i].position;
@@ -70,7 +71,7 @@ void mark_stroke_cells(const LatticeGrid& g, const std::vector<Stroke>& strokes,
 
 // The strokes' points embedded in the lattice, stroke k at [stroke_offset[k], stroke_offset[k+1]).
 void embed_strokes(Object& o) {
-  std::vector<glm::vec2> points;
+  std::pmr::vector<glm::vec2> points(o.memory());
   o.stroke_offset.push_back(0);
   for (const Stroke& s : o.strokes) {
     for (const StrokePoint& p : s.points) points.push_back(p.position);
@@ -83,7 +84,7 @@ void embed_strokes(Object& o) {
 // The sprite's (columns+1)×(rows+1) mesh with its texture coordinates, embedded; the cells it
 // covers are solid.
 void build_sprite_mesh(Object& o) {
-  std::vector<glm::vec2> points;
+  std::pmr::vector<glm::vec2> points(o.memory());
   if (o.sprite) {
     const LatticeGrid& g = o.grid;
     SpriteDesc& sprite = *o.sprite;
@@ -109,8 +110,8 @@ void build_sprite_mesh(Object& o) {
 
 // The cells strokes and sprite are embedded in, sorted, each once (the outputs deform only those).
 void collect_used_cells(Object& o) {
-  o.used_cells = used_cells(o.stroke_embedding);
-  for (std::uint32_t c : used_cells(o.sprite_embedding)) o.used_cells.push_back(c);
+  o.used_cells = used_cells(o.stroke_embedding, o.memory());
+  for (std::uint32_t c : used_cells(o.sprite_embedding, o.memory())) o.used_cells.push_back(c);
   std::sort(o.used_cells.begin(), o.used_cells.end());
   o.used_cells.erase(std::unique(o.used_cells.begin(), o.used_cells.end()), o.used_cells.end());
 }
@@ -147,23 +148,28 @@ Status World::Impl::box(const ObjectDesc& desc, glm::vec2& lo, glm::vec2& hi) {
 ShapeMatcher* World::Impl::matcher_for(const LatticeGrid& g) {
   for (const auto& m : matchers)
     if (m->nx() == g.nx && m->ny() == g.ny) return m.get();
-  matchers.push_back(std::make_unique<ShapeMatcher>());
-  matchers.back()->resize(g.nx, g.ny);
+  auto m = detail::make_in<ShapeMatcher>(mem(), mem());
+  m->resize(g.nx, g.ny);
+  matchers.push_back(std::move(m));
   return matchers.back().get();
 }
 
-const float* World::Impl::cell_valid_for(const LatticeGrid& g) {
-  for (const auto& [size, t] : valid_tables)
-    if (size == std::pair(g.nx, g.ny)) return t->data();
-  auto t = std::make_unique<std::vector<float>>(std::size_t(g.node_count()), 0.f);
+const World::Impl::SizeTables& World::Impl::tables_for(const LatticeGrid& g) {
+  for (const SizeTables& t : size_tables)
+    if (t.nx == g.nx && t.ny == g.ny) return t;
+  const std::size_t n = std::size_t(g.node_count());
+  auto valid = detail::make_in<std::pmr::vector<float>>(mem(), n, 0.f, mem());
   for (int j = 0; j + 1 < g.ny; ++j)
-    for (int i = 0; i + 1 < g.nx; ++i) (*t)[std::size_t(g.index(i, j))] = 1.f;
-  valid_tables.emplace_back(std::pair(g.nx, g.ny), std::move(t));
-  return valid_tables.back().second->data();
+    for (int i = 0; i + 1 < g.nx; ++i) (*valid)[std::size_t(g.index(i, j))] = 1.f;
+  auto targets = detail::make_in<std::pmr::vector<float>>(mem(), mem());
+  detail::assign_on_lines(*targets, 2 * detail::whole_lines(n));
+  size_tables.push_back({g.nx, g.ny, std::move(valid), std::move(targets)});
+  return size_tables.back();
 }
 
 Status World::Impl::build(const ObjectDesc& desc, glm::vec2 lo, glm::vec2 hi, Object& o) {
-  o.strokes = desc.strokes;
+  o.strokes.reserve(desc.strokes.size());
+  for (const Stroke& s : desc.strokes) o.strokes.push_back(detail::stroke_in(mem())), o.strokes.back() = s;
   o.sprite = desc.sprite;
   o.motion = desc.motion;
   o.solver = desc.solver;
@@ -171,19 +177,18 @@ Status World::Impl::build(const ObjectDesc& desc, glm::vec2 lo, glm::vec2 hi, Ob
   o.size = std::max({hi.x - lo.x, hi.y - lo.y, 1.f});
   const LatticeGrid& g = o.grid;
   const std::size_t n = o.n();
-  if (Status s = detail::bake_motion(desc.motion, g.centre(), o.baked); !s) return s;
+  if (Status s = detail::bake_motion(desc.motion, g.centre(), o.baked, mem()); !s) return s;
 
-  lay_out_nodes(o);
-  o.cell_valid = cell_valid_for(g);
+  const SizeTables& shared = tables_for(g);
+  lay_out_nodes(o, detail::cache_line_start(*shared.targets));
+  o.cell_valid = shared.cell_valid->data();
   o.roles.assign(n, NodeRole::kPassive);
   o.roles_eff.assign(n, NodeRole::kPassive);
-  o.follow.resize(g, matcher_for(g), o.cell_valid);
   if (release_scratch.size() < 2 * n) release_scratch.resize(2 * n);
-  o.coeffs.assign(std::size_t(g.cell_count()) * 8, 0.f);
+  if (coeff_scratch.size() < std::size_t(g.cell_count()) * 8) coeff_scratch.resize(std::size_t(g.cell_count()) * 8);
   o.line_out.resize(std::size_t(g.nx));
   o.history.assign(detail::kHistory, g.centre());
   o.history_arc.assign(detail::kHistory, 0.f);
-  o.trails_out.resize(kMaxTrails);
   o.centre = o.centre_prev = g.centre();
   o.driven_velocity = glm::vec2(0.f);
 
@@ -192,7 +197,6 @@ Status World::Impl::build(const ObjectDesc& desc, glm::vec2 lo, glm::vec2 hi, Ob
   embed_strokes(o);
   build_sprite_mesh(o);
   collect_used_cells(o);
-  staging::prepare(g, o.solid, o.staging);
   record_path(o);
   if (o.driven()) o.driven_from = o.driven_to = o.driven_now = Rigid2{};
   apply_amplifiers(o, desc.amplifiers);
@@ -201,20 +205,32 @@ Status World::Impl::build(const ObjectDesc& desc, glm::vec2 lo, glm::vec2 hi, Ob
 
 void World::Impl::record_path(Object& o) {
   o.path_out.clear();
-  if (o.recorded())
-    for (int k = 0; k < detail::BakedMotion::kSamples; ++k)
-      o.path_out.push_back(detail::centre_at(o.baked, float(k) / float(detail::BakedMotion::kSamples - 1)));
+  if (!o.recorded()) return;
+  o.path_out.reserve(detail::BakedMotion::kSamples);
+  for (int k = 0; k < detail::BakedMotion::kSamples; ++k)
+    o.path_out.push_back(detail::centre_at(o.baked, float(k) / float(detail::BakedMotion::kSamples - 1)));
 }
 
 void World::Impl::apply_amplifiers(Object& o, const AmplifierSettings& a) {
   const float u = o.u;
   const bool in_anticipation = o.recorded() && detail::timing_at(o, float(o.phase)).pull > 0.f;
+  // An amplifier's room is made the first time it is on (and grows with its settings), and stays
+  // when it is switched off, so switching back and forth allocates once. Room first: a resource
+  // that refuses leaves every array consistent.
+  if (a.slow_in_out.enabled && o.recorded() && !o.slow_table) o.slow_table = detail::make_in<TimingTable>(mem());
+  if (a.follow_through.enabled && o.follow.nodes() == 0) o.follow.resize(o.grid, matcher_for(o.grid), o.cell_valid);
+  if (a.staging.enabled) {
+    if (o.staging.capacity == 0) staging::prepare(o.grid, o.solid, o.staging);
+    staging::reserve(a.staging, o.staging);
+    const std::size_t points = staging::max_trail_points(a.staging), trails = staging::max_trails(a.staging);
+    if (o.trail_points.size() < points) o.trail_points.resize(points);
+    if (o.trails_out.size() < trails) o.trails_out.resize(trails);
+  }
   o.amps = a;
-  o.slow_table = slow_in_out::bake(a.slow_in_out);
-  squash_stretch::prepare(a.squash_stretch, o.squash);
-  anticipation::prepare(a.anticipation, o.grid, o.anticipation);
-  staging::reserve(a.staging, o.staging);
-  o.trail_points.resize(std::size_t(kMaxTrails) * std::size_t(kMaxTrailLength + 1));
+  // (From the kept copy: sorting unsorted knots takes scratch from their memory, the world's.)
+  if (o.slow_table) *o.slow_table = slow_in_out::bake(o.amps.slow_in_out);
+  squash_stretch::prepare(o.amps.squash_stretch, o.squash);
+  anticipation::prepare(o.amps.anticipation, o.grid, o.anticipation);
   // Keep the object where it is on its path: only the speed from here on changes.
   if (o.recorded() && !in_anticipation && o.stepped) o.phase = detail::phase_for(o, u);
 }

@@ -20,9 +20,31 @@ namespace toonamp::detail {
 
 inline constexpr int kHistory = 64;  // driven objects: centre positions remembered
 
+// Empty settings, a motion and a stroke whose lists are in `memory`: assigning to them then copies
+// what is given into `memory` (a pmr vector keeps its resource on assignment). No allocation.
+inline AmplifierSettings settings_in(std::pmr::memory_resource* memory) {
+  return {.slow_in_out = {.profile = {.knots = std::pmr::vector<ProfileKnot>(memory)},
+                          .slow_points = std::pmr::vector<SlowPoint>(memory)},
+          .squash_stretch = {.profile = {.knots = std::pmr::vector<ProfileKnot>(memory)}},
+          .anticipation = {.pose = std::pmr::vector<glm::vec2>(memory)}};
+}
+inline Motion motion_in(std::pmr::memory_resource* memory) {
+  return {.translation = std::pmr::vector<TranslationSample>(memory),
+          .rotation = std::pmr::vector<RotationSample>(memory)};
+}
+inline Stroke stroke_in(std::pmr::memory_resource* memory) { return {.points = std::pmr::vector<StrokePoint>(memory)}; }
+
+// Every container below takes the world's memory in the constructor (and so must a new one):
+// the no-allocation test with a host resource counts the bytes that miss it.
 struct Object {
   explicit Object(std::pmr::memory_resource* memory)
-      : node_block(memory), follow(memory), staging(memory) {}
+      : amps(settings_in(memory)), node_block(memory), roles(memory), roles_eff(memory), solid(memory),
+        stroke_embedding(memory), sprite_embedding(memory), stroke_offset(memory), sprite_uv(memory),
+        used_cells(memory), follow(memory), anticipation(memory), staging(memory), history(memory),
+        history_arc(memory), stroke_out(memory), sprite_out(memory), line_out(memory),
+        path_out(memory), trail_points(memory), trails_out(memory),
+        squash{.table = {}},  // (not the default bell: baking it would take heap; build() bakes)
+        strokes(memory), motion(motion_in(memory)) {}
   std::uint32_t generation = 0;
   bool alive = false;
 
@@ -36,18 +58,19 @@ struct Object {
   float size = 1.f;  // longer side of the object's box, px
   // The node arrays, in one 64-byte aligned block (each array padded to whole cache lines), in
   // the order a step first reads them: with many small objects memory streams one block per
-  // object rather than a dozen scattered arrays, and full vectors load from one line.
-  std::pmr::vector<float> node_block;  // (from the world's pool, as the amplifiers' arrays)
+  // object rather than a dozen scattered arrays, and full vectors load from one line. The
+  // targets (tx, ty) are a step's scratch, the world's, shared by the objects of this size.
+  std::pmr::vector<float> node_block;
   std::span<float> tx, ty, x, y, vx, vy, rest_x, rest_y, prev_x, prev_y, out_x, out_y;
   const float* cell_valid = nullptr;  // 1 where a node is a cell's top-left corner (shared per size)
-  std::vector<NodeRole> roles, roles_eff;
+  std::pmr::vector<NodeRole> roles, roles_eff;
   bool roles_dirty = true;           // roles_eff must be rebuilt (painting, switches)
   bool roles_arcs = false, roles_follow = false;  // what roles_eff was built for
-  std::vector<std::uint8_t> solid;
+  std::pmr::vector<std::uint8_t> solid;
   Embedding stroke_embedding, sprite_embedding;
-  std::vector<std::size_t> stroke_offset;
-  std::vector<glm::vec2> sprite_uv;
-  std::vector<std::uint32_t> used_cells;  // cells the strokes and the sprite are embedded in
+  std::pmr::vector<std::size_t> stroke_offset;
+  std::pmr::vector<glm::vec2> sprite_uv;
+  std::pmr::vector<std::uint32_t> used_cells;  // cells the strokes and the sprite are embedded in
   FollowThroughContext follow;
   AnticipationContext anticipation;
   StagingContext staging;
@@ -65,20 +88,17 @@ struct Object {
   // Driven mode.
   Rigid2 driven_from{}, driven_to{}, driven_now{};
   glm::vec2 driven_velocity{0.f};
-  std::vector<glm::vec2> history;  // ring of centre positions, one per internal step
-  std::vector<float> history_arc;  // scratch: arc length back from now
+  std::pmr::vector<glm::vec2> history;  // ring of centre positions, one per internal step
+  std::pmr::vector<float> history_arc;  // scratch: arc length back from now
   int history_head = 0, history_count = 0;
 
   // Secondary motion.
   ObjectId parent{};
   int parent_node = -1;
 
-  // Scratch.
-  std::vector<float> coeffs;
-
   // Outputs (out_x, out_y above).
-  std::vector<glm::vec2> stroke_out, sprite_out, line_out, path_out, trail_points;
-  std::vector<Trail> trails_out;
+  std::pmr::vector<glm::vec2> stroke_out, sprite_out, line_out, path_out, trail_points;
+  std::pmr::vector<Trail> trails_out;
   int trail_count = 0;
   bool outputs_stale = false;  // written lazily, on the first read after a step
   float output_alpha = 1.f;
@@ -86,9 +106,9 @@ struct Object {
   // The tables (kilobytes each, a few entries read per step) after everything else, so the
   // fields every step reads share few cache lines.
   BakedMotion baked;
-  TimingTable slow_table = uniform_timing();
+  PoolPtr<TimingTable> slow_table;  // slow-in/out's timing, made when it first times a recording
   SquashStretchContext squash;
-  std::vector<Stroke> strokes;
+  std::pmr::vector<Stroke> strokes;
   std::optional<SpriteDesc> sprite;
   Motion motion;
 
@@ -96,9 +116,12 @@ struct Object {
     return baked.kind == MotionKind::kTranslation || baked.kind == MotionKind::kRotation;
   }
   bool driven() const { return baked.kind == MotionKind::kDriven; }
+  // The world's memory, which every container above takes.
+  std::pmr::memory_resource* memory() const { return node_block.get_allocator().resource(); }
   std::size_t n() const { return std::size_t(grid.node_count()); }
   std::size_t mid() const { return std::size_t(grid.index(grid.nx / 2, grid.ny / 2)); }
-  const TimingTable& timing() const { return amps.slow_in_out.enabled ? slow_table : baked.recorded; }
+  // (A recorded motion under slow-in/out always has its table; the test keeps others safe.)
+  const TimingTable& timing() const { return amps.slow_in_out.enabled && slow_table ? *slow_table : baked.recorded; }
   // The k-th newest centre position of a driven object (0 = now).
   glm::vec2 history_at(int k) const { return history[std::size_t((history_head - k + kHistory) % kHistory)]; }
 };

@@ -30,9 +30,10 @@ TOONAMP_HOT void World::Impl::write_outputs(Object& o, float alpha) {
     std::copy(o.x.begin(), o.x.end(), o.out_x.begin());
     std::copy(o.y.begin(), o.y.end(), o.out_y.begin());
   }
-  bilinear_coefficients(o.grid, o.out_x, o.out_y, o.used_cells, o.coeffs);
-  deform_points(o.stroke_embedding, o.coeffs, o.stroke_out);
-  deform_points(o.sprite_embedding, o.coeffs, o.sprite_out);
+  // (Only the used cells' coefficients are written, and only they are read.)
+  bilinear_coefficients(o.grid, o.out_x, o.out_y, o.used_cells, coeff_scratch);
+  deform_points(o.stroke_embedding, coeff_scratch, o.stroke_out);
+  deform_points(o.sprite_embedding, coeff_scratch, o.sprite_out);
   const int row = o.grid.line_of_action_row();
   for (int c = 0; c < o.grid.nx; ++c) {
     const std::size_t k = std::size_t(o.grid.index(c, row));

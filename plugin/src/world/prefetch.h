@@ -18,7 +18,7 @@ inline void prefetch_fields(const Object& o) {
   const char* b = reinterpret_cast<const char*>(&o);
   const char* e = reinterpret_cast<const char*>(&o.stroke_out);
   for (; b < e; b += 64) __builtin_prefetch(b, 0, 3);
-  for (const void* p : {static_cast<const void*>(&o.baked), static_cast<const void*>(&o.slow_table),
+  for (const void* p : {static_cast<const void*>(&o.baked), static_cast<const void*>(o.slow_table.get()),
                         static_cast<const void*>(&o.squash)})
     __builtin_prefetch(p, 0, 3);
 }
@@ -36,7 +36,7 @@ inline void prefetch_tables(const Object& o, float h) {
   // Staging writes one line of its history per step, and its per-trail counts.
   const StagingContext& st = o.staging;
   if (st.capacity > 0 && !st.history.empty()) {
-    __builtin_prefetch(&st.history[std::size_t((st.head + 1) % st.capacity) * std::size_t(kMaxTrails)], 1, 3);
+    __builtin_prefetch(&st.history[std::size_t((st.head + 1) % st.capacity) * std::size_t(st.slots)], 1, 3);
     __builtin_prefetch(st.count.data(), 1, 3);
     __builtin_prefetch(st.source.data(), 0, 3);
   }

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <memory_resource>
 #include <utility>
 #include <vector>
 
@@ -21,27 +22,46 @@ struct World::Impl {
   using Object = detail::Object;
   using ObjectPtr = detail::PoolPtr<Object>;
 
-  // Before the objects: destroyed after them.
+  // A world's Impl lives in the memory its settings name (the host's, or huge_page_memory()), as
+  // everything it holds lives in `memory` over it. Allocates; throws std::bad_alloc from there.
+  static Impl* make(const WorldSettings& settings);
+  // Destroys `impl` (made by make) and gives its memory back. No allocation.
+  static void destroy(Impl* impl);
+  explicit Impl(const WorldSettings& settings);
+
+  // Before everything that holds memory: destroyed after it.
   detail::WorldMemory memory;
-  ObjectPtr new_object() { return detail::make_in<Object>(memory.resource(), memory.resource()); }
+  std::pmr::memory_resource* mem() { return memory.resource(); }
+  ObjectPtr new_object() { return detail::make_in<Object>(mem(), mem()); }
 
   WorldSettings settings;
-  std::vector<ObjectPtr> slots;
-  std::vector<std::uint32_t> free_slots;
-  std::vector<ObjectId> order;  // parents before children
+  std::pmr::vector<ObjectPtr> slots{mem()};
+  std::pmr::vector<std::uint32_t> free_slots{mem()};
+  std::pmr::vector<ObjectId> order{mem()};  // parents before children
+  // rebuild_order()'s scratch. Both it and `order` have room for every slot (place() sees to it),
+  // so changing the order never allocates.
+  std::pmr::vector<std::pair<int, std::uint32_t>> order_scratch{mem()};
   double clock = 0.0;
   StepStats stats;
 
   // Follow-through's solver scratch, one per lattice size: objects are stepped one at a time, so
   // 100 objects share one set of buffers that stays in the cache instead of 100 cold ones.
-  std::vector<std::unique_ptr<ShapeMatcher>> matchers;
+  std::pmr::vector<detail::PoolPtr<ShapeMatcher>> matchers{mem()};
   ShapeMatcher* matcher_for(const LatticeGrid& g);
-  // Which nodes are a cell's top-left corner, one table per lattice size (read every step: shared,
-  // it stays in the cache).
-  std::vector<std::pair<std::pair<int, int>, std::unique_ptr<std::vector<float>>>> valid_tables;
-  const float* cell_valid_for(const LatticeGrid& g);
-  // The lattice guard's scratch, two floats per node of the largest lattice (grown at creation).
-  std::vector<float> release_scratch;
+  // What the objects of one lattice size share, as they are stepped one at a time (so it stays in
+  // the cache): which nodes are a cell's top-left corner (read every step), and the goal shape, the
+  // targets a step builds and its dynamics read (written whole before it is read: no state).
+  struct SizeTables {
+    int nx, ny;
+    detail::PoolPtr<std::pmr::vector<float>> cell_valid, targets;
+  };
+  std::pmr::vector<SizeTables> size_tables{mem()};
+  const SizeTables& tables_for(const LatticeGrid& g);
+  // The lattice guard's scratch, two floats per node of the largest lattice, and the outputs'
+  // bilinear coefficients, eight floats per cell of the largest (both grown at creation; one
+  // object at a time uses them).
+  std::pmr::vector<float> release_scratch{mem()};
+  std::pmr::vector<float> coeff_scratch{mem()};
 
   Object* get(ObjectId id) {
     if (!id || id.index >= slots.size()) return nullptr;

@@ -1,13 +1,15 @@
 // Where the plugin's bytes come from (memory.h): arrays on cache lines whatever the pool does,
-// objects made in a resource and given back to it.
+// objects made in a resource and given back to it, a world's memory and the huge-page resource.
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstring>
 #include <memory_resource>
 #include <stdexcept>
 #include <vector>
 
 #include "memory.h"
+#include "toonamp/memory.h"
 
 namespace toonamp {
 namespace {
@@ -72,6 +74,72 @@ TEST(Memory, MadeObjectsGoBackToTheirResource) {
   EXPECT_THROW(detail::make_in<Refuses>(&counting, 1), std::runtime_error);
   EXPECT_EQ(counting.out, 0u) << "a constructor that throws leaves nothing behind";
   EXPECT_EQ(counting.calls, 3u);
+}
+
+// Every request gets a block as large and as aligned as asked; a freed block goes to the next
+// request of its size class; blocks over kLargest go to the upstream and back one by one; the
+// chunks grow from kFirstChunk and all return when the memory goes.
+TEST(Memory, WorldMemoryCarvesReusesAndGivesBack) {
+  using detail::WorldMemory;
+  Counting upstream;
+  {
+    WorldMemory memory(&upstream);
+    std::vector<std::pair<void*, std::size_t>> blocks;
+    for (std::size_t bytes = 1; bytes <= WorldMemory::kLargest; bytes += 1 + bytes / 7) {
+      const WorldMemory::SizeClass c = WorldMemory::size_class(bytes);
+      ASSERT_GE(c.bytes, bytes);
+      ASSERT_LE(c.bytes, std::max<std::size_t>(16, bytes + bytes / 8 + 15)) << "at most an eighth lost";
+      ASSERT_LT(c.index, WorldMemory::kClasses);
+      for (std::size_t align : {std::size_t(4), std::size_t(16), std::size_t(64)}) {
+        void* p = memory.allocate(bytes, align);
+        ASSERT_EQ(reinterpret_cast<std::uintptr_t>(p) % align, 0u) << bytes << " bytes at " << align;
+        std::memset(p, 0xab, bytes);
+        blocks.push_back({p, bytes * 100 + align});
+      }
+    }
+    for (std::size_t k = 0; k + 1 < blocks.size(); ++k)
+      ASSERT_NE(blocks[k].first, blocks[k + 1].first);
+    const std::size_t held = memory.chunk_bytes();
+    EXPECT_GE(held, WorldMemory::kFirstChunk);
+    // Freed and asked for again: the same blocks, no new chunk.
+    for (auto [p, key] : blocks) memory.deallocate(p, key / 100, key % 100);
+    for (auto [p, key] : blocks) EXPECT_NE(memory.allocate(key / 100, key % 100), nullptr);
+    EXPECT_EQ(memory.chunk_bytes(), held);
+    const std::size_t calls = upstream.calls;
+    void* big = memory.allocate(WorldMemory::kLargest + 1, 16);
+    EXPECT_EQ(upstream.calls, calls + 1) << "a large block is the upstream's";
+    memory.deallocate(big, WorldMemory::kLargest + 1, 16);
+    EXPECT_EQ(upstream.out, held);
+  }
+  EXPECT_EQ(upstream.out, 0u) << "every chunk given back";
+}
+
+// The chunks grow with the world, from 16 KB to 2 MB: one small request takes one small chunk,
+// many take whole 2 MB chunks.
+TEST(Memory, WorldMemoryChunksGrowFromSmall) {
+  Counting upstream;
+  detail::WorldMemory memory(&upstream);
+  EXPECT_NE(memory.allocate(100, 16), nullptr);
+  EXPECT_EQ(memory.chunk_bytes(), detail::WorldMemory::kFirstChunk);
+  for (int k = 0; k < 20000; ++k) ASSERT_NE(memory.allocate(1000, 16), nullptr);
+  EXPECT_GT(memory.chunk_bytes(), std::size_t(20000 * 1000));
+  EXPECT_LT(memory.chunk_bytes(), std::size_t(20000 * 1000) + 2 * detail::WorldMemory::kMaxChunk);
+}
+
+// huge_page_memory(): 2 MB and more on 2 MB boundaries (huge pages fit under them), less from
+// the heap, aligned as asked.
+TEST(Memory, HugePageMemoryAlignsLargeBlocksToHugePages) {
+  std::pmr::memory_resource* huge = huge_page_memory();
+  EXPECT_EQ(huge, huge_page_memory());
+  for (std::size_t bytes : {std::size_t(2) << 20, (std::size_t(5) << 20) + 3}) {
+    auto* p = static_cast<unsigned char*>(huge->allocate(bytes, 64));
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(p) % (std::size_t(2) << 20), 0u);
+    p[0] = 1, p[bytes - 1] = 2;
+    huge->deallocate(p, bytes, 64);
+  }
+  void* small = huge->allocate(1000, 64);
+  EXPECT_EQ(reinterpret_cast<std::uintptr_t>(small) % 64, 0u);
+  huge->deallocate(small, 1000, 64);
 }
 
 }  // namespace

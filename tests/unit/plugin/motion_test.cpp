@@ -62,7 +62,7 @@ TEST(Motion, OddRecordingsAreAcceptedAndBadOnesRefused) {
         std::vector<TranslationSample>{{0.f, {3.f, 3.f}}, {1.f, {3.f, 3.f}}}}) { // zero length
     ObjectDesc d;
     d.motion.kind = MotionKind::kTranslation;
-    d.motion.translation = s;
+    d.motion.translation.assign(s.begin(), s.end());
     ASSERT_TRUE(w.create_object(d, id).ok());
     for (int k = 0; k < 30; ++k) w.step(1.f / 30.f);
     EXPECT_TRUE(test::all_finite(w.lattice(id)));

@@ -8,6 +8,7 @@
 // Recorded motion: the first `lead` of every loop is the anticipation; the action plays in the
 // rest of the period. Driven motion: World::anticipate(direction, duration) starts one.
 
+#include <memory_resource>
 #include <span>
 #include <vector>
 
@@ -25,14 +26,18 @@ struct AnticipationSettings {
   float distance = 0.15f;       // translation pull-back, in object sizes (longer box side)
   float angle = 0.35f;          // rotation pull-back, radians
   float lead = 0.2f;            // recorded motion: fraction of the loop spent anticipating
-  std::vector<glm::vec2> pose;  // the anticipation pose, canvas pixels at rest (empty: the
-                                // default pose, the line of action squashed to 80 %)
+  std::pmr::vector<glm::vec2> pose;  // the anticipation pose, canvas pixels at rest (empty: the
+                                     // default pose, the line of action squashed to 80 %)
   friend bool operator==(const AnticipationSettings&, const AnticipationSettings&) = default;
 };
 
-// Per-object state: the pose resampled to the row's nodes, and a driven trigger in flight.
+// Per-object state: the pose resampled to the row's nodes, and a driven trigger in flight. Its
+// array (and prepare()'s scratch) comes from `memory` (a world keeps its objects' state in its own
+// memory).
 struct AnticipationContext {
-  std::vector<glm::vec2> pose;  // nx points, rest frame
+  AnticipationContext() = default;
+  explicit AnticipationContext(std::pmr::memory_resource* memory) : pose(memory) {}
+  std::pmr::vector<glm::vec2> pose;  // nx points, rest frame
   float pose_length = 0.f, rest_length = 0.f;
   glm::vec2 trigger_direction{1.f, 0.f};
   float trigger_turn = 0.f;  // driven rotation: +1 / −1 direction of the coming turn, 0 none
@@ -56,7 +61,8 @@ float pull_curve(float p);
 Phase timing(const AnticipationSettings& settings, float tau);
 
 // Resamples the pose (or the default one) to the lattice's line-of-action row. Allocates
-// context.pose (nx points) if its size changes; call when settings change. O(nx + pose points).
+// context.pose (nx points) if its size changes, and scratch for the pose, both from context.pose's
+// resource; call when settings change. O(nx + pose points).
 void prepare(const AnticipationSettings& settings, const LatticeGrid& grid,
              AnticipationContext& context);
 

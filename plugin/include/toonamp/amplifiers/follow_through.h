@@ -42,7 +42,7 @@ struct FollowThroughAccess;  // follow_through.cpp
 class FollowThroughContext {
  public:
   FollowThroughContext() : FollowThroughContext(std::pmr::get_default_resource()) {}
-  explicit FollowThroughContext(std::pmr::memory_resource* memory) : block_(memory) {}
+  explicit FollowThroughContext(std::pmr::memory_resource* memory) : block_(memory), matcher_(memory) {}
   // A copy continues exactly as the original would (its arrays from the original's resource).
   FollowThroughContext(const FollowThroughContext& other);
   FollowThroughContext& operator=(const FollowThroughContext& other);
@@ -54,6 +54,8 @@ class FollowThroughContext {
   // set that stays in the cache (46 KB at 16×16). They must outlive the context's use. Allocates.
   void resize(const LatticeGrid& grid, ShapeMatcher* shared_matcher = nullptr,
               const float* shared_cell_valid = nullptr);
+  // The nodes it is sized for (0 before the first resize()). O(1).
+  std::size_t nodes() const { return nodes_; }
 
  private:
   friend struct detail::FollowThroughAccess;

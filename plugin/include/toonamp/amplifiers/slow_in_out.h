@@ -4,6 +4,7 @@
 // the end; the loop period does not change. Tapping the path adds extra slow points. Timing
 // only: no deformation.
 
+#include <memory_resource>
 #include <vector>
 
 #include "toonamp/export.h"
@@ -25,7 +26,7 @@ struct SlowInOutSettings {
   Profile profile = Profile::bell();   // relative speed along the path at u
   float min_speed = 0.08f;             // floor of the speed, as a fraction of the peak (so the
                                        // ends are slow but not stuck)
-  std::vector<SlowPoint> slow_points;  // extra dips tapped on the path
+  std::pmr::vector<SlowPoint> slow_points;  // extra dips tapped on the path
   float control_point = 0.5f;          // u of the yellow control point shown on path and profile
   friend bool operator==(const SlowInOutSettings&, const SlowInOutSettings&) = default;
 };

@@ -42,19 +42,19 @@ struct Trail {
 struct StagingContext {
   StagingContext() = default;
   explicit StagingContext(std::pmr::memory_resource* memory)
-      : boundary(memory), normal(memory), scratch(memory), key(memory), order(memory), source(memory),
-        slot_width(memory), slot_offset(memory), slot_length(memory), history(memory), count(memory) {}
+      : boundary(memory), normal(memory), order(memory), source(memory), slot_width(memory),
+        slot_offset(memory), slot_length(memory), history(memory), count(memory) {}
   std::pmr::vector<int> boundary;          // solid boundary nodes
   std::pmr::vector<glm::vec2> normal;      // their outward normals at rest
-  std::pmr::vector<int> scratch;           // candidate list while choosing (sized at prepare)
-  std::pmr::vector<float> key;             // candidates' positions across the motion
-  std::pmr::vector<std::uint64_t> order;   // sort keys while choosing (sized at prepare)
-  std::pmr::vector<int> source;            // per trail slot: node, −1 unused
+  std::pmr::vector<std::uint64_t> order;   // while choosing: the candidates, each its position
+                                           // across the motion above its index (sized at prepare)
+  std::pmr::vector<int> source;            // per trail slot (`slots` of them): node, −1 unused
   std::pmr::vector<float> slot_width, slot_offset, slot_length;  // jitter per slot
-  std::pmr::vector<glm::vec2> history;     // capacity × kMaxTrails positions: a ring of steps, each
+  std::pmr::vector<glm::vec2> history;     // capacity × slots positions: a ring of steps, each
                                            // holding every slot's point
   std::pmr::vector<int> count;             // per slot: points recorded
   int capacity = 0, head = 0;
+  int slots = 0;                           // trail slots the history holds (the most trails asked)
   glm::vec2 chosen_for{0.f};          // motion direction the sources were chosen for
   std::uint32_t rng = 1, selections = 0, chosen_seed = 0;
   int chosen_density = 0;
@@ -66,14 +66,20 @@ namespace staging {
 // Finds the solid boundary nodes of the lattice. Allocates; call at creation.
 void prepare(const LatticeGrid& grid, std::span<const std::uint8_t> solid, StagingContext& context);
 
-// Makes room for `settings` (ring buffers of length capacity). Allocates only when it grows;
-// call when settings change.
+// Makes room for `settings`: a ring of length + 1 steps for density trails. A longer ring starts
+// empty; more trails widen it and keep what it holds. Allocates (from the context's memory) only
+// when it grows; call when settings change.
 void reserve(const StagingSettings& settings, StagingContext& context);
+
+// The most trails and trail points collect() writes for `settings`: the density, and density ·
+// (length + 1) (each clamped as the step clamps them). O(1), no allocation.
+std::size_t max_trails(const StagingSettings& settings);
+std::size_t max_trail_points(const StagingSettings& settings);
 
 // Records one internal step: (re)chooses sources if the motion direction `tangent` turned more
 // than 30° since the last choice, appends the sources' positions (x, y) to their rings, and
-// remembers whether `speed` is above the threshold. `frame` rotates the rest normals.
-// O(boundary + density), no allocation.
+// remembers whether `speed` is above the threshold. `frame` rotates the rest normals. Records at
+// most the trails reserve() made room for. O(boundary + density), no allocation.
 void record(const StagingSettings& settings, const LatticeGrid& grid, std::span<const float> x,
             std::span<const float> y, const Rigid2& frame, glm::vec2 tangent, float speed,
             StagingContext& context);
@@ -82,9 +88,9 @@ void record(const StagingSettings& settings, const LatticeGrid& grid, std::span<
 void shift(StagingContext& context, const Rigid2& delta);
 
 // Writes the visible trails: none below the threshold, `density` above it (or fewer if the
-// object has fewer boundary nodes). Points go to `points` (capacity ≥ kMaxTrails ·
-// (kMaxTrailLength + 1)); returns the number of trails written to `trails`. O(points),
-// no allocation.
+// object has fewer boundary nodes). Points go to `points` (room for max_trail_points(settings);
+// trails that do not fit are left out) and the trails to `trails` (room for max_trails(settings));
+// returns the number of trails written. O(points), no allocation.
 int collect(const StagingSettings& settings, const StagingContext& context, glm::vec2 tangent,
             std::span<glm::vec2> points, std::span<Trail> trails);
 
