@@ -118,9 +118,10 @@ struct CScene {
   toonamp_object_id ball{}, box{}, pendulum{}, child{};
 };
 
-// Builds the scene in a new world (ASSERTs inside: call through ASSERT_NO_FATAL_FAILURE).
-inline void build(const SceneData& d, CScene& s) {
-  ASSERT_EQ(toonamp_world_create(nullptr, &s.world), TOONAMP_OK) << toonamp_last_error();
+// Builds the scene in a new world made with `settings` (NULL: the defaults). ASSERTs inside: call
+// through ASSERT_NO_FATAL_FAILURE.
+inline void build(const SceneData& d, CScene& s, const toonamp_world_settings* settings = nullptr) {
+  ASSERT_EQ(toonamp_world_create(settings, &s.world), TOONAMP_OK) << toonamp_last_error();
   ASSERT_EQ(toonamp_world_create_object(s.world, &d.ball, &s.ball), TOONAMP_OK) << toonamp_last_error();
   ASSERT_EQ(toonamp_world_create_object(s.world, &d.box, &s.box), TOONAMP_OK) << toonamp_last_error();
   ASSERT_EQ(toonamp_world_create_object(s.world, &d.pendulum, &s.pendulum), TOONAMP_OK) << toonamp_last_error();

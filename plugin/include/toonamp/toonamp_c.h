@@ -139,9 +139,25 @@ typedef struct toonamp_world toonamp_world;
 // ============================================================================================
 // Descriptions and settings (each with its toonamp_default_*(); ranges are inclusive)
 
+// The host's memory for a world. allocate returns `size` bytes aligned to `alignment` (a power of
+// two), or NULL when it has none: the call that asked then fails with TOONAMP_ERROR_OUT_OF_MEMORY
+// and changes nothing. deallocate takes a block back with the size and alignment it was given
+// for. `user` is the settings' memory_user. Called only from the thread using the world.
+typedef void* (*toonamp_allocate_fn)(size_t size, size_t alignment, void* user);
+typedef void (*toonamp_deallocate_fn)(void* block, size_t size, size_t alignment, void* user);
+
 typedef struct toonamp_world_settings {
   float fixed_dt;        // the internal step (s), [1/1000, 1/15]; default 1/120
   int32_t max_substeps;  // internal steps one step() may run, [1, 1000]; time beyond is dropped
+  // Where the world's memory comes from: both set, or both NULL (the default: the library's own,
+  // huge pages for large worlds). With them, the world handle, everything the world holds and the
+  // arrays toonamp_world_get_amplifiers hands out come from allocate, and toonamp_world_destroy
+  // gives all of it back; what a call converts on the way in (a description, a motion, settings)
+  // is a temporary copy on the heap, freed before the call returns. They must work until the
+  // world is destroyed.
+  toonamp_allocate_fn allocate;
+  toonamp_deallocate_fn deallocate;
+  void* memory_user;     // passed to both
 } toonamp_world_settings;
 
 // One sample of a stroke: position (|x|, |y| <= TOONAMP_MAX_COORDINATE) and full width (pressure),
@@ -374,7 +390,8 @@ TOONAMP_API toonamp_profile toonamp_profile_bell(void);
 // The world
 
 // Makes a world (`settings` NULL: the defaults) and writes it to *out. Fails on a NULL `out`, a
-// setting out of range, or no memory. Allocates; O(1).
+// setting out of range, only one of allocate and deallocate set, or no memory. Allocates (from
+// settings->allocate where set); O(1).
 TOONAMP_API toonamp_result toonamp_world_create(const toonamp_world_settings* settings, toonamp_world** out);
 
 // Frees the world and every object in it (NULL: nothing). Every id and pointer it gave is then

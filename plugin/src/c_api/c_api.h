@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <exception>
+#include <memory_resource>
 #include <new>
 #include <stdexcept>
 #include <vector>
@@ -17,19 +18,63 @@
 
 namespace toonamp::capi {
 
-// The C copies of one object's amplifier arrays, handed out by toonamp_world_get_amplifiers.
+// The C copies of one object's amplifier arrays, handed out by toonamp_world_get_amplifiers, in
+// the world's memory (allocator-aware, so the world's list of them hands its resource on).
 struct AmplifierArrays {
-  std::vector<toonamp_profile_knot> slow_profile, squash_profile;
-  std::vector<toonamp_slow_point> slow_points;
-  std::vector<toonamp_vec2> pose;
+  using allocator_type = std::pmr::polymorphic_allocator<>;
+  AmplifierArrays() = default;
+  explicit AmplifierArrays(const allocator_type& a) : slow_profile(a), squash_profile(a), slow_points(a), pose(a) {}
+  AmplifierArrays(const AmplifierArrays& o, const allocator_type& a)
+      : slow_profile(o.slow_profile, a), squash_profile(o.squash_profile, a), slow_points(o.slow_points, a), pose(o.pose, a) {}
+  AmplifierArrays(AmplifierArrays&& o, const allocator_type& a)
+      : slow_profile(std::move(o.slow_profile), a), squash_profile(std::move(o.squash_profile), a),
+        slow_points(std::move(o.slow_points), a), pose(std::move(o.pose), a) {}
+  AmplifierArrays(const AmplifierArrays&) = default;
+  AmplifierArrays(AmplifierArrays&&) = default;
+  AmplifierArrays& operator=(const AmplifierArrays&) = default;
+  AmplifierArrays& operator=(AmplifierArrays&&) = default;
+  allocator_type get_allocator() const { return pose.get_allocator(); }
+  // Gives the arrays' memory back. No allocation.
+  void release();
+
+  std::pmr::vector<toonamp_profile_knot> slow_profile, squash_profile;
+  std::pmr::vector<toonamp_slow_point> slow_points;
+  std::pmr::vector<toonamp_vec2> pose;
+};
+
+// A C host's allocate/deallocate pair as a memory resource; std::bad_alloc when allocate has none.
+class HostMemory final : public std::pmr::memory_resource {
+ public:
+  HostMemory(toonamp_allocate_fn take, toonamp_deallocate_fn give_back, void* user)
+      : allocate_(take), deallocate_(give_back), user_(user) {}
+
+ private:
+  void* do_allocate(std::size_t bytes, std::size_t align) override {
+    if (void* p = allocate_(bytes, align, user_)) return p;
+    throw std::bad_alloc();
+  }
+  void do_deallocate(void* p, std::size_t bytes, std::size_t align) override { deallocate_(p, bytes, align, user_); }
+  bool do_is_equal(const std::pmr::memory_resource& o) const noexcept override { return this == &o; }
+  toonamp_allocate_fn allocate_;
+  toonamp_deallocate_fn deallocate_;
+  void* user_;
 };
 
 }  // namespace toonamp::capi
 
+// The world behind the handle: made in the host's memory where the settings give one (then the
+// handle, the world and its arrays all live there), else on the heap with the plugin's memory.
 struct toonamp_world {
-  explicit toonamp_world(const toonamp::WorldSettings& settings) : world(settings) {}
+  // Makes a world for checked settings; throws std::bad_alloc. Frees it with destroy().
+  static toonamp_world* make(const toonamp_world_settings& settings);
+  static void destroy(toonamp_world* world);
+
+  explicit toonamp_world(const toonamp_world_settings& settings);
+  toonamp_world_settings c_settings;             // as given (get_settings returns them)
+  toonamp::capi::HostMemory host;                // unused without allocate/deallocate
+  std::pmr::memory_resource* memory;             // &host, or the plugin's
   toonamp::World world;
-  std::vector<toonamp::capi::AmplifierArrays> arrays;  // by object index, grown on demand
+  std::pmr::vector<toonamp::capi::AmplifierArrays> arrays;  // by object index, grown on demand
 };
 
 namespace toonamp::capi {
@@ -156,7 +201,7 @@ void check_transform(Check& c, const char* at, const toonamp_rigid2& t);
 
 // --- conversions (settings_c.cpp); the C structs must have passed their checks ---------------
 
-WorldSettings to_cpp(const toonamp_world_settings& s);
+WorldSettings to_cpp(const toonamp_world_settings& s);  // (memory: nullptr; the C world sets it)
 LatticeSettings to_cpp(const toonamp_lattice_settings& s);
 SolverSettings to_cpp(const toonamp_solver_settings& s);
 Motion to_cpp(const toonamp_motion& m);

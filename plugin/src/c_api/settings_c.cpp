@@ -43,7 +43,7 @@ Profile to_cpp(const toonamp_profile& p) {
   return out;
 }
 
-toonamp_profile to_c(const Profile& p, std::vector<toonamp_profile_knot>& storage) {
+toonamp_profile to_c(const Profile& p, std::pmr::vector<toonamp_profile_knot>& storage) {
   storage.clear();
   for (const ProfileKnot& k : p.knots) storage.push_back({k.u, k.value});
   return {storage.data(), storage.size()};
@@ -53,7 +53,7 @@ toonamp_profile to_c(const Profile& p, std::vector<toonamp_profile_knot>& storag
 
 // --- C to C++ -----------------------------------------------------------------------------------
 
-WorldSettings to_cpp(const toonamp_world_settings& s) { return {s.fixed_dt, s.max_substeps}; }
+WorldSettings to_cpp(const toonamp_world_settings& s) { return {s.fixed_dt, s.max_substeps, nullptr}; }
 
 LatticeSettings to_cpp(const toonamp_lattice_settings& s) { return {s.resolution, s.cell_size, s.margin}; }
 
@@ -140,7 +140,7 @@ ObjectDesc to_cpp(const toonamp_object_desc& d) {
 
 // --- C++ to C -----------------------------------------------------------------------------------
 
-toonamp_world_settings to_c(const WorldSettings& s) { return {s.fixed_dt, s.max_substeps}; }
+toonamp_world_settings to_c(const WorldSettings& s) { return {s.fixed_dt, s.max_substeps, nullptr, nullptr, nullptr}; }
 
 toonamp_lattice_settings to_c(const LatticeSettings& s) { return {s.resolution, s.cell_size, s.margin}; }
 
@@ -163,8 +163,9 @@ toonamp_time_warp_settings to_c(const TimeWarpSettings& s) { return {s.enabled, 
 }  // namespace
 
 void to_c(const AmplifierSettings& a, AmplifierArrays& arrays, toonamp_amplifier_settings& out) {
-  // Fill the arrays first: if one allocation fails, `out` is left as it was.
-  AmplifierArrays fresh;
+  // Fill the arrays first: if one allocation fails, `out` is left as it was. (In the arrays' own
+  // memory, so the move below hands the buffers over.)
+  AmplifierArrays fresh(arrays.get_allocator());
   const toonamp_profile slow_profile = to_c(a.slow_in_out.profile, fresh.slow_profile);
   const toonamp_profile squash_profile = to_c(a.squash_stretch.profile, fresh.squash_profile);
   for (const SlowPoint& p : a.slow_in_out.slow_points) fresh.slow_points.push_back({p.u, p.depth, p.width});

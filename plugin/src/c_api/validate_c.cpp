@@ -32,6 +32,9 @@ void check_profile(Check& c, const char* at, const char* field, const toonamp_pr
 void check_world_settings(Check& c, const char* at, const toonamp_world_settings& s) {
   c.number(s.fixed_dt, double(1.f / 1000.f), double(1.f / 15.f), "%s.fixed_dt", at);
   c.integer(s.max_substeps, 1, 1000, "%s.max_substeps", at);
+  c.that(!s.allocate == !s.deallocate, TOONAMP_ERROR_INVALID_ARGUMENT,
+         "%s.allocate is %s but %s.deallocate is %s: set both or neither", at, s.allocate ? "set" : "NULL", at,
+         s.deallocate ? "set" : "NULL");
 }
 
 void check_lattice(Check& c, const char* at, const toonamp_lattice_settings& s) {

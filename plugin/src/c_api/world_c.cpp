@@ -5,10 +5,59 @@
 #include <vector>
 
 #include "c_api.h"
+#include "toonamp/memory.h"
 #include "toonamp/version.h"
 
 using namespace toonamp;
 using namespace toonamp::capi;
+
+void toonamp::capi::AmplifierArrays::release() {
+  for (auto* v : {&slow_profile, &squash_profile}) v->clear(), v->shrink_to_fit();
+  slow_points.clear(), slow_points.shrink_to_fit();
+  pose.clear(), pose.shrink_to_fit();
+}
+
+namespace {
+
+bool has_host_memory(const toonamp_world_settings& s) { return s.allocate && s.deallocate; }
+
+WorldSettings world_settings(const toonamp_world_settings& c, std::pmr::memory_resource* memory) {
+  WorldSettings s = to_cpp(c);
+  s.memory = memory;
+  return s;
+}
+
+}  // namespace
+
+toonamp_world::toonamp_world(const toonamp_world_settings& settings)
+    : c_settings(settings),
+      host(settings.allocate, settings.deallocate, settings.memory_user),
+      memory(has_host_memory(settings) ? static_cast<std::pmr::memory_resource*>(&host) : huge_page_memory()),
+      world(world_settings(settings, memory)),
+      arrays(memory) {}
+
+toonamp_world* toonamp_world::make(const toonamp_world_settings& settings) {
+  if (!has_host_memory(settings)) return new toonamp_world(settings);
+  void* p = settings.allocate(sizeof(toonamp_world), alignof(toonamp_world), settings.memory_user);
+  if (!p) throw std::bad_alloc();
+  try {
+    return new (p) toonamp_world(settings);
+  } catch (...) {
+    settings.deallocate(p, sizeof(toonamp_world), alignof(toonamp_world), settings.memory_user);
+    throw;
+  }
+}
+
+void toonamp_world::destroy(toonamp_world* world) {
+  if (!world) return;
+  if (!has_host_memory(world->c_settings)) {
+    delete world;
+    return;
+  }
+  const toonamp_world_settings s = world->c_settings;
+  world->~toonamp_world();
+  s.deallocate(world, sizeof(toonamp_world), alignof(toonamp_world), s.memory_user);
+}
 
 namespace {
 
@@ -46,15 +95,20 @@ toonamp_result toonamp_world_create(const toonamp_world_settings* settings, toon
     const toonamp_world_settings s = settings ? *settings : toonamp_default_world_settings();
     check_world_settings(c, "settings", s);
     if (!c.ok()) return c.result();
-    *out = new toonamp_world(to_cpp(s));
+    *out = toonamp_world::make(s);
     return TOONAMP_OK;
   });
 }
 
-void toonamp_world_destroy(toonamp_world* world) { delete world; }
+void toonamp_world_destroy(toonamp_world* world) { toonamp_world::destroy(world); }
 
 toonamp_result toonamp_world_get_settings(const toonamp_world* world, toonamp_world_settings* out) {
-  return value_out(__func__, world, "world", out, "out", [&] { return to_c(cpp(world).settings()); });
+  return value_out(__func__, world, "world", out, "out", [&] {
+    toonamp_world_settings s = to_c(cpp(world).settings());
+    s.allocate = world->c_settings.allocate, s.deallocate = world->c_settings.deallocate;
+    s.memory_user = world->c_settings.memory_user;
+    return s;
+  });
 }
 
 toonamp_result toonamp_world_step(toonamp_world* world, float dt) {
@@ -106,7 +160,7 @@ toonamp_result toonamp_world_destroy_object(toonamp_world* world, toonamp_object
     Check c(fn);
     if (!live(c, world, id)) return c.result();
     if (Status s = cpp(world).destroy_object(to_cpp(id)); !s) return from_status(fn, s);
-    if (id.index < world->arrays.size()) world->arrays[id.index] = AmplifierArrays{};
+    if (id.index < world->arrays.size()) world->arrays[id.index].release();
     return TOONAMP_OK;
   });
 }
