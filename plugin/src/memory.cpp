@@ -124,10 +124,13 @@ void* WorldMemory::carve(std::size_t bytes, std::size_t align) {
     }
   }
   // A new chunk: a sixteenth of what the world holds (so little of it waits unused at the end of
-  // the last chunk), within bounds. A block too big for a quarter of that gets a chunk of its own
-  // and the current one stays, so what is left unused at a chunk's end stays under a quarter.
+  // the last chunk), or over the huge pages half of it (so a world of 4 MB and more gets whole
+  // 2 MB chunks, the ones huge pages back), within bounds. A block too big for a quarter of that
+  // gets a chunk of its own and the current one stays, so what is left unused at a chunk's end
+  // stays under a quarter.
   const std::size_t header = round_up(sizeof(Chunk), kCacheLine);
-  const std::size_t next = std::clamp(round_up(held_ / 16, std::size_t(4) << 10), kFirstChunk, kMaxChunk);
+  const std::size_t share = held_ / (upstream_ == huge_page_memory() ? 2 : 16);
+  const std::size_t next = std::clamp(round_up(share, std::size_t(4) << 10), kFirstChunk, kMaxChunk);
   const bool own = header + bytes + align > next / 4;
   const std::size_t size = own ? round_up(header + bytes, kCacheLine) : next;
   std::byte* base = static_cast<std::byte*>(upstream_->allocate(size, kCacheLine));

@@ -29,11 +29,12 @@ class HugePages final : public std::pmr::memory_resource {
 // One world's memory. Blocks up to kLargest bytes are carved one after another from chunks, so
 // what one object asks for at creation lies together; a freed block waits in its size class's
 // list for the next request of that class (an object made after one destroyed reuses its
-// blocks). Chunks grow with the world: kFirstChunk, then a sixteenth of what it holds, up to
-// kMaxChunk, so a world of one small object takes tens of kilobytes, one of a hundred objects
-// wastes little at its last chunk's end, and a large one takes whole 2 MB chunks (the size huge
-// pages come in). Larger blocks go straight to the upstream and back. Everything returns to the
-// upstream when the WorldMemory goes. Not thread-safe (a World is not).
+// blocks). Chunks grow with the world: kFirstChunk, then a sixteenth of what it holds (half, over
+// huge_page_memory(), so that worlds of 4 MB and more get whole 2 MB chunks, the size huge pages
+// come in), up to kMaxChunk: a world of one small object takes tens of kilobytes, one of a hundred
+// objects wastes little at its last chunk's end. Larger blocks go straight to the upstream and
+// back. Everything returns to the upstream when the WorldMemory goes. Not thread-safe (a World is
+// not).
 class WorldMemory final : public std::pmr::memory_resource {
  public:
   static constexpr std::size_t kFirstChunk = std::size_t(16) << 10;

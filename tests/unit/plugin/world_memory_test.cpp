@@ -122,6 +122,8 @@ TEST(WorldMemory, EveryByteComesFromTheHostAndGoesBack) {
   AmplifierSettings more_trails = descs[0].amplifiers, staging_off = descs[0].amplifiers;
   more_trails.staging.density = 20, more_trails.staging.length = 60;
   staging_off.staging.enabled = false;
+  AmplifierSettings wider = descs[4].amplifiers;
+  wider.staging.density = 12;  // more trails, as long: the ring widens
   const Motion recorded = test::back_and_forth({400.f, 0.f}, {700.f, 100.f}, 2.f);  // for the driven one, later
   HostMemory host;
   std::vector<ObjectId> ids;
@@ -146,6 +148,9 @@ TEST(WorldMemory, EveryByteComesFromTheHostAndGoesBack) {
       if (f == 40) {
         ASSERT_TRUE(w.set_amplifiers(ids[0], more_trails).ok());
         ASSERT_TRUE(w.set_amplifiers(ids[1], staging_off).ok());
+      }
+      if (f == 50) {
+        ASSERT_TRUE(w.set_amplifiers(ids[4], wider).ok());
       }
       if (f == 60) {
         ASSERT_TRUE(w.destroy_object(ids[3]).ok());
