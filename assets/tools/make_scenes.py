@@ -6,7 +6,8 @@
 
 The scenes recreate the examples of "Motion Amplifiers" (CHI 2016): the bouncing ball
 (Fig. 3, 9), the rocket (Fig. 4), the flower pot (Fig. 5), the bird (Fig. 10), the fox
-(Fig. 12), the rat on a cart, the snake (Fig. 11), plus a PNG sprite.
+(Fig. 12), the rat on a cart, the snake (Fig. 11), plus a PNG sprite, and a comet on a zigzag
+of 150-degree turns with every amplifier on (the paper's own limitation, Fig. 21b).
 """
 import json
 import math
@@ -319,6 +320,70 @@ def snake():
     scene("snake", 680, 440, "#f8f9fa", rocks, [obj])
 
 
+def zigzag():
+    # A comet darts along a zigzag of 150-degree turns (legs 75 degrees either side of its way),
+    # every amplifier on: it eases into each corner, its line of action rounds the corner as
+    # tightly as its thickness allows, its tail lags and streams, speed lines trail it, and a
+    # spark rides on it (secondary motion). The path is open: at the end the comet starts again from the left.
+    period = 4.8
+    legs, leg = 5, 200.0
+    a = math.radians(75)
+    x0, y0 = 150, 292
+    corners = [(x0, y0)]
+    for k in range(legs):
+        px, py = corners[-1]
+        corners.append((px + leg * math.cos(a), py - (1 if k % 2 == 0 else -1) * leg * math.sin(a)))
+
+    def bolt(s):
+        f = s * legs
+        k = min(int(f), legs - 1)
+        t = f - k
+        (ax, ay), (bx, by) = corners[k], corners[k + 1]
+        return (ax + (bx - ax) * t, ay + (by - ay) * t)
+
+    # The comet, pointing the way it goes: a head of radius 9 and a tapering tail, 127 px long.
+    hx, hy, r, tip = x0 + 48, y0, 9.0, x0 - 66
+    head = [(hx + r * math.cos(t), hy + r * math.sin(t), 4) for t in [-math.pi / 2 + math.pi * i / 40 for i in range(41)]]
+    upper = [(hx + (tip - hx) * f, hy + r * (1 - f) * (1 - 0.3 * f), 4 * (1 - 0.7 * f)) for f in [i / 24 for i in range(1, 25)]]
+    lower = [(hx + (tip - hx) * f, hy - r * (1 - f) * (1 - 0.3 * f), 4 * (1 - 0.7 * f)) for f in [i / 24 for i in range(23, -1, -1)]]
+    comet = [stroke(head + upper + lower, "#e8590c"),
+             stroke([(hx - 18 - 70 * i / 16, hy - 3.5 * (1 - 0.6 * i / 16), 2) for i in range(17)], "#f59f00"),
+             stroke([(hx - 18 - 70 * i / 16, hy + 3.5 * (1 - 0.6 * i / 16), 2) for i in range(17)], "#f59f00"),
+             stroke([(hx + 2, hy - 2, 5)], "#fff4e6")]
+    sx, sy = hx - 6, hy - 16
+    spark = [stroke([(sx - 6, sy), (sx, sy - 1.5), (sx + 6, sy), (sx, sy + 1.5), (sx - 6, sy)], "#fab005", width=2),
+             stroke([(sx, sy - 6), (sx + 1.5, sy), (sx, sy + 6), (sx - 1.5, sy), (sx, sy - 6)], "#fab005", width=2)]
+    sky = [stroke([(x, y, w)], "#ced4da") for x, y, w in [(40, 40, 4), (520, 60, 5), (90, 300, 3), (500, 300, 4), (300, 24, 3)]]
+    objs = [
+        {
+            "name": "comet",
+            "strokes": comet,
+            "lattice": {"resolution": 16},
+            # The head and the front of the body hold their shape; the tail streams behind.
+            "roles": [{"role": "rigid", "polygon": rect_poly(x0 - 30, y0 - 30, x0 + 80, y0 + 30)}],
+            "motion": {"kind": "translation", "period": period, "samples": samples(bolt, period, 100)},
+            "amplifiers": {
+                # Slow into each sharp turn and out of it, as an animator would time a zigzag.
+                "slow_in_out": {"enabled": True, "slow_points": [{"u": k / legs, "depth": 0.5, "width": 0.04} for k in range(1, legs)]},
+                "squash_stretch": {"enabled": True, "strength": 0.3},
+                "follow_through": {"enabled": True, "strength": 0.3},
+                "arcs": {"enabled": True},
+                "anticipation": {"enabled": True, "lead": 0.12, "distance": 0.15},
+                "staging": {"enabled": True, "threshold": 160, "density": 4, "length": 16, "width": 2.5},
+            },
+        },
+        {
+            "name": "spark",
+            "strokes": spark,
+            "lattice": {"resolution": 6},
+            "parent": "comet",
+            # Locked to the comet's node under it (a lattice this small has no tail to lag).
+            "amplifiers": {"secondary_motion": {"enabled": True}},
+        },
+    ]
+    scene("zigzag", 560, 340, "#f3f0ff", sky, objs)
+
+
 def png(path, w, h, pixel):
     rows = b""
     for y in range(h):
@@ -384,5 +449,5 @@ def sprite():
 if __name__ == "__main__":
     os.makedirs(SCENES, exist_ok=True)
     os.makedirs(SPRITES, exist_ok=True)
-    for make in (bouncing_ball, rocket, flower_pot, bird, fox, cart, snake, sprite):
+    for make in (bouncing_ball, rocket, flower_pot, bird, fox, cart, snake, sprite, zigzag):
         make()

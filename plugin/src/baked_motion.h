@@ -11,6 +11,19 @@
 
 namespace toonamp::detail {
 
+// The centre's path with its corners rounded (line_of_action.h, round_corners): what arcs lays a
+// thick object's line of action along. Made once per object, so the rounding belongs to the path
+// and an object sliding round a corner moves smoothly.
+struct RoundedPath {
+  static constexpr int kSamples = 257;
+  float radius = -1.f;   // what its corners were rounded to (< 0: not made yet)
+  float fold = 0.f;      // rounded only where the path turned tighter than this somewhere
+  bool changed = false;  // some corner was rounded (else the path itself is the answer)
+  glm::vec2 loop{0.f};   // a closed path: how far the rounded curve runs on over one loop
+  glm::vec2 end_direction[2] = {};  // an open path: where the rounded curve goes on past u = 0, 1
+  std::array<glm::vec2, kSamples> curve{};  // at the centre path's own samples, u = k/(kSamples−1)
+};
+
 struct BakedMotion {
   static constexpr int kSamples = 257;
   // (The scalars first, together: the step reads all of them and only a few table entries.)
@@ -28,6 +41,7 @@ struct BakedMotion {
   std::array<glm::vec2, kSamples> offset{};  // translation vs u (uniform in arc length)
   std::array<float, kSamples> angle{};       // rotation vs u (uniform in |Δangle|)
   TimingTable recorded = uniform_timing();   // the performer's timing
+  RoundedPath rounded;                       // for arcs, made when first asked (round_corners)
 };
 
 // Builds `motion` for an object whose lattice centre rests at `centre0`. Fails with
@@ -56,6 +70,19 @@ inline __attribute__((always_inline)) glm::vec2 centre_at(const BakedMotion& m, 
   const glm::vec2 c = apply(frame_at(m, end), m.centre0);
   const glm::vec2 t = m.end_tangent[u < 0.f ? 0 : 1];
   return c + (u - end) * m.length * t;
+}
+// The rounded centre path (m.rounded, made) at parameter u; outside [0,1] a closed path runs on
+// by whole loops, an open one along its rounded end directions. O(1).
+inline __attribute__((always_inline)) glm::vec2 rounded_at(const BakedMotion& m, float u) {
+  const RoundedPath& r = m.rounded;
+  if (!std::isfinite(u)) u = 0.f;
+  if (u >= 0.f && u <= 1.f) return lerp_table(r.curve, u);
+  if (m.closed) {
+    const float loops = std::floor(u);
+    return lerp_table(r.curve, u - loops) + loops * r.loop;
+  }
+  return u < 0.f ? r.curve.front() + u * m.length * r.end_direction[0]
+                 : r.curve.back() + (u - 1.f) * m.length * r.end_direction[1];
 }
 // Unit direction of the centre's motion at u, or `fallback` where it does not move. O(1).
 glm::vec2 tangent_at(const BakedMotion& m, float u, glm::vec2 fallback);

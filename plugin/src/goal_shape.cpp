@@ -45,40 +45,23 @@ void add_columns_to(const LatticeGrid& grid, const GoalColumns& g, std::span<flo
   }
 }
 
-TOONAMP_HOT void projection_range(const LatticeGrid& grid, const GoalColumns& g, glm::vec2 tangent, float& lo, float& hi) {
-  // Along a column the goal is linear in the row, so the side columns reach their extremes in
-  // the first and last rows: those two rows are the whole boundary's range.
-  const float d0 = float(-grid.line_of_action_row()), d1 = float(grid.ny - 1 - grid.line_of_action_row());
-  float l0 = 1e30f, l1 = 1e30f, h0 = -1e30f, h1 = -1e30f;  // two chains each (min/max latency)
-  for (int c = 0; c < grid.nx; ++c) {
-    const float a = (g.px[c] + d0 * g.qx[c]) * tangent.x + (g.py[c] + d0 * g.qy[c]) * tangent.y;
-    const float b = (g.px[c] + d1 * g.qx[c]) * tangent.x + (g.py[c] + d1 * g.qy[c]) * tangent.y;
-    l0 = std::min(l0, a), h0 = std::max(h0, a);
-    l1 = std::min(l1, b), h1 = std::max(h1, b);
-  }
-  lo = std::min(l0, l1), hi = std::max(h0, h1);
-}
-
 namespace {
 
-// The per-node stages in order, each its amplifier's own: the time warp, squash & stretch (about
-// the centre), the lock.
-template <bool kWarp, bool kSquash, bool kLock>
-inline __attribute__((always_inline)) void stage(const time_warp::NodeStage& w,
-                                                 const squash_stretch::NodeStage& scale,
+// The per-node stages in order, each its amplifier's own: squash & stretch (about the centre),
+// the lock.
+template <bool kSquash, bool kLock>
+inline __attribute__((always_inline)) void stage(const squash_stretch::NodeStage& scale,
                                                  const secondary_motion::NodeStage& turn, float& a, float& b) {
-  if constexpr (kWarp) w(a, b);
   if constexpr (kSquash) scale(a, b);
   if constexpr (kLock) turn(a, b);
 }
 
-template <bool kWarp, bool kSquash, bool kLock>
+template <bool kSquash, bool kLock>
 inline __attribute__((always_inline)) void fill(const LatticeGrid& grid, const GoalColumns& g, const NodeStages& st,
                                                 float* __restrict tx, float* __restrict ty) {
   const int row = grid.line_of_action_row();
   const std::size_t nx = std::size_t(grid.nx);
   // (Copies: the loop reads them from registers, not through `st`.)
-  const time_warp::NodeStage w = st.w;
   const squash_stretch::NodeStage scale = st.scale;
   const secondary_motion::NodeStage turn = st.turn;
   const float* __restrict px = g.px;
@@ -91,7 +74,7 @@ inline __attribute__((always_inline)) void fill(const LatticeGrid& grid, const G
       const float d = float(r - row);
       TOONAMP_IVDEP for (std::size_t c = 0; c < nx; ++c) {
         float a = px[c] + d * qx[c], b = py[c] + d * qy[c];
-        stage<kWarp, kSquash, kLock>(w, scale, turn, a, b);
+        stage<kSquash, kLock>(scale, turn, a, b);
         tx[std::size_t(r) * nx + c] = a;
         ty[std::size_t(r) * nx + c] = b;
       }
@@ -117,7 +100,7 @@ inline __attribute__((always_inline)) void fill(const LatticeGrid& grid, const G
       const float k = c0f + float(int(l));
       const float d = d0 + ((k >= nxf ? 1.f : 0.f) + (k >= nx2f ? 1.f : 0.f));
       float a = px[c0 + l] + d * qx[c0 + l], b = py[c0 + l] + d * qy[c0 + l];
-      stage<kWarp, kSquash, kLock>(w, scale, turn, a, b);
+      stage<kSquash, kLock>(scale, turn, a, b);
       x[l] = a;
       y[l] = b;
     }
@@ -125,18 +108,11 @@ inline __attribute__((always_inline)) void fill(const LatticeGrid& grid, const G
   }
 }
 
-template <bool kWarp, bool kSquash>
+template <bool kSquash>
 inline __attribute__((always_inline)) void fill_lock(const LatticeGrid& grid, const GoalColumns& g,
                                                      const NodeStages& st, float* tx, float* ty) {
-  if (st.lock) fill<kWarp, kSquash, true>(grid, g, st, tx, ty);
-  else fill<kWarp, kSquash, false>(grid, g, st, tx, ty);
-}
-
-template <bool kWarp>
-inline __attribute__((always_inline)) void fill_squash(const LatticeGrid& grid, const GoalColumns& g,
-                                                       const NodeStages& st, float* tx, float* ty) {
-  if (st.squash) fill_lock<kWarp, true>(grid, g, st, tx, ty);
-  else fill_lock<kWarp, false>(grid, g, st, tx, ty);
+  if (st.lock) fill<kSquash, true>(grid, g, st, tx, ty);
+  else fill<kSquash, false>(grid, g, st, tx, ty);
 }
 
 }  // namespace
@@ -147,8 +123,8 @@ TOONAMP_HOT TOONAMP_CLONES void fill_goal(const LatticeGrid& grid, GoalColumns& 
     const int c = j < grid.nx ? j : j - grid.nx;
     g.px[grid.nx + j] = g.px[c], g.py[grid.nx + j] = g.py[c], g.qx[grid.nx + j] = g.qx[c], g.qy[grid.nx + j] = g.qy[c];
   }
-  if (stages.warp) fill_squash<true>(grid, g, stages, tx, ty);
-  else fill_squash<false>(grid, g, stages, tx, ty);
+  if (stages.squash) fill_lock<true>(grid, g, stages, tx, ty);
+  else fill_lock<false>(grid, g, stages, tx, ty);
 }
 
 }  // namespace toonamp::detail

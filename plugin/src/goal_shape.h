@@ -3,11 +3,12 @@
 //
 // The rigid frame, anticipation's pose and arcs each move a lattice column along a straight line:
 // node (c, r) = p_c + (r − row)·q_c, with row the line of action. So those stages only add to
-// per-column lines (GoalColumns, O(nx) each: arcs::add_columns, anticipation::add_columns), and
-// one per-node pass (fill_goal) expands the columns and runs the stages that act per node, the
-// time warp's, squash & stretch's and secondary motion's NodeStage, in that order. Each stage is
-// its amplifier's, in its own files (amplifiers/*_stage.h); its span function (arcs::apply,
-// squash_stretch::apply, ...) runs the same stage on its own. This file only composes them.
+// per-column lines (GoalColumns, O(nx) each: arcs::add_columns, anticipation::add_columns; the time
+// warp retimes the path arcs lays the line along), and one per-node pass (fill_goal) expands the
+// columns and runs the stages that act per node, squash & stretch's and secondary motion's
+// NodeStage, in that order. Each stage is its amplifier's, in its own files (amplifiers/*_stage.h);
+// its span function (arcs::apply, squash_stretch::apply, ...) runs the same stage on its own. This
+// file only composes them.
 
 #include <span>
 
@@ -15,7 +16,6 @@
 
 #include "amplifiers/secondary_motion_stage.h"
 #include "amplifiers/squash_stretch_stage.h"
-#include "amplifiers/time_warp_stage.h"
 #include "toonamp/lattice.h"
 #include "toonamp/motion.h"
 
@@ -41,15 +41,10 @@ void add_columns_to(const LatticeGrid& grid, const GoalColumns& g, std::span<flo
 // The per-node stages of fill_goal, each its amplifier's own (amplifiers/*_stage.h), run in this
 // order where switched on.
 struct NodeStages {
-  bool warp = false, squash = false, lock = false;
-  time_warp::NodeStage w;
+  bool squash = false, lock = false;
   squash_stretch::NodeStage scale;
   secondary_motion::NodeStage turn;
 };
-
-// The projections on `tangent` of the columns' boundary nodes (where a lattice reaches its
-// extremes): [lo, hi].
-void projection_range(const LatticeGrid& grid, const GoalColumns& g, glm::vec2 tangent, float& lo, float& hi);
 
 // t(c, r) = the stages applied to p_c + (r − row)·q_c. O(nodes).
 // Writes g's columns nx … nx + kGoalBlock − 1 (the first ones repeated).

@@ -36,6 +36,32 @@ inline __attribute__((always_inline)) T lerp_table(const std::array<T, N>& t, fl
 
 inline glm::vec2 perp(glm::vec2 t) { return {-t.y, t.x}; }
 
+// atan2(y, x) by a polynomial, within 2e-6 rad of the exact angle; the same bits on every libm,
+// and cheap enough for a loop over a lattice's columns. 0 at the origin. O(1).
+inline float poly_atan2(float y, float x) {
+  const float ax = std::fabs(x), ay = std::fabs(y);
+  const float hi = std::max(ax, ay), lo = std::min(ax, ay);
+  const float a = hi > 0.f ? lo / hi : 0.f, s = a * a;
+  float r = a * (0.99997726f + s * (-0.33262347f + s * (0.19354346f + s * (-0.11643287f + s * (0.05265332f + s * -0.01172120f)))));
+  if (ay > ax) r = 1.57079633f - r;
+  if (x < 0.f) r = 3.14159265f - r;
+  return y < 0.f ? -r : r;
+}
+
+// (cos x, sin x) by polynomials for |x| ≤ π, within 1e-6 of the exact values; exactly (1, 0) at
+// x = 0. O(1).
+inline glm::vec2 poly_cos_sin(float x) {
+  // sin and cos on [−π/2, π/2], the rest by symmetry about ±π/2.
+  const float half_pi = 1.57079633f, pi = 3.14159265f;
+  float r = x, sign = 1.f;
+  if (x > half_pi) r = pi - x, sign = -1.f;
+  if (x < -half_pi) r = -pi - x, sign = -1.f;
+  const float s = r * r;
+  const float sine = r * (1.f + s * (-1.f / 6.f + s * (1.f / 120.f + s * (-1.f / 5040.f + s * (1.f / 362880.f + s * (-1.f / 39916800.f))))));
+  const float cosine = 1.f + s * (-0.5f + s * (1.f / 24.f + s * (-1.f / 720.f + s * (1.f / 40320.f + s * (-1.f / 3628800.f + s * (1.f / 479001600.f))))));
+  return {sign * cosine, sine};
+}
+
 // A Rigid2 with its cosine and sine evaluated once, for loops over nodes.
 struct Transform {
   float c = 1.f, s = 0.f;

@@ -17,13 +17,26 @@
 
 namespace toonamp::arcs {
 
+// How tight the line of action may bend, in half heights of the lattice: at one its innermost row
+// would close up to a point; the rest is room for a polygon of columns laid along an arc. And
+// how tightly a recorded path's corners are rounded when it has one: more generously, because an
+// outline bent as tight as that creases at its cells' edges (at twice it creases no more than on
+// the snake sample's path).
+constexpr float kFoldRadius = 1.15f;
+constexpr float kBendRadius = 2.0f;
+
+bool bends(const ArcsSettings& settings) { return std::isfinite(settings.strength) && settings.strength > 0.f; }
+
+float fold_radius(const LatticeGrid& grid) { return kFoldRadius * float(grid.ny / 2) * grid.cell_size; }
+float bend_radius(const LatticeGrid& grid) { return kBendRadius * float(grid.ny / 2) * grid.cell_size; }
+
 void mark_line_of_action(const LatticeGrid& grid, std::span<NodeRole> roles) {
   const int row = grid.line_of_action_row();
   for (int c = 0; c < grid.nx; ++c) roles[std::size_t(grid.index(c, row))] = NodeRole::kRigid;
 }
 
 TOONAMP_HOT void add_columns(const ArcsSettings& settings, const LatticeGrid& grid, const Rigid2& frame, glm::vec2 tangent,
-                 const CentrePath& path, detail::GoalColumns& g) {
+                 const CentrePath& path, detail::GoalColumns& g, float thickness) {
   const float k = std::isfinite(settings.strength) ? std::clamp(settings.strength, 0.f, 1.f) : 0.f;
   if (k == 0.f) return;
   // Which end of the row leads: the one the motion points to. Node order stays left to right, so
@@ -36,11 +49,22 @@ TOONAMP_HOT void add_columns(const ArcsSettings& settings, const LatticeGrid& gr
   path.along(-mid, lead * grid.cell_size, std::span(curve, std::size_t(grid.nx)));
   for (int c = 0; c < grid.nx; ++c)
     if (!detail::finite(curve[c])) curve[c] = apply(frame, grid.rest(c, row));
+  // A corner the object is too thick to follow (paper Fig. 21b: on a zigzag the outline crumples)
+  // is rounded: the line bends no tighter than fold_radius (times the thickness). A recorded path
+  // comes rounded already (min_radius); a driven one is rounded here, from the centre out.
+  const float thick = std::isfinite(thickness) ? std::clamp(thickness, 0.25f, 4.f) : 1.f;
+  const float h = thick * grid.cell_size, radius = thick * fold_radius(grid);
+  if (path.min_radius() < radius && detail::bends_too_sharply(std::span(curve, std::size_t(grid.nx)), radius)) {
+    float arc[kMaxLatticeSide];
+    for (int c = 0; c < grid.nx; ++c) arc[c] = path.arc_of(float(c - mid) * lead * grid.cell_size);
+    detail::limit_bend(std::span(curve, std::size_t(grid.nx)), std::span(arc, std::size_t(grid.nx)), mid, radius);
+  }
   const std::span<const glm::vec2> line(curve, std::size_t(grid.nx));
   const glm::vec2 fallback = detail::safe_normalize(lead * tangent, row_dir);
-  // Each node: its column's path point plus its rest distance from the line of action along the
-  // normal; the targets move by strength · (that − the rigid frame's place). Per column a line:
-  // at the line of action k·(path point − rigid place), one row down k·(h·normal − rigid row step).
+  // Each node: its column's path point plus its rest distance from the line of action (times
+  // `thickness`) along the normal; the targets move by strength · (that − the rigid frame's
+  // place). Per column a line: at the line of action k·(path point − rigid place), one row down
+  // k·(h·normal − rigid row step).
   const detail::Transform place(frame);
   const glm::vec2 down = place.rotate({0.f, grid.cell_size});
   // Tangents by central differences (curve_tangent's common case, in a loop that vectorises);
@@ -66,19 +90,19 @@ TOONAMP_HOT void add_columns(const ArcsSettings& settings, const LatticeGrid& gr
       }
   for (int c = 0; c < nx; ++c) {
     const glm::vec2 at = curve[c] - place(grid.rest(c, row));
-    const float stepx = grid.cell_size * -uy[c] - down.x, stepy = grid.cell_size * ux[c] - down.y;
+    const float stepx = h * -uy[c] - down.x, stepy = h * ux[c] - down.y;
     g.px[c] += k * at.x, g.py[c] += k * at.y;
     g.qx[c] += k * stepx, g.qy[c] += k * stepy;
   }
 }
 
 void apply(const ArcsSettings& settings, const LatticeGrid& grid, const Rigid2& frame, glm::vec2 tangent,
-           const CentrePath& path, std::span<float> tx, std::span<float> ty, std::span<float> scratch) {
+           const CentrePath& path, std::span<float> tx, std::span<float> ty, std::span<float> scratch, float thickness) {
   const float k = std::isfinite(settings.strength) ? std::clamp(settings.strength, 0.f, 1.f) : 0.f;
   if (k == 0.f || scratch.size() < std::size_t(4 * grid.nx)) return;
   detail::GoalColumns g;
   g.clear(grid.nx);
-  add_columns(settings, grid, frame, tangent, path, g);
+  add_columns(settings, grid, frame, tangent, path, g, thickness);
   detail::add_columns_to(grid, g, tx, ty);
 }
 

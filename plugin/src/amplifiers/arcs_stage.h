@@ -7,8 +7,18 @@
 
 namespace toonamp::arcs {
 
-// arcs::apply's displacement, as column lines added to `g`. O(nx), no allocation.
+// Whether arcs bends the line at all (strength above 0). O(1).
+bool bends(const ArcsSettings& settings);
+
+// How tightly a line of action may bend on `grid` (at thickness 1) before the lattice's inside
+// folds, px: fold_radius. What a recorded path's corners are rounded to when it has one tighter
+// than that (round_corners), more generously, so the outline bends smoothly: bend_radius. O(1).
+float fold_radius(const LatticeGrid& grid);
+float bend_radius(const LatticeGrid& grid);
+
+// arcs::apply's displacement, as column lines added to `g`. O(nx), no allocation (O(nx) more
+// where the line must be kept from bending too tightly).
 void add_columns(const ArcsSettings& settings, const LatticeGrid& grid, const Rigid2& frame, glm::vec2 tangent,
-                 const CentrePath& path, detail::GoalColumns& g);
+                 const CentrePath& path, detail::GoalColumns& g, float thickness = 1.f);
 
 }  // namespace toonamp::arcs

@@ -51,4 +51,8 @@ void apply(float v, glm::vec2 centre, glm::vec2 tangent, std::span<float> x, std
   for (std::size_t i = 0; i < x.size(); ++i) scale(x[i], y[i]);
 }
 
+TOONAMP_HOT float stretch(float v) { return 1.f + clamp_v(v); }
+
+StretchedPath::StretchedPath(const CentrePath& path, float v) : path_(path), s_(stretch(v)) {}
+
 }  // namespace toonamp::squash_stretch

@@ -1,6 +1,7 @@
-// Time warp: the back of the object lives a little in the past. This is the one
-// place that looks at other amplifiers' switches, as the paper prescribes: it applies only when
-// arcs, slow-in/out and squash & stretch are all on.
+// Time warp: the back of the object lives a little in the past. This is the one place that looks
+// at other amplifiers' switches, as the paper prescribes: it applies only when arcs, slow-in/out
+// and squash & stretch are all on. It retimes the path arcs lays the line of action on
+// (toonamp/amplifiers/time_warp.h).
 // Before any #include (see simd.h): hot loops vectorised at any build type.
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC optimize("O3", "no-trapping-math")
@@ -8,11 +9,10 @@
 
 #include "toonamp/amplifiers/time_warp.h"
 
-#include "../simd.h"
-#include "time_warp_stage.h"
-
 #include <algorithm>
 #include <cmath>
+
+#include "../simd.h"
 
 namespace toonamp::time_warp {
 
@@ -20,41 +20,35 @@ TOONAMP_HOT bool active(const TimeWarpSettings& settings, bool arcs, bool slow_i
   return settings.enabled && arcs && slow_in_out && squash_stretch;
 }
 
-TOONAMP_HOT bool make_stage(const TimeWarpSettings& settings, glm::vec2 tangent, const CentrePath& path, float lo, float hi,
-                NodeStage& out) {
+TOONAMP_HOT bool retime(const TimeWarpSettings& settings, float half_length, const CentrePath& path, Retiming& out) {
   const float lag = std::isfinite(settings.lag) ? std::clamp(settings.lag, 0.f, 1.f) : 0.f;
-  if (lag == 0.f || !(hi - lo > 1e-6f) || !std::isfinite(hi - lo)) return false;
-  // The shift s(b) = centre(now − lag·b) − centre(now) is smooth: a quadratic through b = 0, ½, 1
-  // keeps its non-linearity (the slow-in/out acceleration) at a few flops per node.
-  const glm::vec2 now = path.at_time(0.f);
-  const glm::vec2 mid = path.at_time(-0.5f * lag) - now, end = path.at_time(-lag) - now;
-  if (!std::isfinite(mid.x + mid.y + end.x + end.y)) return false;
-  out.tangent = tangent;
+  if (lag == 0.f || !(half_length > 1e-6f) || !std::isfinite(half_length)) return false;
+  // Δ(½) and Δ(1): how far back along the path the centre was half the lag and the whole lag ago.
+  // A path only runs forward in time, so Δ(1) ≤ 0; Δ(½) is kept between a quarter and three
+  // quarters of it, where the quadratic through them is monotone (a sudden stop keeps the warp
+  // from bunching the front).
+  float end = std::min(path.arc_at_time(-lag), 0.f);
+  if (!std::isfinite(end)) return false;
+  float mid = path.arc_at_time(-0.5f * lag);
+  mid = std::isfinite(mid) ? std::clamp(mid, 0.75f * end, 0.25f * end) : 0.5f * end;
+  // Around a sharp turn the object gathers itself: a line stretched back around a corner has too
+  // few columns to turn smoothly (arcs would have to kink it or lay it wide of the path), so the
+  // look back fades where the path bends within the object's reach: by the larger angle between
+  // the path's direction at the centre and the chord from the centre to the front, or from the
+  // warped back to the centre; in full up to 15°, none from 60° (paper Fig. 21b: sharp turns).
+  const float straight = path.straightness(end - half_length, half_length);
+  const float t = std::clamp((straight - 0.5f) / (0.9659258f - 0.5f), 0.f, 1.f);  // cos 60°, cos 15°
+  const float keep = t * t * (3.f - 2.f * t);
+  end *= keep, mid *= keep;
+  out.front = half_length;
+  out.inv_length = 0.5f / half_length;
   out.B = 4.f * mid - end;
   out.C = 2.f * end - 4.f * mid;
-  out.hi = hi;
-  out.inv = 1.f / (hi - lo);
   return true;
 }
 
-void apply(const TimeWarpSettings& settings, const LatticeGrid& grid, glm::vec2 tangent, const CentrePath& path,
-           std::span<float> tx, std::span<float> ty) {
-  const std::size_t n = tx.size();
-  if (n != std::size_t(grid.node_count())) return;
-  // How far back a node sits: its projection on the tangent between the extremes, which a lattice
-  // (a bent, stretched disc) reaches on its boundary.
-  float lo = 1e30f, hi = -1e30f;
-  const auto scan = [&](int i, int j) {
-    const std::size_t k = std::size_t(grid.index(i, j));
-    const float a = tx[k] * tangent.x + ty[k] * tangent.y;
-    lo = std::min(lo, a);
-    hi = std::max(hi, a);
-  };
-  for (int i = 0; i < grid.nx; ++i) scan(i, 0), scan(i, grid.ny - 1);
-  for (int j = 0; j < grid.ny; ++j) scan(0, j), scan(grid.nx - 1, j);
-  NodeStage warp;
-  if (!make_stage(settings, tangent, path, lo, hi, warp)) return;
-  for (std::size_t i = 0; i < n; ++i) warp(tx[i], ty[i]);
+TOONAMP_HOT void RetimedPath::along(int first, float step, std::span<glm::vec2> out) const {
+  for (std::size_t k = 0; k < out.size(); ++k) out[k] = path_.at_arc(retiming_(float(first + int(k)) * step));
 }
 
 }  // namespace toonamp::time_warp

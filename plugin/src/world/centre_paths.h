@@ -15,27 +15,46 @@
 
 namespace toonamp::detail {
 
-// The recording, carried by `pre` (anticipation's pull-back), from where the object is now.
+// The recording, carried by `pre` (anticipation's pull-back), from where the object is now. Its
+// points along the path (at_arc) come from the path rounded for arcs (o.baked.rounded) where that
+// has been made and differs from it.
 class RecordedPath final : public CentrePath {
  public:
   // u: where the object is now, timing_at(o, phase).u.
   RecordedPath(const Object& o, float u, const Rigid2& pre) : o_(o), u_(u), pre_(pre) {}
   glm::vec2 at_arc(float sigma) const override {
     const float l = o_.baked.length;
-    return apply(pre_, centre_at(o_.baked, l > 1e-4f ? u_ + sigma / l : u_));
+    const float u = l > 1e-4f ? u_ + sigma / l : u_;
+    return apply(pre_, o_.baked.rounded.changed ? rounded_at(o_.baked, u) : centre_at(o_.baked, u));
   }
   void along(int first, float step, std::span<glm::vec2> out) const override {
     const float l = o_.baked.length;
+    const bool rounded = o_.baked.rounded.changed;
     for (std::size_t k = 0; k < out.size(); ++k) {
       const float sigma = float(first + int(k)) * step;
-      out[k] = apply(pre_, centre_at(o_.baked, l > 1e-4f ? u_ + sigma / l : u_));
+      const float u = l > 1e-4f ? u_ + sigma / l : u_;
+      out[k] = apply(pre_, rounded ? rounded_at(o_.baked, u) : centre_at(o_.baked, u));
     }
   }
+  // (Rounded or not, the path turns no tighter than the fold radius it was checked against.)
+  float min_radius() const override { return std::max(o_.baked.rounded.fold, 0.f); }
   glm::vec2 at_time(float dt) const override {
     if (dt == 0.f) return apply(pre_, centre_at(o_.baked, u_));  // u_ is timing_at(phase).u
     double tau = o_.phase + double(dt) / double(o_.baked.period);
     tau = o_.baked.closed ? tau - std::floor(tau) : std::clamp(tau, 0.0, 1.0);
     return apply(pre_, centre_at(o_.baked, timing_at(o_, float(tau)).u));
+  }
+  float arc_at_time(float dt) const override {
+    if (dt == 0.f) return 0.f;
+    double tau = o_.phase + double(dt) / double(o_.baked.period);
+    float loops = 0.f;  // a closed path: u runs on past its ends, one per loop
+    if (o_.baked.closed) {
+      loops = float(std::floor(tau));
+      tau -= double(loops);
+    } else {
+      tau = std::clamp(tau, 0.0, 1.0);
+    }
+    return (loops + timing_at(o_, float(tau)).u - u_) * o_.baked.length;
   }
 
  private:
@@ -74,6 +93,14 @@ class DrivenPath final : public CentrePath {
     const int k = std::min(int(back), o_.history_count - 2);
     const float f = back - float(k);
     return o_.history_at(k) + f * (o_.history_at(k + 1) - o_.history_at(k));
+  }
+  float arc_at_time(float dt) const override {
+    if (dt >= 0.f || o_.history_count < 2) return dt * glm::length(o_.driven_velocity);
+    const float back = std::min(-dt / h_, float(o_.history_count - 1));
+    const int k = std::min(int(back), o_.history_count - 2);
+    const float f = back - float(k);
+    const float a = o_.history_arc[std::size_t(k)], b = o_.history_arc[std::size_t(k + 1)];
+    return -(a + f * (b - a));
   }
 
  private:

@@ -18,6 +18,7 @@
 #include "../amplifiers/arcs_stage.h"
 #include "../goal_shape.h"
 #include "../inversion_guard.h"
+#include "../line_of_action.h"
 #include "../numeric.h"
 #include "../simd.h"
 #include "centre_paths.h"
@@ -167,22 +168,20 @@ TOONAMP_STAGE void rigid_frame(Object& o, StepState& s) {
   s.centre = apply(s.frame, o.grid.centre());
 }
 
+// Squash & stretch's v this step (0 when it is off or nothing moves).
+TOONAMP_STAGE float squash_amount(const Object& o, const StepState& s) {
+  const SquashStretchSettings& squash = o.amps.squash_stretch;
+  if (!squash.enabled || !s.moving) return 0.f;
+  return o.recorded() ? squash_stretch::amount(squash, o.squash, o.u)
+                      : squash_stretch::amount_driven(squash, glm::length(o.driven_velocity));
+}
+
 // The per-node stages of the goal shape, each its amplifier's (the columns are already laid).
-TOONAMP_STAGE detail::NodeStages node_stages(const Object& o, const StepState& s, const CentrePath& path,
-                               const detail::GoalColumns& cols) {
+// `squash`: squash & stretch's v for the straight stage (0 where it went along the path instead).
+TOONAMP_STAGE detail::NodeStages node_stages(const Object& o, const StepState& s, float squash) {
   const AmplifierSettings& amps = o.amps;
   detail::NodeStages stages;
-  if (s.moving && time_warp::active(amps.time_warp, amps.arcs.enabled, amps.slow_in_out.enabled,
-                                    amps.squash_stretch.enabled)) {
-    float lo, hi;
-    detail::projection_range(o.grid, cols, o.tangent, lo, hi);
-    stages.warp = time_warp::make_stage(amps.time_warp, o.tangent, path, lo, hi, stages.w);
-  }
-  if (amps.squash_stretch.enabled && s.moving) {
-    const float v = o.recorded() ? squash_stretch::amount(amps.squash_stretch, o.squash, o.u)
-                                 : squash_stretch::amount_driven(amps.squash_stretch, glm::length(o.driven_velocity));
-    stages.squash = squash_stretch::make_stage(v, s.centre, o.tangent, stages.scale);
-  }
+  if (squash != 0.f) stages.squash = squash_stretch::make_stage(squash, s.centre, o.tangent, stages.scale);
   if (amps.secondary_motion.enabled && o.parent_node >= 0) {
     stages.lock = true;
     stages.turn = secondary_motion::make_stage(s.lock);
@@ -192,21 +191,39 @@ TOONAMP_STAGE detail::NodeStages node_stages(const Object& o, const StepState& s
 
 // 4. Goal shape: the rest shape in the frame, bent and scaled by the amplifiers, in one pass over
 // the nodes (goal_shape.h): the rigid frame, anticipation and arcs as column lines, then per node
-// the time warp, squash & stretch and the secondary-motion lock. Then the goal-shape guard, where
-// an amplifier that bends may have folded it (the rigid frame and squash & stretch cannot).
+// squash & stretch and the secondary-motion lock. Where arcs lays the line of action along the
+// path, it lays it along the path as the others see it: stretched by squash & stretch (and its
+// rows 1/s apart) and retimed by the time warp. Then the goal-shape guard, where an
+// amplifier that bends may have folded it (the rigid frame and squash & stretch cannot).
 TOONAMP_STAGE detail::GuardAction goal_shape(Object& o, const StepState& s) {
   const AmplifierSettings& amps = o.amps;
   detail::GoalColumns cols;
   detail::rigid_columns(o.grid, s.frame, cols);
   if (amps.anticipation.enabled)
     anticipation::add_columns(amps.anticipation, o.anticipation, o.grid, s.frame, s.pull, cols);
+  // Arcs lays a recorded object's line along its path rounded to the object's thickness: made the
+  // first time it is asked for (and again after set_motion), then kept.
+  if (amps.arcs.enabled && s.moving && o.recorded() && o.baked.rounded.radius != arcs::bend_radius(o.grid))
+    detail::round_corners(o.baked, arcs::fold_radius(o.grid), arcs::bend_radius(o.grid), o.grid.cell_size,
+                          o.baked.rounded);
   const RecordedPath recorded_path(o, o.u, s.pre);
   const DrivenPath driven_path(o, s.centre, s.h);
   const CentrePath& path = o.driven() ? static_cast<const CentrePath&>(driven_path) : recorded_path;
-  if (amps.arcs.enabled && s.moving) arcs::add_columns(amps.arcs, o.grid, s.frame, o.tangent, path, cols);
-  detail::fill_goal(o.grid, cols, node_stages(o, s, path, cols), o.tx.data(), o.ty.data());
   const bool warps = time_warp::active(amps.time_warp, amps.arcs.enabled, amps.slow_in_out.enabled,
                                        amps.squash_stretch.enabled);
+  float squash = squash_amount(o, s);
+  if (amps.arcs.enabled && s.moving && arcs::bends(amps.arcs)) {
+    const float reach = squash_stretch::stretch(squash) * float(o.grid.nx / 2) * o.grid.cell_size;
+    time_warp::Retiming retiming;
+    const bool warped = warps && time_warp::retime(amps.time_warp, reach, path, retiming);
+    const time_warp::RetimedPath retimed(path, retiming);
+    const CentrePath& timed = warped ? static_cast<const CentrePath&>(retimed) : path;
+    const squash_stretch::StretchedPath stretched(timed, squash);
+    arcs::add_columns(amps.arcs, o.grid, s.frame, o.tangent, squash != 0.f ? stretched : timed, cols,
+                      1.f / stretched.scale());
+    squash = 0.f;
+  }
+  detail::fill_goal(o.grid, cols, node_stages(o, s, squash), o.tx.data(), o.ty.data());
   const bool may_fold = (amps.arcs.enabled || (amps.anticipation.enabled && s.pull > 0.f) || warps) && s.moving;
   return may_fold ? detail::guard_goal_shape(guarded(o), s.placed(), o.goal_folded) : detail::GuardAction::kNone;
 }

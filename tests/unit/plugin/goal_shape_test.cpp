@@ -1,8 +1,9 @@
 // The world's goal shape (goal_shape.h) runs each amplifier's own stage: its one pass over the
-// nodes gives what the amplifiers' span functions (squash_stretch::apply, time_warp::apply,
+// nodes gives what the amplifiers' span functions (squash_stretch::apply,
 // secondary_motion::apply) give run one after another on the rigid shape, value for value; the
-// column stages (arcs, anticipation) give what arcs::apply and anticipation::shape give, up to
-// the rounding of adding columns before or after expanding them.
+// column stages (arcs, on its own or along the time warp's retimed path, and anticipation) give
+// what arcs::apply and anticipation::shape give, up to the rounding of adding columns before or
+// after expanding them.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +12,7 @@
 #include "amplifiers/anticipation_stage.h"
 #include "amplifiers/arcs_stage.h"
 #include "goal_shape.h"
+#include "toonamp/amplifiers/time_warp.h"
 
 namespace toonamp {
 namespace {
@@ -69,27 +71,18 @@ const std::pair<int, glm::vec2> kSizes[] = {{4, {40.f, 40.f}}, {12, {120.f, 70.f
 
 TEST(GoalShape, ThePassRunsEachAmplifiersNodeStage) {
   const glm::vec2 tangent = glm::normalize(glm::vec2(0.8f, 0.6f));
-  const Parabola path;
   const Rigid2 lock{-0.4f, {7.f, 3.f}};
   for (const auto& [resolution, size] : kSizes) {
-    for (int mask = 1; mask < 8; ++mask) {  // every combination of the three stages
+    for (int mask = 1; mask < 4; ++mask) {  // every combination of the two stages
       Goal fused(resolution, size), apart(resolution, size);
       apart.rigid();
       detail::NodeStages st;
       if (mask & 1) {
-        float lo, hi;
-        detail::GoalColumns g;
-        detail::rigid_columns(fused.grid, fused.frame, g);
-        detail::projection_range(fused.grid, g, tangent, lo, hi);
-        ASSERT_TRUE(st.warp = time_warp::make_stage({}, tangent, path, lo, hi, st.w));
-        time_warp::apply({}, apart.grid, tangent, path, apart.x, apart.y);
-      }
-      if (mask & 2) {
         const glm::vec2 centre = apply(fused.frame, fused.grid.centre());
         ASSERT_TRUE(st.squash = squash_stretch::make_stage(0.3f, centre, tangent, st.scale));
         squash_stretch::apply(0.3f, centre, tangent, apart.x, apart.y);
       }
-      if (mask & 4) {
+      if (mask & 2) {
         st.lock = true, st.turn = secondary_motion::make_stage(lock);
         secondary_motion::apply(lock, apart.x, apart.y);
       }
@@ -110,6 +103,15 @@ TEST(GoalShape, TheColumnStagesAreArcsAndAnticipations) {
     std::vector<float> scratch(std::size_t(4 * apart.grid.nx));
     arcs::apply(arcs, apart.grid, apart.frame, tangent, path, apart.x, apart.y, scratch);
     expect_same(fused, apart, 1e-3f, "arcs");
+
+    // Along the time warp's retimed path, as the world lays it when the warp is on.
+    time_warp::Retiming retiming;
+    ASSERT_TRUE(time_warp::retime({}, float(fused.grid.nx / 2) * fused.grid.cell_size, path, retiming));
+    const time_warp::RetimedPath warped(path, retiming);
+    fused.world({}, [&](detail::GoalColumns& g) { arcs::add_columns(arcs, fused.grid, fused.frame, tangent, warped, g); });
+    apart.rigid();
+    arcs::apply(arcs, apart.grid, apart.frame, tangent, warped, apart.x, apart.y, scratch);
+    expect_same(fused, apart, 1e-3f, "arcs along the warp");
 
     AnticipationSettings ant;
     ant.enabled = true;

@@ -14,6 +14,12 @@
 // build types; they would differ with another libm's cos, sin or atan2.
 //
 // The constant's changes, newest first (each with the commit that made it and why):
+// - f44b813ca54f9ad3: sharp turns. Arcs lays a recorded object's line of action along its path
+//   with the corners the object is too thick for rounded, and a driven one's no tighter than it
+//   can bend; the time warp moves the line along the path instead of by straight offsets and
+//   fades at sharp turns; with arcs on, squash & stretch stretches along the path and thins its
+//   rows. Goal blends fell from 13 852 to 5 758, lattice repairs from 16 212 to 15 389, snaps
+//   rose from 4 196 to 4 244. Objects without arcs keep their bits.
 // - ae3196c74ef6dd44: taken when this test was written; the split of the world into files by job
 //   kept it.
 #include <gtest/gtest.h>
@@ -196,7 +202,7 @@ std::uint64_t run() {
 }
 
 TEST(WorldBits, TheSceneGivesThePinnedBits) {
-  constexpr std::uint64_t kPinned = 0xae3196c74ef6dd44ull;
+  constexpr std::uint64_t kPinned = 0xf44b813ca54f9ad3ull;
   EXPECT_EQ(run(), kPinned);
 }
 

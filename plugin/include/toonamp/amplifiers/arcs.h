@@ -29,14 +29,16 @@ void mark_line_of_action(const LatticeGrid& grid, std::span<NodeRole> roles);
 
 // Moves the targets (tx, ty) of the goal shape: each column's line-of-action node goes to the
 // path point its rest offset from the centre reaches along `path` (the end of the row facing the
-// motion `tangent` goes ahead), and the column's other nodes follow at their rest distance along
-// the path normal; the result is blended with the incoming targets by strength. `frame` is the
-// object's rigid frame (for which end of the row faces forward). `scratch` holds ≥ 4·nx floats.
-// The world adds the same displacement to its goal shape, column by column. O(nodes), no
-// allocation.
+// motion `tangent` goes ahead), and the column's other nodes follow at their rest distance times
+// `thickness` along the path normal; the result is blended with the incoming targets by strength.
+// Where the path turns more sharply than the lattice is thick (its half height times thickness),
+// the line rounds the corner instead, bending no tighter than that, as close to the path as it
+// can, so no cell folds. `frame` is the object's rigid frame (for which end of the row faces
+// forward). `scratch` holds ≥ 4·nx floats. The world adds the same displacement to its goal
+// shape, column by column. O(nodes), no allocation.
 void apply(const ArcsSettings& settings, const LatticeGrid& grid, const Rigid2& frame,
            glm::vec2 tangent, const CentrePath& path, std::span<float> tx, std::span<float> ty,
-           std::span<float> scratch);
+           std::span<float> scratch, float thickness = 1.f);
 
 }  // namespace arcs
 }  // namespace toonamp

@@ -161,11 +161,12 @@ TEST(FollowThrough, AnAbruptTurnBackNeedsNoLatticeGuard) {
   }
 }
 
-// The benchmark's stress scene in small: 80 px objects with every amplifier on, bent round a
-// path tighter than they are, so cells close faster than the inversion guard stiffens them. The
-// lattice guard must repair them locally, never by snapping a whole lattice to its goal shape
-// (a pop of the whole object). Over these 300 steps the guard that sent nodes to their targets in
-// 8 rounds snapped 9 times, one that went part of the way in all of its 8 rounds 28 times.
+// The benchmark's stress scene in small: 80 px objects with every amplifier on, on a path that
+// turns tighter than they are thick, so cells close faster than the inversion guard stiffens
+// them. The lattice guard must repair them locally, never by snapping a whole lattice to its goal
+// shape (a pop of the whole object). Over these 300 steps the guard that sent nodes to their
+// targets in 8 rounds snapped 9 times, one that went part of the way in all of its 8 rounds 28
+// times. Arcs rounds the path to the objects' thickness, so the goal shape itself never folds.
 TEST(FollowThrough, SmallObjectsOnATightPathAreRepairedWithoutSnapping) {
   World w;
   for (int k = 0; k < 100; ++k) {
@@ -193,7 +194,7 @@ TEST(FollowThrough, SmallObjectsOnATightPathAreRepairedWithoutSnapping) {
   const StepStats s = w.stats();
   EXPECT_GT(s.lattice_repairs, 100u) << "the scene exercises the lattice guard";
   EXPECT_EQ(s.lattice_snaps, 0u);
-  EXPECT_GT(s.goal_blends, 0u);
+  EXPECT_EQ(s.goal_blends, 0u) << "arcs lays the line along the path rounded to the objects' thickness";
   EXPECT_EQ(s.guard_events, s.goal_blends + s.lattice_repairs);
 }
 

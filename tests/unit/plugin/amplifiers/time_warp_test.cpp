@@ -1,11 +1,12 @@
 // Time warp (docs/ARCHITECTURE.md, Time warp): with arcs, slow-in/out and squash & stretch on, the
 // back of the object reaches a path point later than the front — later than the stretch alone
-// explains.
+// explains — and the warped line of action stays on the path however it turns.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "../scene_helpers.h"
+#include "outline_measures.h"
 
 namespace toonamp {
 namespace {
@@ -50,6 +51,70 @@ TEST(TimeWarp, OnlyWithArcsSlowInOutAndSquashTogether) {
   EXPECT_FALSE(time_warp::active({}, true, true, false));
   EXPECT_FALSE(time_warp::active({.enabled = false}, true, true, true));
   EXPECT_NEAR(back_delay(true, false), back_delay(false, false), 1e-6f);
+}
+
+// An 80 px square going round a circle of radius 150 at up to 1 100 px/s (the bell's peak), the
+// warp looking 0.12 s back: its back lies 130 px behind, a third of the way round. The warp
+// puts it where the path was then, so the line of action stays on the circle; moving the nodes
+// by where the centre was instead (a chord) threw it 0.82 sizes off.
+TEST(TimeWarp, TheWarpedLineOfActionStaysOnACurvedPath) {
+  ObjectDesc d;
+  d.strokes = test::square({0.f, 0.f}, 80.f);
+  std::vector<glm::vec2> p;
+  for (int i = 0; i <= 64; ++i) {
+    const float a = 2.f * test::kPi * float(i) / 64.f;
+    p.push_back({150.f * std::sin(a), 150.f - 150.f * std::cos(a)});
+  }
+  d.motion = test::translation(p, 2.f);
+  d.amplifiers.arcs.enabled = d.amplifiers.slow_in_out.enabled = d.amplifiers.squash_stretch.enabled = true;
+  World w;
+  ObjectId id;
+  ASSERT_TRUE(w.create_object(d, id).ok());
+  const float rest = test::rest_area(w.lattice(id));
+  float stray = 0.f, longest = 0.f, area = 0.f;
+  for (int k = 0; k < 480; ++k) {
+    w.step(w.settings().fixed_dt);
+    stray = std::max(stray, test::line_of_action_stray(w, id));
+    const auto line = w.line_of_action(id);
+    float length = 0.f;
+    for (std::size_t i = 1; i < line.size(); ++i) length += glm::length(line[i] - line[i - 1]);
+    longest = std::max(longest, length);
+    area = std::max(area, test::area(w.lattice(id)) / rest);
+  }
+  EXPECT_LT(stray, 0.01f) << "on the circle to within 1 % of the object's size";
+  EXPECT_GT(longest, 1.8f * 90.f) << "the warp and the stretch did lengthen the line a lot";
+  EXPECT_LT(area, 2.2f) << "(the warp stretches without thinning; squash & stretch keeps its own share of area)";
+}
+
+// The warp only ever stretches the line of action: each point goes no further forward than the
+// one ahead of it, even when the centre stops suddenly (half the look back covering almost all of
+// the way), and a path that turns sharply within the object's reach takes the look back away.
+TEST(TimeWarp, TheRetimingIsMonotoneAndFadesAtSharpTurns) {
+  struct Line final : CentrePath {  // a straight path whose centre has slowed: arc = f(dt)
+    float sudden = 0.f;             // 0: steady, 1: stopped just now
+    glm::vec2 at_arc(float s) const override { return {s, 0.f}; }
+    glm::vec2 at_time(float dt) const override { return {arc_at_time(dt), 0.f}; }
+    float arc_at_time(float dt) const override { return dt >= 0.f ? 0.f : 300.f * dt * (1.f - sudden * (1.f + dt / 0.12f)); }
+  };
+  for (const float sudden : {0.f, 0.5f, 1.f}) {
+    Line line;
+    line.sudden = sudden;
+    time_warp::Retiming r;
+    ASSERT_TRUE(time_warp::retime({}, 60.f, line, r));
+    EXPECT_NEAR(r(60.f), 60.f, 1e-4f) << "the front lives now";
+    EXPECT_LT(r(-60.f), -60.f - 0.5f * 300.f * 0.12f * (1.f - sudden)) << "the back lives in the past";
+    for (float s = -60.f; s < 60.f; s += 1.f) EXPECT_LT(r(s), r(s + 1.f) - 0.999f) << "sudden " << sudden << " at " << s;
+  }
+  struct Corner final : CentrePath {  // a 150° corner 20 px ahead
+    glm::vec2 at_arc(float s) const override {
+      return s < 20.f ? glm::vec2(s, 0.f) : glm::vec2(20.f, 0.f) + (s - 20.f) * glm::vec2(-0.866f, 0.5f);
+    }
+    glm::vec2 at_time(float dt) const override { return at_arc(300.f * dt); }
+    float arc_at_time(float dt) const override { return 300.f * dt; }
+  };
+  time_warp::Retiming r;
+  ASSERT_TRUE(time_warp::retime({}, 60.f, Corner(), r));
+  EXPECT_NEAR(r(-60.f), -60.f, 1e-4f) << "no look back round a sharp corner";
 }
 
 }  // namespace
