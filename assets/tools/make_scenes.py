@@ -363,8 +363,10 @@ def zigzag():
             "roles": [{"role": "rigid", "polygon": rect_poly(x0 - 30, y0 - 30, x0 + 80, y0 + 30)}],
             "motion": {"kind": "translation", "period": period, "samples": samples(bolt, period, 100)},
             "amplifiers": {
-                # Slow into each sharp turn and out of it, as an animator would time a zigzag.
-                "slow_in_out": {"enabled": True, "slow_points": [{"u": k / legs, "depth": 0.5, "width": 0.04} for k in range(1, legs)]},
+                # Brisk all the way, slowing into each sharp turn and out of it, as an animator
+                # would time a zigzag.
+                "slow_in_out": {"enabled": True, "profile": {"knots": [[0, 0.45], [0.5, 1], [1, 0.45]]},
+                                "slow_points": [{"u": k / legs, "depth": 0.5, "width": 0.04} for k in range(1, legs)]},
                 "squash_stretch": {"enabled": True, "strength": 0.3},
                 "follow_through": {"enabled": True, "strength": 0.3},
                 "arcs": {"enabled": True},

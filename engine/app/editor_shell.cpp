@@ -107,7 +107,7 @@ void export_gif(render::StrokeRenderer& renderer, const io::Scene& doc, const st
   const float seconds = io::loop_seconds(doc);
   const int frames = scene::loop_frame_count(seconds, doc.playback.fps);
   const float dt = seconds / float(frames);
-  for (int k = 0; k < 2; ++k) player.preroll(seconds, float(frames) / seconds);
+  player.settle(seconds, float(frames) / seconds);
   render::Frame frame;
   frame.width = doc.canvas.width;
   frame.height = doc.canvas.height;

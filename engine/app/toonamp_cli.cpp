@@ -131,18 +131,16 @@ std::string folder_of(const std::string& path) {
   return parent.empty() ? "." : parent.string();
 }
 
-// How long follow-through and trails get to reach their steady loop before recording.
-constexpr int kPrerollLoops = 2;
-
-// One loop of a scene, frame by frame: frame i shows time i·T/n after the preroll, so frame n
-// would be frame 0 again and the GIF's seam is seamless.
+// One loop of a scene, frame by frame: frame i shows time i·T/n once the animation has settled
+// into its loop (Player::settle: follow-through and trails come back to where they were a loop
+// before), so frame n would be frame 0 again and the GIF's seam is seamless.
 class LoopRecorder {
  public:
   LoopRecorder(const io::Scene& scene, const std::string& scene_path, int frames)
       : player_(scene, folder_of(scene_path)),
         seconds_(io::loop_seconds(scene)),
         frames_(frames > 0 ? frames : scene::loop_frame_count(seconds_, scene.playback.fps)) {
-    for (int k = 0; k < kPrerollLoops; ++k) player_.preroll(seconds_, static_cast<float>(frames_) / seconds_);
+    player_.settle(seconds_, static_cast<float>(frames_) / seconds_);
   }
   int frames() const { return frames_; }
   float frame_seconds() const { return seconds_ / static_cast<float>(frames_); }

@@ -1,6 +1,6 @@
 // Golden images of every sample scene (assets/scenes) at three moments of its loop, rendered
 // on lavapipe through the same path as `toonamp render --phase`: the scene played by a
-// scene::Player after two loops of preroll, drawn by the StrokeRenderer (sprites under strokes).
+// scene::Player settled into its loop, drawn by the StrokeRenderer (sprites under strokes).
 //
 // Tolerance as for the stroke goldens: a pixel differs when a channel differs by more than
 // kChannelTolerance; at most kMaxDifferingFraction of the pixels may. Failures write actual and
@@ -25,8 +25,8 @@ constexpr double kMaxDifferingFraction = 0.001;
 constexpr float kPhases[] = {0.f, 1.f / 3.f, 2.f / 3.f};
 
 const std::vector<std::string>& samples() {
-  static const std::vector<std::string> names = {"bouncing_ball", "rocket", "flower_pot", "bird",
-                                                 "fox",           "cart",   "snake",      "sprite"};
+  static const std::vector<std::string> names = {"bouncing_ball", "rocket", "flower_pot", "bird",  "fox",
+                                                 "cart",          "snake",  "sprite",     "zigzag"};
   return names;
 }
 
@@ -45,7 +45,7 @@ TEST_P(SampleGolden, ThreePhasesMatchReviewedImages) {
   const float seconds = io::loop_seconds(scene);
   const int frames = scene::loop_frame_count(seconds, scene.playback.fps);
   const float dt = seconds / static_cast<float>(frames);
-  for (int k = 0; k < 2; ++k) player.preroll(seconds, static_cast<float>(frames) / seconds);
+  player.settle(seconds, static_cast<float>(frames) / seconds);
 
   Frame frame;
   frame.width = scene.canvas.width / 2;

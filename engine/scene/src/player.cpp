@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <glm/geometric.hpp>
+
 namespace toonamp::scene {
 
 namespace {
@@ -101,6 +103,34 @@ void Player::step(float dt) {
 void Player::preroll(float seconds, float fps) {
   const int n = loop_frame_count(seconds, fps);
   for (int i = 0; i < n; ++i) step(seconds / static_cast<float>(n));
+}
+
+std::vector<glm::vec2> Player::points() {
+  std::vector<glm::vec2> out;
+  for (const ObjectId id : ids_) {
+    for (std::size_t k = 0; k < world_.stroke_count(id); ++k) {
+      const auto p = world_.deformed_stroke(id, k);
+      out.insert(out.end(), p.begin(), p.end());
+    }
+    const auto v = world_.sprite_vertices(id);
+    out.insert(out.end(), v.begin(), v.end());
+  }
+  return out;
+}
+
+float Player::settle(float seconds, float fps, float tolerance, int max_loops) {
+  std::vector<glm::vec2> before = points();
+  float moved = 0.f;
+  for (int loop = 0; loop < std::max(max_loops, 1); ++loop) {
+    preroll(seconds, fps);
+    std::vector<glm::vec2> after = points();
+    moved = 0.f;
+    for (std::size_t i = 0; i < after.size() && i < before.size(); ++i)
+      moved = std::max(moved, glm::length(after[i] - before[i]));
+    if (!(moved > tolerance)) break;  // (and on a NaN, which no more loops would settle)
+    before = std::move(after);
+  }
+  return moved;
 }
 
 std::span<const Stroke> Player::strokes(const Overlays& overlays) {

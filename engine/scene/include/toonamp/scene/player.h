@@ -45,6 +45,22 @@ class Player {
   // Runs `seconds` of animation in steps of 1/fps, e.g. to let follow-through settle into its
   // steady loop before recording one.
   void preroll(float seconds, float fps);
+  // Plays whole loops of `seconds` (loop_frame_count(seconds, fps) frames each, as an export
+  // records them) until the animation comes back to itself: until no stroke point or sprite
+  // vertex ends a loop more than `tolerance` px from where it started it, or `max_loops` loops
+  // have played (at least one). What a looping export plays before its first frame, so that its
+  // last frame leads back into its first: a soft follow-through can take dozens of loops to
+  // settle (the flower pot's 0.08 loses a fifth of its swing a loop). Returns the last loop's
+  // largest move, px. Allocates (a copy of the points); O(loops · frames · points).
+  float settle(float seconds, float fps, float tolerance = kSeamTolerance, int max_loops = 200);
+
+  // How far a settled loop may still be from closing, px: a fifth of the 0.05 px an export's seam
+  // is held to.
+  static constexpr float kSeamTolerance = 0.01f;
+
+  // Every stroke point and sprite vertex now, object by object (what a loop's seam is measured
+  // on). Allocates.
+  std::vector<glm::vec2> points();
 
   // What to draw now, back to front: the scene's still strokes, then per object its staging
   // trails (behind it, as tapered strokes) and its deformed strokes, then the overlays.
