@@ -9,6 +9,7 @@
 #include <span>
 #include <string>
 
+#include "amplifiers/arcs_stage.h"
 #include "numeric.h"
 #include "simd.h"
 #include "world/prefetch.h"
@@ -113,6 +114,7 @@ Status World::set_motion(ObjectId id, const Motion& motion) {
   if (!o) return not_found("set_motion");
   detail::BakedMotion baked;
   if (Status s = detail::bake_motion(motion, o->grid.centre(), baked); !s) return s;
+  if (o->amps.arcs.enabled) arcs::prepare_path(o->grid, baked);  // (else when arcs is switched on)
   const bool was_driven = o->driven();
   o->motion = motion;
   o->baked = baked;

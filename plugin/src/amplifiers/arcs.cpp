@@ -30,6 +30,11 @@ bool bends(const ArcsSettings& settings) { return std::isfinite(settings.strengt
 float fold_radius(const LatticeGrid& grid) { return kFoldRadius * float(grid.ny / 2) * grid.cell_size; }
 float bend_radius(const LatticeGrid& grid) { return kBendRadius * float(grid.ny / 2) * grid.cell_size; }
 
+void prepare_path(const LatticeGrid& grid, detail::BakedMotion& motion) {
+  if (motion.rounded.radius != bend_radius(grid))
+    detail::round_corners(motion, fold_radius(grid), bend_radius(grid), grid.cell_size, motion.rounded);
+}
+
 void mark_line_of_action(const LatticeGrid& grid, std::span<NodeRole> roles) {
   const int row = grid.line_of_action_row();
   for (int c = 0; c < grid.nx; ++c) roles[std::size_t(grid.index(c, row))] = NodeRole::kRigid;

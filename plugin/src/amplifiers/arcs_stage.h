@@ -2,6 +2,7 @@
 // Internal: arcs' stage in the goal shape. It moves whole columns along lines (goal_shape.h), so
 // it adds to the columns; arcs::apply expands the same columns onto a span.
 
+#include "../baked_motion.h"
 #include "../goal_shape.h"
 #include "toonamp/amplifiers/arcs.h"
 
@@ -15,6 +16,12 @@ bool bends(const ArcsSettings& settings);
 // than that (round_corners), more generously, so the outline bends smoothly: bend_radius. O(1).
 float fold_radius(const LatticeGrid& grid);
 float bend_radius(const LatticeGrid& grid);
+
+// Makes `motion`'s path rounded for arcs (its corners to bend_radius where it has one tighter than
+// fold_radius over a column: round_corners) unless it already is, for this grid. Done when an
+// object with arcs on is built or its motion set (else by the first step with arcs on), so a step
+// seldom pays for it. O(samples), no allocation.
+void prepare_path(const LatticeGrid& grid, detail::BakedMotion& motion);
 
 // arcs::apply's displacement, as column lines added to `g`. O(nx), no allocation (O(nx) more
 // where the line must be kept from bending too tightly).

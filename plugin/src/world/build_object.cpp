@@ -12,6 +12,7 @@
 
 #include <string>
 
+#include "../amplifiers/arcs_stage.h"
 #include "../numeric.h"
 #include "timing.h"
 #include "world_impl.h"
@@ -172,6 +173,7 @@ Status World::Impl::build(const ObjectDesc& desc, glm::vec2 lo, glm::vec2 hi, Ob
   const LatticeGrid& g = o.grid;
   const std::size_t n = o.n();
   if (Status s = detail::bake_motion(desc.motion, g.centre(), o.baked); !s) return s;
+  if (desc.amplifiers.arcs.enabled) arcs::prepare_path(g, o.baked);  // (else when arcs is switched on)
 
   lay_out_nodes(o);
   o.cell_valid = cell_valid_for(g);

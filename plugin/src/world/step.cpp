@@ -18,7 +18,6 @@
 #include "../amplifiers/arcs_stage.h"
 #include "../goal_shape.h"
 #include "../inversion_guard.h"
-#include "../line_of_action.h"
 #include "../numeric.h"
 #include "../simd.h"
 #include "centre_paths.h"
@@ -201,11 +200,9 @@ TOONAMP_STAGE detail::GuardAction goal_shape(Object& o, const StepState& s) {
   detail::rigid_columns(o.grid, s.frame, cols);
   if (amps.anticipation.enabled)
     anticipation::add_columns(amps.anticipation, o.anticipation, o.grid, s.frame, s.pull, cols);
-  // Arcs lays a recorded object's line along its path rounded to the object's thickness: made the
-  // first time it is asked for (and again after set_motion), then kept.
-  if (amps.arcs.enabled && s.moving && o.recorded() && o.baked.rounded.radius != arcs::bend_radius(o.grid))
-    detail::round_corners(o.baked, arcs::fold_radius(o.grid), arcs::bend_radius(o.grid), o.grid.cell_size,
-                          o.baked.rounded);
+  // Arcs lays a recorded object's line along its path rounded to the object's thickness, made with
+  // the object and its motion (arcs::prepare_path; here only when arcs was switched on since).
+  if (amps.arcs.enabled && s.moving && o.recorded()) arcs::prepare_path(o.grid, o.baked);
   const RecordedPath recorded_path(o, o.u, s.pre);
   const DrivenPath driven_path(o, s.centre, s.h);
   const CentrePath& path = o.driven() ? static_cast<const CentrePath&>(driven_path) : recorded_path;
