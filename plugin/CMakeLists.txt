@@ -10,7 +10,7 @@ set(TOONAMP_HOT_SOURCES
   src/amplifiers/anticipation.cpp src/amplifiers/arcs.cpp src/amplifiers/follow_through.cpp
   src/amplifiers/secondary_motion.cpp src/amplifiers/squash_stretch.cpp src/amplifiers/staging.cpp
   src/amplifiers/time_warp.cpp src/embedding.cpp src/goal_shape.cpp src/inversion_guard.cpp
-  src/solver.cpp src/world/outputs.cpp src/world/step.cpp)
+  src/line_of_action.cpp src/solver.cpp src/world/outputs.cpp src/world/step.cpp)
 list(TRANSFORM TOONAMP_HOT_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 set_source_files_properties(${TOONAMP_HOT_SOURCES} PROPERTIES
   COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-O3>;$<$<CXX_COMPILER_ID:GNU>:-fno-trapping-math>")

@@ -11,6 +11,7 @@
 #include <span>
 #include <string>
 
+#include "amplifiers/arcs_stage.h"
 #include "numeric.h"
 #include "simd.h"
 #include "world/prefetch.h"
@@ -140,6 +141,7 @@ Status World::set_motion(ObjectId id, const Motion& motion) {
   if (!o) return not_found("set_motion");
   detail::BakedMotion baked;
   if (Status s = detail::bake_motion(motion, o->grid.centre(), baked, impl_->mem()); !s) return s;
+  if (o->amps.arcs.enabled) arcs::prepare_path(o->grid, baked);  // (else when arcs is switched on)
   const bool was_driven = o->driven();
   // Slow-in/out's timing is made for recorded motions only: one may be due now.
   const bool recorded = baked.kind == MotionKind::kTranslation || baked.kind == MotionKind::kRotation;

@@ -55,7 +55,9 @@ std::vector<Bounce> drop(const AmplifierSettings& amps, float& worst_area) {
       hit = true;
     }
     EXPECT_TRUE(w.set_transform(id, Rigid2{0.f, {0.f, y - kRest.y}}).ok());
-    if (hit) EXPECT_TRUE(w.impact(id, {0.f, -1.f}, bounces.back().speed).ok());
+    if (hit) {
+      EXPECT_TRUE(w.impact(id, {0.f, -1.f}, bounces.back().speed).ok());
+    }
     w.step(dt);
     const auto outline = w.deformed_stroke(id, 0);
     worst_area = std::max(worst_area, std::fabs(test::outline_area(outline) / rest_area - 1.f));
@@ -64,8 +66,9 @@ std::vector<Bounce> drop(const AmplifierSettings& amps, float& worst_area) {
       Bounce& b = bounces.back();
       b.least_height = std::min(b.least_height, e.height), b.widest = std::max(b.widest, e.width);
       if (std::fabs(e.height / rest_height - 1.f) > 0.005f) b.back_at = frame * dt;
-      if (hit && !amps.follow_through.enabled)  // (follow-through lets the ball sink in and lift on its own)
+      if (hit && !amps.follow_through.enabled) {  // (follow-through lets the ball sink in and lift on its own)
         EXPECT_NEAR(e.bottom, kFloor + 1.f, 1.5f) << "the side that touched stays on the floor";
+      }
     }
   }
   return bounces;
@@ -82,8 +85,9 @@ TEST(Impact, ADroppedBallSquashesAtEachBounceKeepsItsAreaAndRecovers) {
     const float expect = impact::squash_for(amps.impact, b.speed);
     EXPECT_LT(b.least_height, rest * (1.f - 0.8f * expect)) << "bounce at " << b.at << " s, " << b.speed << " px/s";
     EXPECT_GT(b.widest, rest * (1.f + 0.5f * expect)) << "bounce at " << b.at << " s";
-    if (b.next - b.at > amps.impact.recovery + 0.05)  // not cut short by the next bounce
+    if (b.next - b.at > amps.impact.recovery + 0.05) {  // not cut short by the next bounce
       EXPECT_LE(b.back_at - b.at, amps.impact.recovery + 1e-3) << "bounce at " << b.at << " s";
+    }
     std::printf("bounce at %.2f s, %4.0f px/s: height %.1f of %.1f, width %.1f, back after %.3f s\n", b.at, b.speed,
                 b.least_height, rest, b.widest, b.back_at - b.at);
   }

@@ -37,8 +37,11 @@ JumpRun drive_and_jump(int how, bool warp = false) {
     const float t = float(frame) / 60.f;
     const glm::vec2 at = glm::vec2(1190.f * t, 0.f) + (frame > 60 && how != 3 ? glm::vec2(10000.f, 2500.f) : glm::vec2(0.f));
     const Rigid2 game{0.5f * t, at};
-    if (frame == 61 && how == 1) EXPECT_TRUE(w.teleport(id, game).ok());
-    else EXPECT_TRUE(w.set_transform(id, game).ok());
+    if (frame == 61 && how == 1) {
+      EXPECT_TRUE(w.teleport(id, game).ok());
+    } else {
+      EXPECT_TRUE(w.set_transform(id, game).ok());
+    }
     w.step(1.f / 60.f);
     float here = 0.f;
     for (glm::vec2 p : w.deformed_stroke(id, 0)) here = std::max(here, glm::length(p - (kRest + at)));

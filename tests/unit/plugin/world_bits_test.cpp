@@ -14,10 +14,18 @@
 // build types; they would differ with another libm's cos, sin or atan2.
 //
 // The constant's changes, newest first (each with the commit that made it and why):
+// - c042ad951f0c8b41: the two below together (game mode without lag, and sharp turns), with
+//   memory from the host and the hot files' options as a CMake property (both keep the bits).
 // - a58c67efe769e17f: game mode without lag. Driven objects take the game's transform at each
 //   internal step's own time (a cubic through the game's last three), the outputs interpolate the
 //   shape in the frames the steps placed it in and show it in the game's frame now, and arcs fade
 //   in with a driven object's speed. Every driven and rotating object's bits change.
+// - f44b813ca54f9ad3: sharp turns (on their own). Arcs lays a recorded object's line of action
+//   along its path with the corners the object is too thick for rounded, and a driven one's no
+//   tighter than it can bend; the time warp moves the line along the path instead of by straight
+//   offsets and fades at sharp turns; with arcs on, squash & stretch stretches along the path and
+//   thins its rows. Goal blends fell from 13 852 to 5 758, lattice repairs from 16 212 to 15 389,
+//   snaps rose from 4 196 to 4 244. Objects without arcs keep their bits.
 // - ae3196c74ef6dd44: taken when this test was written; the split of the world into files by job
 //   kept it.
 #include <gtest/gtest.h>
@@ -200,7 +208,7 @@ std::uint64_t run() {
 }
 
 TEST(WorldBits, TheSceneGivesThePinnedBits) {
-  constexpr std::uint64_t kPinned = 0xa58c67efe769e17full;
+  constexpr std::uint64_t kPinned = 0xc042ad951f0c8b41ull;
   EXPECT_EQ(run(), kPinned);
 }
 
