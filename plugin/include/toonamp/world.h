@@ -91,9 +91,11 @@ struct WorldSettings {
   // contexts and tables, the copies of what it is given, its lists and outputs (docs/API.md,
   // "Memory"). nullptr: huge_page_memory(). The world asks it for chunks that grow from 16 KB to
   // 2 MB and carves them itself, and for blocks over 64 KB one by one; it gives everything back
-  // when it is destroyed. The resource must outlive the world and is used from the thread that
-  // uses the world. Memory does not change results: the same inputs give the same bits whatever
-  // the resource.
+  // when it is destroyed. With it the world calls neither the global operator new nor malloc,
+  // except for the message of a failed call's Status (a std::string). What it throws (say
+  // std::bad_alloc) leaves the call that asked, the world still consistent. The resource must
+  // outlive the world and is used from the thread that uses the world. Memory does not change
+  // results: the same inputs give the same bits whatever the resource.
   std::pmr::memory_resource* memory = nullptr;
 };
 

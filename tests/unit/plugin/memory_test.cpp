@@ -114,8 +114,8 @@ TEST(Memory, WorldMemoryCarvesReusesAndGivesBack) {
   EXPECT_EQ(upstream.out, 0u) << "every chunk given back";
 }
 
-// The chunks grow with the world, from 16 KB to 2 MB: one small request takes one small chunk,
-// many take whole 2 MB chunks.
+// The chunks grow with the world, from 16 KB toward 2 MB: one small request takes one small
+// chunk, 20 MB of them no more than the last chunk or two beyond what they use.
 TEST(Memory, WorldMemoryChunksGrowFromSmall) {
   Counting upstream;
   detail::WorldMemory memory(&upstream);
