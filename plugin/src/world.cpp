@@ -199,15 +199,21 @@ Status World::set_roles(ObjectId id, std::span<const NodeRole> roles) {
   return {};
 }
 
+namespace {
+// The game takes over an object: its motion becomes kDriven (a no-op if it is already).
+Status become_driven(World& w, ObjectId id, const detail::Object& o) {
+  if (o.driven()) return {};
+  Motion m;
+  m.kind = MotionKind::kDriven;
+  return w.set_motion(id, m);
+}
+}  // namespace
+
 Status World::set_transform(ObjectId id, const Rigid2& transform) {
   Object* o = impl_->get(id);
   if (!o) return not_found("set_transform");
   if (!finite_frame(transform)) return {StatusCode::kInvalidArgument, "set_transform: the transform is not finite"};
-  if (!o->driven()) {
-    Motion m;
-    m.kind = MotionKind::kDriven;
-    if (Status s = set_motion(id, m); !s) return s;
-  }
+  if (Status s = become_driven(*this, id, *o); !s) return s;
   // Kept as the game gave it (rotation about the rest centre), for the time the next step()
   // takes the clock to; the internal steps place the object at the game's transform at their
   // own time (world/step.cpp), the outputs exactly at it (world/outputs.cpp).
@@ -224,11 +230,7 @@ Status World::teleport(ObjectId id, const Rigid2& transform) {
   Object* o = impl_->get(id);
   if (!o) return not_found("teleport");
   if (!finite_frame(transform)) return {StatusCode::kInvalidArgument, "teleport: the transform is not finite"};
-  if (!o->driven()) {
-    Motion m;
-    m.kind = MotionKind::kDriven;
-    if (Status s = set_motion(id, m); !s) return s;
-  }
+  if (Status s = become_driven(*this, id, *o); !s) return s;
   impl_->jump_to(*o, transform);
   return {};
 }
