@@ -64,7 +64,7 @@ void* HugePages::do_allocate(std::size_t bytes, std::size_t align) {
 }
 
 void HugePages::do_deallocate(void* p, std::size_t bytes, std::size_t align) {
-  if (bytes < kPage || align > kPage) return ::operator delete(p, bytes, heap_alignment(align));
+  if (bytes < kPage || align > kPage) return ::operator delete(p, heap_alignment(align));  // unsized: clang needs -fsized-deallocation for the sized form
 #if defined(__linux__)
   munmap(p, round_up(bytes, kPage));
 #else

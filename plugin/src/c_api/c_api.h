@@ -181,8 +181,8 @@ toonamp_result value_out(const char* function, const Handle* handle, const char*
                          const char* out_name, Get&& get) noexcept {
   return guarded(function, [&] {
     Check c(function);
-    c.pointer(handle, handle_name);
-    c.pointer(out, out_name);
+    c.pointer(handle, "%s", handle_name);
+    c.pointer(out, "%s", out_name);
     if (!c.ok()) return c.result();
     *out = get();
     return TOONAMP_OK;

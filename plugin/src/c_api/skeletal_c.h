@@ -96,7 +96,7 @@ toonamp_result find_joint(const char* function, const Handle* handle, const char
                           int32_t* index) noexcept {
   return guarded(function, [&] {
     Check c(function);
-    c.pointer(handle, handle_name);
+    c.pointer(handle, "%s", handle_name);
     c.pointer(name, "name");
     c.pointer(index, "index");
     if (!c.ok()) return c.result();

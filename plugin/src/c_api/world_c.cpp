@@ -73,7 +73,7 @@ toonamp_result set_object(const char* function, toonamp_world* world, toonamp_ob
                           const char* name, void (*check)(Check&, const char*, const Struct&), Set&& set) noexcept {
   return guarded(function, [&] {
     Check c(function);
-    if (live(c, world, id) && c.pointer(value, name)) check(c, name, *value);
+    if (live(c, world, id) && c.pointer(value, "%s", name)) check(c, name, *value);
     if (!c.ok()) return c.result();
     return from_status(function, set());
   });
