@@ -68,20 +68,14 @@ class RecordedPath final : public CentrePath {
 class DrivenPath final : public CentrePath {
  public:
   // now: where the centre is this step; h: the internal step (s).
-  DrivenPath(const Object& o, glm::vec2 now, float h) : o_(o), now_(now), h_(h) {}
+  DrivenPath(const Object& o, glm::vec2 now, float h) : o_(o), now_(now), h_(h), beyond_(beyond(o)) {}
   glm::vec2 at_arc(float sigma) const override {
     if (sigma >= 0.f || o_.history_count < 2) return now_ + sigma * o_.tangent;
     const float want = -sigma;
     const int count = o_.history_count;
     int lo = 0, hi = count - 1;
-    if (want >= o_.history_arc[std::size_t(hi)]) {
-      // On back along the oldest segment; while the history is too short for its direction to
-      // mean anything (a start from rest), back along the motion's direction.
-      const glm::vec2 last = o_.history_at(hi), before = o_.history_at(std::max(hi - 1, 0));
-      const bool known = glm::length(last - before) > 1e-3f * o_.size;
-      const glm::vec2 dir = known ? safe_normalize(last - before, -o_.tangent) : -o_.tangent;
-      return last + (want - o_.history_arc[std::size_t(hi)]) * dir;
-    }
+    if (want >= o_.history_arc[std::size_t(hi)])
+      return o_.history_at(hi) + (want - o_.history_arc[std::size_t(hi)]) * beyond_;
     while (hi - lo > 1) {
       const int m = (lo + hi) / 2;
       (o_.history_arc[std::size_t(m)] <= want ? lo : hi) = m;
@@ -107,9 +101,24 @@ class DrivenPath final : public CentrePath {
   }
 
  private:
+  // Which way the path goes on back past the oldest point remembered: the way the history leaves
+  // it, measured to the first point clearly apart from it. A start from rest leaves a cluster of
+  // points a step's crawl apart there, whose directions are noise (and a corner against the
+  // path, which arcs would bend to meet, at some frame rates and not others); with none apart
+  // yet, back along the motion's direction. O(points in the cluster).
+  static glm::vec2 beyond(const Object& o) {
+    if (o.history_count < 2) return -o.tangent;
+    const int oldest = o.history_count - 1;
+    const float apart = 0.02f * o.size, end = o.history_arc[std::size_t(oldest)];
+    for (int k = oldest - 1; k >= 0; --k)
+      if (end - o.history_arc[std::size_t(k)] > apart) return safe_normalize(o.history_at(oldest) - o.history_at(k), -o.tangent);
+    return -o.tangent;
+  }
+
   const Object& o_;
   glm::vec2 now_;
   float h_;
+  glm::vec2 beyond_;
 };
 
 }  // namespace toonamp::detail

@@ -99,10 +99,8 @@ TEST(NoLag, WithEveryAmplifierFramesAtOneMomentAgreeAcrossRates) {
       for (std::size_t i = 0; i < at[0][m].size(); ++i) here = std::max(here, glm::length(at[r][m][i] - at[0][m][i]));
       worst = std::max(worst, here);
     }
-    // The issue asks for 1 %. Before arcs learnt to bend a driven path no tighter than the object
-    // can (sharp turns) this drive agreed within 0.31 %; with it, 1.1 % at 144 and 60 Hz and
-    // 1.7 % at 30 Hz. Held at 2 % until that is found, so a worse change still fails here.
-    EXPECT_LT(worst, 0.02f * size) << rates[r] << " Hz against 240 Hz";
+    // Within 1 % of the ball (0.3 % measured at 30 Hz, the furthest from 240).
+    EXPECT_LT(worst, 0.01f * size) << rates[r] << " Hz against 240 Hz";
     std::printf("every amplifier, %d Hz against 240 Hz: %.3f px apart at most (%.2f %% of the ball)\n", rates[r],
                 worst, 100.f * worst / size);
   }

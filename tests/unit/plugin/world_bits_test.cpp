@@ -14,6 +14,10 @@
 // build types; they would differ with another libm's cos, sin or atan2.
 //
 // The constant's changes, newest first (each with the commit that made it and why):
+// - 35d13c74952dbdfa: a driven path past its oldest remembered point goes on the way the history
+//   leaves that point, measured to the first point clearly apart from it (a start from rest left
+//   a corner there, which arcs bent to meet at some frame rates). Driven objects with arcs change;
+//   blends 5 758 -> 5 745, repairs 15 389 -> 15 385, snaps 4 244 -> 4 277.
 // - c042ad951f0c8b41: the two below together (game mode without lag, and sharp turns), with
 //   memory from the host and the hot files' options as a CMake property (both keep the bits).
 // - a58c67efe769e17f: game mode without lag. Driven objects take the game's transform at each
@@ -208,7 +212,7 @@ std::uint64_t run() {
 }
 
 TEST(WorldBits, TheSceneGivesThePinnedBits) {
-  constexpr std::uint64_t kPinned = 0xc042ad951f0c8b41ull;
+  constexpr std::uint64_t kPinned = 0x35d13c74952dbdfaull;
   EXPECT_EQ(run(), kPinned);
 }
 
