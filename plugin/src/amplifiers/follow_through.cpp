@@ -109,12 +109,18 @@ void FollowThroughContext::resize(const LatticeGrid& grid, ShapeMatcher* shared_
 
 namespace follow_through {
 
+int anchor_half_width(int nodes) { return std::max(1, int(std::lround(float(nodes - 1) / 8.f))); }
+
 void ensure_anchor(const LatticeGrid& grid, std::span<NodeRole> roles) {
   for (NodeRole r : roles)
     if (r == NodeRole::kRigid) return;
+  // The anchor carries the whole body, so it keeps the object's proportions whatever the
+  // lattice's resolution. A 3x3 anchor in a fine lattice is a pin: a body lagging round a bend
+  // shears the few cells beside it flat, and the lattice guard then pops them open.
   const int ci = grid.nx / 2, cj = grid.ny / 2;
-  for (int j = std::max(0, cj - 1); j <= std::min(grid.ny - 1, cj + 1); ++j)
-    for (int i = std::max(0, ci - 1); i <= std::min(grid.nx - 1, ci + 1); ++i)
+  const int hi = anchor_half_width(grid.nx), hj = anchor_half_width(grid.ny);
+  for (int j = std::max(0, cj - hj); j <= std::min(grid.ny - 1, cj + hj); ++j)
+    for (int i = std::max(0, ci - hi); i <= std::min(grid.nx - 1, ci + hi); ++i)
       if (roles[std::size_t(grid.index(i, j))] == NodeRole::kPassive)
         roles[std::size_t(grid.index(i, j))] = NodeRole::kRigid;
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <vector>
 
@@ -64,45 +65,89 @@ Rigid2 round_the_bend(double t) {
   return {float(turned), on};
 }
 
-TEST(NoLag, WithEveryAmplifierFramesAtOneMomentAgreeAcrossRates) {
-  const int rates[] = {240, 144, 60, 30};
-  std::vector<std::vector<glm::vec2>> at[4];  // per rate, per moment: the outline
+// The drive at 240, 144, 60 and 30 Hz with these amplifiers: per rate, the outline at every 1/6 s
+// (a frame of every rate), and how many times a guard stepped in.
+struct Runs {
+  std::vector<std::vector<glm::vec2>> at[4];
+  std::uint64_t guard_events[4] = {};
+};
+constexpr int kRates[] = {240, 144, 60, 30};
+
+Runs drive_round_the_bend(const AmplifierSettings& amps) {
+  Runs runs;
   for (int r = 0; r < 4; ++r) {
     World w;
     ObjectId id;
-    ASSERT_TRUE(w.create_object(test::driven_ball(kRest, kRadius, test::every_amplifier()), id).ok());
+    EXPECT_TRUE(w.create_object(test::driven_ball(kRest, kRadius, amps), id).ok());
     // The game places the ball when it spawns it, at time 0.
-    ASSERT_TRUE(w.set_transform(id, round_the_bend(0.0)).ok());
+    EXPECT_TRUE(w.set_transform(id, round_the_bend(0.0)).ok());
     w.step(0.f);
     double t = 0.0;
     int next = 1;
-    for (const float dt : frames(rates[r], 4.0)) {
+    for (const float dt : frames(kRates[r], 4.0)) {
       t += double(dt);
-      ASSERT_TRUE(w.set_transform(id, round_the_bend(t)).ok());
+      EXPECT_TRUE(w.set_transform(id, round_the_bend(t)).ok());
       w.step(dt);
-      if (std::fabs(t - double(next) / 6.0) < 1e-6) {  // every 1/6 s: a frame of every rate
+      if (std::fabs(t - double(next) / 6.0) < 1e-6) {
         const auto s = w.deformed_stroke(id, 0);
-        at[r].emplace_back(s.begin(), s.end());
+        runs.at[r].emplace_back(s.begin(), s.end());
         ++next;
       }
     }
-    ASSERT_EQ(at[r].size(), 24u) << rates[r] << " Hz";
-    // A smooth drive: no guard had to step in (its corrections are discrete events, which inputs
-    // sampled at other moments meet at other steps).
-    EXPECT_EQ(w.stats().guard_events, 0u) << rates[r] << " Hz";
+    EXPECT_EQ(runs.at[r].size(), 24u) << kRates[r] << " Hz";
+    runs.guard_events[r] = w.stats().guard_events;
+  }
+  return runs;
+}
+
+// How far apart rate r's outlines are from 240 Hz's at the same moments, at most.
+float apart_from_240(const Runs& runs, int r) {
+  float worst = 0.f;
+  for (std::size_t m = 0; m < runs.at[0].size() && m < runs.at[r].size(); ++m)
+    for (std::size_t i = 0; i < runs.at[0][m].size(); ++i)
+      worst = std::max(worst, glm::length(runs.at[r][m][i] - runs.at[0][m][i]));
+  return worst;
+}
+
+TEST(NoLag, WithAmplifiersOnFramesAtOneMomentAgreeAcrossRates) {
+  // Every amplifier; the common pairs a game turns on; each one alone.
+  struct Case {
+    const char* name;
+    AmplifierSettings amps;
+  };
+  std::vector<Case> cases{{"every amplifier", test::every_amplifier()}};
+  AmplifierSettings jelly;
+  jelly.follow_through.enabled = jelly.squash_stretch.enabled = true;
+  cases.push_back({"follow-through + squash & stretch", jelly});
+  AmplifierSettings no_arcs = test::every_amplifier();
+  no_arcs.arcs.enabled = false;
+  cases.push_back({"every amplifier but arcs", no_arcs});
+  for (int k = 0; k < 7; ++k) {
+    AmplifierSettings a;
+    a.staging.threshold = 1.f;
+    const char* names[] = {"slow-in/out", "squash & stretch", "follow-through", "arcs", "anticipation", "staging",
+                           "time warp"};
+    bool* on[] = {&a.slow_in_out.enabled, &a.squash_stretch.enabled, &a.follow_through.enabled, &a.arcs.enabled,
+                  &a.anticipation.enabled, &a.staging.enabled, &a.time_warp.enabled};
+    *on[k] = true;
+    cases.push_back({names[k], a});
   }
   const float size = 2.f * kRadius;
-  for (int r = 1; r < 4; ++r) {
-    float worst = 0.f;
-    for (std::size_t m = 0; m < at[0].size(); ++m) {
-      float here = 0.f;
-      for (std::size_t i = 0; i < at[0][m].size(); ++i) here = std::max(here, glm::length(at[r][m][i] - at[0][m][i]));
-      worst = std::max(worst, here);
+  for (const Case& c : cases) {
+    const Runs runs = drive_round_the_bend(c.amps);
+    for (int r = 0; r < 4; ++r)
+      // A smooth drive: no guard had to step in (its corrections are discrete events, which inputs
+      // sampled at other moments meet at other steps). Before the follow-through anchor grew with
+      // the lattice, a ball pinned at its centre sheared the cells beside the pin flat on this
+      // bend, and with squash & stretch the guard's repairs popped it open at different steps at
+      // different rates (27 % apart at 144 Hz).
+      EXPECT_EQ(runs.guard_events[r], 0u) << c.name << ", " << kRates[r] << " Hz";
+    for (int r = 1; r < 4; ++r) {
+      const float worst = apart_from_240(runs, r);
+      EXPECT_LT(worst, 0.01f * size) << c.name << ", " << kRates[r] << " Hz against 240 Hz";
+      std::printf("%s, %d Hz against 240 Hz: %.3f px apart at most (%.2f %% of the ball)\n", c.name, kRates[r],
+                  worst, 100.f * worst / size);
     }
-    // Within 1 % of the ball (0.3 % measured at 30 Hz, the furthest from 240).
-    EXPECT_LT(worst, 0.01f * size) << rates[r] << " Hz against 240 Hz";
-    std::printf("every amplifier, %d Hz against 240 Hz: %.3f px apart at most (%.2f %% of the ball)\n", rates[r],
-                worst, 100.f * worst / size);
   }
 }
 

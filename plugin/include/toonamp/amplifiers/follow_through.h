@@ -79,10 +79,14 @@ inline constexpr float kMinCellAreaRatio = 0.02f;
 
 namespace follow_through {
 
-// Makes sure the lattice has an anchor: if no node is rigid, the centre node and its 8
-// neighbours become rigid (otherwise nothing would carry the motion into the passive region).
-// O(nodes), no allocation.
+// Makes sure the lattice has an anchor: if no node is rigid, a block round the centre node
+// becomes rigid (otherwise nothing would carry the motion into the passive region), reaching
+// anchor_half_width(nx) columns and anchor_half_width(ny) rows either side of it. O(nodes), no
+// allocation.
 void ensure_anchor(const LatticeGrid& grid, std::span<NodeRole> roles);
+// How far the anchor reaches either side of the centre along a side of `nodes` nodes: an eighth
+// of its cells, rounded, at least 1 (3x3 nodes up to 11 cells, 5x5 from 12 to 19, the default resolution among them).
+int anchor_half_width(int nodes);
 
 // One internal step of length h (seconds): shape-matching goals against the targets, passive
 // nodes integrated (Müller 2005: v += α(g − x)/h, x += h·v; damping acts on the velocity relative

@@ -284,11 +284,25 @@ TEST(FollowThrough, KeptGuardStateMatchesAFreshOne) {
 }
 
 TEST(FollowThrough, WithoutRigidPaintTheCentreAnchors) {
+  // The anchor reaches an eighth of the cells either side of the centre (at least one): the same
+  // share of the object at any resolution.
+  for (const auto& [resolution, side] : {std::pair{6, 3}, std::pair{8, 3}, std::pair{12, 5}, std::pair{16, 5},
+                                         std::pair{24, 7}, std::pair{40, 11}}) {
+    LatticeSettings ls;
+    ls.resolution = resolution;
+    ls.margin = 0.f;
+    const LatticeGrid g = make_lattice_grid({0.f, 0.f}, {10.f, 10.f}, ls);
+    std::vector<NodeRole> roles(std::size_t(g.node_count()), NodeRole::kPassive);
+    follow_through::ensure_anchor(g, roles);
+    EXPECT_EQ(std::count(roles.begin(), roles.end(), NodeRole::kRigid), side * side) << resolution << " cells";
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) {
+        const bool inside = std::abs(i - g.nx / 2) <= side / 2 && std::abs(j - g.ny / 2) <= side / 2;
+        EXPECT_EQ(roles[std::size_t(g.index(i, j))] == NodeRole::kRigid, inside) << resolution << ": " << i << "," << j;
+      }
+  }
   LatticeGrid g = make_lattice_grid({0.f, 0.f}, {10.f, 10.f}, {});
   std::vector<NodeRole> roles(std::size_t(g.node_count()), NodeRole::kPassive);
-  follow_through::ensure_anchor(g, roles);
-  EXPECT_EQ(std::count(roles.begin(), roles.end(), NodeRole::kRigid), 9);
-  EXPECT_EQ(roles[std::size_t(g.index(g.nx / 2, g.ny / 2))], NodeRole::kRigid);
   roles.assign(roles.size(), NodeRole::kPassive);
   roles[0] = NodeRole::kRigid;
   follow_through::ensure_anchor(g, roles);
