@@ -9,9 +9,10 @@
 //   strokes, the sprite mesh, trails, the lattice, the line of action);
 // - the skeletal runtime (toonamp::Character), after it: skeletons and clips made from plain
 //   data, characters playing a clip with every live setting (C, jump, time shift, cartoon
-//   filter, foot lock, spring chains, bone squash, playback), placement, teleport, reset,
-//   stepping, and the local pose, model matrices and skinning palettes. BVH and glTF files are
-//   loaded into the same handles by toonamp/toonamp_io_c.h, in libtoonamp_io.
+//   filter, foot lock, a learned style, spring chains, bone squash, playback), switching clips,
+//   placement, teleport, reset, stepping, and the local pose, model matrices and skinning
+//   palettes. BVH and glTF files are loaded into the same handles by toonamp/toonamp_io_c.h, in
+//   libtoonamp_io.
 //
 //   toonamp_world* world;
 //   toonamp_world_create(NULL, &world);                     // NULL: toonamp_default_world_settings()
@@ -630,11 +631,12 @@ TOONAMP_API toonamp_result toonamp_world_read_line_of_action(const toonamp_world
 // - Matrices are 16 floats, column-major (row r, column c at m[4·c + r]; translation in
 //   m[12], m[13], m[14]), as GLM and OpenGL lay them out.
 // - Costs: step, placement, teleport, reset and every reader allocate nothing; changing only C,
-//   mode, jump, the cartoon filter, the foot lock's switch, feet_together, wrap, speed or the
+//   mode, jump, the style's amount, the cartoon filter, the foot lock's switch, feet_together,
+//   wrap, speed or the
 //   springs' and squash's numbers on the same joints (frequency, damping, strength, teleport
 //   distance; the squash's strength, max_stretch, frequency, damping, teleport_speed) allocates
 //   nothing either. Creating things, a new time shift, new legs, spring chains or squash joints
-//   allocate (see each function).
+//   allocate (see each function), and so do a new style and a new clip.
 
 #define TOONAMP_MAX_JOINTS 65536                // joints of a skeleton, [1, this]
 #define TOONAMP_MAX_CLIP_KEYS 268435456         // frames × joints of a clip
@@ -668,6 +670,8 @@ typedef struct toonamp_joint_transform {
 typedef struct toonamp_skeleton toonamp_skeleton;
 typedef struct toonamp_clip toonamp_clip;
 typedef struct toonamp_character toonamp_character;
+// A stylised walk learned from two clips (toonamp_style_learn), for a character's settings.
+typedef struct toonamp_style toonamp_style;
 
 // One joint of a skeleton.
 typedef struct toonamp_joint_desc {
@@ -749,16 +753,34 @@ typedef struct toonamp_bone_squash_settings {
   float teleport_speed;  // bone lengths per second above which it resets, [0.001, 1e9]; 200
 } toonamp_bone_squash_settings;
 
+// How toonamp_style_learn lines the two clips' walk cycles up. Each clip's cycles are the frames
+// where its cycles start (ascending, each in [0, frame_count - 1], at least two: one whole
+// cycle); given as NULL with count 0 (the default), they are the frames where `leg`'s foot
+// lands, which needs a clip whose foot plants at least twice.
+typedef struct toonamp_style_learn_settings {
+  toonamp_leg leg;                   // the foot that marks the cycles; all -1 (default): the
+                                     // first leg found from the skeleton, as the foot lock finds
+  const int32_t* neutral_cycles;     // NULL (default): the foot's landings in the neutral clip
+  size_t neutral_cycle_count;
+  const int32_t* stylised_cycles;    // NULL (default): the foot's landings in the stylised clip
+  size_t stylised_cycle_count;
+} toonamp_style_learn_settings;
+
 // Every live setting of a character. The default plays the clip looping at normal speed,
 // exaggerated by C = 15 degrees, and nothing else. Arrays are copied; the caller keeps them.
 typedef struct toonamp_character_settings {
-  // The clip's amplifiers (paper order: time shift -> exaggeration -> jump -> cartoon filter ->
-  // foot lock).
+  // The clip's amplifiers (paper order: time shift -> exaggeration -> jump -> style -> cartoon
+  // filter -> foot lock).
   float exaggerate;                  // C, degrees, [-TOONAMP_MAX_EXAGGERATE, +]; 15; 0 = the clip
   toonamp_exaggerate_mode mode;      // TOONAMP_EXAGGERATE_DETAIL_PRESERVING
   bool jump;                         // C also lifts the root's apexes and deepens landings; false
   float time_shift;                  // > 0 slows near the root's extremes, < 0 speeds up,
                                      // [-0.9, 0.9]; 0 (a new amount rebuilds a table: allocates)
+  const toonamp_style* style;        // the stylised walk layered on the exaggerated pose
+                                     // (after the jump); NULL = none (default). Shared, not
+                                     // copied: the handle may be destroyed after the call. A new
+                                     // style rebuilds the clip's style curves (allocates)
+  float style_amount;                // 0 = the clip, 1 = the learned style, live, [-10, 10]; 1
   float cartoon_filter;              // A of the cartoon animation filter, [-10, 10]; 0 = off
   bool foot_lock;                    // planted feet stay put; false
   float feet_together;               // with the foot lock: planted feet move towards the walk's
@@ -794,6 +816,7 @@ TOONAMP_API toonamp_spring_chain toonamp_default_spring_chain(void);
 TOONAMP_API toonamp_bone_squash_settings toonamp_default_bone_squash_settings(void);
 TOONAMP_API toonamp_character_settings toonamp_default_character_settings(void);
 TOONAMP_API toonamp_placement toonamp_default_placement(void);
+TOONAMP_API toonamp_style_learn_settings toonamp_default_style_learn_settings(void);
 
 // Records `message` (copied; cut at 1023 bytes) as this thread's last error and returns `code`:
 // for libraries layered on this API (toonamp_io's loaders) and bindings that report their own
@@ -830,14 +853,38 @@ TOONAMP_API toonamp_result toonamp_clip_create(const toonamp_skeleton* skeleton,
 TOONAMP_API void toonamp_clip_destroy(toonamp_clip* clip);
 TOONAMP_API toonamp_result toonamp_clip_get_info(const toonamp_clip* clip, toonamp_clip_info* out);
 
+// --- the style --------------------------------------------------------------------------------
+// A stylised walk (a swagger, a bounce, a tired shuffle), learned from two clips of one skeleton:
+// a neutral walk and the same walk stylised. Given to a character (settings->style), it moves
+// that character's clip by the learned difference, scaled by the live settings->style_amount,
+// whatever clip it plays. What the handle holds is the library's: only the calls below read it.
+
+// Learns the style that turns `neutral` into `stylised`, both clips of `skeleton` (`settings`
+// NULL: the defaults), and writes it to *out. The two clips' cycles are lined up (settings) and
+// each rotation's swing and mean over a cycle compared. Fails with TOONAMP_ERROR_INVALID_ARGUMENT,
+// naming the argument, for a NULL pointer, a clip that does not fit the skeleton, cycles out of
+// order or out of the clip, a leg that is not one, or a clip whose foot lands fewer than twice
+// when no cycles are given; nothing is written then. Allocates; O(frames · joints).
+TOONAMP_API toonamp_result toonamp_style_learn(const toonamp_skeleton* skeleton, const toonamp_clip* neutral,
+                                              const toonamp_clip* stylised,
+                                              const toonamp_style_learn_settings* settings, toonamp_style** out);
+// Frees the handle (NULL: nothing); characters given it keep the style. O(1), or O(channels) when
+// it was the last user.
+TOONAMP_API void toonamp_style_destroy(toonamp_style* style);
+// The channels the style moves (each joint's rotation angles it learned a change for). O(1).
+TOONAMP_API toonamp_result toonamp_style_channel_count(const toonamp_style* style, size_t* count);
+// Joints of the skeleton it was learned on: a character's skeleton must have as many, with the
+// same parents and End Sites, to take it. O(1).
+TOONAMP_API toonamp_result toonamp_style_joint_count(const toonamp_style* style, size_t* count);
+
 // --- the character ----------------------------------------------------------------------------
 
 // Makes a character playing `clip` on `skeleton` (`settings` NULL: the defaults) and writes it,
 // posed at time 0, to *out. Prepares every stage once (both exaggeration modes, jump, cartoon
-// filter, foot lock, time shift, springs). Fails for a clip that does not fit the skeleton (its
-// joint count), a setting out of range, or a joint index that is not the skeleton's or does not
+// filter, foot lock, time shift, style, springs). Fails for a clip that does not fit the skeleton
+// (its joint count), a setting out of range, a joint index that is not the skeleton's or does not
 // suit its use (a spring base that is a root, a tip not below its base, a squash joint with no
-// bone). Allocates; O(keys · joints) plus a median per channel.
+// bone), or a style learned on a skeleton of another shape. Allocates; O(keys · joints) plus a median per channel.
 TOONAMP_API toonamp_result toonamp_character_create(const toonamp_skeleton* skeleton, const toonamp_clip* clip,
                                                    const toonamp_character_settings* settings,
                                                    toonamp_character** out);
@@ -845,19 +892,28 @@ TOONAMP_API toonamp_result toonamp_character_create(const toonamp_skeleton* skel
 TOONAMP_API void toonamp_character_destroy(toonamp_character* character);
 
 // Takes new settings at any moment; the clip keeps playing from where it is and they show at the
-// next step. Changing C, mode, jump, A, the foot lock, feet_together, wrap or speed costs nothing
-// (see Costs above); new spring or squash numbers on the same joints are taken as they are, the
-// swing going on, and cost nothing either;
-// a new time shift rebuilds its table (O(frames · extremes)), new legs re-find the contacts, new
-// spring chains or squash joints rebuild those and start them at rest. Fails as create does,
-// changing nothing.
+// next step. Changing C, mode, jump, the style's amount (the same style handle, or one sharing
+// its learning), A, the foot lock, feet_together, wrap or speed costs nothing (see Costs above);
+// new spring or squash numbers on the same joints are taken as they are, the swing going on, and
+// cost nothing either; a new time shift rebuilds its table (O(frames · extremes)), a new style its
+// curves (O(frames · joints)), new legs re-find the contacts, new spring chains or squash joints
+// rebuild those and start them at rest. Fails as create does, changing nothing.
 TOONAMP_API toonamp_result toonamp_character_set_settings(toonamp_character* character,
                                                          const toonamp_character_settings* settings);
-// Writes the settings, as last set, to *out. Its arrays point to storage the character owns,
-// valid until the next get_settings or set_settings of this character or its destruction; *out
-// may be passed back to set_settings as it is. Allocates only to grow that storage.
+// Writes the settings, as last set, to *out. Its arrays and its style handle point to storage the
+// character owns, valid until the next get_settings or set_settings of this character or its
+// destruction (never pass that style to toonamp_style_destroy); *out may be passed back to
+// set_settings as it is. Allocates only to grow that storage.
 TOONAMP_API toonamp_result toonamp_character_get_settings(toonamp_character* character,
                                                          toonamp_character_settings* out);
+
+// Plays another clip of the character's skeleton from its start, with the same settings: every
+// stage is prepared for it again as create does (legs not named in the settings are found again),
+// the outputs show its first pose at once (time 0), and the placement and the springs' motion go
+// on (a tail swinging as a walk turns into a run swings on). The character shares the clip, as
+// create does. Fails with TOONAMP_ERROR_INVALID_ARGUMENT for a NULL pointer or a clip that does
+// not fit the skeleton, changing nothing. Allocates; O(keys · joints) plus a median per channel.
+TOONAMP_API toonamp_result toonamp_character_set_clip(toonamp_character* character, const toonamp_clip* clip);
 
 // Where the game puts the character this frame: the springs feel the movement (a running
 // character's tail streams behind it), spread over the next step's internal steps; a jump
@@ -900,6 +956,10 @@ TOONAMP_API toonamp_result toonamp_character_joint_name(const toonamp_character*
 // The index of the first joint named `name`; TOONAMP_ERROR_NOT_FOUND when none is. O(joints).
 TOONAMP_API toonamp_result toonamp_character_find_joint(const toonamp_character* character, const char* name,
                                                        int32_t* index);
+// The legs the foot lock holds: those named in the settings, else those found from the skeleton
+// and clip (none when nothing was found: the lock then does nothing).
+TOONAMP_API toonamp_result toonamp_character_read_legs(const toonamp_character* character, toonamp_leg* legs,
+                                                      size_t capacity, size_t* count);
 // The amplified local pose now (parent-relative; scales are 1, or the clip's, where no bone
 // squashes).
 TOONAMP_API toonamp_result toonamp_character_read_local_pose(const toonamp_character* character,

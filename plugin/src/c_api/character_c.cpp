@@ -10,16 +10,6 @@ using namespace toonamp::capi;
 
 namespace {
 
-// The clip fits the skeleton: the C++ check names what does not (frame and joint).
-bool fits(Check& c, const Skeleton& skeleton, const Clip& clip) {
-  if (!c.that(clip.joint_count == skeleton.size(), TOONAMP_ERROR_INVALID_ARGUMENT,
-              "the clip has %d joints but the skeleton has %d: the clip does not fit it", clip.joint_count,
-              skeleton.size()))
-    return false;
-  const Status st = validate(skeleton, clip);
-  return c.that(st.ok(), TOONAMP_ERROR_INVALID_ARGUMENT, "the clip does not fit the skeleton: %s", st.message().c_str());
-}
-
 // The whole of a C function that places the character by `move` (set_placement or teleport):
 // checks the character and the placement, then returns the move's status.
 toonamp_result place(const char* function, toonamp_character* character, const toonamp_placement& placement,
@@ -97,7 +87,7 @@ toonamp_result toonamp_clip_create(const toonamp_skeleton* skeleton, const toona
     if (c.ok()) check_clip_desc(c, *desc, skeleton->skeleton->joints.size());
     if (!c.ok()) return c.result();
     auto clip = std::make_shared<const Clip>(to_cpp(*desc, *skeleton->skeleton));
-    if (!fits(c, *skeleton->skeleton, *clip)) return c.result();
+    if (!check_clip_fits(c, "clip", *skeleton->skeleton, *clip)) return c.result();
     *out = new toonamp_clip{std::move(clip)};
     return TOONAMP_OK;
   });
@@ -124,13 +114,14 @@ toonamp_result toonamp_character_create(const toonamp_skeleton* skeleton, const 
     c.pointer(out, "out");
     if (!c.ok()) return c.result();
     const toonamp_character_settings s = settings ? *settings : toonamp_default_character_settings();
-    if (!fits(c, *skeleton->skeleton, *clip->clip)) return c.result();
-    check_character_settings(c, "settings", s, skeleton->skeleton->joints.size());
+    if (!check_clip_fits(c, "clip", *skeleton->skeleton, *clip->clip)) return c.result();
+    check_character_settings(c, "settings", s, *skeleton->skeleton);
     if (!c.ok()) return c.result();
     auto made = std::make_unique<toonamp_character>();
     to_cpp(s, made->scratch);
     if (Status st = Character::create(skeleton->skeleton, clip->clip, made->scratch, made->character); !st)
       return from_status(fn, st);
+    if (s.style) made->style = *s.style;
     made->palette.resize(made->character.model_matrices().size());
     *out = made.release();
     return TOONAMP_OK;
@@ -145,10 +136,26 @@ toonamp_result toonamp_character_set_settings(toonamp_character* character, cons
     Check c(fn);
     c.pointer(character, "character");
     c.pointer(settings, "settings");
-    if (c.ok()) check_character_settings(c, "settings", *settings, character->character.skeleton().joints.size());
+    if (c.ok()) check_character_settings(c, "settings", *settings, character->character.skeleton());
     if (!c.ok()) return c.result();
+    // Copied first: settings->style may be the character's own handle (from get_settings).
+    const toonamp_style style = settings->style ? *settings->style : toonamp_style{};
     to_cpp(*settings, character->scratch);
-    return from_status(fn, character->character.set_settings(character->scratch));
+    if (Status st = character->character.set_settings(character->scratch); !st) return from_status(fn, st);
+    character->style = style;
+    return TOONAMP_OK;
+  });
+}
+
+toonamp_result toonamp_character_set_clip(toonamp_character* character, const toonamp_clip* clip) {
+  static constexpr const char* fn = "toonamp_character_set_clip";
+  return guarded(fn, [&] {
+    Check c(fn);
+    c.pointer(character, "character");
+    c.pointer(clip, "clip");
+    if (!c.ok()) return c.result();
+    if (!check_clip_fits(c, "clip", character->character.skeleton(), *clip->clip)) return c.result();
+    return from_status(fn, character->character.set_clip(clip->clip));
   });
 }
 

@@ -1,5 +1,6 @@
 // The C API's character readers: the pose, model matrices and skinning palettes copied into arrays
-// the caller owns, with their sizes written back, and the joints' names and parents. No allocation.
+// the caller owns, with their sizes written back, the joints' names and parents, and the legs the
+// foot lock holds. No allocation.
 #include <cmath>
 
 #include "skeletal_c.h"
@@ -62,6 +63,16 @@ toonamp_result toonamp_character_joint_name(const toonamp_character* character, 
 
 toonamp_result toonamp_character_find_joint(const toonamp_character* character, const char* name, int32_t* index) {
   return find_joint(__func__, character, "character", name, index);
+}
+
+toonamp_result toonamp_character_read_legs(const toonamp_character* character, toonamp_leg* legs, size_t capacity,
+                                           size_t* count) {
+  return read_character(__func__, character, [&](Check& c) {
+    const std::span<const Limb> found = cpp(character).legs();
+    return copy_out(c, "legs", legs, capacity, count, found.size(), [&](std::size_t l) {
+      return toonamp_leg{int32_t(found[l].upper), int32_t(found[l].middle), int32_t(found[l].end)};
+    });
+  });
 }
 
 toonamp_result toonamp_character_read_local_pose(const toonamp_character* character, toonamp_joint_transform* pose,

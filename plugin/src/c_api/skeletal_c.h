@@ -18,8 +18,24 @@ struct toonamp_clip {
   std::shared_ptr<const toonamp::Clip> clip;
 };
 
+namespace toonamp::capi {
+// What a style handle holds: the C++ style (its amount unused: the settings give it) and the shape
+// of the skeleton it was learned on, which a character's skeleton must have to take it.
+struct LearnedStyle {
+  CharacterStyle style;
+  std::vector<int> parents;  // per joint
+};
+}  // namespace toonamp::capi
+
+// Shared: characters given the style keep it after its handle is destroyed.
+struct toonamp_style {
+  std::shared_ptr<const toonamp::capi::LearnedStyle> learned;
+};
+
 struct toonamp_character {
   toonamp::Character character;
+  // The style as last set (empty for none): toonamp_character_get_settings hands out its address.
+  toonamp_style style;
   // The C settings converted, kept so a change of numbers only reuses its capacity (no
   // allocation on the live path).
   toonamp::CharacterSettings scratch;
@@ -46,9 +62,12 @@ bool check_flag(Check& c, const bool& b, const char* field, ...) __attribute__((
 
 void check_joints(Check& c, const toonamp_joint_desc* joints, std::size_t count);
 void check_clip_desc(Check& c, const toonamp_clip_desc& d, std::size_t skeleton_joints);
-// `joints`: the skeleton's joint count, the range of every joint index.
-void check_character_settings(Check& c, const char* at, const toonamp_character_settings& s, std::size_t joints);
+// Joint indices are checked against `skeleton`'s joints, the style against its shape.
+void check_character_settings(Check& c, const char* at, const toonamp_character_settings& s, const Skeleton& skeleton);
 void check_placement(Check& c, const char* at, const toonamp_placement& p);
+// The clip (named `name` in messages: "clip", "neutral clip") fits the skeleton: its joint count,
+// then the C++ check, which names the frame and joint at fault.
+bool check_clip_fits(Check& c, const char* name, const Skeleton& skeleton, const Clip& clip);
 
 // --- conversions (skeletal_convert_c.cpp); the C structs must have passed their checks --------
 
@@ -60,6 +79,11 @@ void to_cpp(const toonamp_character_settings& s, CharacterSettings& out);
 void to_c(const CharacterSettings& s, const Skeleton& skeleton, toonamp_character& storage,
           toonamp_character_settings& out);
 CharacterPlacement to_cpp(const toonamp_placement& p);
+// The channel layout a style is learned in: six channels (XYZ position, ZXY rotation) on a root,
+// three rotations (ZXY) on every other joint, none on an End Site, as BVH files mostly list them.
+std::vector<JointChannels> style_layout(const Skeleton& skeleton);
+// One joint's channels in that layout.
+JointChannels style_channels(const Joint& joint);
 toonamp_placement to_c(const CharacterPlacement& p);
 
 inline toonamp_vec3 to_c(const glm::vec3& v) { return {v.x, v.y, v.z}; }

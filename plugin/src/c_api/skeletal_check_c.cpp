@@ -61,6 +61,29 @@ void check_squash(Check& c, const char* at, const toonamp_bone_squash_settings& 
   c.number(s.teleport_speed, double(1e-3f), double(1e9f), "%s->squash.teleport_speed", at);
 }
 
+// The amount, and a style learned on a skeleton of the same shape: as many joints, the same
+// parents and End Sites (so the same channels).
+void check_style(Check& c, const char* at, const toonamp_character_settings& s, const Skeleton& skeleton) {
+  c.number(s.style_amount, -10.0, 10.0, "%s->style_amount", at);
+  if (!s.style || !c.ok()) return;
+  const LearnedStyle* learned = s.style->learned.get();
+  if (!c.that(learned != nullptr, TOONAMP_ERROR_INVALID_ARGUMENT, "%s->style holds no style", at)) return;
+  const std::size_t n = skeleton.joints.size();
+  if (!c.that(learned->parents.size() == n, TOONAMP_ERROR_INVALID_ARGUMENT,
+              "%s->style was learned on a skeleton of %zu joints; the character's has %zu", at,
+              learned->parents.size(), n))
+    return;
+  for (std::size_t j = 0; j < n && c.ok(); ++j) {
+    const Joint& joint = skeleton.joints[j];
+    c.that(learned->parents[j] == joint.parent && learned->style.layout[j] == style_channels(joint),
+           TOONAMP_ERROR_INVALID_ARGUMENT,
+           "%s->style was learned on a skeleton of another shape: joint %zu ('%s') has parent %d%s there, "
+           "parent %d%s here",
+           at, j, joint.name.c_str(), learned->parents[j], learned->style.layout[j].count ? "" : " (an End Site)",
+           joint.parent, joint.end_site ? " (an End Site)" : "");
+  }
+}
+
 }  // namespace
 
 bool check_vec3(Check& c, const toonamp_vec3& v, double limit, const char* field, ...) {
@@ -145,12 +168,14 @@ void check_clip_desc(Check& c, const toonamp_clip_desc& d, std::size_t skeleton_
     for (std::size_t k = 0; k < n && c.ok(); ++k) check_scale(c, d.scales[k], 0.0, "desc->scales[%zu]", k);
 }
 
-void check_character_settings(Check& c, const char* at, const toonamp_character_settings& s, std::size_t joints) {
+void check_character_settings(Check& c, const char* at, const toonamp_character_settings& s, const Skeleton& skeleton) {
+  const std::size_t joints = skeleton.joints.size();
   const long long last = static_cast<long long>(joints) - 1;
   c.number(s.exaggerate, -TOONAMP_MAX_EXAGGERATE, TOONAMP_MAX_EXAGGERATE, "%s->exaggerate", at);
   c.integer(int32_t(s.mode), TOONAMP_EXAGGERATE_PAPER, TOONAMP_EXAGGERATE_DETAIL_PRESERVING, "%s->mode", at);
   check_flag(c, s.jump, "%s->jump", at);
   c.number(s.time_shift, -double(0.9f), double(0.9f), "%s->time_shift", at);
+  check_style(c, at, s, skeleton);
   c.number(s.cartoon_filter, -10.0, 10.0, "%s->cartoon_filter", at);
   check_flag(c, s.foot_lock, "%s->foot_lock", at);
   c.number(s.feet_together, 0.0, 1.0, "%s->feet_together", at);
@@ -170,6 +195,16 @@ void check_character_settings(Check& c, const char* at, const toonamp_character_
   c.number(s.speed, -100.0, 100.0, "%s->speed", at);
   c.number(s.step, double(1e-4f), double(0.1f), "%s->step", at);
   c.integer(s.max_substeps, 1, 100000, "%s->max_substeps", at);
+}
+
+bool check_clip_fits(Check& c, const char* name, const Skeleton& skeleton, const Clip& clip) {
+  if (!c.that(clip.joint_count == skeleton.size(), TOONAMP_ERROR_INVALID_ARGUMENT,
+              "the %s has %d joints but the skeleton has %d: the %s does not fit it", name, clip.joint_count,
+              skeleton.size(), name))
+    return false;
+  const Status st = validate(skeleton, clip);
+  return c.that(st.ok(), TOONAMP_ERROR_INVALID_ARGUMENT, "the %s does not fit the skeleton: %s", name,
+                st.message().c_str());
 }
 
 void check_placement(Check& c, const char* at, const toonamp_placement& p) {

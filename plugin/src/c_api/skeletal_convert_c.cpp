@@ -19,12 +19,13 @@ toonamp_bone_squash_settings to_c(const BoneSquashSettings& b) {
   return {b.strength, b.max_stretch, b.frequency, b.damping, b.teleport_speed};
 }
 
-// The settings that are plain numbers and flags (all but the legs, springs and bone squash list).
+// The settings that are plain numbers and flags (all but the style, legs, springs and bone squash list).
 void scalars_to_c(const CharacterSettings& s, toonamp_character_settings& out) {
   out.exaggerate = s.exaggerate;
   out.mode = s.mode == ExaggerateMode::paper ? TOONAMP_EXAGGERATE_PAPER : TOONAMP_EXAGGERATE_DETAIL_PRESERVING;
   out.jump = s.jump;
   out.time_shift = s.time_shift;
+  out.style_amount = s.style.amount;
   out.cartoon_filter = s.cartoon_filter;
   out.foot_lock = s.foot_lock;
   out.feet_together = s.feet_together;
@@ -87,6 +88,20 @@ void to_cpp(const toonamp_character_settings& s, CharacterSettings& out) {
   out.mode = s.mode == TOONAMP_EXAGGERATE_PAPER ? ExaggerateMode::paper : ExaggerateMode::detail_preserving;
   out.jump = s.jump;
   out.time_shift = s.time_shift;
+  if (s.style) {
+    // Assigned, not replaced: the same style again reuses the vectors (no allocation).
+    const CharacterStyle& learned = s.style->learned->style;
+    out.style.coefficients.gain = learned.coefficients.gain;
+    out.style.coefficients.bias = learned.coefficients.bias;
+    out.style.coefficients.learned = learned.coefficients.learned;
+    out.style.layout = learned.layout;
+  } else {
+    out.style.coefficients.gain.clear();
+    out.style.coefficients.bias.clear();
+    out.style.coefficients.learned.clear();
+    out.style.layout.clear();
+  }
+  out.style.amount = s.style_amount;
   out.cartoon_filter = s.cartoon_filter;
   out.foot_lock = s.foot_lock;
   out.feet_together = s.feet_together;
@@ -131,12 +146,25 @@ void to_c(const CharacterSettings& s, const Skeleton& skeleton, toonamp_characte
   for (std::size_t b = 0; b < s.bone_squash.size(); ++b) storage.squash[b] = index_of(s.bone_squash[b], skeleton);
 
   scalars_to_c(s, out);
+  out.style = storage.style.learned ? &storage.style : nullptr;
   out.legs = storage.legs.empty() ? nullptr : storage.legs.data();
   out.leg_count = storage.legs.size();
   out.springs = storage.springs.empty() ? nullptr : storage.springs.data();
   out.spring_count = storage.springs.size();
   out.bone_squash = storage.squash.empty() ? nullptr : storage.squash.data();
   out.bone_squash_count = storage.squash.size();
+}
+
+JointChannels style_channels(const Joint& joint) {
+  if (joint.end_site) return {};
+  return joint.parent < 0 ? root_channels() : joint_channels();
+}
+
+std::vector<JointChannels> style_layout(const Skeleton& skeleton) {
+  std::vector<JointChannels> layout;
+  layout.reserve(skeleton.joints.size());
+  for (const Joint& j : skeleton.joints) layout.push_back(style_channels(j));
+  return layout;
 }
 
 CharacterPlacement to_cpp(const toonamp_placement& p) { return {to_cpp(p.position), to_cpp(p.rotation)}; }
@@ -169,11 +197,16 @@ toonamp_bone_squash_settings toonamp_default_bone_squash_settings(void) { return
 
 toonamp_character_settings toonamp_default_character_settings(void) {
   static const CharacterSettings defaults;
-  toonamp_character_settings out{};  // no legs, springs or bone squash
+  toonamp_character_settings out{};  // no style, legs, springs or bone squash
   scalars_to_c(defaults, out);
   return out;
 }
 
 toonamp_placement toonamp_default_placement(void) { return to_c(CharacterPlacement{}); }
+
+toonamp_style_learn_settings toonamp_default_style_learn_settings(void) {
+  const Limb found;  // no joints: the leg is found
+  return {{found.upper, found.middle, found.end}, nullptr, 0, nullptr, 0};
+}
 
 }  // extern "C"
