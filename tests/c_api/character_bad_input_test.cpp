@@ -10,7 +10,7 @@
 #include <limits>
 #include <string>
 
-#include "character_scenes.h"
+#include "style_scenes.h"
 
 namespace toonamp::c_test {
 namespace {
@@ -25,6 +25,11 @@ std::uint64_t state(toonamp_character* c) {
   toonamp_character_settings s{};
   EXPECT_EQ(toonamp_character_get_settings(c, &s), TOONAMP_OK) << toonamp_last_error();
   h.f(s.exaggerate), h.u(s.mode), h.u(s.jump), h.f(s.time_shift), h.f(s.cartoon_filter), h.u(s.foot_lock);
+  std::size_t style_channels = 0;
+  if (s.style) {
+    EXPECT_EQ(toonamp_style_channel_count(s.style, &style_channels), TOONAMP_OK);
+  }
+  h.u(s.style != nullptr), h.u(style_channels), h.f(s.style_amount);
   h.f(s.feet_together), h.u(s.leg_count), h.bytes(s.legs, s.leg_count * sizeof(toonamp_leg));
   h.u(s.spring_count), h.bytes(s.springs, s.spring_count * sizeof(toonamp_spring_chain));
   h.u(s.bone_squash_count), h.bytes(s.bone_squash, s.bone_squash_count * sizeof(int32_t));
@@ -116,6 +121,8 @@ TEST_F(CharacterBadInput, ANullCharacterIsRefusedByEveryCall) {
       {"read_model_matrices", [&] { return toonamp_character_read_model_matrices(nullptr, m, 2, &n); }},
       {"read_skinning_palette", [&] { return toonamp_character_read_skinning_palette(nullptr, m, 2, &n); }},
       {"read_bound_palette", [&] { return toonamp_character_read_bound_palette(nullptr, i32, m, 1, m + 1, 1, &n); }},
+      {"set_clip", [&] { return toonamp_character_set_clip(nullptr, a_.clip); }},
+      {"read_legs", [&] { return toonamp_character_read_legs(nullptr, nullptr, 0, &n); }},
   };
   for (const auto& [fn, call] : calls) {
     n = 12345;
@@ -444,6 +451,154 @@ TEST_F(CharacterBadInput, BadClipsAreRefusedNamingTheKey) {
     v[7].z = -kInf;
     d.scales = v.data();
   }, "desc->scales[7].z = -inf is not finite");
+  expect_unchanged();
+}
+
+// --- styles and clips that do not fit -------------------------------------------------------------
+
+// A three-joint chain (the creature's first three joints) and a still clip of it.
+struct SmallCreature {
+  toonamp_skeleton* skeleton = nullptr;
+  toonamp_clip* clip = nullptr;
+  explicit SmallCreature(const CreatureData& d) {
+    std::vector<toonamp_joint_desc> chain(d.joints.begin(), d.joints.begin() + 3);
+    EXPECT_EQ(toonamp_skeleton_create(chain.data(), chain.size(), &skeleton), TOONAMP_OK) << toonamp_last_error();
+    std::vector<toonamp_quat> rotations(4 * 3, toonamp_quat{0.f, 0.f, 0.f, 1.f});
+    toonamp_clip_desc desc = toonamp_default_clip_desc();
+    desc.frame_count = 4;
+    desc.joint_count = 3;
+    desc.rotations = rotations.data();
+    EXPECT_EQ(toonamp_clip_create(skeleton, &desc, &clip), TOONAMP_OK) << toonamp_last_error();
+  }
+  ~SmallCreature() {
+    toonamp_clip_destroy(clip);
+    toonamp_skeleton_destroy(skeleton);
+  }
+};
+
+// A style learned on `joints` (the creature's, changed) from the creature's walk to itself.
+toonamp_style* style_on(const std::vector<toonamp_joint_desc>& joints, const CreatureData& d) {
+  toonamp_skeleton* skeleton = nullptr;
+  toonamp_clip* clip = nullptr;
+  toonamp_style* style = nullptr;
+  EXPECT_EQ(toonamp_skeleton_create(joints.data(), joints.size(), &skeleton), TOONAMP_OK) << toonamp_last_error();
+  EXPECT_EQ(toonamp_clip_create(skeleton, &d.clip, &clip), TOONAMP_OK) << toonamp_last_error();
+  const std::vector<int32_t> cycles = creature_cycles();
+  toonamp_style_learn_settings s = toonamp_default_style_learn_settings();
+  s.neutral_cycles = s.stylised_cycles = cycles.data();
+  s.neutral_cycle_count = s.stylised_cycle_count = cycles.size();
+  EXPECT_EQ(toonamp_style_learn(skeleton, clip, clip, &s, &style), TOONAMP_OK) << toonamp_last_error();
+  toonamp_clip_destroy(clip);
+  toonamp_skeleton_destroy(skeleton);
+  return style;
+}
+
+TEST_F(CharacterBadInput, AStyleOfAnotherSkeletonOrABadAmountIsRefused) {
+  expect_settings_refused([](toonamp_character_settings& s) { s.style_amount = kNaN; },
+                          {"settings->style_amount = nan is not finite"});
+  expect_settings_refused([](toonamp_character_settings& s) { s.style_amount = 11.f; },
+                          {"settings->style_amount = 11 is out of range [-10, 10]"});
+  const SmallCreature small(d_);
+  const std::vector<int32_t> cycles = {0, 3};
+  toonamp_style_learn_settings ls = toonamp_default_style_learn_settings();
+  ls.neutral_cycles = ls.stylised_cycles = cycles.data();
+  ls.neutral_cycle_count = ls.stylised_cycle_count = cycles.size();
+  toonamp_style* three = nullptr;
+  ASSERT_EQ(toonamp_style_learn(small.skeleton, small.clip, small.clip, &ls, &three), TOONAMP_OK) << toonamp_last_error();
+  expect_settings_refused([&](toonamp_character_settings& s) { s.style = three; },
+                          {"settings->style was learned on a skeleton of 3 joints; the character's has 15"});
+  std::vector<toonamp_joint_desc> joints = d_.joints;
+  joints[kTail1].parent = kSpine;
+  toonamp_style* moved_tail = style_on(joints, d_);
+  expect_settings_refused([&](toonamp_character_settings& s) { s.style = moved_tail; },
+                          {"settings->style was learned on a skeleton of another shape: joint 3 ('tail1') has parent 1 "
+                           "there, parent 0 here"});
+  joints = d_.joints;
+  joints[kTailEnd].end_site = false;
+  toonamp_style* no_end_site = style_on(joints, d_);
+  expect_settings_refused([&](toonamp_character_settings& s) { s.style = no_end_site; },
+                          {"joint 6 ('tail_end') has parent 5 there, parent 5 (an End Site) here"});
+  toonamp_style_destroy(three);
+  toonamp_style_destroy(moved_tail);
+  toonamp_style_destroy(no_end_site);
+  expect_unchanged();
+}
+
+TEST_F(CharacterBadInput, LearningAStyleRefusesBadInputWritingNothing) {
+  const Swagger swagger(d_, a_.skeleton);
+  const SmallCreature small(d_);
+  const std::vector<int32_t> cycles = creature_cycles();
+  const auto refused = [&](const std::function<toonamp_result(toonamp_style**)>& call, const char* words) {
+    toonamp_style* out = reinterpret_cast<toonamp_style*>(0x1);
+    EXPECT_EQ(call(&out), TOONAMP_ERROR_INVALID_ARGUMENT) << words;
+    EXPECT_NE(std::string(toonamp_last_error()).find(words), std::string::npos) << toonamp_last_error();
+    EXPECT_EQ(out, reinterpret_cast<toonamp_style*>(0x1)) << words;
+  };
+  const auto with = [&](const std::function<void(toonamp_style_learn_settings&)>& change) {
+    return [&, change](toonamp_style** out) {
+      toonamp_style_learn_settings s = toonamp_default_style_learn_settings();
+      s.neutral_cycles = s.stylised_cycles = cycles.data();
+      s.neutral_cycle_count = s.stylised_cycle_count = cycles.size();
+      change(s);
+      return toonamp_style_learn(a_.skeleton, a_.clip, swagger.clip, &s, out);
+    };
+  };
+  refused([&](toonamp_style** out) { return toonamp_style_learn(nullptr, a_.clip, swagger.clip, nullptr, out); },
+          "toonamp_style_learn: skeleton is NULL");
+  refused([&](toonamp_style** out) { return toonamp_style_learn(a_.skeleton, nullptr, swagger.clip, nullptr, out); },
+          "toonamp_style_learn: neutral is NULL");
+  refused([&](toonamp_style** out) { return toonamp_style_learn(a_.skeleton, a_.clip, nullptr, nullptr, out); },
+          "toonamp_style_learn: stylised is NULL");
+  EXPECT_EQ(toonamp_style_learn(a_.skeleton, a_.clip, swagger.clip, nullptr, nullptr), TOONAMP_ERROR_INVALID_ARGUMENT);
+  EXPECT_STREQ(toonamp_last_error(), "toonamp_style_learn: out is NULL");
+  refused([&](toonamp_style** out) { return toonamp_style_learn(a_.skeleton, small.clip, swagger.clip, nullptr, out); },
+          "toonamp_style_learn: the neutral clip has 3 joints but the skeleton has 15: the neutral clip does not fit it");
+  refused([&](toonamp_style** out) { return toonamp_style_learn(a_.skeleton, a_.clip, small.clip, nullptr, out); },
+          "toonamp_style_learn: the stylised clip has 3 joints but the skeleton has 15");
+  refused([&](toonamp_style** out) { return toonamp_style_learn(small.skeleton, small.clip, a_.clip, nullptr, out); },
+          "the stylised clip has 15 joints but the skeleton has 3");
+  refused(with([](auto& s) { s.neutral_cycle_count = 1; }),
+          "settings->neutral_cycle_count = 1: give at least two cycle starts (one whole cycle), or none");
+  const std::vector<int32_t> backwards = {0, 30, 20}, beyond = {0, 61}, negative = {-1, 30};
+  refused(with([&](auto& s) { s.neutral_cycles = backwards.data(), s.neutral_cycle_count = 3; }),
+          "settings->neutral_cycles[2] = 20 does not come after settings->neutral_cycles[1] = 30");
+  refused(with([&](auto& s) { s.stylised_cycles = beyond.data(), s.stylised_cycle_count = 2; }),
+          "settings->stylised_cycles[1] = 61 is out of range [0, 60]");
+  refused(with([&](auto& s) { s.stylised_cycles = negative.data(); s.stylised_cycle_count = 2; }),
+          "settings->stylised_cycles[0] = -1 is out of range [0, 60]");
+  refused(with([](auto& s) { s.neutral_cycles = nullptr; }), "settings->neutral_cycles is NULL but its count is 3");
+  refused(with([](auto& s) { s.leg = {kLeftHip, kRightKnee, kRightAnkle}; }),
+          "settings->leg.knee = 12 is not below settings->leg.hip = 7");
+  refused(with([](auto& s) { s.leg = {kLeftHip, kLeftKnee, 99}; }), "settings->leg.ankle = 99 is out of range [0, 14]");
+  refused(with([](auto& s) { s.leg = {-1, -1, kLeftAnkle}; }), "settings->leg.hip = -1 is out of range [0, 14]");
+  // The creature's feet slide (its hips glide on as its legs swing): no landings to find cycles on.
+  refused([&](toonamp_style** out) { return toonamp_style_learn(a_.skeleton, a_.clip, swagger.clip, nullptr, out); },
+          "the neutral clip's foot (joint 9 'l_ankle') lands 0 times: finding its cycles needs two landings; give "
+          "settings->neutral_cycles");
+  refused(with([](auto& s) { s.stylised_cycles = nullptr, s.stylised_cycle_count = 0; }),
+          "the stylised clip's foot (joint 9 'l_ankle') lands 0 times");
+  // The handle's readers.
+  std::size_t n = 5;
+  EXPECT_EQ(toonamp_style_channel_count(nullptr, &n), TOONAMP_ERROR_INVALID_ARGUMENT);
+  EXPECT_STREQ(toonamp_last_error(), "toonamp_style_channel_count: style is NULL");
+  EXPECT_EQ(toonamp_style_joint_count(nullptr, &n), TOONAMP_ERROR_INVALID_ARGUMENT);
+  EXPECT_EQ(n, 5u);
+  toonamp_style_destroy(nullptr);  // allowed: nothing
+  expect_unchanged();
+}
+
+TEST_F(CharacterBadInput, SetClipRefusesAClipThatDoesNotFit) {
+  const SmallCreature small(d_);
+  expect_fails(TOONAMP_ERROR_INVALID_ARGUMENT, [&](toonamp_character* c) { return toonamp_character_set_clip(c, small.clip); },
+               {"toonamp_character_set_clip: the clip has 3 joints but the skeleton has 15: the clip does not fit it"});
+  expect_fails(TOONAMP_ERROR_INVALID_ARGUMENT, [](toonamp_character* c) { return toonamp_character_set_clip(c, nullptr); },
+               {"toonamp_character_set_clip: clip is NULL"});
+  toonamp_leg legs[1] = {{7, 7, 7}};
+  std::size_t n = 0;
+  expect_fails(TOONAMP_ERROR_BUFFER_TOO_SMALL,
+               [&](toonamp_character* c) { return toonamp_character_read_legs(c, legs, 1, &n); },
+               {"toonamp_character_read_legs: legs holds 1 elements but the output has 2"});
+  EXPECT_EQ(legs[0].hip, 7) << "a failed reader wrote into the array";
   expect_unchanged();
 }
 
