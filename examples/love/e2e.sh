@@ -5,7 +5,9 @@
 #             picture changed where the jelly was and where it went (check_pictures.py)
 #   landing   460 frames with --print: every landing squashes the outline (width/height > 1.05
 #             within 15 frames), a fast fall stretches it, at rest it is round (within 0.02 of 1)
-#             and has no trails, trails show in flight, the skeletal passer-by walks on
+#             and has no trails, trails show in flight, the skeletal passer-by walks on, its
+#             learned style moves its pose away from its unstyled twin's (and no longer 1.5 s
+#             after its amount goes to 0), and it hops once (set_clip to the jump clip and back)
 #             (check_run.py); and the run is reproducible: a second, shorter run prints the
 #             same numbers for its frames
 #   errors    a library that is not there, bad arguments and an unwritable screenshot: each a

@@ -8,7 +8,7 @@
 -- The game moves the jelly itself (game.lua); toonamp squashes it on landing, stretches it in
 -- flight, crouches it before a jump (anticipation), wobbles it as it settles (follow-through) and
 -- draws trails behind it at speed (staging). Behind it a skeletal passer-by (walker.lua) plays an
--- exaggerated motion-capture walk. See README.md.
+-- exaggerated motion-capture walk with a learned swagger, and hops on a key. See README.md.
 local Game = require("game")
 local Jelly = require("jelly")
 local Scenery = require("scenery")
@@ -19,10 +19,14 @@ local PALETTE = {
   light = { 1.0, 0.78, 0.84 }, body = { 0.96, 0.38, 0.55 }, deep = { 0.74, 0.16, 0.40 },
   outline = { 0.36, 0.05, 0.20, 1 }, trail = { 1.0, 0.88, 0.93, 0.9 },
   walker = { far = { 0.84, 0.50, 0.22, 1 }, near = { 1.0, 0.70, 0.32, 1 }, outline = { 0.30, 0.14, 0.10, 1 },
-    face = { 0.22, 0.08, 0.06, 1 } },
+    face = { 0.22, 0.08, 0.06, 1 }, ghost = { 1.0, 0.97, 0.9, 0.55 } },
 }
 
 local state = {}  -- everything the loop below shares
+
+-- The keys a scripted run presses, by frame: the walker hops (7), its style goes off (6) and on
+-- again (6), so --print shows each doing what it does.
+local SCRIPTED_KEYS = { [60] = "7", [240] = "6", [380] = "6" }
 
 -- --frames N, --screenshot PATH, --print; anything else is an error naming it.
 local function parse_arguments(args)
@@ -78,8 +82,9 @@ local function start(options)
   state.frame, state.time, state.jump_queued, state.jump_was_held = 0, 0, false, false
   state.jelly:read()
   if options.print then
-    io.write(string.format("# toonamp %s (%s): frame x y ratio ground trails walker (x, y: the outline's "
-      .. "centre; ratio: its width/height, 1 at rest; walker: the passer-by's hips x, - without it)\n",
+    io.write(string.format("# toonamp %s (%s): frame x y ratio ground trails walker style clip (x, y: the "
+      .. "outline's centre; ratio: its width/height, 1 at rest; walker: the passer-by's hips x, - without it; "
+      .. "style: its amount and the px its joints are from its twin's without it; clip: walk or hop)\n",
       toonamp.version, toonamp.library_path))
   end
   return true
@@ -101,6 +106,7 @@ end
 
 -- One fixed step: the game's physics, then toonamp: place, step, read the deformed jelly.
 local function step()
+  if state.options.frames and SCRIPTED_KEYS[state.frame + 1] then love.keypressed(SCRIPTED_KEYS[state.frame + 1]) end
   local input = read_input()
   local event = state.game:step(input, state.jelly)
   state.jelly:place(state.game.x, state.game.y)
@@ -111,7 +117,9 @@ local function step()
   state.frame, state.time = state.frame + 1, state.time + Game.DT
   if state.options.print then
     local j = state.jelly
-    local walker = state.walker and string.format("%.2f", state.walker:hips_x()) or "-"
+    local w = state.walker
+    local walker = w and string.format("%.2f style %.2f %.3f clip %s", w:hips_x(), w:style_now(), w.style_offset,
+      w.clip_name) or "- style - - clip -"
     io.write(string.format("frame %d x %.2f y %.2f ratio %.4f ground %d trails %d walker %s\n", state.frame,
       j.centre_x, j.centre_y, j.ratio, state.game.ground and 1 or 0, j.trail_count, walker))
   end
@@ -126,12 +134,13 @@ local function draw_hud()
   for k, t in ipairs(Jelly.TOGGLES) do
     toggles[#toggles + 1] = string.format("%d %s: %s", k, t.label, state.jelly.enabled[k] and "on" or "off")
   end
-  if state.walker then
-    toggles[#toggles + 1] = string.format("5 exaggerated walk: %s", state.walker.exaggerated and "on" or "off")
-  end
   lines[2] = table.concat(toggles, "    ")
+  if state.walker then
+    lines[3] = string.format("the walker:    5 exaggerated walk: %s    6 swagger: %.2f (- and = change it)    7 hop",
+      state.walker.exaggerated and "on" or "off", state.walker:style_now())
+  end
   g.setColor(0.1, 0.04, 0.14, 0.45)
-  g.rectangle("fill", 12, 12, W - 24, 64, 10, 10)
+  g.rectangle("fill", 12, 12, W - 24, lines[3] and 88 or 64, 10, 10)
   g.setFont(state.title_font)
   g.setColor(1, 1, 1, 1)
   g.print("Jelly jump", 24, 18)
@@ -140,6 +149,7 @@ local function draw_hud()
   g.print(lines[1], 150, 19)
   g.setColor(0.85, 0.9, 1, 1)
   g.print(lines[2], 150, 43)
+  if lines[3] then g.print(lines[3], 150, 67) end
   local score = string.format("gems %d", state.game.score)
   g.setFont(state.title_font)
   g.setColor(1, 0.85, 0.35, 1)
@@ -188,7 +198,13 @@ function love.keypressed(key)
   else
     local k = tonumber(key)
     if k and Jelly.TOGGLES[k] then state.jelly:toggle(k) end
-    if k == #Jelly.TOGGLES + 1 and state.walker then state.walker:toggle() end
+    if state.walker then
+      if k == #Jelly.TOGGLES + 1 then state.walker:toggle()
+      elseif k == #Jelly.TOGGLES + 2 then state.walker:toggle_style()
+      elseif k == #Jelly.TOGGLES + 3 then state.walker:start_hop()
+      elseif key == "-" then state.walker:toggle_style(-0.25)
+      elseif key == "=" then state.walker:toggle_style(0.25) end
+    end
   end
 end
 
