@@ -42,9 +42,12 @@ toonamp_gtest(toonamp-c-api-tests "${C_API_TEST_SOURCES};${PROJECT_SOURCE_DIR}/t
               "toonamp::toonamp" c_api)
 
 # The skeletal half:
-#   c_api.character_drive        a C99 program drives characters built from plain data
-#   toonamp-c-api-tests          (the character_*_test.cpp files) bad input, C == C++ identity, memory
-#   toonamp-c-api-io-tests       gtest over toonamp_io_c.h: BVH and glTF loads against the C++ readers
+#   c_api.character_drive        a C99 program drives characters built from plain data (a style and
+#                                set_clip among them)
+#   toonamp-c-api-tests          (the character_*_test.cpp files) bad input, C == C++ identity (the
+#                                style and set_clip too), memory
+#   toonamp-c-api-io-tests       gtest over toonamp_io_c.h: BVH and glTF loads against the C++ readers,
+#                                a style learned on a BVH walk's foot landings
 #   c_api.io_header_is_c99       toonamp_io_c.h compiles as C99 too
 add_executable(toonamp-c-api-character-drive character_drive.c)
 set_target_properties(toonamp-c-api-character-drive PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)

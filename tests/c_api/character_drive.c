@@ -7,7 +7,10 @@
  * - a spring chain lags: the tail tip's sideways peak comes later than the clip's;
  * - teleport does not swing: a teleported character's pose equals its unmoved twin's, while the
  *   same move as a placement does swing it;
- * - the rest-pose palette is the model matrix times the inverse rest matrix.
+ * - the rest-pose palette is the model matrix times the inverse rest matrix;
+ * - a style learned from the clip and a stylised copy of it (tail1 swinging 1.5 times as far,
+ *   tail2 turned 0.2 rad further) turns a character's tail so at amount 1 and leaves the clip
+ *   bit for bit at amount 0; set_clip plays the stylised copy from its start.
  * Exit status 0 when every check holds. */
 #include <math.h>
 #include <stdio.h>
@@ -283,6 +286,66 @@ static void check_the_palette(const Rig* rig) {
   toonamp_character_destroy(c);
 }
 
+static void check_a_style_and_set_clip(const Rig* rig) {
+  toonamp_quat stylised[kKeys * kJoints];
+  toonamp_clip_desc desc = toonamp_default_clip_desc();
+  toonamp_clip* swagger = NULL;
+  toonamp_style* style = NULL;
+  toonamp_style_learn_settings ls = toonamp_default_style_learn_settings();
+  const int32_t cycle[2] = {0, kKeys - 1}; /* the clip is one cycle */
+  toonamp_character_settings s = toonamp_default_character_settings();
+  toonamp_character *plain, *zero, *styled;
+  double tail1_peak = 0.0, tail2_turn = 0.0, t = -1.0;
+  size_t channels = 0;
+  int k, j, frame;
+  for (k = 0; k < kKeys; ++k)
+    for (j = 0; j < kJoints; ++j) {
+      const double a = key_angle(j, k);
+      stylised[k * kJoints + j] = about_z(j == 1 ? 1.5 * a : j == 2 ? a + 0.2 : a);
+    }
+  desc.frame_time = kFrameTime;
+  desc.frame_count = kKeys;
+  desc.joint_count = kJoints;
+  desc.rotations = stylised;
+  desc.root_translations = rig->hips;
+  OK(toonamp_clip_create(rig->skeleton, &desc, &swagger));
+  ls.neutral_cycles = ls.stylised_cycles = cycle;
+  ls.neutral_cycle_count = ls.stylised_cycle_count = 2;
+  OK(toonamp_style_learn(rig->skeleton, rig->clip, swagger, &ls, &style));
+  OK(toonamp_style_channel_count(style, &channels));
+  CHECK(channels == 3 * (kJoints - 1), "the style learned %lu channels", (unsigned long)channels);
+
+  s.exaggerate = 0.f;
+  plain = make_character(rig, &s);
+  s.style = style;
+  s.style_amount = 0.f;
+  zero = make_character(rig, &s);
+  s.style_amount = 1.f;
+  styled = make_character(rig, &s);
+  toonamp_style_destroy(style); /* the characters keep it */
+  for (frame = 0; frame < 2 * (kKeys - 1); ++frame) {
+    OK(toonamp_character_step(plain, kDt));
+    OK(toonamp_character_step(zero, kDt));
+    OK(toonamp_character_step(styled, kDt));
+    CHECK(pose_difference(plain, zero) == 0.0, "amount 0 differs from the clip at frame %d", frame);
+    tail1_peak = fmax(tail1_peak, fabs(local_angle(styled, 1)));
+    tail2_turn = fmax(tail2_turn, fabs(local_angle(styled, 2) - local_angle(plain, 2)));
+  }
+  CHECK(fabs(tail1_peak - 0.9) < 0.02, "tail1 swings to %.4f rad with the style (1.5 × 0.6 = 0.9)", tail1_peak);
+  CHECK(fabs(tail2_turn - 0.2) < 0.01, "the style turns tail2 by %.4f rad (0.2 learned)", tail2_turn);
+
+  OK(toonamp_character_set_clip(plain, swagger));
+  toonamp_clip_destroy(swagger); /* the character keeps it */
+  OK(toonamp_character_time(plain, &t));
+  CHECK(t == 0.0, "set_clip starts the clip: time %.9f", t);
+  CHECK(fabs(local_angle(plain, 2) - (key_angle(2, 0) + 0.2)) < 1e-4, "the new clip's first pose: tail2 at %.5f",
+        local_angle(plain, 2));
+  CHECK(toonamp_character_set_clip(plain, NULL) == TOONAMP_ERROR_INVALID_ARGUMENT, "a NULL clip is refused");
+  toonamp_character_destroy(plain);
+  toonamp_character_destroy(zero);
+  toonamp_character_destroy(styled);
+}
+
 int main(void) {
   Rig rig;
   toonamp_clip_info info;
@@ -295,6 +358,7 @@ int main(void) {
   check_a_spring_chain_lags(&rig);
   check_teleport_does_not_swing(&rig);
   check_the_palette(&rig);
+  check_a_style_and_set_clip(&rig);
   /* The character keeps its skeleton and clip: the handles can go first. */
   {
     toonamp_character* c = make_character(&rig, NULL);
