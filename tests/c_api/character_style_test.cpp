@@ -5,6 +5,7 @@
 // C++ set_clip does; the legs the foot lock holds read back.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstring>
 
 #include "../unit/plugin/support/counting_allocator.h"
@@ -267,6 +268,51 @@ TEST_F(CharacterStyle_, TheLegsReadBack) {
     EXPECT_EQ(legs[l].knee, found[l].middle);
     EXPECT_EQ(legs[l].ankle, found[l].end);
   }
+}
+
+// Out of memory while learning a style, taking a new one or switching clips: an error code with a
+// message, nothing written, and the character as it was (its twin still).
+TEST_F(CharacterStyle_, OutOfMemoryIsAnErrorCodeAndChangesNothing) {
+  CCreature twin;
+  ASSERT_NO_FATAL_FAILURE(build(d_, twin));
+  for (int f = 0; f < 20; ++f) {
+    ASSERT_NO_FATAL_FAILURE(frame(c_, f));
+    ASSERT_NO_FATAL_FAILURE(frame(twin, f));
+  }
+  const std::vector<int32_t> cycles = creature_cycles();
+  toonamp_style_learn_settings ls = toonamp_default_style_learn_settings();
+  ls.neutral_cycles = ls.stylised_cycles = cycles.data();
+  ls.neutral_cycle_count = ls.stylised_cycle_count = cycles.size();
+  const toonamp_character_settings s = styled(1.f);
+  toonamp_style* learned = reinterpret_cast<toonamp_style*>(0x1);
+  toonamp_result learn, set, switched;
+  char set_message[128] = "", switch_message[128] = "";  // copied without allocating
+  std::size_t refused = 0;
+  {
+    test::FailAllocations refuse;
+    learn = toonamp_style_learn(c_.skeleton, c_.clip, swagger_->clip, &ls, &learned);
+    set = toonamp_character_set_settings(c_.character, &s);
+    std::snprintf(set_message, sizeof set_message, "%s", toonamp_last_error());
+    switched = toonamp_character_set_clip(c_.character, swagger_->clip);
+    std::snprintf(switch_message, sizeof switch_message, "%s", toonamp_last_error());
+    refused = refuse.refused();
+  }
+  EXPECT_GE(refused, 3u);
+  EXPECT_EQ(learn, TOONAMP_ERROR_OUT_OF_MEMORY);
+  EXPECT_EQ(learned, reinterpret_cast<toonamp_style*>(0x1));
+  EXPECT_EQ(set, TOONAMP_ERROR_OUT_OF_MEMORY);
+  EXPECT_STREQ(set_message, "toonamp_character_set_settings: out of memory");
+  EXPECT_EQ(switched, TOONAMP_ERROR_OUT_OF_MEMORY);
+  EXPECT_STREQ(switch_message, "toonamp_character_set_clip: out of memory");
+  toonamp_character_settings read{};
+  ASSERT_EQ(toonamp_character_get_settings(c_.character, &read), TOONAMP_OK);
+  EXPECT_EQ(read.style, nullptr) << "the style the failed call brought was not taken";
+  for (int f = 20; f < 80; ++f) {
+    ASSERT_NO_FATAL_FAILURE(frame(c_, f));
+    ASSERT_NO_FATAL_FAILURE(frame(twin, f));
+    ASSERT_EQ(hash_outputs(c_.character), hash_outputs(twin.character)) << "frame " << f;
+  }
+  destroy(twin);
 }
 
 }  // namespace

@@ -632,11 +632,10 @@ TOONAMP_API toonamp_result toonamp_world_read_line_of_action(const toonamp_world
 //   m[12], m[13], m[14]), as GLM and OpenGL lay them out.
 // - Costs: step, placement, teleport, reset and every reader allocate nothing; changing only C,
 //   mode, jump, the style's amount, the cartoon filter, the foot lock's switch, feet_together,
-//   wrap, speed or the
-//   springs' and squash's numbers on the same joints (frequency, damping, strength, teleport
-//   distance; the squash's strength, max_stretch, frequency, damping, teleport_speed) allocates
-//   nothing either. Creating things, a new time shift, new legs, spring chains or squash joints
-//   allocate (see each function), and so do a new style and a new clip.
+//   wrap, speed or the springs' and squash's numbers on the same joints (frequency, damping,
+//   strength, teleport distance; the squash's strength, max_stretch, frequency, damping,
+//   teleport_speed) allocates nothing either. Creating things, a new time shift, a new style, new
+//   legs, spring chains or squash joints, and a new clip allocate (see each function).
 
 #define TOONAMP_MAX_JOINTS 65536                // joints of a skeleton, [1, this]
 #define TOONAMP_MAX_CLIP_KEYS 268435456         // frames × joints of a clip
@@ -884,7 +883,8 @@ TOONAMP_API toonamp_result toonamp_style_joint_count(const toonamp_style* style,
 // filter, foot lock, time shift, style, springs). Fails for a clip that does not fit the skeleton
 // (its joint count), a setting out of range, a joint index that is not the skeleton's or does not
 // suit its use (a spring base that is a root, a tip not below its base, a squash joint with no
-// bone), or a style learned on a skeleton of another shape. Allocates; O(keys · joints) plus a median per channel.
+// bone), or a style learned on a skeleton of another shape. Allocates; O(keys · joints) plus a
+// median per channel.
 TOONAMP_API toonamp_result toonamp_character_create(const toonamp_skeleton* skeleton, const toonamp_clip* clip,
                                                    const toonamp_character_settings* settings,
                                                    toonamp_character** out);
@@ -892,8 +892,8 @@ TOONAMP_API toonamp_result toonamp_character_create(const toonamp_skeleton* skel
 TOONAMP_API void toonamp_character_destroy(toonamp_character* character);
 
 // Takes new settings at any moment; the clip keeps playing from where it is and they show at the
-// next step. Changing C, mode, jump, the style's amount (the same style handle, or one sharing
-// its learning), A, the foot lock, feet_together, wrap or speed costs nothing (see Costs above);
+// next step. Changing C, mode, jump, the style's amount (with the same style), A, the foot lock,
+// feet_together, wrap or speed costs nothing (see Costs above);
 // new spring or squash numbers on the same joints are taken as they are, the swing going on, and
 // cost nothing either; a new time shift rebuilds its table (O(frames · extremes)), a new style its
 // curves (O(frames · joints)), new legs re-find the contacts, new spring chains or squash joints
