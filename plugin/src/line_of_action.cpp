@@ -157,27 +157,29 @@ void round_corners(const BakedMotion& m, float fold, float radius, float scale, 
   out.radius = radius;
   out.fold = fold;
   out.changed = false;
-  PathCurve path;
+  PathCurve path, curve;
   for (int k = 0; k < K; ++k) path[std::size_t(k)] = centre_at(m, float(k) / float(S));
-  out.curve = path;
+  curve = path;
   out.loop = path[S] - path[0];
   out.end_direction[0] = m.end_tangent[0], out.end_direction[1] = m.end_tangent[1];
-  if (!(radius > 0.f) || !std::isfinite(radius) || !(fold > 0.f) || !(m.length > 1e-4f)) return;
+  const auto keep = [&] { out.curve.assign(curve.begin(), curve.end()); };
+  if (!(radius > 0.f) || !std::isfinite(radius) || !(fold > 0.f) || !(m.length > 1e-4f)) return keep();
   // 1. A path with a corner tighter than `fold` has every corner tighter than 1.3 radii turned at
   // that (a lone corner becomes an arc of that radius centred on it). Turned so, the curve
   // leaves each corner offset from the path (about 1.2 radii for a 150° corner, all outside).
   const float ds = m.length / float(S);
-  if (!turn_curve(out.curve, m.closed, 1.3f * radius, ds, fold, std::max(scale, ds))) return;
+  if (!turn_curve(curve, m.closed, 1.3f * radius, ds, fold, std::max(scale, ds))) return keep();
   out.changed = true;
   // 2. Brought back to the path: less the drift's average over 12 radii, so the rounded corner
   // cuts inside the sharp one as much as it swings outside it and runs on the path again between
   // corners. That bends it a little more again (at a 150° corner about a quarter), which the
   // 1.3 above leaves room for.
-  bring_back(out.curve, path, m.closed, std::clamp(int(6.f * radius / ds), 1, S / 2));
-  out.loop = out.curve[S] - out.curve[0];
-  const auto direction = [&](int j) { return safe_normalize(out.curve[std::size_t(j + 1)] - out.curve[std::size_t(j)], glm::vec2(0.f)); };
+  bring_back(curve, path, m.closed, std::clamp(int(6.f * radius / ds), 1, S / 2));
+  out.loop = curve[S] - curve[0];
+  const auto direction = [&](int j) { return safe_normalize(curve[std::size_t(j + 1)] - curve[std::size_t(j)], glm::vec2(0.f)); };
   out.end_direction[0] = m.end_tangent[0] == glm::vec2(0.f) ? glm::vec2(0.f) : direction(0);
   out.end_direction[1] = m.end_tangent[1] == glm::vec2(0.f) ? glm::vec2(0.f) : direction(S - 1);
+  keep();
 }
 
 TOONAMP_HOT bool bends_too_sharply(std::span<const glm::vec2> curve, float radius) {

@@ -27,7 +27,7 @@ glm::vec2 curve_tangent(std::span<const glm::vec2> curve, int c, glm::vec2 fallb
 // which bend no tighter than `radius` (≥ fold) and cut inside the sharp corner as much as they
 // swing outside it (at a 150° corner about 0.6 radii either way). A reversal, where the path
 // doubles back, is left as it is: there the line of action flips end for end along a straight
-// path. O(samples), no allocation.
+// path. O(samples); allocates out.curve's samples (from its memory) where it has none.
 struct BakedMotion;
 struct RoundedPath;
 void round_corners(const BakedMotion& m, float fold, float radius, float scale, RoundedPath& out);

@@ -80,12 +80,40 @@ WorldMemory::SizeClass WorldMemory::size_class(std::size_t bytes) {
     const std::size_t rounded = round_up(std::max<std::size_t>(bytes, 1), kStep);
     return {rounded / kStep - 1, rounded};
   }
-  // 2^e < bytes ≤ 2^(e+1), in classes of 2^e/8.
+  // 2^e < bytes ≤ 2^(e+1), in classes of 2^e/16.
   const std::size_t e = std::size_t(std::bit_width(bytes - 1)) - 1;
-  const std::size_t step = std::size_t(1) << (e - 3);
+  const std::size_t step = std::size_t(1) << (e - 4);
   const std::size_t rounded = round_up(bytes, step);
-  const std::size_t k = rounded / step - kClassesPerDoubling;  // 1..8
+  const std::size_t k = rounded / step - kClassesPerDoubling;  // 1..16
   return {kSmallSteps + (e - std::size_t(std::countr_zero(kSmall))) * kClassesPerDoubling + (k - 1), rounded};
+}
+
+std::size_t WorldMemory::class_bytes(std::size_t index) {
+  constexpr std::size_t kStep = 16, kSmall = kSmallSteps * kStep;
+  if (index < kSmallSteps) return (index + 1) * kStep;
+  const std::size_t d = (index - kSmallSteps) / kClassesPerDoubling, k = (index - kSmallSteps) % kClassesPerDoubling + 1;
+  const std::size_t low = kSmall << d;
+  return low + k * (low / kClassesPerDoubling);
+}
+
+void* WorldMemory::take(Region& r, std::size_t bytes, std::size_t align) {
+  if (!r.cursor) return nullptr;
+  std::byte* p = align_up(r.cursor, align);
+  if (p > r.end || std::size_t(r.end - p) < bytes) return nullptr;
+  r.cursor = p + bytes;
+  return p;
+}
+
+void WorldMemory::retire(Region& r) {
+  std::byte* p = r.cursor ? align_up(r.cursor, 16) : nullptr;
+  while (p && p < r.end && std::size_t(r.end - p) >= 16) {
+    const std::size_t left = std::min<std::size_t>(std::size_t(r.end - p) / 16 * 16, kLargest);
+    SizeClass c = size_class(left);
+    if (c.bytes > left) c = {c.index - 1, class_bytes(c.index - 1)};
+    free_[c.index][0] = ::new (p) FreeBlock{free_[c.index][0]};
+    p += c.bytes;
+  }
+  r = {};
 }
 
 WorldMemory::~WorldMemory() {
@@ -116,18 +144,12 @@ void WorldMemory::do_deallocate(void* p, std::size_t bytes, std::size_t align) {
 }
 
 void* WorldMemory::carve(std::size_t bytes, std::size_t align) {
-  if (cursor_) {
-    std::byte* p = align_up(cursor_, align);
-    if (std::size_t(end_ - p) >= bytes) {
-      cursor_ = p + bytes;
-      return p;
-    }
-  }
+  if (void* p = take(spare_, bytes, align)) return p;
+  if (void* p = take(current_, bytes, align)) return p;
   // A new chunk: a sixteenth of what the world holds (so little of it waits unused at the end of
   // the last chunk), or over the huge pages half of it (so a world of 4 MB and more gets whole
   // 2 MB chunks, the ones huge pages back), within bounds. A block too big for a quarter of that
-  // gets a chunk of its own and the current one stays, so what is left unused at a chunk's end
-  // stays under a quarter.
+  // gets a chunk of its own and the current one stays.
   const std::size_t header = round_up(sizeof(Chunk), kCacheLine);
   const std::size_t share = held_ / (upstream_ == huge_page_memory() ? 2 : 16);
   const std::size_t next = std::clamp(round_up(share, std::size_t(4) << 10), kFirstChunk, kMaxChunk);
@@ -137,7 +159,11 @@ void* WorldMemory::carve(std::size_t bytes, std::size_t align) {
   chunks_ = ::new (base) Chunk{chunks_, size};
   held_ += size;
   std::byte* p = align_up(base + header, align);
-  if (!own) cursor_ = p + bytes, end_ = base + size;
+  if (!own) {
+    if (current_.left() > spare_.left()) std::swap(current_, spare_);
+    retire(current_);
+    current_ = {p + bytes, base + size};
+  }
   return p;
 }
 

@@ -29,7 +29,7 @@ class HugePages final : public std::pmr::memory_resource {
 // One world's memory. Blocks up to kLargest bytes are carved one after another from chunks, so
 // what one object asks for at creation lies together; a freed block waits in its size class's
 // list for the next request of that class (an object made after one destroyed reuses its
-// blocks). Chunks grow with the world: kFirstChunk, then a sixteenth of what it holds (half, over
+// blocks). What is left at a chunk's end when a new one starts serves the requests that fit it. Chunks grow with the world: kFirstChunk, then a sixteenth of what it holds (half, over
 // huge_page_memory(), so that worlds of 4 MB and more get whole 2 MB chunks, the size huge pages
 // come in), up to kMaxChunk: a world of one small object takes tens of kilobytes, one of a hundred
 // objects wastes little at its last chunk's end. Larger blocks go straight to the upstream and
@@ -52,15 +52,17 @@ class WorldMemory final : public std::pmr::memory_resource {
   // Bytes taken from the upstream in chunks (not the large blocks). O(1).
   std::size_t chunk_bytes() const { return held_; }
 
-  // Size classes: 16-byte steps to 1 KB, then eight to each doubling (at most 1/8 lost to
+  // Size classes: 16-byte steps to 1 KB, then sixteen to each doubling (at most 1/16 lost to
   // rounding); blocks at 16-byte alignment, or 64 where asked for more.
-  static constexpr std::size_t kSmallSteps = 64, kClassesPerDoubling = 8, kDoublings = 6;
+  static constexpr std::size_t kSmallSteps = 64, kClassesPerDoubling = 16, kDoublings = 6;
   static constexpr std::size_t kClasses = kSmallSteps + kClassesPerDoubling * kDoublings;
   struct SizeClass {
     std::size_t index, bytes;
   };
   // The class of a request of `bytes` (1..kLargest). O(1).
   static SizeClass size_class(std::size_t bytes);
+  // The bytes of class `index` (< kClasses). O(1).
+  static std::size_t class_bytes(std::size_t index);
 
  private:
   void* do_allocate(std::size_t bytes, std::size_t align) override;
@@ -68,6 +70,15 @@ class WorldMemory final : public std::pmr::memory_resource {
   bool do_is_equal(const std::pmr::memory_resource& o) const noexcept override { return this == &o; }
   // A fresh block of `bytes` at `align` from the current chunk, or from a new one.
   void* carve(std::size_t bytes, std::size_t align);
+  struct Region {
+    std::byte* cursor = nullptr;
+    std::byte* end = nullptr;
+    std::size_t left() const { return std::size_t(end - cursor); }
+  };
+  // A block of `bytes` at `align` from `r`, or nullptr if it does not fit.
+  static void* take(Region& r, std::size_t bytes, std::size_t align);
+  // What is left of `r` goes to the free lists, in the largest blocks that fit.
+  void retire(Region& r);
 
   struct Chunk {
     Chunk* next;
@@ -78,8 +89,9 @@ class WorldMemory final : public std::pmr::memory_resource {
   };
   std::pmr::memory_resource* upstream_;
   Chunk* chunks_ = nullptr;
-  std::byte* cursor_ = nullptr;
-  std::byte* end_ = nullptr;
+  // Blocks are carved from the newest chunk and from what was left at the end of the one before
+  // (the larger of two ends is kept, the other goes to the free lists), that one first.
+  Region current_, spare_;
   std::size_t held_ = 0;
   FreeBlock* free_[kClasses][2] = {};  // [class][aligned to 64]
 };

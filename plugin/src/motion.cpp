@@ -5,6 +5,7 @@
 #include <numeric>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "baked_motion.h"
@@ -92,8 +93,10 @@ std::pmr::vector<float> normalised_times(const std::pmr::vector<float>& times, f
 }  // namespace
 
 Status bake_motion(const Motion& motion, glm::vec2 centre0, BakedMotion& out, std::pmr::memory_resource* scratch) {
-  BakedMotion m;
+  BakedMotion m(out.offset.get_allocator().resource());
   m.kind = motion.kind;
+  if (m.kind == MotionKind::kTranslation) m.offset.assign(BakedMotion::kSamples, glm::vec2(0.f));
+  if (m.kind == MotionKind::kRotation) m.angle.assign(BakedMotion::kSamples, 0.f);
   m.pivot = motion.pivot;
   m.centre0 = centre0;
   if (!std::isfinite(motion.period) || motion.period < 0.f)
@@ -122,7 +125,7 @@ Status bake_motion(const Motion& motion, glm::vec2 centre0, BakedMotion& out, st
       std::pmr::vector<float> u(s.size(), scratch);
       for (std::size_t i = 0; i < s.size(); ++i) u[i] = arc[i] / m.length;
       u.back() = 1.f;
-      m.recorded = timing_from_samples(tau, u);
+      m.recorded.assign(1, timing_from_samples(tau, u));
       std::size_t j = 0;
       for (int k = 0; k < K; ++k) {
         const float target = m.length * float(k) / float(K - 1);
@@ -148,7 +151,7 @@ Status bake_motion(const Motion& motion, glm::vec2 centre0, BakedMotion& out, st
       std::pmr::vector<float> u(s.size(), scratch);
       for (std::size_t i = 0; i < s.size(); ++i) u[i] = arc[i] / m.turn;
       u.back() = 1.f;
-      m.recorded = timing_from_samples(tau, u);
+      m.recorded.assign(1, timing_from_samples(tau, u));
       std::size_t j = 0;
       for (int k = 0; k < K; ++k) {
         const float target = m.turn * float(k) / float(K - 1);
@@ -167,7 +170,7 @@ Status bake_motion(const Motion& motion, glm::vec2 centre0, BakedMotion& out, st
   m.start_direction = tangent_at(m, 0.f, glm::vec2(1.f, 0.f));
   m.end_tangent[0] = tangent_at(m, 0.f, glm::vec2(0.f));
   m.end_tangent[1] = tangent_at(m, 1.f, glm::vec2(0.f));
-  out = m;
+  out = std::move(m);
   return {};
 }
 

@@ -24,14 +24,18 @@ inline bool finite(glm::vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y
 
 inline float clamp01(float x) { return std::isfinite(x) ? std::clamp(x, 0.f, 1.f) : 0.f; }
 
-// Linear lookup in a table sampled evenly over [0,1]; x is clamped.
-template <typename T, std::size_t N>
-inline __attribute__((always_inline)) T lerp_table(const std::array<T, N>& t, float x) {
+// Linear lookup in a table of N values sampled evenly over [0,1] from `t` on; x is clamped.
+template <std::size_t N, typename T>
+inline __attribute__((always_inline)) T lerp_table(const T* t, float x) {
   x = clamp01(x);
   const float f = x * float(N - 1);
   const std::size_t i = std::size_t(std::min(int(f), int(N) - 2));  // f ∈ [0, N−1]: a 32-bit convert
   const float w = f - float(i);
   return t[i] + w * (t[i + 1] - t[i]);
+}
+template <typename T, std::size_t N>
+inline __attribute__((always_inline)) T lerp_table(const std::array<T, N>& t, float x) {
+  return lerp_table<N>(t.data(), x);
 }
 
 inline glm::vec2 perp(glm::vec2 t) { return {-t.y, t.x}; }

@@ -139,19 +139,14 @@ Status not_found(const char* what) {
 Status World::set_motion(ObjectId id, const Motion& motion) {
   Object* o = impl_->get(id);
   if (!o) return not_found("set_motion");
-  detail::BakedMotion baked;
+  detail::BakedMotion baked(impl_->mem());
   if (Status s = detail::bake_motion(motion, o->grid.centre(), baked, impl_->mem()); !s) return s;
   if (o->amps.arcs.enabled) arcs::prepare_path(o->grid, baked);  // (else when arcs is switched on)
   const bool was_driven = o->driven();
-  // Slow-in/out's timing is made for recorded motions only: one may be due now.
-  const bool recorded = baked.kind == MotionKind::kTranslation || baked.kind == MotionKind::kRotation;
-  if (recorded && o->amps.slow_in_out.enabled && !o->slow_table) {
-    auto table = detail::make_in<TimingTable>(impl_->mem());
-    *table = slow_in_out::bake(o->amps.slow_in_out);
-    o->slow_table = std::move(table);
-  }
   o->motion = motion;
-  o->baked = baked;
+  if (baked.kind == MotionKind::kDriven) World::Impl::make_history(*o);
+  o->baked = std::move(baked);
+  impl_->fit_timing(*o);  // (slow-in/out times recorded motions only: its table may be due now)
   World::Impl::record_path(*o);
   if (o->driven() && !was_driven) o->driven_from = o->driven_to = o->driven_now = Rigid2{};
   return {};

@@ -27,8 +27,9 @@ float fold_radius(const LatticeGrid& grid) { return kFoldRadius * float(grid.ny 
 float bend_radius(const LatticeGrid& grid) { return kBendRadius * float(grid.ny / 2) * grid.cell_size; }
 
 void prepare_path(const LatticeGrid& grid, detail::BakedMotion& motion) {
-  if (motion.rounded.radius != bend_radius(grid))
-    detail::round_corners(motion, fold_radius(grid), bend_radius(grid), grid.cell_size, motion.rounded);
+  if (motion.rounded.radius == bend_radius(grid)) return;
+  detail::round_corners(motion, fold_radius(grid), bend_radius(grid), grid.cell_size, motion.rounded);
+  if (!motion.rounded.changed) motion.rounded.curve.clear(), motion.rounded.curve.shrink_to_fit();
 }
 
 void mark_line_of_action(const LatticeGrid& grid, std::span<NodeRole> roles) {

@@ -18,9 +18,10 @@ float fold_radius(const LatticeGrid& grid);
 float bend_radius(const LatticeGrid& grid);
 
 // Makes `motion`'s path rounded for arcs (its corners to bend_radius where it has one tighter than
-// fold_radius over a column: round_corners) unless it already is, for this grid. Done when an
-// object with arcs on is built or its motion set (else by the first step with arcs on), so a step
-// seldom pays for it. O(samples), no allocation.
+// fold_radius over a column: round_corners) unless it already is, for this grid; the rounded
+// curve is kept only where a corner was rounded (elsewhere the path is its own answer). Done when
+// an object with arcs on is built, its motion set or arcs switched on, so a step finds it made.
+// O(samples); allocates the curve (from the motion's memory) when it makes one.
 void prepare_path(const LatticeGrid& grid, detail::BakedMotion& motion);
 
 // arcs::apply's displacement, as column lines added to `g`. O(nx), no allocation (O(nx) more

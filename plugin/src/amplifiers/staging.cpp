@@ -40,23 +40,33 @@ void prepare(const LatticeGrid& g, std::span<const std::uint8_t> solid, StagingC
     return ci >= 0 && cj >= 0 && ci < g.nx - 1 && cj < g.ny - 1 &&
            solid[std::size_t(cj * (g.nx - 1) + ci)] != 0;
   };
+  // Whether node (i, j) is on the solid boundary, and its outward direction (unnormalised).
+  const auto on_boundary = [&](int i, int j, glm::vec2& out) {
+    bool touches_solid = false;
+    out = glm::vec2(0.f);
+    for (int dj = -1; dj <= 0; ++dj)
+      for (int di = -1; di <= 0; ++di) {
+        const int ci = i + di, cj = j + dj;
+        // Direction from the cell's centre to the node.
+        const glm::vec2 d{di == 0 ? -1.f : 1.f, dj == 0 ? -1.f : 1.f};
+        if (is_solid(ci, cj)) touches_solid = true;
+        else out -= d;  // toward the empty side
+      }
+    return touches_solid && out != glm::vec2(0.f);
+  };
+  // Counted first, so the arrays hold exactly the boundary (they are kept for the object's life).
+  std::size_t count = 0;
+  glm::vec2 out;
   for (int j = 0; j < g.ny; ++j)
-    for (int i = 0; i < g.nx; ++i) {
-      bool touches_solid = false;
-      glm::vec2 out{0.f};
-      for (int dj = -1; dj <= 0; ++dj)
-        for (int di = -1; di <= 0; ++di) {
-          const int ci = i + di, cj = j + dj;
-          // Direction from the cell's centre to the node.
-          const glm::vec2 d{di == 0 ? -1.f : 1.f, dj == 0 ? -1.f : 1.f};
-          if (is_solid(ci, cj)) touches_solid = true;
-          else out -= d;  // toward the empty side
-        }
-      if (touches_solid && out != glm::vec2(0.f)) {
+    for (int i = 0; i < g.nx; ++i) count += on_boundary(i, j, out) ? 1 : 0;
+  ctx.boundary.reserve(count);
+  ctx.normal.reserve(count);
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i)
+      if (on_boundary(i, j, out)) {
         ctx.boundary.push_back(g.index(i, j));
         ctx.normal.push_back(detail::safe_normalize(out, glm::vec2(1.f, 0.f)));
       }
-    }
   ctx.order.assign(ctx.boundary.size(), 0);
   const std::size_t slots = std::size_t(ctx.slots);
   ctx.source.assign(slots, -1);

@@ -3,6 +3,7 @@
 // amplifiers' contexts (world/world_impl.h).
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <iterator>
 #include <span>
 #include <vector>
@@ -189,8 +190,7 @@ Status World::Impl::build(const ObjectDesc& desc, glm::vec2 lo, glm::vec2 hi, Ob
   if (release_scratch.size() < 2 * n) release_scratch.resize(2 * n);
   if (coeff_scratch.size() < std::size_t(g.cell_count()) * 8) coeff_scratch.resize(std::size_t(g.cell_count()) * 8);
   o.line_out.resize(std::size_t(g.nx));
-  o.history.assign(detail::kHistory, g.centre());
-  o.history_arc.assign(detail::kHistory, 0.f);
+  if (o.driven()) make_history(o);
   o.centre = o.centre_prev = g.centre();
   o.driven_velocity = glm::vec2(0.f);
 
@@ -205,6 +205,12 @@ Status World::Impl::build(const ObjectDesc& desc, glm::vec2 lo, glm::vec2 hi, Ob
   return {};
 }
 
+void World::Impl::make_history(Object& o) {
+  if (!o.history.empty()) return;
+  o.history.assign(detail::kHistory, o.grid.centre());
+  o.history_arc.assign(detail::kHistory, 0.f);
+}
+
 void World::Impl::record_path(Object& o) {
   o.path_out.clear();
   if (!o.recorded()) return;
@@ -213,14 +219,43 @@ void World::Impl::record_path(Object& o) {
     o.path_out.push_back(detail::centre_at(o.baked, float(k) / float(detail::BakedMotion::kSamples - 1)));
 }
 
+detail::TimingHold World::Impl::share_timing(const TimingTable& table) {
+  detail::SharedTiming* idle = nullptr;
+  for (const auto& t : timings) {
+    if (t->users > 0 && std::memcmp(&t->table, &table, sizeof table) == 0) return detail::TimingHold(t.get());
+    if (t->users == 0 && !idle) idle = t.get();
+  }
+  if (!idle) {
+    timings.reserve(timings.size() + 1);  // (room first: a refusal leaves no table without a place)
+    timings.push_back(detail::make_in<detail::SharedTiming>(mem()));
+    idle = timings.back().get();
+  }
+  idle->table = table;
+  return detail::TimingHold(idle);
+}
+
+void World::Impl::fit_timing(Object& o) {
+  if (o.amps.slow_in_out.enabled && o.recorded()) {
+    // (From the kept copy: sorting unsorted knots takes scratch from their memory, the world's.)
+    o.slow_table = share_timing(slow_in_out::bake(o.amps.slow_in_out));
+    o.baked.recorded.clear(), o.baked.recorded.shrink_to_fit();
+    return;
+  }
+  o.slow_table = {};
+  if (o.recorded() && o.baked.recorded.empty()) {  // the same table as before: the same motion baked
+    detail::BakedMotion again(mem());
+    if (detail::bake_motion(o.motion, o.grid.centre(), again, mem())) o.baked.recorded = std::move(again.recorded);
+  }
+}
+
 void World::Impl::apply_amplifiers(Object& o, const AmplifierSettings& a) {
   const float u = o.u;
   const bool in_anticipation = o.recorded() && detail::timing_at(o, float(o.phase)).pull > 0.f;
   // An amplifier's room is made the first time it is on (and grows with its settings), and stays
-  // when it is switched off, so switching back and forth allocates once. Room first: a resource
-  // that refuses leaves every array consistent.
-  if (a.slow_in_out.enabled && o.recorded() && !o.slow_table) o.slow_table = detail::make_in<TimingTable>(mem());
+  // when it is switched off, so switching back and forth allocates once (slow-in/out's timing
+  // aside: fit_timing). Room first: a resource that refuses leaves every array consistent.
   if (a.follow_through.enabled && o.follow.nodes() == 0) o.follow.resize(o.grid, matcher_for(o.grid), o.cell_valid);
+  if (a.arcs.enabled && o.recorded()) arcs::prepare_path(o.grid, o.baked);
   if (a.staging.enabled) {
     if (o.staging.capacity == 0) staging::prepare(o.grid, o.solid, o.staging);
     staging::reserve(a.staging, o.staging);
@@ -229,8 +264,7 @@ void World::Impl::apply_amplifiers(Object& o, const AmplifierSettings& a) {
     if (o.trails_out.size() < trails) o.trails_out.resize(trails);
   }
   o.amps = a;
-  // (From the kept copy: sorting unsorted knots takes scratch from their memory, the world's.)
-  if (o.slow_table) *o.slow_table = slow_in_out::bake(o.amps.slow_in_out);
+  fit_timing(o);
   squash_stretch::prepare(o.amps.squash_stretch, o.squash);
   anticipation::prepare(o.amps.anticipation, o.grid, o.anticipation);
   // Keep the object where it is on its path: only the speed from here on changes.

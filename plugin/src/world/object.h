@@ -7,6 +7,7 @@
 #include <memory_resource>
 #include <optional>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -19,6 +20,34 @@
 namespace toonamp::detail {
 
 inline constexpr int kHistory = 64;  // driven objects: centre positions remembered
+
+// Slow-in/out's timing table, one for every object whose settings make the same table
+// (World::Impl::share_timing): `users` objects hold it.
+struct SharedTiming {
+  TimingTable table;
+  int users = 0;
+};
+// One object's hold on a SharedTiming: it counts as a user while held. Moves only; no allocation.
+class TimingHold {
+ public:
+  TimingHold() = default;
+  explicit TimingHold(SharedTiming* s) : s_(s) { ++s_->users; }
+  TimingHold(TimingHold&& o) noexcept : s_(std::exchange(o.s_, nullptr)) {}
+  TimingHold& operator=(TimingHold&& o) noexcept {
+    if (this != &o) release(), s_ = std::exchange(o.s_, nullptr);
+    return *this;
+  }
+  ~TimingHold() { release(); }
+  explicit operator bool() const { return s_ != nullptr; }
+  const TimingTable& operator*() const { return s_->table; }
+  const TimingTable* get() const { return s_ ? &s_->table : nullptr; }
+
+ private:
+  void release() {
+    if (s_) --s_->users, s_ = nullptr;
+  }
+  SharedTiming* s_ = nullptr;
+};
 
 // Empty settings, a motion and a stroke whose lists are in `memory`: assigning to them then copies
 // what is given into `memory` (a pmr vector keeps its resource on assignment). No allocation.
@@ -42,7 +71,7 @@ struct Object {
         stroke_embedding(memory), sprite_embedding(memory), stroke_offset(memory), sprite_uv(memory),
         used_cells(memory), follow(memory), anticipation(memory), staging(memory), history(memory),
         history_arc(memory), stroke_out(memory), sprite_out(memory), line_out(memory),
-        path_out(memory), trail_points(memory), trails_out(memory),
+        path_out(memory), trail_points(memory), trails_out(memory), baked(memory),
         squash{.table = {}},  // (not the default bell: baking it would take heap; build() bakes)
         strokes(memory), motion(motion_in(memory)) {}
   std::uint32_t generation = 0;
@@ -98,8 +127,9 @@ struct Object {
   double driven_before_time = 0.0, driven_from_time = 0.0, driven_to_time = 0.0;
   bool driven_fresh = false;
   glm::vec2 driven_velocity{0.f};
-  std::pmr::vector<glm::vec2> history;  // ring of centre positions, one per internal step
-  std::pmr::vector<float> history_arc;  // scratch: arc length back from now
+  std::pmr::vector<glm::vec2> history;  // ring of centre positions, one per internal step (kHistory
+                                        // of them once driven, none before)
+  std::pmr::vector<float> history_arc;  // scratch: arc length back from now (as many)
   int history_head = 0, history_count = 0;
 
   // Secondary motion.
@@ -116,7 +146,8 @@ struct Object {
   // The tables (kilobytes each, a few entries read per step) after everything else, so the
   // fields every step reads share few cache lines.
   BakedMotion baked;
-  PoolPtr<TimingTable> slow_table;  // slow-in/out's timing, made when it first times a recording
+  TimingHold slow_table;  // slow-in/out's timing, while it times a recording (the recording's own
+                          // table, baked.recorded, is kept only while it does not)
   SquashStretchContext squash;
   std::pmr::vector<Stroke> strokes;
   std::optional<SpriteDesc> sprite;
@@ -131,7 +162,7 @@ struct Object {
   std::size_t n() const { return std::size_t(grid.node_count()); }
   std::size_t mid() const { return std::size_t(grid.index(grid.nx / 2, grid.ny / 2)); }
   // (A recorded motion under slow-in/out always has its table; the test keeps others safe.)
-  const TimingTable& timing() const { return amps.slow_in_out.enabled && slow_table ? *slow_table : baked.recorded; }
+  const TimingTable& timing() const { return amps.slow_in_out.enabled && slow_table ? *slow_table : baked.timing(); }
   // The k-th newest centre position of a driven object (0 = now).
   glm::vec2 history_at(int k) const { return history[std::size_t((history_head - k + kHistory) % kHistory)]; }
 };

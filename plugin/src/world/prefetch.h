@@ -50,7 +50,8 @@ inline void prefetch_tables(const Object& o, float h) {
   // The path around where the object is (arcs reaches half the lattice's width either way).
   const float reach = o.baked.length > 1e-4f ? 0.5f * float(o.grid.nx) * o.grid.cell_size / o.baked.length : 0.f;
   const int entries = int(std::min(reach, 1.f) * float(BakedMotion::kSamples - 1)) + 8;
-  around(o.baked.offset.data(), sizeof(glm::vec2), BakedMotion::kSamples, double(o.u), entries);
+  if (o.baked.kind == MotionKind::kTranslation)  // (a rotation reads its angles, a small table)
+    around(o.baked.offset.data(), sizeof(glm::vec2), BakedMotion::kSamples, double(o.u), entries);
   if (o.baked.rounded.changed)  // what arcs reads instead where the path's corners were rounded
     around(o.baked.rounded.curve.data(), sizeof(glm::vec2), RoundedPath::kSamples, double(o.u), entries);
   around(o.squash.table.values.data(), sizeof(float), ProfileTable::kSamples, double(o.u), 16);

@@ -35,6 +35,9 @@ struct World::Impl {
   ObjectPtr new_object() { return detail::make_in<Object>(mem(), mem()); }
 
   WorldSettings settings;
+  // Slow-in/out's tables, each shared by the objects whose settings make it (those with none
+  // wait for the next new one). Before the slots: the objects let go of them first.
+  std::pmr::vector<detail::PoolPtr<detail::SharedTiming>> timings{mem()};
   std::pmr::vector<ObjectPtr> slots{mem()};
   std::pmr::vector<std::uint32_t> free_slots{mem()};
   std::pmr::vector<ObjectId> order{mem()};  // parents before children
@@ -84,8 +87,17 @@ struct World::Impl {
   Status build(const ObjectDesc& desc, glm::vec2 lo, glm::vec2 hi, Object& o);
   // The recorded centre path the debug view shows (empty unless recorded). Allocates.
   static void record_path(Object& o);
+  // A driven object's history of centre positions, made when it first becomes driven (and kept
+  // after). Allocates the first time.
+  static void make_history(Object& o);
   // Takes new amplifier settings, keeping the object where it is on its path.
   void apply_amplifiers(Object& o, const AmplifierSettings& a);
+  // A hold on a table equal to `table` (bit for bit): one the world has, or a new one. Allocates
+  // only for a new one; O(tables).
+  detail::TimingHold share_timing(const TimingTable& table);
+  // The timing `o` reads, for its settings and motion: slow-in/out's (shared) where it times a
+  // recording, else the recording's own (baked again where it was let go). Allocates.
+  void fit_timing(Object& o);
 
   // step.cpp: one internal step of h seconds, ending at time t (s, on the world's clock; a
   // driven object takes the game's transform at t). keep_previous: copy the state before this

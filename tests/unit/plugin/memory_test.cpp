@@ -88,8 +88,9 @@ TEST(Memory, WorldMemoryCarvesReusesAndGivesBack) {
     for (std::size_t bytes = 1; bytes <= WorldMemory::kLargest; bytes += 1 + bytes / 7) {
       const WorldMemory::SizeClass c = WorldMemory::size_class(bytes);
       ASSERT_GE(c.bytes, bytes);
-      ASSERT_LE(c.bytes, std::max<std::size_t>(16, bytes + bytes / 8 + 15)) << "at most an eighth lost";
+      ASSERT_LE(c.bytes, std::max<std::size_t>(16, bytes + bytes / 16 + 15)) << "at most a sixteenth lost";
       ASSERT_LT(c.index, WorldMemory::kClasses);
+      ASSERT_EQ(WorldMemory::class_bytes(c.index), c.bytes) << bytes;
       for (std::size_t align : {std::size_t(4), std::size_t(16), std::size_t(64)}) {
         void* p = memory.allocate(bytes, align);
         ASSERT_EQ(reinterpret_cast<std::uintptr_t>(p) % align, 0u) << bytes << " bytes at " << align;
@@ -124,6 +125,23 @@ TEST(Memory, WorldMemoryChunksGrowFromSmall) {
   for (int k = 0; k < 20000; ++k) ASSERT_NE(memory.allocate(1000, 16), nullptr);
   EXPECT_GT(memory.chunk_bytes(), std::size_t(20000 * 1000));
   EXPECT_LT(memory.chunk_bytes(), std::size_t(20000 * 1000) + 2 * detail::WorldMemory::kMaxChunk);
+}
+
+// What is left at a chunk's end when a new one starts serves later requests: with 1 984 bytes
+// left in the first chunk, a 3 KB block takes a new one, and fifteen blocks of 128 after it come
+// from the first chunk's end.
+TEST(Memory, WorldMemoryUsesWhatIsLeftAtAChunksEnd) {
+  Counting upstream;
+  detail::WorldMemory memory(&upstream);
+  std::byte* start = static_cast<std::byte*>(memory.allocate(1024, 16));
+  for (int k = 1; k < 14; ++k) ASSERT_EQ(memory.allocate(1024, 16), start + 1024 * k);
+  ASSERT_EQ(memory.chunk_bytes(), detail::WorldMemory::kFirstChunk);
+  std::byte* b = static_cast<std::byte*>(memory.allocate(3072, 16));
+  EXPECT_EQ(memory.chunk_bytes(), 2 * detail::WorldMemory::kFirstChunk);
+  EXPECT_TRUE(b < start || b >= start + detail::WorldMemory::kFirstChunk) << "the 3 KB block is in the new chunk";
+  for (int k = 0; k < 15; ++k)
+    EXPECT_EQ(memory.allocate(128, 16), start + 14 * 1024 + 128 * k) << "block " << k << " from the first chunk's end";
+  EXPECT_EQ(memory.chunk_bytes(), 2 * detail::WorldMemory::kFirstChunk);
 }
 
 // huge_page_memory(): 2 MB and more on 2 MB boundaries (huge pages fit under them), less from
