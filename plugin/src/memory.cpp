@@ -80,11 +80,11 @@ WorldMemory::SizeClass WorldMemory::size_class(std::size_t bytes) {
     const std::size_t rounded = round_up(std::max<std::size_t>(bytes, 1), kStep);
     return {rounded / kStep - 1, rounded};
   }
-  // 2^e < bytes ≤ 2^(e+1), in classes of 2^e/16.
+  // 2^e < bytes ≤ 2^(e+1), in classes of 2^e/32.
   const std::size_t e = std::size_t(std::bit_width(bytes - 1)) - 1;
-  const std::size_t step = std::size_t(1) << (e - 4);
+  const std::size_t step = (std::size_t(1) << e) / kClassesPerDoubling;
   const std::size_t rounded = round_up(bytes, step);
-  const std::size_t k = rounded / step - kClassesPerDoubling;  // 1..16
+  const std::size_t k = rounded / step - kClassesPerDoubling;  // 1..32
   return {kSmallSteps + (e - std::size_t(std::countr_zero(kSmall))) * kClassesPerDoubling + (k - 1), rounded};
 }
 

@@ -29,7 +29,8 @@ class HugePages final : public std::pmr::memory_resource {
 // One world's memory. Blocks up to kLargest bytes are carved one after another from chunks, so
 // what one object asks for at creation lies together; a freed block waits in its size class's
 // list for the next request of that class (an object made after one destroyed reuses its
-// blocks). What is left at a chunk's end when a new one starts serves the requests that fit it. Chunks grow with the world: kFirstChunk, then a sixteenth of what it holds (half, over
+// blocks), and what is left at a chunk's end when a new one starts serves the requests that fit
+// it. Chunks grow with the world: kFirstChunk, then a sixteenth of what it holds (half, over
 // huge_page_memory(), so that worlds of 4 MB and more get whole 2 MB chunks, the size huge pages
 // come in), up to kMaxChunk: a world of one small object takes tens of kilobytes, one of a hundred
 // objects wastes little at its last chunk's end. Larger blocks go straight to the upstream and
@@ -52,9 +53,9 @@ class WorldMemory final : public std::pmr::memory_resource {
   // Bytes taken from the upstream in chunks (not the large blocks). O(1).
   std::size_t chunk_bytes() const { return held_; }
 
-  // Size classes: 16-byte steps to 1 KB, then sixteen to each doubling (at most 1/16 lost to
+  // Size classes: 16-byte steps to 1 KB, then thirty-two to each doubling (at most 1/32 lost to
   // rounding); blocks at 16-byte alignment, or 64 where asked for more.
-  static constexpr std::size_t kSmallSteps = 64, kClassesPerDoubling = 16, kDoublings = 6;
+  static constexpr std::size_t kSmallSteps = 64, kClassesPerDoubling = 32, kDoublings = 6;
   static constexpr std::size_t kClasses = kSmallSteps + kClassesPerDoubling * kDoublings;
   struct SizeClass {
     std::size_t index, bytes;

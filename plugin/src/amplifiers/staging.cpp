@@ -5,6 +5,7 @@
 #include "toonamp/amplifiers/staging.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 
@@ -31,11 +32,26 @@ std::size_t slot_at(const StagingContext& ctx, int time, int slot) {
 }
 int clamp_length(const StagingSettings& s) { return std::clamp(s.length, 2, kMaxTrailLength); }
 
+// A boundary node's outward direction is a sum of up to four (±1, ±1): (ox, oy) in [−4, 4]², kept
+// as the code 9·(ox + 4) + (oy + 4); its normal is one of these 81.
+constexpr int kFacings = 81;
+std::uint8_t facing_code(glm::vec2 out) { return std::uint8_t(9 * (int(out.x) + 4) + (int(out.y) + 4)); }
+const std::array<glm::vec2, kFacings>& facing_normals() {
+  static const std::array<glm::vec2, kFacings> normals = [] {
+    std::array<glm::vec2, kFacings> n{};
+    for (int c = 0; c < kFacings; ++c)
+      n[std::size_t(c)] = detail::safe_normalize(glm::vec2(float(c / 9 - 4), float(c % 9 - 4)), glm::vec2(1.f, 0.f));
+    return n;
+  }();
+  return normals;
+}
+
 }  // namespace
 
-void prepare(const LatticeGrid& g, std::span<const std::uint8_t> solid, StagingContext& ctx) {
+void prepare(const LatticeGrid& g, std::span<const std::uint8_t> solid, StagingContext& ctx,
+             std::pmr::vector<std::uint64_t>* shared_order) {
   ctx.boundary.clear();
-  ctx.normal.clear();
+  ctx.facing.clear();
   const auto is_solid = [&](int ci, int cj) {
     return ci >= 0 && cj >= 0 && ci < g.nx - 1 && cj < g.ny - 1 &&
            solid[std::size_t(cj * (g.nx - 1) + ci)] != 0;
@@ -60,14 +76,20 @@ void prepare(const LatticeGrid& g, std::span<const std::uint8_t> solid, StagingC
   for (int j = 0; j < g.ny; ++j)
     for (int i = 0; i < g.nx; ++i) count += on_boundary(i, j, out) ? 1 : 0;
   ctx.boundary.reserve(count);
-  ctx.normal.reserve(count);
+  ctx.facing.reserve(count);
   for (int j = 0; j < g.ny; ++j)
     for (int i = 0; i < g.nx; ++i)
       if (on_boundary(i, j, out)) {
         ctx.boundary.push_back(g.index(i, j));
-        ctx.normal.push_back(detail::safe_normalize(out, glm::vec2(1.f, 0.f)));
+        ctx.facing.push_back(facing_code(out));
       }
-  ctx.order.assign(ctx.boundary.size(), 0);
+  ctx.shared_order = shared_order;
+  if (shared_order) {
+    if (shared_order->size() < count) shared_order->resize(count);
+    ctx.order.clear(), ctx.order.shrink_to_fit();
+  } else {
+    ctx.order.assign(count, 0);
+  }
   const std::size_t slots = std::size_t(ctx.slots);
   ctx.source.assign(slots, -1);
   ctx.slot_width.assign(slots, 0.f);
@@ -127,6 +149,7 @@ TOONAMP_HOT void record(const StagingSettings& settings, const LatticeGrid& g, s
     // motion (the float's bits made to order as integers) above its index, so sorting these
     // orders by position, ties in candidate order (as a stable sort would), with no allocation.
     std::size_t m = 0;
+    std::pmr::vector<std::uint64_t>& order = ctx.shared_order ? *ctx.shared_order : ctx.order;
     const glm::vec2 across{-dir.y, dir.x};
     const auto candidate = [&](std::size_t k) {
       const std::size_t node = std::size_t(ctx.boundary[k]);
@@ -134,16 +157,17 @@ TOONAMP_HOT void record(const StagingSettings& settings, const LatticeGrid& g, s
       std::uint32_t u;
       std::memcpy(&u, &key, sizeof u);
       u = (u & 0x80000000u) ? ~u : (u | 0x80000000u);
-      ctx.order[m++] = (std::uint64_t(u) << 32) | std::uint32_t(k);
+      order[m++] = (std::uint64_t(u) << 32) | std::uint32_t(k);
     };
     const detail::Transform turn(frame);
+    const std::array<glm::vec2, kFacings>& normals = facing_normals();
     for (std::size_t k = 0; k < ctx.boundary.size(); ++k) {
-      const glm::vec2 nrm = turn.rotate(ctx.normal[k]);
+      const glm::vec2 nrm = turn.rotate(normals[ctx.facing[k]]);
       if (nrm.x * dir.x + nrm.y * dir.y < -0.2f) candidate(k);
     }
     if (m == 0)  // nothing faces away (a one-cell object): use every boundary node
       for (std::size_t k = 0; k < ctx.boundary.size(); ++k) candidate(k);
-    std::sort(ctx.order.begin(), ctx.order.begin() + std::ptrdiff_t(m));
+    std::sort(order.begin(), order.begin() + std::ptrdiff_t(m));
     ctx.rng = settings.seed * 2654435761u + ctx.selections * 40503u + 1u;
     if (ctx.rng == 0) ctx.rng = 1;
     for (int s = 0; s < ctx.slots; ++s) {
@@ -151,7 +175,7 @@ TOONAMP_HOT void record(const StagingSettings& settings, const LatticeGrid& g, s
       if (s < density) {
         const float pos = (float(s) + 0.5f + jitter * (next(ctx.rng) - 0.5f)) / float(density);
         const std::size_t idx = std::min(m - 1, std::size_t(std::clamp(pos, 0.f, 1.f) * float(m)));
-        src = ctx.boundary[std::size_t(ctx.order[idx] & 0xffffffffu)];
+        src = ctx.boundary[std::size_t(order[idx] & 0xffffffffu)];
         ctx.slot_width[std::size_t(s)] = 1.f + jitter * (next(ctx.rng) - 0.5f) * 2.f;
         ctx.slot_offset[std::size_t(s)] = jitter * (next(ctx.rng) - 0.5f) * g.cell_size;
         ctx.slot_length[std::size_t(s)] = 1.f - 0.5f * jitter * next(ctx.rng);

@@ -257,7 +257,7 @@ void World::Impl::apply_amplifiers(Object& o, const AmplifierSettings& a) {
   if (a.follow_through.enabled && o.follow.nodes() == 0) o.follow.resize(o.grid, matcher_for(o.grid), o.cell_valid);
   if (a.arcs.enabled && o.recorded()) arcs::prepare_path(o.grid, o.baked);
   if (a.staging.enabled) {
-    if (o.staging.capacity == 0) staging::prepare(o.grid, o.solid, o.staging);
+    if (o.staging.capacity == 0) staging::prepare(o.grid, o.solid, o.staging, &staging_order);
     staging::reserve(a.staging, o.staging);
     const std::size_t points = staging::max_trail_points(a.staging), trails = staging::max_trails(a.staging);
     if (o.trail_points.size() < points) o.trail_points.resize(points);

@@ -65,6 +65,9 @@ struct World::Impl {
   // object at a time uses them).
   std::pmr::vector<float> release_scratch{mem()};
   std::pmr::vector<float> coeff_scratch{mem()};
+  // Staging's scratch for ordering its candidates, as long as the longest boundary (grown at
+  // creation; one object at a time records).
+  std::pmr::vector<std::uint64_t> staging_order{mem()};
 
   Object* get(ObjectId id) {
     if (!id || id.index >= slots.size()) return nullptr;

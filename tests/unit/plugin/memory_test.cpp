@@ -88,7 +88,7 @@ TEST(Memory, WorldMemoryCarvesReusesAndGivesBack) {
     for (std::size_t bytes = 1; bytes <= WorldMemory::kLargest; bytes += 1 + bytes / 7) {
       const WorldMemory::SizeClass c = WorldMemory::size_class(bytes);
       ASSERT_GE(c.bytes, bytes);
-      ASSERT_LE(c.bytes, std::max<std::size_t>(16, bytes + bytes / 16 + 15)) << "at most a sixteenth lost";
+      ASSERT_LE(c.bytes, std::max<std::size_t>(16, bytes + bytes / 32 + 15)) << "at most a thirty-second lost";
       ASSERT_LT(c.index, WorldMemory::kClasses);
       ASSERT_EQ(WorldMemory::class_bytes(c.index), c.bytes) << bytes;
       for (std::size_t align : {std::size_t(4), std::size_t(16), std::size_t(64)}) {

@@ -251,12 +251,11 @@ TEST(WorldMemory, HundredObjectsOf16x16TakeAtMost4MB) {
   std::printf("100 objects of 16x16 cells: balls, every amplifier %.2f MB; squares, defaults %.2f MB; "
               "squares, every amplifier %.2f MB\n", double(game) / double(1 << 20), double(plain) / double(1 << 20),
               double(all) / double(1 << 20));
+  // (About 2.8, 2.8 and 3.7 MB: the node arrays are a third of an object; docs/PERFORMANCE.md
+  // has the rest.)
   EXPECT_LE(game, std::size_t(4) << 20);
   EXPECT_LE(plain, std::size_t(4) << 20);
-  // Every amplifier on 119-point strokes: the node arrays, follow-through's and staging's state and
-  // the motion's tables come to about 45 KB an object, so this one takes more than 4 MB (it took
-  // 30 MB in 2 MB chunks before).
-  EXPECT_LE(all, std::size_t(5) << 20);
+  EXPECT_LE(all, std::size_t(4) << 20);
 }
 
 // An object made after one destroyed reuses its blocks: a world that keeps replacing objects

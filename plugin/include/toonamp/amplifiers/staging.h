@@ -42,12 +42,15 @@ struct Trail {
 struct StagingContext {
   StagingContext() = default;
   explicit StagingContext(std::pmr::memory_resource* memory)
-      : boundary(memory), normal(memory), order(memory), source(memory), slot_width(memory),
+      : boundary(memory), facing(memory), order(memory), source(memory), slot_width(memory),
         slot_offset(memory), slot_length(memory), history(memory), count(memory) {}
   std::pmr::vector<int> boundary;          // solid boundary nodes
-  std::pmr::vector<glm::vec2> normal;      // their outward normals at rest
+  std::pmr::vector<std::uint8_t> facing;   // their outward normals at rest, one of 81 (staging.cpp)
   std::pmr::vector<std::uint64_t> order;   // while choosing: the candidates, each its position
                                            // across the motion above its index (sized at prepare)
+  // Where given, the scratch record() orders in instead of `order` (sized at prepare): objects
+  // recorded one at a time can share one. It must outlive the context's use.
+  std::pmr::vector<std::uint64_t>* shared_order = nullptr;
   std::pmr::vector<int> source;            // per trail slot (`slots` of them): node, −1 unused
   std::pmr::vector<float> slot_width, slot_offset, slot_length;  // jitter per slot
   std::pmr::vector<glm::vec2> history;     // capacity × slots positions: a ring of steps, each
@@ -63,8 +66,10 @@ struct StagingContext {
 
 namespace staging {
 
-// Finds the solid boundary nodes of the lattice. Allocates; call at creation.
-void prepare(const LatticeGrid& grid, std::span<const std::uint8_t> solid, StagingContext& context);
+// Finds the solid boundary nodes of the lattice. Where given, `shared_order` becomes the
+// context's scratch (grown to its boundary where shorter). Allocates; call at creation.
+void prepare(const LatticeGrid& grid, std::span<const std::uint8_t> solid, StagingContext& context,
+             std::pmr::vector<std::uint64_t>* shared_order = nullptr);
 
 // Makes room for `settings`: a ring of length + 1 steps for density trails. A longer ring starts
 // empty; more trails widen it and keep what it holds. Allocates (from the context's memory) only
