@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <bit>
+#include <cstddef>
 #include <cstdlib>
+#include <new>
 
 #include "toonamp/memory.h"
 
@@ -15,8 +17,10 @@
 namespace toonamp {
 
 std::pmr::memory_resource* huge_page_memory() {
-  // Never destroyed: a World of static storage duration may outlive this file's statics.
-  static detail::HugePages* const memory = new detail::HugePages;
+  // Never destroyed (a World of static storage duration may outlive this file's statics), and not
+  // from the heap: a world over a host's resource asks for it, and must take nothing from the heap.
+  alignas(detail::HugePages) static std::byte storage[sizeof(detail::HugePages)];
+  static detail::HugePages* const memory = ::new (storage) detail::HugePages;
   return memory;
 }
 

@@ -13,6 +13,7 @@
 #include <cstring>
 #include <memory_resource>
 #include <new>
+#include <span>
 #include <vector>
 
 #include "scene_helpers.h"
@@ -296,6 +297,36 @@ TEST(WorldMemory, AHostThatRefusesLeavesTheWorldWorking) {
   }
   EXPECT_EQ(host.out, 0u);
   EXPECT_EQ(host.mismatches, 0u);
+}
+
+// What a world lets go of and makes again gives the same bits as keeping it: a recording's own
+// timing, let go while slow-in/out times the motion and baked again when it is switched off, and
+// arcs' rounded path, made when arcs is switched on (not in the step: stepping takes nothing more
+// from the host).
+TEST(WorldMemory, TablesLetGoAndMadeAgainGiveTheSameBits) {
+  HostMemory host;
+  World w(WorldSettings{.memory = &host});
+  ObjectDesc kept = busy_object({0.f, 0.f}, 160.f, 16, 3);
+  kept.amplifiers.slow_in_out.enabled = false;
+  ObjectDesc remade = kept;
+  remade.amplifiers.slow_in_out.enabled = true;
+  remade.amplifiers.arcs.enabled = false;
+  ObjectId a, b;
+  ASSERT_TRUE(w.create_object(kept, a).ok());
+  ASSERT_TRUE(w.create_object(remade, b).ok());
+  ASSERT_TRUE(w.set_amplifiers(b, kept.amplifiers).ok());  // slow-in/out off, arcs on
+  const std::size_t calls = host.calls;
+  for (int f = 0; f < 90; ++f) {
+    w.step(1.f / 60.f);
+    for (std::size_t k = 0; k < w.stroke_count(a); ++k) {
+      const std::span<const glm::vec2> pa = w.deformed_stroke(a, k), pb = w.deformed_stroke(b, k);
+      ASSERT_EQ(pa.size(), pb.size());
+      ASSERT_EQ(std::memcmp(pa.data(), pb.data(), pa.size_bytes()), 0) << "frame " << f << ", stroke " << k;
+    }
+    ASSERT_EQ(w.trails(a).size(), w.trails(b).size()) << "frame " << f;
+  }
+  EXPECT_GT(w.trails(a).size(), 0u);
+  EXPECT_EQ(host.calls, calls) << "a step took memory";
 }
 
 // The same scene in the default memory, a host's and huge_page_memory() gives the same bits.
