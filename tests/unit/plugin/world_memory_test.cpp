@@ -13,6 +13,7 @@
 #include <cstring>
 #include <memory_resource>
 #include <new>
+#include <span>
 #include <vector>
 
 #include "scene_helpers.h"
@@ -251,12 +252,11 @@ TEST(WorldMemory, HundredObjectsOf16x16TakeAtMost4MB) {
   std::printf("100 objects of 16x16 cells: balls, every amplifier %.2f MB; squares, defaults %.2f MB; "
               "squares, every amplifier %.2f MB\n", double(game) / double(1 << 20), double(plain) / double(1 << 20),
               double(all) / double(1 << 20));
+  // (About 2.8, 2.8 and 3.7 MB: the node arrays are a third of an object; docs/PERFORMANCE.md
+  // has the rest.)
   EXPECT_LE(game, std::size_t(4) << 20);
   EXPECT_LE(plain, std::size_t(4) << 20);
-  // Every amplifier on 119-point strokes: the node arrays, follow-through's and staging's state and
-  // the motion's tables come to about 45 KB an object, so this one takes more than 4 MB (it took
-  // 30 MB in 2 MB chunks before).
-  EXPECT_LE(all, std::size_t(5) << 20);
+  EXPECT_LE(all, std::size_t(4) << 20);
 }
 
 // An object made after one destroyed reuses its blocks: a world that keeps replacing objects
@@ -297,6 +297,36 @@ TEST(WorldMemory, AHostThatRefusesLeavesTheWorldWorking) {
   }
   EXPECT_EQ(host.out, 0u);
   EXPECT_EQ(host.mismatches, 0u);
+}
+
+// What a world lets go of and makes again gives the same bits as keeping it: a recording's own
+// timing, let go while slow-in/out times the motion and baked again when it is switched off, and
+// arcs' rounded path, made when arcs is switched on (not in the step: stepping takes nothing more
+// from the host).
+TEST(WorldMemory, TablesLetGoAndMadeAgainGiveTheSameBits) {
+  HostMemory host;
+  World w(WorldSettings{.memory = &host});
+  ObjectDesc kept = busy_object({0.f, 0.f}, 160.f, 16, 3);
+  kept.amplifiers.slow_in_out.enabled = false;
+  ObjectDesc remade = kept;
+  remade.amplifiers.slow_in_out.enabled = true;
+  remade.amplifiers.arcs.enabled = false;
+  ObjectId a, b;
+  ASSERT_TRUE(w.create_object(kept, a).ok());
+  ASSERT_TRUE(w.create_object(remade, b).ok());
+  ASSERT_TRUE(w.set_amplifiers(b, kept.amplifiers).ok());  // slow-in/out off, arcs on
+  const std::size_t calls = host.calls;
+  for (int f = 0; f < 90; ++f) {
+    w.step(1.f / 60.f);
+    for (std::size_t k = 0; k < w.stroke_count(a); ++k) {
+      const std::span<const glm::vec2> pa = w.deformed_stroke(a, k), pb = w.deformed_stroke(b, k);
+      ASSERT_EQ(pa.size(), pb.size());
+      ASSERT_EQ(std::memcmp(pa.data(), pb.data(), pa.size_bytes()), 0) << "frame " << f << ", stroke " << k;
+    }
+    ASSERT_EQ(w.trails(a).size(), w.trails(b).size()) << "frame " << f;
+  }
+  EXPECT_GT(w.trails(a).size(), 0u);
+  EXPECT_EQ(host.calls, calls) << "a step took memory";
 }
 
 // The same scene in the default memory, a host's and huge_page_memory() gives the same bits.
