@@ -58,6 +58,8 @@ class Lexer {
     return take();
   }
 
+  const std::string& file() const { return file_; }
+
   // A zero-width token at the current position (for "missing something here" errors).
   Token here() const { return {{}, line_, column()}; }
 
@@ -340,40 +342,64 @@ class Parser {
     curves.frame_time = frame_time;
     set_layout(curves, std::move(layout_), 0);
     const int channels = curves.channel_count;
-    curves.frame_count = static_cast<int>(frames);
     // Reserve gradually: a lying Frames count must not allocate gigabytes up front.
     curves.values.reserve(static_cast<size_t>(std::min<long long>(frames, 1 << 16)) * channels);
     const std::string frames_where = " ('Frames: " + std::to_string(frames) + "' on line " +
                                      std::to_string(frames_label.line) + ")";
-    if (channels > 0) {
-      for (long long f = 0; f < frames; ++f) {
-        Token t = lex_.next();
-        if (t.empty())
-          lex_.fail(t, "the file ends after " + std::to_string(f) + " frames of " +
-                           std::to_string(frames) + frames_where);
-        for (int c = 0; c < channels; ++c) {
-          if (c > 0) {
-            t = lex_.next_on_line();
-            if (t.empty())
-              lex_.fail(lex_.here(), "frame " + std::to_string(f + 1) + " has " +
-                                         std::to_string(c) + " values, expected " +
-                                         std::to_string(channels) + " (too few channels in this row)");
-          }
-          float v = 0.f;
-          if (!parse_number(t.text, v))
-            lex_.fail(t, show(t.text) + " is not a finite number (frame " + std::to_string(f + 1) +
-                             ", channel " + channel_label(c) + ")");
-          curves.values.push_back(v);
-        }
-        const Token extra = lex_.next_on_line();
-        if (!extra.empty())
-          lex_.fail(extra, "frame " + std::to_string(f + 1) + " has more than " +
-                               std::to_string(channels) + " values (too many channels in this row)");
-      }
+    long long read = channels > 0 ? 0 : frames;  // a file without channels has no rows to read
+    for (; read < frames; ++read) {
+      const Token t = lex_.next();
+      if (t.empty())
+        lex_.fail(t, "the file ends after " + std::to_string(read) + " frames of " +
+                         std::to_string(frames) + frames_where);
+      read_row(t, read, "");
     }
-    const Token trailing = lex_.next();
-    if (!trailing.empty())
-      lex_.fail(trailing, "more data rows than the frame count says" + frames_where);
+    // Rows past the count (a common off-by-one that Assimp and Blender read): every one is read
+    // as strictly as the others, and a warning names the first.
+    Token t = lex_.next();
+    if (!t.empty() && channels == 0)
+      lex_.fail(t, "data after the MOTION header, but no joint has channels" + frames_where);
+    const std::uint32_t first_extra = t.line;
+    for (; !t.empty(); t = lex_.next()) {
+      if (read >= kMaxFrames) lex_.fail(t, "more than 100000000 frames");
+      read_row(t, read++, frames_where);
+    }
+    curves.frame_count = static_cast<int>(read);
+    if (read > frames) {
+      const long long extra = read - frames;
+      bvh_.warnings.push_back(
+          detail::locate(lex_.file(), first_extra, 0,
+                         "warning: " + std::to_string(extra) + (extra == 1 ? " more data row" : " more data rows") +
+                             " than 'Frames: " + std::to_string(frames) + "' on line " +
+                             std::to_string(frames_label.line) + " says, from this line on; all " +
+                             std::to_string(read) + " frames are read"));
+    }
+  }
+
+  // One data row from its first token `t`: exactly channel_count finite numbers on one line.
+  // `beyond` (the Frames line) is said in errors about rows past the count.
+  void read_row(Token t, long long frame, const std::string& beyond) {
+    ChannelCurves& curves = bvh_.curves;
+    const int channels = curves.channel_count;
+    const auto which = [&] {
+      return "frame " + std::to_string(frame + 1) + (beyond.empty() ? "" : ", past the count" + beyond);
+    };
+    for (int c = 0; c < channels; ++c) {
+      if (c > 0) {
+        t = lex_.next_on_line();
+        if (t.empty())
+          lex_.fail(lex_.here(), which() + " has " + std::to_string(c) + " values, expected " +
+                                     std::to_string(channels) + " (too few channels in this row)");
+      }
+      float v = 0.f;
+      if (!parse_number(t.text, v))
+        lex_.fail(t, show(t.text) + " is not a finite number (" + which() + ", channel " + channel_label(c) + ")");
+      curves.values.push_back(v);
+    }
+    const Token extra = lex_.next_on_line();
+    if (!extra.empty())
+      lex_.fail(extra, which() + " has more than " + std::to_string(channels) +
+                           " values (too many channels in this row)");
   }
 
   // "Hips Zrotation" for error messages.

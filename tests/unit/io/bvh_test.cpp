@@ -276,10 +276,17 @@ TEST_F(BvhBroken, FramesCountTooLarge) {
   expect_error(t, line_of(text_, "Frame Time") + 345, "ends after 344 frames of 349");
 }
 
+// Rows past the count are read (as Assimp and Blender do), with a warning naming the first.
 TEST_F(BvhBroken, FramesCountTooSmall) {
   std::string t = text_;
   t.replace(t.find("Frames: 344"), 11, "Frames: 340");
-  expect_error(t, line_of(text_, "Frame Time") + 341, "more data rows");
+  Bvh b;
+  const Status st = parse_bvh(t, "short.bvh", b);
+  ASSERT_TRUE(st.ok()) << st.message();
+  EXPECT_EQ(b.curves.frame_count, 344);
+  ASSERT_EQ(b.warnings.size(), 1u);
+  const std::string where = "short.bvh:" + std::to_string(line_of(text_, "Frame Time") + 341) + ": warning: 4 more";
+  EXPECT_EQ(b.warnings[0].rfind(where, 0), 0u) << b.warnings[0];
 }
 
 TEST_F(BvhBroken, NonNumericValue) {
