@@ -1,6 +1,6 @@
 # toonamp: the command-line tool (render scenes, later clips and bakes). Target name differs
 # from the plugin's library target; the binary is build/bin/toonamp.
-add_executable(toonamp-cli toonamp_cli.cpp cli_args.cpp clip_command.cpp clip_render.cpp)
+add_executable(toonamp-cli toonamp_cli.cpp cli_args.cpp cli_help.cpp clip_command.cpp clip_render.cpp clip_framing.cpp)
 set_target_properties(toonamp-cli PROPERTIES OUTPUT_NAME toonamp)
 target_link_libraries(toonamp-cli PRIVATE toonamp::render toonamp::scene toonamp::io toonamp::toonamp toonamp_warnings)
 
@@ -19,7 +19,7 @@ endif()
 option(TOONAMP_EDITOR_CORE "Build toonamp-editor with the editor core (toonamp::editor)" ${toonamp_editor_core_default})
 if(TARGET toonamp::platform)
   add_executable(toonamp-editor toonamp_editor.cpp editor_shell.cpp editor_content.cpp editor_viewer.cpp
-                 editor_clip_preview.cpp clip_render.cpp)
+                 editor_clip_preview.cpp clip_render.cpp clip_framing.cpp)
   target_link_libraries(toonamp-editor PRIVATE toonamp::platform toonamp::render toonamp::scene toonamp::io
                         toonamp::toonamp tp::imgui tp::glfw toonamp_warnings)
   # editor_shell.h uses the plain structs of the editor's contract header in both builds.

@@ -15,22 +15,23 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include <glm/geometric.hpp>
 
+#include "clip_options.h"
 #include "clip_render.h"
 #include "toonamp/render/device.h"
-#include "toonamp/render/gif.h"
+#include "toonamp/render/image.h"
 #include "toonamp/scene/clip.h"
 
 namespace toonamp::cli {
 namespace {
 
 using app::ClipCharacters;
-using app::ClipFrames;
 
 struct ClipOptions {
   std::string input, gif, out, png;
@@ -39,16 +40,14 @@ struct ClipOptions {
   scene::ClipSettings settings;
   std::string clip_name;
   Size size{640, 300};
+  std::set<std::string> given;  // every option given, for the ones that need another
 };
 
 float number_of(const std::string& text, const std::string& flag, float lo, float hi) {
   char* end = nullptr;
   const float v = std::strtof(text.c_str(), &end);
-  if (end == text.c_str() || *end != '\0' || !std::isfinite(v) || v < lo || v > hi) {
-    char range[64];
-    std::snprintf(range, sizeof range, "%g to %g", double(lo), double(hi));
-    throw UsageError(flag + " " + text + ": expected a number from " + range);
-  }
+  if (end == text.c_str() || *end != '\0' || !std::isfinite(v) || v < lo || v > hi)
+    throw UsageError(flag + " " + text + ": expected a number from " + range_text(lo, hi));
   return v;
 }
 
@@ -87,11 +86,28 @@ std::string lower_extension(const std::string& path) {
   return e;
 }
 
+const AmplifyOption* amplify_option(const std::string& flag) {
+  for (const AmplifyOption& o : kAmplifyOptions)
+    if (flag == o.flag) return &o;
+  return nullptr;
+}
+
+// True when `a` and `b` name the same file (the same inode, through any path, link or hard
+// link); false when either does not exist.
+bool same_file(const std::string& a, const std::string& b) {
+  std::error_code error;
+  return std::filesystem::equivalent(a, b, error) && !error;
+}
+
 ClipOptions parse(Args& args, const std::string& command) {
   ClipOptions o;
   while (!args.done()) {
     const std::string a = args.next();
-    if (a == "--gif" && command == "clip") {
+    const AmplifyOption* amplify = amplify_option(a);
+    if (a.rfind("-", 0) == 0 && a.size() > 1) o.given.insert(a == "-o" ? "--out" : a);
+    if (amplify && amplify->number) {
+      o.settings.*amplify->number = number_of(args.value_of(a), a, amplify->lo, amplify->hi);
+    } else if (a == "--gif" && command == "clip") {
       o.gif = args.value_of(a);
     } else if ((a == "-o" || a == "--out") && command == "bake") {
       o.out = args.value_of(a);
@@ -99,8 +115,6 @@ ClipOptions parse(Args& args, const std::string& command) {
       o.png = args.value_of(a);
     } else if (a == "--phase" && command == "clip") {
       o.phase = number_of(args.value_of(a), a, 0.f, 1.f);
-    } else if (a == "--exaggerate") {
-      o.settings.exaggerate = number_of(args.value_of(a), a, -scene::kMaxExaggerate, scene::kMaxExaggerate);
     } else if (a == "--mode") {
       const std::string m = args.value_of(a);
       if (m == "paper") o.settings.mode = ExaggerateMode::paper;
@@ -108,31 +122,19 @@ ClipOptions parse(Args& args, const std::string& command) {
       else throw UsageError("--mode " + m + ": expected paper or detail");
     } else if (a == "--foot-lock") {
       o.settings.foot_lock = true;
-    } else if (a == "--feet-together") {
-      o.settings.feet_together = number_of(args.value_of(a), a, 0.f, 1.f);
     } else if (a == "--jump") {
       o.settings.jump = true;
-    } else if (a == "--time-shift") {
-      o.settings.time_shift = number_of(args.value_of(a), a, -scene::kMaxTimeShift, scene::kMaxTimeShift);
-    } else if (a == "--cartoon-filter") {
-      o.settings.cartoon_filter = number_of(args.value_of(a), a, -scene::kMaxCartoonFilter, scene::kMaxCartoonFilter);
     } else if (a == "--springs") {
       o.settings.springs = joint_list(args.value_of(a), a, true);
-    } else if (a == "--spring-stiffness") {
-      o.settings.spring_stiffness = number_of(args.value_of(a), a, scene::kMinSpringStiffness, scene::kMaxSpringStiffness);
-    } else if (a == "--spring-damping") {
-      o.settings.spring_damping = number_of(args.value_of(a), a, 0.f, scene::kMaxSpringDamping);
     } else if (a == "--bone-squash") {
       o.settings.bone_squash = joint_list(args.value_of(a), a, false);
-    } else if (a == "--squash-strength") {
-      o.settings.squash_strength = number_of(args.value_of(a), a, 0.f, scene::kMaxSquashStrength);
     } else if (a == "--clip") {
       o.clip_name = args.value_of(a);
     } else if (a == "--size" && command == "clip") {
       o.size = parse_size(args.value_of(a), a);
       if (o.size.width < 2) throw UsageError("--size: at least 2 pixels wide (two halves)");
     } else if (a.rfind("-", 0) == 0 && a.size() > 1) {
-      throw UsageError(command + ": unknown option " + a);
+      throw UsageError(command + ": unknown option " + a + " (toonamp " + command + " --help lists them)");
     } else if (o.input.empty()) {
       o.input = a;
     } else {
@@ -145,26 +147,44 @@ ClipOptions parse(Args& args, const std::string& command) {
     if (ext != ".bvh") throw UsageError(o.input + ": bake reads a .bvh file");
     if (o.out.empty()) throw UsageError("bake: -o OUT.bvh is required");
     check_output_path(o.out, ".bvh");
+    if (same_file(o.input, o.out))
+      throw UsageError(o.out + ": that is the input file " + o.input + "; bake will not overwrite its input (write "
+                       "to another file)");
   } else {
     if (ext != ".bvh" && ext != ".gltf" && ext != ".glb")
       throw UsageError(o.input + ": expected a .bvh, .gltf or .glb file");
     if (o.gif.empty() && o.png.empty()) throw UsageError("clip: --gif OUT.gif is required (or --out FRAME.png)");
     if (!o.gif.empty()) check_output_path(o.gif, ".gif");
     if (!o.png.empty()) check_output_path(o.png, ".png");
-    // Drawn at twice the size (see kSupersample): each half at most 4096 x 4096 before that.
-    if (o.size.width > 8192 || o.size.height > 4096)
+    // Each half is drawn at twice its size (see clip_render.h): the limit keeps a frame's
+    // targets and copies within what any machine this runs on can give.
+    if (o.size.width > kMaxClipWidth || o.size.height > kMaxClipHeight)
       throw UsageError("--size " + std::to_string(o.size.width) + "x" + std::to_string(o.size.height) +
-                       ": at most 8192x4096 for a clip");
+                       ": a clip is at most " + std::to_string(kMaxClipWidth) + "x" + std::to_string(kMaxClipHeight) +
+                       " (each frame is drawn at twice that size)");
   }
   if (!o.clip_name.empty() && ext == ".bvh") throw UsageError("--clip names a glTF animation; a BVH has one clip");
   return o;
+}
+
+// Options given without the one they need do nothing: say so (the run goes on).
+void warn_alone(const ClipOptions& o) {
+  for (const AmplifyOption& a : kAmplifyOptions)
+    if (a.needs && o.given.count(a.flag) && !o.given.count(a.needs))
+      std::fprintf(stderr, "toonamp: warning: %s does nothing without %s\n", a.flag, a.needs);
+  if (o.given.count("--phase") && o.png.empty())
+    std::fprintf(stderr, "toonamp: warning: --phase does nothing without --out FRAME.png (a GIF has every frame)\n");
+  if (o.settings.jump && o.settings.exaggerate == 0.f)
+    std::fprintf(stderr, "toonamp: warning: --jump does nothing at --exaggerate 0\n");
 }
 
 // Loads the clip through the shared pipeline (scene/clip.h); what cannot play is a usage error
 // (exit 2), malformed files stay scene::InputError (file:line:column).
 scene::ClipSource load(const ClipOptions& o) {
   try {
-    return scene::load_clip(o.input, o.clip_name);
+    scene::ClipSource source = scene::load_clip(o.input, o.clip_name);
+    for (const std::string& w : source.warnings) std::fprintf(stderr, "toonamp: %s\n", w.c_str());
+    return source;
   } catch (const scene::ClipError& e) {
     if (e.kind == scene::ClipError::Kind::no_such_animation) throw UsageError("--clip " + o.clip_name + ": " + e.what());
     throw UsageError(e.what());
@@ -258,6 +278,7 @@ class Progress {
 
 int clip_command(Args& args) {
   const ClipOptions o = parse(args, "clip");
+  warn_alone(o);
   const scene::ClipSource source = load(o);
   const std::unique_ptr<scene::AmplifiedClip> clip = amplify(source, o);
   scene::AmplifiedClip& amplified = *clip;
@@ -268,16 +289,14 @@ int clip_command(Args& args) {
 
   auto device = render::Device::create();
   render::StrokeRenderer renderer(*device);
-  Progress progress("rendering");
-  const ClipFrames frames = app::render_clip_frames(renderer, amplified, characters, o.size.width, o.size.height,
-                                                    o.gif.empty() ? double(o.phase) : -1.0,
-                                                    [&](int done, int total) { progress.step(done, total); });
-  progress.finish();
+  app::ClipReel reel(renderer, amplified, characters, o.size.width, o.size.height);
   if (!o.gif.empty()) {
-    render::write_gif(o.gif, frames.images, {.frame_seconds = frames.frame_seconds});
+    Progress progress("rendering");
+    app::write_clip_gif(reel, o.gif, [&](int done, int total) { progress.step(done, total); });
+    progress.finish();
     std::printf("%s\n", o.gif.c_str());
   } else {
-    render::write_png(o.png, frames.images.front());
+    render::write_png(o.png, reel.frame(static_cast<int>(std::lround(o.phase * (reel.frame_count() - 1)))));
     std::printf("%s\n", o.png.c_str());
   }
   return device->validation_messages() == 0 ? 0 : 1;
@@ -285,6 +304,7 @@ int clip_command(Args& args) {
 
 int bake_command(Args& args) {
   const ClipOptions o = parse(args, "bake");
+  warn_alone(o);
   const scene::ClipSource source = load(o);
   const std::unique_ptr<scene::AmplifiedClip> clip = amplify(source, o);
   scene::AmplifiedClip& amplified = *clip;

@@ -2,7 +2,8 @@
 // Drawing a clip as original | amplified (docs/ARCHITECTURE.md, Skinning), shared by the CLI's
 // `toonamp clip` and the editor (its live viewport and its GIF export): the models (the glTF's
 // meshes, or a cartoon body generated for a BVH), a side-view camera that frames both
-// characters over the whole clip, and the strokes drawn over them (ground line, bones).
+// characters over the whole clip (clip_framing.h), and the strokes drawn over them (ground line,
+// bones).
 
 #include <cstdint>
 #include <functional>
@@ -14,6 +15,8 @@
 #include "toonamp/render/skinned_character.h"
 #include "toonamp/render/stroke_renderer.h"
 #include "toonamp/scene/clip.h"
+
+#include "clip_framing.h"
 
 namespace toonamp::app {
 
@@ -34,6 +37,12 @@ struct ClipExtent {
 };
 ClipExtent measure_clip(ClipCharacters& characters, scene::AmplifiedClip& clip);
 
+// Takes the characters and the clip; poses both at `count` times `spacing` seconds apart from 0
+// (the amplified one played as a game steps it, `play_step` seconds a frame, from a rewind) and
+// returns where each goes (ClipSample). Rewinds the clip after. O(count * vertices).
+std::vector<ClipSample> sample_clip(ClipCharacters& characters, scene::AmplifiedClip& clip, int count, double spacing,
+                                    double play_step);
+
 // A point of the floor the ground line shows: the original's lowest point over the clip (its
 // soles: the capture's floor), below the framed box. A character the exaggeration pushes lower
 // then sinks through the line -- what the foot lock is for -- instead of the line dropping and
@@ -47,17 +56,50 @@ std::size_t clip_strokes(const ClipCharacters& characters, const render::Skinned
                          const render::Camera& camera, glm::vec3 ground, float frame_width, float pixel_scale,
                          std::vector<Stroke>& out, std::size_t first);
 
-// Renders original | amplified side by side, each half `width / 2` x `height`, drawn at twice the
-// size and box-filtered down (meshes have no anti-aliasing of their own), with a thin divider.
-// Frames: one loop at min(25, clip fps) per second; only frame `only` when >= 0 (a phase).
-// `progress` hears (frames done, frames). Returns the images and the seconds between them.
-struct ClipFrames {
-  std::vector<render::Image> images;
-  double frame_seconds = 0.04;
-  int frame_count = 0;  // of the whole loop (images has one when `only` >= 0)
+// The frames of a clip drawn as original | amplified side by side, each panel `width / 2` x
+// `height` -- or original above amplified, each `width` x `height / 2`, when that draws the
+// figure at least 90 % as large (a quadruped) -- drawn at twice the size and box-filtered down (meshes
+// have no anti-aliasing of their own), with a thin divider, framed by frame_clip over every
+// frame. One loop at min(25, clip fps) frames per second (2 to 1500 frames). Frames are drawn one
+// at a time on request: memory grows with the frame size, not the clip's length.
+class ClipReel {
+ public:
+  // Samples every frame for the framing (sample_clip: O(frames * vertices)). Keeps references
+  // to all three: they must outlive the reel.
+  ClipReel(render::StrokeRenderer& renderer, scene::AmplifiedClip& clip, ClipCharacters& characters,
+           std::uint32_t width, std::uint32_t height);
+  int frame_count() const { return frame_count_; }
+  double frame_seconds() const { return step_; }
+  const ClipFraming& framing() const { return framing_; }
+  bool stacked() const { return stacked_; }  // original above amplified (else side by side)
+  // Draws frame `i` (0 to frame_count - 1) and returns it, valid until the next call. The
+  // amplified character is played up to the frame as a game steps it (springs, bone squash), so
+  // frames in increasing order cost one frame's step each; an earlier frame costs a replay.
+  const render::Image& frame(int i);
+
+ private:
+  // Draws one character into the panel whose top-left corner is (x0, y0) of the frame.
+  void draw_panel(render::SkinnedCharacter& character, const render::Camera& camera, std::uint32_t x0, std::uint32_t y0);
+
+  render::StrokeRenderer& renderer_;
+  scene::AmplifiedClip& clip_;
+  ClipCharacters& characters_;
+  bool stacked_ = false;
+  std::uint32_t panel_w_ = 1, panel_h_ = 1;
+  int frame_count_ = 2;
+  double step_ = 0.04;
+  ClipFraming framing_;
+  Pose pose_;
+  render::MeshScene scene_;
+  render::Frame frame_;
+  std::vector<Stroke> strokes_;
+  render::Image both_;
 };
-ClipFrames render_clip_frames(render::StrokeRenderer& renderer, scene::AmplifiedClip& clip,
-                              ClipCharacters& characters, std::uint32_t width, std::uint32_t height,
-                              double only_phase = -1.0, const std::function<void(int, int)>& progress = {});
+
+// Draws every frame of `reel` into a looping GIF at `path`, one frame at a time: the palette from
+// up to 16 frames spread over the clip, then each frame encoded as it is drawn (render::GifStream;
+// `path` appears, atomically, only when all are). `progress` hears (frames done, frames). Throws
+// render::Error.
+void write_clip_gif(ClipReel& reel, const std::string& path, const std::function<void(int, int)>& progress = {});
 
 }  // namespace toonamp::app

@@ -10,8 +10,6 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "toonamp/render/gif.h"
-
 namespace toonamp::app {
 
 namespace {
@@ -104,8 +102,8 @@ const ShellContent::CanvasMeshes* ClipPreview::update(const editor::Editor::Clip
 
 void ClipPreview::export_gif(render::StrokeRenderer& renderer, const editor::Editor::ClipView& v, const std::string& path) {
   ensure_characters(v);
-  const ClipFrames frames = render_clip_frames(renderer, *v.clip, *characters_, 800, 360);
-  render::write_gif(path, frames.images, {.frame_seconds = frames.frame_seconds});
+  ClipReel reel(renderer, *v.clip, *characters_, 800, 360);
+  write_clip_gif(reel, path);
   settings_version_ = 0;  // the characters were posed for the export: frame again
 }
 

@@ -10,10 +10,12 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <new>
 #include <optional>
 #include <string>
 
 #include "cli_args.h"
+#include "cli_help.h"
 #include "clip_command.h"
 #include "toonamp/render/gif.h"
 #include "toonamp/scene/file_error.h"
@@ -27,59 +29,6 @@
 
 namespace toonamp::cli {
 namespace {
-
-constexpr const char* kUsage = R"(usage: toonamp <command> [options]
-
-commands:
-  render SCENE.json --out FILE.png [--size WxH] [--phase P] [--overlay LIST]
-  render SCENE.json --gif FILE.gif [--frames N] [--size WxH] [--overlay LIST]
-      Render a scene offscreen: a PNG of one moment (phase P in [0,1) of its loop, default 0)
-      or a looping GIF of one whole loop (N frames; default: the scene's fps times its loop
-      length). --size fits the canvas into WxH (default: the canvas size). LIST is any of
-      lattice,path,line_of_action,control_point or all.
-  sheet OUT.png SCENE.json... [--columns N] [--cell WxH] [--overlay LIST]
-      A contact sheet: one row per scene, N moments of its loop side by side.
-  clip CLIP.(bvh|gltf|glb) --gif OUT.gif [AMPLIFY] [--clip NAME] [--size WxH]
-  clip CLIP.(bvh|gltf|glb) --out FRAME.png [--phase P] [AMPLIFY] [--clip NAME] [--size WxH]
-      The clip and its amplified version side by side (left original, right amplified), seen
-      from the side by a camera that frames both over the whole clip. A glTF file's meshes are
-      drawn skinned with their textures; a BVH gets a generated cartoon body and its bones.
-      --clip picks a glTF animation by name (default: the first). Default size 640x300.
-      --out draws one frame, at phase P in [0, 1] of the clip.
-  bake CLIP.bvh -o OUT.bvh [AMPLIFY]
-      Writes the amplified clip as BVH (same skeleton and channels, one key per frame).
-      AMPLIFY is any of:
-        --exaggerate C        push the joint curves' extremes away from their median by C
-                              degrees (default 15; paper eq. 1)
-        --mode paper|detail   rebuild the curves through the extremes (paper) or add the
-                              offset to the original, keeping its detail (default)
-        --cartoon-filter A    the cartoon animation filter x - A*LoG(x) after exaggeration
-        --time-shift S        slow down (S > 0) or speed up (S < 0) near the root's extremes
-        --foot-lock           keep planted feet where they landed (two-bone IK); the legs
-                              are found by joint name or by the skeleton's shape
-        --feet-together F     with --foot-lock: move the planted feet F of the way to the
-                              walk's centre line, 0 to 1 (default 0)
-        --jump                C also raises the root's apexes and deepens its landings
-        --springs JOINTS      spring chains (follow-through) starting at these joints, names
-                              separated by commas, each down to its chain's end (NAME:TIP: to
-                              joint TIP); they lag, overshoot and settle as the body moves
-        --spring-stiffness HZ how quickly the springs catch up, 0.1 to 8 Hz (default 2.5)
-        --spring-damping R    the springs' damping ratio, 0 to 2 (default 0.35; below 1 they
-                              overshoot)
-        --bone-squash JOINTS  these joints' bones (to their first child) stretch with their
-                              speed and squash when they stop, names separated by commas
-        --squash-strength S   stretch per bone length per second of speed, 0 to 1 (default 0.04)
-      An unknown joint name is bad input (exit 2); the message lists the close names.
-  version
-      Print the version.
-
-environment:
-  TOONAMP_DEVICE=<substring>  use the Vulkan device whose name contains it
-  TOONAMP_VALIDATION=1        enable the Khronos validation layer; messages go to stderr
-  TOONAMP_PROGRESS=1          clip/bake: show the progress bar (on a terminal) however short
-
-exit codes: 0 done, 2 bad input, 1 other failure
-)";
 
 // Bad input found before any work: the output file must not exist afterwards either.
 void check_output_path(const std::string& path, const std::string& extension) {
@@ -335,10 +284,21 @@ int sheet_command(Args& args) {
 
 int run(int argc, char** argv) {
   if (argc < 2) {
-    std::fputs(kUsage, stderr);
+    std::fputs(full_help().c_str(), stderr);
     return 2;
   }
   const std::string command = argv[1];
+  // `toonamp COMMAND ... --help` (anywhere after the command) and `toonamp help COMMAND`.
+  const bool help_asked = std::any_of(argv + 2, argv + argc, [](const char* a) {
+    return std::string(a) == "--help" || std::string(a) == "-h";
+  });
+  const std::string help_of = command == "help" && argc > 2 ? argv[2] : help_asked ? command : "";
+  if (!help_of.empty()) {
+    const std::string text = command_help(help_of);
+    if (text.empty()) throw UsageError("unknown command '" + help_of + "' (try toonamp --help)");
+    std::fputs(text.c_str(), stdout);
+    return 0;
+  }
   Args args(argc, argv, 2);
   if (command == "render") return render_command(args);
   if (command == "sheet") return sheet_command(args);
@@ -349,7 +309,7 @@ int run(int argc, char** argv) {
     return 0;
   }
   if (command == "help" || command == "--help" || command == "-h") {
-    std::fputs(kUsage, stdout);
+    std::fputs(full_help().c_str(), stdout);
     return 0;
   }
   throw UsageError("unknown command '" + command + "' (try toonamp --help)");
@@ -367,6 +327,9 @@ int main(int argc, char** argv) {
   } catch (const toonamp::scene::InputError& e) {  // file:line:column: what
     std::fprintf(stderr, "toonamp: %s\n", e.what());
     return 2;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "toonamp: out of memory (a smaller --size, or a shorter clip, needs less)\n");
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "toonamp: %s\n", e.what());
     return 1;

@@ -5,9 +5,15 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <memory>
+#include <optional>
 
-#include "toonamp/io/file.h"
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include "toonamp/render/error.h"
 
 namespace toonamp::render {
@@ -62,16 +68,29 @@ int gif_delay_centiseconds(double frame_seconds) {
   return std::max(2, static_cast<int>(std::lround(frame_seconds * 100.0)));
 }
 
+GifPalette::GifPalette() : counts_(std::size_t(kBuckets) * 4, 0) {}
+
+void GifPalette::count(const Image& frame) {
+  const std::size_t n = static_cast<std::size_t>(frame.width) * frame.height;
+  for (std::size_t i = 0; i < n && i * 4 + 3 < frame.rgba.size(); ++i) {
+    const std::uint8_t* p = &frame.rgba[i * 4];
+    std::uint64_t* b = &counts_[static_cast<std::size_t>(bucket_of(p)) * 4];
+    ++b[0];
+    for (int c = 0; c < 3; ++c) b[1 + c] += p[c];
+  }
+}
+
 std::vector<std::uint8_t> choose_palette(std::span<const Image> frames, int max_colors) {
+  GifPalette counts;
+  for (const Image& f : frames) counts.count(f);
+  return counts.choose(max_colors);
+}
+
+std::vector<std::uint8_t> GifPalette::choose(int max_colors) const {
   std::vector<Bucket> h(kBuckets);
-  for (const Image& f : frames) {
-    const std::size_t n = static_cast<std::size_t>(f.width) * f.height;
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::uint8_t* p = &f.rgba[i * 4];
-      Bucket& b = h[static_cast<std::size_t>(bucket_of(p))];
-      ++b.count;
-      for (int c = 0; c < 3; ++c) b.sum[c] += p[c];
-    }
+  for (std::size_t b = 0; b < h.size(); ++b) {
+    h[b].count = counts_[b * 4];
+    for (int c = 0; c < 3; ++c) h[b].sum[c] = counts_[b * 4 + 1 + c];
   }
   std::vector<Box> boxes(1);
   for (int b = 0; b < kBuckets; ++b)
@@ -165,6 +184,18 @@ int write_to_string(GifFileType* gif, const GifByteType* data, int length) {
   return length;
 }
 
+int write_to_fd(GifFileType* gif, const GifByteType* data, int length) {
+  const int fd = *static_cast<int*>(gif->UserData);
+  int done = 0;
+  while (done < length) {
+    const ssize_t n = ::write(fd, data + done, static_cast<std::size_t>(length - done));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return done;  // giflib reports the short write as an error
+    done += static_cast<int>(n);
+  }
+  return done;
+}
+
 void check(int status, GifFileType* gif, const char* what) {
   if (status != GIF_OK) {
     const char* reason = GifErrorString(gif ? gif->Error : 0);
@@ -172,67 +203,64 @@ void check(int status, GifFileType* gif, const char* what) {
   }
 }
 
+// Index 255 is kept for "unchanged since the previous frame" (transparent).
+constexpr int kTransparent = 255;
+
 }  // namespace
 
-std::string encode_gif(std::span<const Image> frames, const GifOptions& options) {
-  if (frames.empty()) throw Error("a GIF needs at least one frame");
-  const std::uint32_t w = frames[0].width, h = frames[0].height;
-  if (w == 0 || h == 0 || w > 65535 || h > 65535) throw Error("GIF frames must be 1..65535 pixels a side");
-  for (const Image& f : frames)
-    if (f.width != w || f.height != h || f.rgba.size() != std::size_t(w) * h * 4)
-      throw Error("all GIF frames must have the same size");
-
-  // Index 255 is kept for "unchanged since the previous frame" (transparent).
-  constexpr int kTransparent = 255;
-  std::vector<std::uint8_t> palette = choose_palette(frames, 255);
-  const std::size_t used = palette.size() / 3;
-  palette.resize(256 * 3, 0);
-  NearestColor nearest(palette, used);
-
-  std::string out;
-  int error = 0;
-  GifFileType* gif = EGifOpen(&out, write_to_string, &error);
-  if (!gif) throw Error(std::string("cannot start GIF encoder: ") + GifErrorString(error));
-  struct Closer {
-    GifFileType*& g;
-    ~Closer() {
-      if (g) EGifCloseFile(g, nullptr);
+// The encoder behind encode_gif and GifStream: frames go out one at a time, as changed
+// rectangles against the previous frame, which is all it keeps (two index planes).
+class GifEncoder {
+ public:
+  GifEncoder(void* sink, OutputFunc write, std::uint32_t w, std::uint32_t h, std::vector<std::uint8_t> palette,
+             const GifOptions& options)
+      : w_(w), h_(h), used_(std::min<std::size_t>(palette.size() / 3, 255)), palette_(std::move(palette)),
+        delay_(gif_delay_centiseconds(options.frame_seconds)) {
+    if (w == 0 || h == 0 || w > 65535 || h > 65535) throw Error("GIF frames must be 1..65535 pixels a side");
+    if (used_ == 0) palette_ = {0, 0, 0}, used_ = 1;
+    palette_.resize(256 * 3, 0);
+    nearest_.emplace(palette_, used_);
+    int error = 0;
+    gif_ = EGifOpen(sink, write, &error);
+    if (!gif_) throw Error(std::string("cannot start GIF encoder: ") + GifErrorString(error));
+    std::array<GifColorType, 256> colors{};
+    for (int i = 0; i < 256; ++i) colors[i] = {palette_[i * 3], palette_[i * 3 + 1], palette_[i * 3 + 2]};
+    ColorMapObject* map = GifMakeMapObject(256, colors.data());
+    EGifSetGifVersion(gif_, true);
+    const int screen = EGifPutScreenDesc(gif_, static_cast<int>(w), static_cast<int>(h), 8, 0, map);
+    GifFreeMapObject(map);
+    check(screen, gif_, "the screen descriptor");
+    if (options.loop) {
+      // NETSCAPE2.0 application extension: loop count 0 = forever.
+      const GifByteType app[] = {'N', 'E', 'T', 'S', 'C', 'A', 'P', 'E', '2', '.', '0'};
+      const GifByteType loop[] = {1, 0, 0};
+      check(EGifPutExtensionLeader(gif_, APPLICATION_EXT_FUNC_CODE), gif_, "the loop extension");
+      check(EGifPutExtensionBlock(gif_, sizeof app, app), gif_, "the loop extension");
+      check(EGifPutExtensionBlock(gif_, sizeof loop, loop), gif_, "the loop extension");
+      check(EGifPutExtensionTrailer(gif_), gif_, "the loop extension");
     }
-  } closer{gif};
-
-  std::array<GifColorType, 256> colors{};
-  for (int i = 0; i < 256; ++i)
-    colors[i] = {palette[i * 3], palette[i * 3 + 1], palette[i * 3 + 2]};
-  ColorMapObject* map = GifMakeMapObject(256, colors.data());
-  EGifSetGifVersion(gif, true);
-  const int screen = EGifPutScreenDesc(gif, static_cast<int>(w), static_cast<int>(h), 8, 0, map);
-  GifFreeMapObject(map);
-  check(screen, gif, "the screen descriptor");
-
-  if (options.loop) {
-    // NETSCAPE2.0 application extension: loop count 0 = forever.
-    const GifByteType app[] = {'N', 'E', 'T', 'S', 'C', 'A', 'P', 'E', '2', '.', '0'};
-    const GifByteType loop[] = {1, 0, 0};
-    check(EGifPutExtensionLeader(gif, APPLICATION_EXT_FUNC_CODE), gif, "the loop extension");
-    check(EGifPutExtensionBlock(gif, sizeof app, app), gif, "the loop extension");
-    check(EGifPutExtensionBlock(gif, sizeof loop, loop), gif, "the loop extension");
-    check(EGifPutExtensionTrailer(gif), gif, "the loop extension");
+    indices_.resize(std::size_t(w) * h);
+  }
+  GifEncoder(const GifEncoder&) = delete;
+  GifEncoder& operator=(const GifEncoder&) = delete;
+  ~GifEncoder() {
+    if (gif_) EGifCloseFile(gif_, nullptr);
   }
 
-  const int delay = gif_delay_centiseconds(options.frame_seconds);
-  std::vector<std::uint8_t> indices(std::size_t(w) * h), previous;
-  std::vector<GifByteType> rect;
-  for (std::size_t f = 0; f < frames.size(); ++f) {
-    for (std::size_t i = 0; i < indices.size(); ++i) indices[i] = nearest(&frames[f].rgba[i * 4]);
-
+  void add(const Image& frame) {
+    if (frame.width != w_ || frame.height != h_ || frame.rgba.size() != std::size_t(w_) * h_ * 4)
+      throw Error("all GIF frames must have the same size");
+    const std::uint32_t w = w_, h = h_;
+    for (std::size_t i = 0; i < indices_.size(); ++i) indices_[i] = (*nearest_)(&frame.rgba[i * 4]);
+    const bool first = frames_ == 0;
     // Only the rectangle that changed since the last frame is stored; inside it, unchanged
     // pixels are transparent so the previous frame shows through (disposal: leave in place).
     std::uint32_t x0 = 0, y0 = 0, x1 = w, y1 = h;
-    if (f > 0) {
+    if (!first) {
       x0 = w, y0 = h, x1 = 0, y1 = 0;
       for (std::uint32_t y = 0; y < h; ++y)
         for (std::uint32_t x = 0; x < w; ++x)
-          if (indices[y * w + x] != previous[y * w + x]) {
+          if (indices_[y * w + x] != previous_[y * w + x]) {
             x0 = std::min(x0, x), y0 = std::min(y0, y);
             x1 = std::max(x1, x + 1), y1 = std::max(y1, y + 1);
           }
@@ -240,36 +268,127 @@ std::string encode_gif(std::span<const Image> frames, const GifOptions& options)
     }
     GraphicsControlBlock gcb{};
     gcb.DisposalMode = DISPOSE_DO_NOT;
-    gcb.DelayTime = delay;
-    gcb.TransparentColor = f > 0 ? kTransparent : NO_TRANSPARENT_COLOR;
+    gcb.DelayTime = delay_;
+    gcb.TransparentColor = first ? NO_TRANSPARENT_COLOR : kTransparent;
     GifByteType ext[4];
     const std::size_t ext_len = EGifGCBToExtension(&gcb, ext);
-    check(EGifPutExtension(gif, GRAPHICS_EXT_FUNC_CODE, static_cast<int>(ext_len), ext), gif,
-          "a frame's timing");
-    check(EGifPutImageDesc(gif, static_cast<int>(x0), static_cast<int>(y0),
-                           static_cast<int>(x1 - x0), static_cast<int>(y1 - y0), false, nullptr),
-          gif, "a frame header");
-    rect.resize(x1 - x0);
+    check(EGifPutExtension(gif_, GRAPHICS_EXT_FUNC_CODE, static_cast<int>(ext_len), ext), gif_, "a frame's timing");
+    check(EGifPutImageDesc(gif_, static_cast<int>(x0), static_cast<int>(y0), static_cast<int>(x1 - x0),
+                           static_cast<int>(y1 - y0), false, nullptr),
+          gif_, "a frame header");
+    rect_.resize(x1 - x0);
     for (std::uint32_t y = y0; y < y1; ++y) {
       for (std::uint32_t x = x0; x < x1; ++x) {
-        const std::uint8_t v = indices[y * w + x];
-        rect[x - x0] = (f > 0 && v == previous[y * w + x]) ? kTransparent : v;
+        const std::uint8_t v = indices_[y * w + x];
+        rect_[x - x0] = (!first && v == previous_[y * w + x]) ? kTransparent : v;
       }
-      check(EGifPutLine(gif, rect.data(), static_cast<int>(rect.size())), gif, "frame pixels");
+      check(EGifPutLine(gif_, rect_.data(), static_cast<int>(rect_.size())), gif_, "frame pixels");
     }
-    previous.swap(indices);
-    indices.resize(previous.size());
+    previous_.swap(indices_);
+    indices_.resize(previous_.size());
+    ++frames_;
   }
-  GifFileType* g = gif;
-  gif = nullptr;
-  if (EGifCloseFile(g, &error) != GIF_OK)
-    throw Error(std::string("GIF encoding failed: ") + GifErrorString(error));
+
+  int frames() const { return frames_; }
+
+  // Writes the trailer. Throws Error when a write failed.
+  void close() {
+    if (frames_ == 0) throw Error("a GIF needs at least one frame");
+    GifFileType* g = gif_;
+    gif_ = nullptr;
+    int error = 0;
+    if (EGifCloseFile(g, &error) != GIF_OK) throw Error(std::string("GIF encoding failed: ") + GifErrorString(error));
+  }
+
+ private:
+  std::uint32_t w_, h_;
+  std::size_t used_;
+  std::vector<std::uint8_t> palette_;
+  int delay_;
+  std::optional<NearestColor> nearest_;
+  GifFileType* gif_ = nullptr;
+  std::vector<std::uint8_t> indices_, previous_;
+  std::vector<GifByteType> rect_;
+  int frames_ = 0;
+};
+
+std::string encode_gif(std::span<const Image> frames, const GifOptions& options) {
+  if (frames.empty()) throw Error("a GIF needs at least one frame");
+  std::string out;
+  GifEncoder encoder(&out, write_to_string, frames[0].width, frames[0].height, choose_palette(frames, 255), options);
+  for (const Image& f : frames) encoder.add(f);
+  encoder.close();
   return out;
 }
 
+GifStream::GifStream(const std::string& path, std::uint32_t width, std::uint32_t height,
+                     std::vector<std::uint8_t> palette, const GifOptions& options)
+    : path_(path), temp_(path + ".tmp-XXXXXX") {
+  // Beside the target, so the final rename is atomic on one file system.
+  fd_ = ::mkstemp(temp_.data());
+  if (fd_ < 0) throw Error(path + ": cannot create a file there: " + std::strerror(errno));
+  try {
+    encoder_ = std::make_unique<GifEncoder>(&fd_, write_to_fd, width, height, std::move(palette), options);
+  } catch (...) {
+    discard();
+    throw;
+  }
+}
+
+GifStream::~GifStream() { discard(); }
+
+void GifStream::discard() {
+  encoder_.reset();
+  if (fd_ >= 0) {
+    ::close(fd_);
+    fd_ = -1;
+    std::remove(temp_.c_str());
+  }
+}
+
+void GifStream::add(const Image& frame) {
+  if (!encoder_) throw Error(path_ + ": the GIF is already finished");
+  encoder_->add(frame);
+}
+
+int GifStream::frames() const { return encoder_ ? encoder_->frames() : frames_; }
+
+void GifStream::finish() {
+  if (!encoder_) throw Error(path_ + ": the GIF is already finished");
+  try {
+    frames_ = encoder_->frames();
+    encoder_->close();
+  } catch (const Error& e) {
+    discard();
+    throw Error(path_ + ": " + e.what());
+  }
+  encoder_.reset();
+  const auto fail = [&](const char* what) {
+    const int err = errno;
+    discard();
+    throw Error(path_ + ": " + what + ": " + std::strerror(err));
+  };
+  if (::fchmod(fd_, 0644) != 0) fail("cannot set permissions");
+  if (::fsync(fd_) != 0) fail("cannot flush to disk");
+  const int fd = fd_;
+  fd_ = -1;
+  if (::close(fd) != 0) {
+    const int err = errno;
+    std::remove(temp_.c_str());
+    throw Error(path_ + ": cannot close: " + std::strerror(err));
+  }
+  if (std::rename(temp_.c_str(), path_.c_str()) != 0) {
+    const int err = errno;
+    std::remove(temp_.c_str());
+    throw Error(path_ + ": cannot replace: " + std::strerror(err));
+  }
+}
+
 void write_gif(const std::string& path, std::span<const Image> frames, const GifOptions& options) {
-  const std::string bytes = encode_gif(frames, options);
-  if (const Status st = io::write_file_atomic(path, bytes); !st) throw Error(st.message());
+  if (frames.empty()) throw Error("a GIF needs at least one frame");
+  GifStream gif(path, frames[0].width, frames[0].height, choose_palette(frames, 255), options);
+  for (const Image& f : frames) gif.add(f);
+  gif.finish();
 }
 
 }  // namespace toonamp::render

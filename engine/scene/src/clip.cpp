@@ -39,6 +39,7 @@ ClipSource load_clip(const std::string& path, const std::string& animation) {
     s.skeleton = std::move(bvh.skeleton);
     s.clip = to_clip(s.skeleton, bvh.curves);
     s.curves = std::move(bvh.curves);
+    s.warnings = std::move(bvh.warnings);
   } else if (ext == ".gltf" || ext == ".glb") {
     io::Gltf gltf;
     check_read(io::read_gltf(path, gltf));

@@ -49,6 +49,7 @@ struct ClipSource {
   std::optional<io::Gltf> gltf;             // glTF: the whole file (its meshes are drawn)
   std::vector<std::string> animation_names; // glTF: every animation, in file order ("" unnamed)
   std::string animation;                    // glTF: the one loaded
+  std::vector<std::string> warnings;        // what the reader accepted but the user should hear
   bool is_bvh() const { return curves.has_value(); }
 };
 
