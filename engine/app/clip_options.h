@@ -10,9 +10,10 @@
 
 namespace toonamp::cli {
 
-// The largest clip picture (--size). Each frame is drawn at twice the size per half before it is
-// filtered down, so 3840x2160 already draws 7680x4320 pixels a frame (about 130 MiB of targets
-// and copies); larger is refused up front rather than failing part way for want of memory.
+// The largest clip picture (--size). Each frame is drawn at twice the size before it is filtered
+// down, so 3840x2160 already draws 7680x4320 pixels a frame (a GIF of it peaks at about 270 MB,
+// 480x270 at about 110 MB); larger is refused up front rather than failing part way for want of
+// memory.
 inline constexpr std::uint32_t kMaxClipWidth = 3840, kMaxClipHeight = 2160;
 
 struct AmplifyOption {

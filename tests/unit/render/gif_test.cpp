@@ -3,6 +3,7 @@
 #include <gif_lib.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -121,6 +122,53 @@ TEST(GifExport, FlatArtIsExactAndSmall) {
   for (std::size_t i = 0; i < frames.size(); ++i) EXPECT_EQ(d.frames[i].rgba, frames[i].rgba) << i;
   EXPECT_LT(std::filesystem::file_size(path), 3000u);
   std::filesystem::remove(path);
+}
+
+// Frames given one at a time, the palette from a sample of them: the same pictures as write_gif,
+// nothing at the path until finish(), and a stream dropped unfinished leaves no file at all.
+TEST(GifStream, StreamsFramesAndWritesOnlyWhenFinished) {
+  const int n = 10;
+  std::vector<Image> frames;
+  for (int i = 0; i < n; ++i) frames.push_back(gradient_frame(96, 64, i, n));
+  const auto dir = std::filesystem::temp_directory_path() / "toonamp_gif_stream_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "stream.gif").string(), whole = (dir / "whole.gif").string();
+  write_gif(whole, frames);
+  {
+    GifStream gif(path, 96, 64, choose_palette(frames, 255));
+    for (const Image& f : frames) gif.add(f);
+    EXPECT_EQ(gif.frames(), n);
+    EXPECT_FALSE(std::filesystem::exists(path)) << "the GIF appeared before finish()";
+    gif.finish();
+  }
+  const Decoded a = decode(path), b = decode(whole);
+  ASSERT_EQ(a.frames.size(), std::size_t(n));
+  ASSERT_EQ(b.frames.size(), std::size_t(n));
+  for (int i = 0; i < n; ++i) EXPECT_EQ(a.frames[i].rgba, b.frames[i].rgba) << "frame " << i;
+  {
+    GifStream dropped((dir / "dropped.gif").string(), 96, 64, choose_palette(frames, 255));
+    dropped.add(frames[0]);
+  }
+  {
+    GifStream wrong((dir / "wrong.gif").string(), 96, 64, choose_palette(frames, 255));
+    EXPECT_THROW(wrong.add(gradient_frame(64, 64, 0, 1)), Error);
+  }
+  // Only the two finished GIFs are there: no temporary file, no dropped or wrong one.
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"stream.gif", "whole.gif"}));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(GifPalette, CountedFrameByFrameIsThePaletteOfAllFrames) {
+  std::vector<Image> frames;
+  for (int i = 0; i < 6; ++i) frames.push_back(gradient_frame(80, 60, i, 6));
+  GifPalette counts;
+  for (const Image& f : frames) counts.count(f);
+  EXPECT_EQ(counts.choose(255), choose_palette(frames, 255));
+  EXPECT_EQ(GifPalette().choose(16), (std::vector<std::uint8_t>{0, 0, 0}));
 }
 
 TEST(GifExport, RefusesMismatchedFrames) {
