@@ -231,8 +231,7 @@ void write_clip_gif(ClipReel& reel, const std::string& path, const std::function
   render::GifPalette palette;
   const int sampled = std::min(n, kPaletteFrames);
   for (int k = 0; k < sampled; ++k) palette.count(reel.frame(sampled > 1 ? k * (n - 1) / (sampled - 1) : 0));
-  const render::Image& first = reel.frame(0);
-  render::GifStream gif(path, first.width, first.height, palette.choose(255), {.frame_seconds = reel.frame_seconds()});
+  render::GifStream gif(path, reel.width(), reel.height(), palette.choose(255), {.frame_seconds = reel.frame_seconds()});
   for (int i = 0; i < n; ++i) {
     gif.add(reel.frame(i));
     if (progress) progress(i + 1, n);

@@ -72,6 +72,8 @@ class ClipReel {
   double frame_seconds() const { return step_; }
   const ClipFraming& framing() const { return framing_; }
   bool stacked() const { return stacked_; }  // original above amplified (else side by side)
+  std::uint32_t width() const { return both_.width; }  // of every frame
+  std::uint32_t height() const { return both_.height; }
   // Draws frame `i` (0 to frame_count - 1) and returns it, valid until the next call. The
   // amplified character is played up to the frame as a game steps it (springs, bone squash), so
   // frames in increasing order cost one frame's step each; an earlier frame costs a replay.
