@@ -301,7 +301,7 @@ void bake_to_bvh(AmplifiedClip& clip, const std::string& out_path, const Amplifi
   const ClipSource& s = clip.source();
   if (!s.curves) throw ClipError(s.path + ": bake reads a .bvh file");
   const Clip baked = clip.bake(progress);
-  check_written(io::write_bvh(out_path, s.skeleton, to_channel_curves(s.skeleton, baked, s.curves->layout)));
+  check_written(io::write_bvh(out_path, s.skeleton, to_channel_curves(s.skeleton, baked, *s.curves)));
 }
 
 }  // namespace toonamp::scene

@@ -44,6 +44,7 @@ ExaggeratedClip prepare_cartoon_filter(const Skeleton& skeleton, const Clip& cli
   es.root_translation = settings.root_translation;
   ExaggeratedClip e = prepare_exaggeration(skeleton, clip, nullptr, es);
   e.channels.clear();
+  e.limit.clear();  // A is the filter's own amount: no joint limits it
   const int nf = e.frame_count, nj = e.joint_count;
   std::vector<float> curve(nf), offset(nf);
   for (int j = 0; j < nj; ++j) {

@@ -1,5 +1,6 @@
 #include "toonamp/skeleton/channels.h"
 
+#include <cmath>
 #include <numbers>
 
 #include "toonamp/skeleton/rotation.h"
@@ -110,28 +111,54 @@ Clip to_clip(const Skeleton& skeleton, const ChannelCurves& curves) {
   return clip;
 }
 
-ChannelCurves to_channel_curves(const Skeleton& skeleton, const Clip& clip,
-                                const std::vector<JointChannels>& layout) {
+namespace {
+// The decomposition both overloads share: `reference` (null for none) gives each frame's
+// nearest angles when it has the clip's frame count, else only the first frame's.
+ChannelCurves decompose(const Skeleton& skeleton, const Clip& clip, const std::vector<JointChannels>& layout,
+                        const ChannelCurves* reference) {
   ChannelCurves curves;
   curves.frame_time = clip.frame_time;
   set_layout(curves, layout, clip.frame_count);
+  const bool per_frame = reference && reference->frame_count == clip.frame_count;
   for (int j = 0; j < skeleton.size(); ++j) {
     const JointChannels& jc = curves.layout[j];
     const int first = curves.first_channel[j];
     const RotationOrder order = rotation_order(jc);
-    glm::dvec3 near(0.0);
+    // The reference's angles at frame f in this joint's Euler order (radians).
+    auto reference_at = [&](int f) {
+      glm::dvec3 a(0.0);
+      for (int r = 0; r < order.listed; ++r) a[r] = reference->value(f, first + order.slot[r]) * kDegToRad;
+      return a;
+    };
+    glm::dvec3 near = reference && reference->frame_count > 0 && order.listed == 3 ? reference_at(0) : glm::dvec3(0.0);
     for (int f = 0; f < clip.frame_count; ++f) {
       const glm::vec3 t = clip.translation(f, j);
       for (int c = 0; c < jc.count; ++c)
         if (!is_rotation(jc.channels[c])) curves.value(f, first + c) = t[channel_axis(jc.channels[c])];
       if (order.listed == 0) continue;
-      const glm::dvec3 angles = quat_to_euler(glm::dquat(clip.rotation(f, j)), order.axes, near);
+      if (per_frame && order.listed == 3) near = reference_at(f);
+      const glm::dquat q = glm::normalize(glm::dquat(clip.rotation(f, j)));
+      glm::dvec3 angles = quat_to_euler(q, order.axes, near);
+      // The reference's own angles where they are this rotation (to float precision, 0.0005
+      // deg): near gimbal lock the decomposition may split the same turn differently.
+      if (per_frame && order.listed == 3 && std::fabs(glm::dot(euler_to_quat(order.axes, near), q)) > 1.0 - 1e-11)
+        angles = near;
       near = angles;
       for (int r = 0; r < order.listed; ++r)
         curves.value(f, first + order.slot[r]) = static_cast<float>(angles[r] / kDegToRad);
     }
   }
   return curves;
+}
+}  // namespace
+
+ChannelCurves to_channel_curves(const Skeleton& skeleton, const Clip& clip,
+                                const std::vector<JointChannels>& layout) {
+  return decompose(skeleton, clip, layout, nullptr);
+}
+
+ChannelCurves to_channel_curves(const Skeleton& skeleton, const Clip& clip, const ChannelCurves& reference) {
+  return decompose(skeleton, clip, reference.layout, &reference);
 }
 
 }  // namespace toonamp

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <glm/matrix.hpp>
+#include <limits>
 #include <numbers>
 
 #include "toonamp/skeleton/rotation.h"
@@ -49,6 +51,43 @@ glm::vec3 unwrapped_rotation_vector(const glm::quat& median, const glm::quat& q,
   return best;
 }
 
+// How close to an end of the clip an extreme makes that end hold its offset.
+constexpr double kEndHold = 0.25;  // seconds
+
+// The frames eq. (1)'s offsets are keyed at: the extremes (sorted), and each end frame unless an
+// extreme lies within kEndHold of it; that end then holds the extreme's offset. Many exports
+// start on a reference pose (a T-pose a frame before the take): keyed itself, it would be pushed
+// one way and the next beat the other within a frame, a pop on top of the source's own jump.
+std::vector<int> offset_knots(std::span<const int> extremes, int n, double frame_time) {
+  std::vector<int> knots;
+  knots.reserve(extremes.size() + 2);
+  const int hold = frame_time > 0.0 ? static_cast<int>(kEndHold / frame_time) : 0;
+  if (n > 0 && (extremes.empty() || extremes.front() > hold)) knots.push_back(0);
+  knots.insert(knots.end(), extremes.begin(), extremes.end());
+  if (n > 1 && (extremes.empty() || extremes.back() < n - 1 - hold)) knots.push_back(n - 1);
+  return knots;
+}
+
+// Gaussian smoothing (sigma in frames, edges renormalised) of a joint's motion; a copy when
+// sigma is under half a frame. Costs O(n * sigma).
+std::vector<glm::vec3> smoothed(std::span<const glm::vec3> r, float sigma) {
+  std::vector<glm::vec3> out(r.begin(), r.end());
+  if (!(sigma >= 0.5f)) return out;
+  const int n = static_cast<int>(r.size()), radius = static_cast<int>(std::ceil(3.f * sigma));
+  std::vector<float> kernel(static_cast<size_t>(radius) + 1);
+  for (int k = 0; k <= radius; ++k) kernel[k] = std::exp(-0.5f * float(k * k) / (sigma * sigma));
+  for (int i = 0; i < n; ++i) {
+    glm::vec3 sum(0.f);
+    float weight = 0.f;
+    for (int j = std::max(0, i - radius); j <= std::min(n - 1, i + radius); ++j) {
+      sum += kernel[std::abs(j - i)] * r[j];
+      weight += kernel[std::abs(j - i)];
+    }
+    out[i] = sum / weight;
+  }
+  return out;
+}
+
 glm::quat euler_to_quat_f(const std::array<int, 3>& axes, float a0, float a1, float a2) {
   const float a[3] = {a0, a1, a2};
   glm::quat q(1.f, 0.f, 0.f, 0.f);
@@ -64,7 +103,7 @@ glm::quat euler_to_quat_f(const std::array<int, 3>& axes, float a0, float a1, fl
 
 ChannelExaggeration exaggerate_curve(std::span<const float> x, ExaggerateMode mode,
                                      const ExtremaSettings& extrema, std::span<float> base,
-                                     std::span<float> offset, double frame_time) {
+                                     std::span<float> offset, double frame_time, float rebuild_tolerance) {
   ChannelExaggeration c;
   const int n = static_cast<int>(x.size());
   if (n == 0) return c;
@@ -73,23 +112,103 @@ ChannelExaggeration exaggerate_curve(std::span<const float> x, ExaggerateMode mo
   c.minimum = *lo;
   c.maximum = *hi;
   c.extrema = find_extrema(x, extrema, frame_time);
-  std::vector<int> knots;
-  knots.reserve(c.extrema.size() + 2);
-  knots.push_back(0);
-  for (int e : c.extrema) knots.push_back(e);
-  if (n > 1) knots.push_back(n - 1);
-  std::vector<float> knot_offset(knots.size()), knot_value(knots.size());
-  for (size_t k = 0; k < knots.size(); ++k) {
-    knot_value[k] = x[knots[k]];
-    knot_offset[k] = factor(knot_value[k], c);
-  }
+  const std::vector<int> knots = offset_knots(c.extrema, n, frame_time);
+  std::vector<float> knot_offset(knots.size());
+  for (size_t k = 0; k < knots.size(); ++k) knot_offset[k] = factor(x[knots[k]], c);
   interpolate_knots(knots, knot_offset, offset);
   if (mode == ExaggerateMode::paper)
-    interpolate_knots(knots, knot_value, base);
+    rebuild_curve(x, c.extrema, rebuild_tolerance, base);
   else
     std::copy(x.begin(), x.end(), base.begin());
   return c;
 }
+
+namespace {
+// The axis a joint's motion (rotation vectors about its median, degrees) turns about when it is
+// a hinge: every frame within `tolerance` of the line through the median along it, and the
+// angle along it spanning at least 5 tolerances (a joint that barely moves is no hinge: its
+// jitter is within 2 degrees of every axis). Zero otherwise. The axis is the direction of
+// largest spread (power iteration on the 3x3 second moment), its largest component positive.
+glm::vec3 hinge_axis_of(std::span<const glm::vec3> r, float tolerance) {
+  if (!(tolerance > 0.f) || r.empty()) return glm::vec3(0.f);
+  glm::dmat3 moment(0.0);
+  for (const glm::vec3& v : r) moment += glm::outerProduct(glm::dvec3(v), glm::dvec3(v));
+  glm::dvec3 a = moment[0];
+  for (int c = 1; c < 3; ++c)
+    if (glm::length(moment[c]) > glm::length(a)) a = moment[c];
+  if (!(glm::length(a) > 0.0)) return glm::vec3(0.f);
+  for (int step = 0; step < 64; ++step) {
+    const glm::dvec3 next = moment * a;
+    if (!(glm::length(next) > 0.0)) return glm::vec3(0.f);
+    a = glm::normalize(next);
+  }
+  int big = 0;
+  for (int c = 1; c < 3; ++c)
+    if (std::fabs(a[c]) > std::fabs(a[big])) big = c;
+  if (a[big] < 0.0) a = -a;
+  double off = 0.0, lo = 0.0, hi = 0.0;
+  for (const glm::vec3& v : r) {
+    const double t = glm::dot(glm::dvec3(v), a);
+    off = std::max(off, glm::length(glm::dvec3(v) - t * a));
+    lo = std::min(lo, t);
+    hi = std::max(hi, t);
+  }
+  return off <= tolerance && hi - lo >= 5.0 * tolerance ? glm::vec3(a) : glm::vec3(0.f);
+}
+
+// Eq. (1) on a joint as a whole (rotation vectors r about its median, degrees; the median is 0):
+// at every knot, the extremes of each component and of |r| (and the end frames, offset_knots),
+// the offset is r / max|r|, so the knot turns further along its own axis by C·|r|/max|r| — C
+// at the joint's farthest pose, never more — and a component that barely moves is moved as
+// little (per-component eq. 1 pushes a 1-degree jitter by C, flipping sign from one extreme to
+// the next: a pop). r there is taken lightly smoothed (the extremes' own smoothing), so a
+// one-frame spike in the capture, which the hysteresis keys as two extremes, is not amplified
+// into a bigger one. Writes base and offset per component; returns |r|'s summary.
+ChannelExaggeration exaggerate_joint(std::span<const glm::vec3> r, const ExaggerateSettings& settings,
+                                     double frame_time, std::array<std::vector<float>, 3>& base,
+                                     std::array<std::vector<float>, 3>& offset) {
+  const int n = static_cast<int>(r.size());
+  ChannelExaggeration summary;
+  std::vector<float> curve(n);
+  for (int f = 0; f < n; ++f) curve[f] = glm::length(r[f]);
+  summary.maximum = n > 0 ? *std::max_element(curve.begin(), curve.end()) : 0.f;
+  std::vector<int> knots = find_extrema(curve, settings.extrema, frame_time);
+  std::array<std::vector<float>, 3> component;
+  for (int c = 0; c < 3; ++c) {
+    component[c].resize(n);
+    for (int f = 0; f < n; ++f) component[c][f] = r[f][c];
+    const std::vector<int> e = find_extrema(component[c], settings.extrema, frame_time);
+    knots.insert(knots.end(), e.begin(), e.end());
+  }
+  std::sort(knots.begin(), knots.end());
+  knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
+  summary.extrema = knots;  // interior frames only (find_extrema never gives the ends)
+  knots = offset_knots(summary.extrema, n, frame_time);
+  const float scale = summary.maximum > 1e-3f ? 1.f / summary.maximum : 0.f;
+  const std::vector<glm::vec3> soft =
+      smoothed(r, frame_time > 0.0 ? static_cast<float>(settings.extrema.smoothing / frame_time) : 0.f);
+  std::vector<float> knot_offset(knots.size());
+  for (int c = 0; c < 3; ++c) {
+    base[c].resize(n);
+    offset[c].resize(n);
+    for (size_t k = 0; k < knots.size(); ++k) knot_offset[k] = soft[knots[k]][c] * scale;
+    interpolate_knots(knots, knot_offset, offset[c]);
+    if (settings.mode == ExaggerateMode::paper)
+      rebuild_curve(component[c], summary.extrema, settings.rebuild_tolerance, base[c]);
+    else
+      base[c] = component[c];
+  }
+  // Between knots of different components the interpolated offset can leave the unit ball by
+  // a little; bring it back along itself so no frame turns by more than C.
+  for (int f = 0; f < n; ++f) {
+    const float length = std::sqrt(offset[0][f] * offset[0][f] + offset[1][f] * offset[1][f] +
+                                   offset[2][f] * offset[2][f]);
+    if (length > 1.f)
+      for (int c = 0; c < 3; ++c) offset[c][f] /= length;
+  }
+  return summary;
+}
+}  // namespace
 
 ExaggeratedClip prepare_exaggeration(const Skeleton& skeleton, const Clip& clip,
                                      const ChannelCurves* curves,
@@ -112,23 +231,58 @@ ExaggeratedClip prepare_exaggeration(const Skeleton& skeleton, const Clip& clip,
 
   std::vector<float> curve(nf), base(nf), offset(nf);
   std::vector<glm::quat> rotations(nf);
+  std::vector<glm::vec3> motion(nf), line(nf);
+  std::array<std::vector<float>, 3> joint_base, joint_offset;
+  e.hinge_axis.assign(static_cast<size_t>(nj), glm::vec3(0.f));
+  e.limit.assign(static_cast<size_t>(nj), std::numeric_limits<float>::infinity());
   for (int j = 0; j < nj; ++j) {
     const float weight = j < static_cast<int>(settings.joint_weights.size())
                              ? settings.joint_weights[j]
                              : 1.f;
     const bool moves = !skeleton.joints[j].end_site && weight != 0.f;
-    // The three curves of this joint, in degrees.
-    std::vector<std::array<float, 3>> param(nf);
-    bool listed[3] = {true, true, true};
+    auto store = [&](int c, std::span<const float> b, std::span<const float> o) {
+      for (int f = 0; f < nf; ++f) {
+        e.base[at(f, c, j)] = b[f] * kDegToRad;
+        e.offset[at(f, c, j)] = o.empty() ? 0.f : o[f] * weight * kDegToRad;
+      }
+    };
     if (e.space == RotationSpace::rotation_vectors) {
       for (int f = 0; f < nf; ++f) rotations[f] = clip.rotation(f, j);
       e.median[j] = median_rotation(rotations);
       glm::vec3 previous(0.f);
       for (int f = 0; f < nf; ++f) {
         previous = unwrapped_rotation_vector(e.median[j], rotations[f], previous);
-        param[f] = {previous.x / kDegToRad, previous.y / kDegToRad, previous.z / kDegToRad};
+        motion[f] = previous / kDegToRad;
       }
-    } else {
+      const glm::vec3 axis = moves ? hinge_axis_of(motion, settings.hinge_tolerance) : glm::vec3(0.f);
+      e.hinge_axis[j] = axis;
+      if (!moves) {
+        for (int c = 0; c < 3; ++c) {
+          for (int f = 0; f < nf; ++f) curve[f] = motion[f][c];
+          store(c, curve, {});
+        }
+      } else if (glm::length(axis) > 0.5f) {
+        // A hinge: its angle about the axis exaggerated as a whole joint's turn (one scale for
+        // both sides, the larger: a knee's short side towards straight is pushed as little as
+        // it moves, not by C); what little it turns off the axis is kept as it is.
+        for (int f = 0; f < nf; ++f) line[f] = glm::dot(motion[f], axis) * axis;
+        e.channels[j * 3] = exaggerate_joint(line, settings, clip.frame_time, joint_base, joint_offset);
+        e.limit[j] = std::max(e.channels[j * 3].maximum, 1e-3f);
+        for (int c = 0; c < 3; ++c) {
+          for (int f = 0; f < nf; ++f) joint_base[c][f] += motion[f][c] - line[f][c];
+          store(c, joint_base[c], joint_offset[c]);
+        }
+      } else {
+        e.channels[j * 3] = exaggerate_joint(motion, settings, clip.frame_time, joint_base, joint_offset);
+        e.limit[j] = std::max(e.channels[j * 3].maximum, 1e-3f);
+        for (int c = 0; c < 3; ++c) store(c, joint_base[c], joint_offset[c]);
+      }
+      continue;
+    }
+    // Euler channels: the joint's three curves, in degrees, eq. (1) on each.
+    std::vector<std::array<float, 3>> param(nf);
+    bool listed[3] = {true, true, true};
+    {
       const JointChannels& jc = curves->layout[j];
       int axes[3] = {-1, -1, -1}, slot[3] = {-1, -1, -1}, n = 0;
       bool used[3] = {};
@@ -158,16 +312,13 @@ ExaggeratedClip prepare_exaggeration(const Skeleton& skeleton, const Clip& clip,
     }
     for (int c = 0; c < 3; ++c) {
       for (int f = 0; f < nf; ++f) curve[f] = param[f][c];
-      if (e.space == RotationSpace::euler_channels) unwrap_degrees(curve);
+      unwrap_degrees(curve);
       if (moves && listed[c]) {
-        e.channels[j * 3 + c] = exaggerate_curve(curve, settings.mode, settings.extrema, base, offset, clip.frame_time);
+        e.channels[j * 3 + c] = exaggerate_curve(curve, settings.mode, settings.extrema, base, offset,
+                                                 clip.frame_time, settings.rebuild_tolerance);
+        store(c, base, offset);
       } else {
-        base = curve;
-        std::fill(offset.begin(), offset.end(), 0.f);
-      }
-      for (int f = 0; f < nf; ++f) {
-        e.base[at(f, c, j)] = base[f] * kDegToRad;
-        e.offset[at(f, c, j)] = offset[f] * weight * kDegToRad;
+        store(c, curve, {});
       }
     }
   }
@@ -189,7 +340,10 @@ ExaggeratedClip prepare_exaggeration(const Skeleton& skeleton, const Clip& clip,
                                : 1.f;
       for (int c = 0; c < 3; ++c) {
         for (int f = 0; f < nf; ++f) curve[f] = clip.translation(f, j)[c];
-        e.channels.push_back(exaggerate_curve(curve, settings.mode, settings.extrema, base, offset, clip.frame_time));
+        const auto [lo, hi] = std::minmax_element(curve.begin(), curve.end());
+        const float tolerance = settings.rebuild_tolerance * 0.01f * std::max(*hi - *lo, 1e-6f);
+        e.channels.push_back(exaggerate_curve(curve, settings.mode, settings.extrema, base, offset,
+                                              clip.frame_time, tolerance));
         for (int f = 0; f < nf; ++f) {
           e.translation_base[static_cast<size_t>(f) * nj + j][c] = base[f];
           e.translation_offset[static_cast<size_t>(f) * nj + j][c] = offset[f] * weight;
@@ -234,14 +388,16 @@ void sample(const ExaggeratedClip& e, float coefficient, double time, Pose& out,
     const float* my = mx + nj;
     const float* mz = my + nj;
     const float* mw = mz + nj;
+    const float* limit = e.limit.size() == static_cast<size_t>(nj) ? e.limit.data() : nullptr;
     for (int start = 0; start < nj; start += kBlock) {
       const int n = std::min(kBlock, nj - start);
       alignas(64) float qx[kBlock], qy[kBlock], qz[kBlock], qw[kBlock], ss[kBlock];
       for (int i = 0; i < n; ++i) {
         const int j = start + i;
-        const float rx0 = b0[j] + C * o0[j], rx1 = b1[j] + C * o1[j];
-        const float ry0 = b0[nj + j] + C * o0[nj + j], ry1 = b1[nj + j] + C * o1[nj + j];
-        const float rz0 = b0[2 * nj + j] + C * o0[2 * nj + j], rz1 = b1[2 * nj + j] + C * o1[2 * nj + j];
+        const float Cj = limit ? std::clamp(coefficient, -limit[j], limit[j]) : coefficient;
+        const float rx0 = b0[j] + Cj * o0[j], rx1 = b1[j] + Cj * o1[j];
+        const float ry0 = b0[nj + j] + Cj * o0[nj + j], ry1 = b1[nj + j] + Cj * o1[nj + j];
+        const float rz0 = b0[2 * nj + j] + Cj * o0[2 * nj + j], rz1 = b1[2 * nj + j] + Cj * o1[2 * nj + j];
         const float rx = rx0 + (rx1 - rx0) * a, ry = ry0 + (ry1 - ry0) * a, rz = rz0 + (rz1 - rz0) * a;
         const float s = rx * rx + ry * ry + rz * rz;
         float ch, sh;
@@ -257,9 +413,10 @@ void sample(const ExaggeratedClip& e, float coefficient, double time, Pose& out,
       for (int i = 0; i < n; ++i) {
         const int j = start + i;
         if (ss[i] > kExpLimit) {  // rare: beyond a full turn, take the exact path
-          const glm::vec3 r(b0[j] + C * o0[j] + ((b1[j] + C * o1[j]) - (b0[j] + C * o0[j])) * a,
-                            b0[nj + j] + C * o0[nj + j] + ((b1[nj + j] + C * o1[nj + j]) - (b0[nj + j] + C * o0[nj + j])) * a,
-                            b0[2 * nj + j] + C * o0[2 * nj + j] + ((b1[2 * nj + j] + C * o1[2 * nj + j]) - (b0[2 * nj + j] + C * o0[2 * nj + j])) * a);
+          const float Cj = limit ? std::clamp(coefficient, -limit[j], limit[j]) : coefficient;
+          const glm::vec3 r(b0[j] + Cj * o0[j] + ((b1[j] + Cj * o1[j]) - (b0[j] + Cj * o0[j])) * a,
+                            b0[nj + j] + Cj * o0[nj + j] + ((b1[nj + j] + Cj * o1[nj + j]) - (b0[nj + j] + Cj * o0[nj + j])) * a,
+                            b0[2 * nj + j] + Cj * o0[2 * nj + j] + ((b1[2 * nj + j] + Cj * o1[2 * nj + j]) - (b0[2 * nj + j] + Cj * o0[2 * nj + j])) * a);
           out.rotations[j] = e.median[j] * from_rotation_vector(r);
         } else {
           out.rotations[j] = glm::quat(qw[i], qx[i], qy[i], qz[i]);
@@ -268,10 +425,11 @@ void sample(const ExaggeratedClip& e, float coefficient, double time, Pose& out,
     }
   } else {
     for (int j = 0; j < nj; ++j) {
+      const float Cj = j < static_cast<int>(e.limit.size()) ? std::clamp(coefficient, -e.limit[j], e.limit[j]) : coefficient;
       float r[3];
       for (int c = 0; c < 3; ++c) {
         const size_t i = static_cast<size_t>(c) * nj + j;
-        const float v0 = b0[i] + C * o0[i], v1 = b1[i] + C * o1[i];
+        const float v0 = b0[i] + Cj * o0[i], v1 = b1[i] + Cj * o1[i];
         r[c] = v0 + (v1 - v0) * a;
       }
       out.rotations[j] = euler_to_quat_f(e.axes[j], r[0], r[1], r[2]);

@@ -152,4 +152,46 @@ void interpolate_knots(std::span<const int> t, std::span<const float> y, std::sp
   }
 }
 
+std::vector<int> rebuild_curve(std::span<const float> x, std::span<const int> extremes, float tolerance,
+                               std::span<float> out) {
+  const int n = static_cast<int>(x.size());
+  std::vector<int> knots;
+  if (n == 0) return knots;
+  knots.reserve(extremes.size() + 2);
+  knots.push_back(0);
+  for (int e : extremes)
+    if (e > knots.back() && e < n - 1) knots.push_back(e);
+  if (n > 1) knots.push_back(n - 1);
+  std::vector<float> values;
+  std::vector<int> added, merged;
+  // Spans roughly halve each pass; past this many, a span still off takes all its frames.
+  constexpr int kPasses = 24;
+  for (int pass = 0;; ++pass) {
+    values.resize(knots.size());
+    for (size_t k = 0; k < knots.size(); ++k) values[k] = x[knots[k]];
+    interpolate_knots(knots, values, out);
+    added.clear();
+    for (size_t k = 0; k + 1 < knots.size(); ++k) {
+      int worst = -1;
+      float error = tolerance;
+      for (int f = knots[k] + 1; f < knots[k + 1]; ++f) {
+        const float d = std::fabs(out[f] - x[f]);
+        if (d > error) {
+          error = d;
+          worst = f;
+        }
+      }
+      if (worst < 0) continue;
+      if (pass < kPasses) added.push_back(worst);
+      else
+        for (int f = knots[k] + 1; f < knots[k + 1]; ++f) added.push_back(f);
+    }
+    if (added.empty()) break;
+    merged.resize(knots.size() + added.size());
+    std::merge(knots.begin(), knots.end(), added.begin(), added.end(), merged.begin());
+    knots.swap(merged);
+  }
+  return knots;
+}
+
 }  // namespace toonamp

@@ -76,4 +76,13 @@ Clip to_clip(const Skeleton& skeleton, const ChannelCurves& curves);
 ChannelCurves to_channel_curves(const Skeleton& skeleton, const Clip& clip,
                                 const std::vector<JointChannels>& layout);
 
+// As above, in the layout of `reference` (the source's own curves), each frame's Euler angles
+// chosen nearest the reference's values at that frame (its 360° copy and of the two Euler
+// solutions, the one an animator sees in the source's curves), so a bake of an edit of the
+// source has no curve jump the source does not have. Where the frame counts differ (a retimed
+// clip), the nearest to the previous frame, starting nearest the reference's first frame.
+// Costs O(frames * joints).
+ChannelCurves to_channel_curves(const Skeleton& skeleton, const Clip& clip,
+                                const ChannelCurves& reference);
+
 }  // namespace toonamp

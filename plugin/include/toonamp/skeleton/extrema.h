@@ -43,4 +43,12 @@ void unwrap_degrees(std::span<float> curve);
 void interpolate_knots(std::span<const int> frames, std::span<const float> values,
                        std::span<float> out);
 
+// Takes a curve, its extremes (find_extrema) and a tolerance; writes the monotone cubic
+// (interpolate_knots) through the end frames, the extremes and as few more frames of the curve
+// as keep it within `tolerance` of the curve at every frame (each pass adds, to every span
+// still off by more, the frame where it is most off), and returns those knots. The rebuild
+// never leaves the curve's range. Costs O(n) per pass, about log2(longest span) passes.
+std::vector<int> rebuild_curve(std::span<const float> curve, std::span<const int> extremes,
+                               float tolerance, std::span<float> out);
+
 }  // namespace toonamp

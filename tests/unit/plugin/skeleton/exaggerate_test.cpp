@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 
@@ -132,15 +133,23 @@ TEST(Exaggerate, PaperAndDetailPreservingDifferAsDesigned) {
   // Same offsets, same values at the extremes.
   for (int f = 0; f < n; ++f) EXPECT_EQ(po[f], dop[f]);
   for (int e : pc.extrema) EXPECT_EQ(pb[e], db[e]);
-  // Detail-preserving at C = 0 is the original exactly; paper mode is the smooth rebuild: the
-  // ripple is gone (monotone between extremes) so it differs by about the ripple's amplitude.
+  // Detail-preserving at C = 0 is the original exactly; paper mode is the cubic rebuild through
+  // the extremes and as few more knots as keep it within the rebuild tolerance (0.15 deg): at
+  // C = 0 "almost no change" (the paper), yet a rebuild, not a copy.
   float worst_detail = 0.f, worst_paper = 0.f;
   for (int f = 0; f < n; ++f) {
     worst_detail = std::fmax(worst_detail, std::fabs(db[f] - x[f]));
     worst_paper = std::fmax(worst_paper, std::fabs(pb[f] - x[f]));
   }
   EXPECT_EQ(worst_detail, 0.f);
-  EXPECT_GT(worst_paper, 1.f);
+  EXPECT_LE(worst_paper, 0.15f + 1e-4f);
+  EXPECT_GT(worst_paper, 0.f);
+  std::vector<float> rebuilt(n);
+  const std::vector<int> knots = rebuild_curve(x, pc.extrema, 0.15f, rebuilt);
+  for (int f = 0; f < n; ++f) EXPECT_EQ(rebuilt[f], pb[f]);
+  // The 2-degree ripple is ten times the tolerance, so it is kept: a knot at each of its
+  // extremes and one or two between, still well under one per frame.
+  EXPECT_LT(knots.size(), static_cast<size_t>(2 * n / 3)) << "a rebuild keys a fraction of the frames";
   // The ripple survives in detail mode at C = 10: the exaggerated curve minus the original is
   // smooth (its frame-to-frame change is far below the ripple's).
   float ripple_left = 0.f;
@@ -148,12 +157,23 @@ TEST(Exaggerate, PaperAndDetailPreservingDifferAsDesigned) {
     ripple_left = std::fmax(ripple_left, std::fabs((db[f] + 10.f * dop[f] - x[f]) -
                                                    (db[f - 1] + 10.f * dop[f - 1] - x[f - 1])));
   EXPECT_LT(ripple_left, 0.8f);
-  std::vector<int> knots = {0};
-  knots.insert(knots.end(), pc.extrema.begin(), pc.extrema.end());
-  knots.push_back(n - 1);
-  for (size_t k = 0; k + 1 < knots.size(); ++k)
-    for (int f = knots[k]; f < knots[k + 1]; ++f)
-      EXPECT_GE((pb[f + 1] - pb[f]) * (pb[knots[k + 1]] - pb[knots[k]]), -1e-5f);
+}
+
+// A turn of 180 degrees at a steady rate between two holds has no extreme inside: the rebuild
+// through the end frames alone would be one cubic across the whole clip, tens of degrees off;
+// the tolerance knots keep it within 0.15 with a few knots near the corners.
+TEST(Exaggerate, PaperRebuildFollowsATurnWithinTolerance) {
+  std::vector<float> turn(300);
+  for (int f = 0; f < 300; ++f) turn[f] = 0.9f * static_cast<float>(std::clamp(f - 50, 0, 200));
+  std::vector<float> out(turn.size());
+  const std::vector<int> knots = rebuild_curve(turn, {}, 0.15f, out);
+  float worst = 0.f;
+  for (int f = 0; f < 300; ++f) worst = std::fmax(worst, std::fabs(out[f] - turn[f]));
+  EXPECT_LE(worst, 0.15f);
+  EXPECT_GT(knots.size(), 2u);
+  EXPECT_LT(knots.size(), 60u);
+  for (int f = 1; f < 300; ++f) EXPECT_GE(out[f] - out[f - 1], -1e-4f) << "monotone, as the turn: frame " << f;
+  std::printf("  turn rebuilt with %zu knots, %.3f deg off at most\n", knots.size(), worst);
 }
 
 // A one-joint clip swinging about X: the live coefficient changes the next sample with no
