@@ -10,6 +10,10 @@
 namespace toonamp {
 
 namespace {
+constexpr float kDegrees = 57.2957795f;
+constexpr float kPlaneBend = 20.f;  // degrees: a source knee bent less has a loosely defined plane
+constexpr float kToeTurn = 0.07f;  // of the foot's length: the toe's own footprint turns the foot up to 4°
+
 std::string lower(const std::string& s) {
   std::string out = s;
   for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -46,8 +50,8 @@ struct Positions {
   glm::vec3 operator()(int frame, int joint) const { return p[static_cast<size_t>(frame) * joints + joint]; }
 };
 
-// One ankle over the clip: its height, horizontal velocity (central differences) and whether
-// each frame is low: within the leg's height_tolerance, or height_range_tolerance of the
+// One ankle (or toe) over the clip: its height, horizontal velocity (central differences) and
+// whether each frame is low: within the leg's height_tolerance, or height_range_tolerance of the
 // window's range, of the lowest height over the window around it.
 struct AnkleTrack {
   float length = 0.f;  // the leg's, hip to knee to ankle at frame 0
@@ -56,7 +60,7 @@ struct AnkleTrack {
   std::vector<char> low;
 };
 
-AnkleTrack track_ankle(const Positions& at, int frames, double dt, const Limb& leg, const glm::vec3& up,
+AnkleTrack track_ankle(const Positions& at, int frames, double dt, const Limb& leg, int joint, const glm::vec3& up,
                        const FootLockSettings& settings) {
   AnkleTrack t;
   t.length = glm::length(at(0, leg.middle) - at(0, leg.upper)) + glm::length(at(0, leg.end) - at(0, leg.middle));
@@ -64,9 +68,9 @@ AnkleTrack track_ankle(const Positions& at, int frames, double dt, const Limb& l
   t.velocity.resize(t.height.size());
   t.low.resize(t.height.size());
   for (int f = 0; f < frames; ++f) {
-    t.height[f] = glm::dot(at(f, leg.end), up);
+    t.height[f] = glm::dot(at(f, joint), up);
     const int a = std::max(0, f - 1), b = std::min(frames - 1, f + 1);
-    t.velocity[f] = b > a ? horizontal(at(b, leg.end) - at(a, leg.end), up) / static_cast<float>((b - a) * dt) : glm::vec3(0.f);
+    t.velocity[f] = b > a ? horizontal(at(b, joint) - at(a, joint), up) / static_cast<float>((b - a) * dt) : glm::vec3(0.f);
   }
   const int half_window = std::max(1, static_cast<int>(std::lround(0.5 * settings.window / dt)));
   for (int f = 0; f < frames; ++f) {
@@ -114,7 +118,7 @@ void add_low_runs(const AnkleTrack& t, size_t leg, std::vector<float>& scratch, 
 
 // The way the ground slides when the clip walks in place, as on a treadmill (unit; zero when it
 // does not): the body (the hips) travels less than a quarter of the feet's mean path, most low
-// frames slide (faster than speed_tolerance) and they slide one way (their summed velocity at
+// frames slide (faster than slide_speed) and they slide one way (their summed velocity at
 // least 0.3 of their summed speed). A dance's few slides go every way; on still ground the feet
 // travel with the body.
 glm::vec3 belt_direction(const Positions& at, int frames, std::span<const Limb> legs, std::span<const AnkleTrack> tracks,
@@ -129,7 +133,7 @@ glm::vec3 belt_direction(const Positions& at, int frames, std::span<const Limb> 
   double belt_speed = 0.0, sliding = 0.0, low = 0.0;
   for (const LowRun& r : runs) {
     low += r.frames();
-    if (glm::length(r.slide) > settings.speed_tolerance * tracks[r.leg].length) {
+    if (glm::length(r.slide) > settings.slide_speed * tracks[r.leg].length) {
       sliding += r.frames();
       belt += r.slide * static_cast<float>(r.frames());
       belt_speed += glm::length(r.slide) * r.frames();
@@ -158,7 +162,7 @@ glm::vec3 fitted_velocity(const Positions& at, int joint, int first, int last, d
 // ground under it (`ground`: zero, or the run's slide on a treadmill), each on the ground's
 // fitted velocity over it.
 void add_contacts(const Positions& at, const AnkleTrack& t, const LowRun& run, const glm::vec3& ground, double dt,
-                  const glm::vec3& up, const FootLockSettings& settings, LockedFoot& foot) {
+                  const glm::vec3& up, const FootLockSettings& settings, int joint, std::vector<Contact>& out) {
   const float tolerance = std::max(settings.speed_tolerance * t.length, glm::length(ground));
   const auto planted = [&](int f) { return glm::length(t.velocity[f] - ground) <= tolerance; };
   for (int f = run.first; f <= run.last;) {
@@ -175,13 +179,76 @@ void add_contacts(const Positions& at, const AnkleTrack& t, const LowRun& run, c
       c.lowest = f;
       for (int k = f; k <= g; ++k)
         if (t.height[k] < t.height[c.lowest]) c.lowest = k;
-      c.anchor = at(c.lowest, foot.leg.end);
+      c.anchor = at(c.lowest, joint);
       // An animated belt is uneven: the fit keeps the held foot on the original's way.
-      if (ground != glm::vec3(0.f)) c.ground_velocity = fitted_velocity(at, foot.leg.end, f, g, dt, up);
-      foot.contacts.push_back(c);
+      if (ground != glm::vec3(0.f)) c.ground_velocity = fitted_velocity(at, joint, f, g, dt, up);
+      out.push_back(c);
     }
     f = g + 1;
   }
+}
+
+// The toe of a leg: the ankle's child farthest from it, a joint before an end site; -1 for none.
+int find_toe(const Skeleton& skeleton, int ankle) {
+  int toe = -1;
+  float best = 0.f;
+  bool best_is_joint = false;
+  for (int j = ankle + 1; j < skeleton.size(); ++j) {
+    const Joint& child = skeleton.joints[j];
+    if (child.parent != ankle) continue;
+    const float length = glm::length(child.rest_offset);
+    const bool is_joint = !child.end_site;
+    if (!(length > 0.f) || (best_is_joint && !is_joint)) continue;
+    if (toe < 0 || (is_joint && !best_is_joint) || length > best) toe = j, best = length, best_is_joint = is_joint;
+  }
+  return toe;
+}
+
+// Each foot's source leg at every frame (SourceLeg): its ankle and toe, and its knee's bend and
+// bend direction in the hip's parent's frame.
+void add_source_legs(const Skeleton& skeleton, const Clip& clip, const Positions& at, std::vector<LockedFoot>& feet) {
+  Pose pose = rest_pose(skeleton);
+  std::vector<glm::mat4> world(skeleton.joints.size());
+  for (LockedFoot& foot : feet) foot.source.resize(static_cast<size_t>(clip.frame_count));
+  for (int f = 0; f < clip.frame_count; ++f) {
+    for (int j = 0; j < skeleton.size(); ++j) {
+      pose.rotations[j] = clip.rotation(f, j);
+      pose.translations[j] = clip.translation(f, j);
+      if (!clip.scales.empty()) pose.scales[j] = clip.scale(f, j);
+    }
+    forward_kinematics(skeleton, pose, world);
+    for (LockedFoot& foot : feet) {
+      const Limb& leg = foot.leg;
+      SourceLeg& s = foot.source[f];
+      s.ankle = at(f, leg.end);
+      s.toe = foot.toe >= 0 ? at(f, foot.toe) : s.ankle;
+      const glm::vec3 hip = at(f, leg.upper), thigh = at(f, leg.middle) - hip, shin = s.ankle - at(f, leg.middle);
+      const glm::vec3 line = s.ankle - hip;
+      if (!(glm::dot(thigh, thigh) > 0.f) || !(glm::dot(shin, shin) > 0.f) || !(glm::dot(line, line) > 0.f)) continue;
+      s.bend = std::acos(std::clamp(glm::dot(glm::normalize(thigh), glm::normalize(shin)), -1.f, 1.f));
+      const glm::vec3 across = thigh - line * (glm::dot(thigh, line) / glm::dot(line, line));
+      if (!(glm::length(across) >= 1e-4f * glm::length(thigh))) continue;
+      const int pelvis = skeleton.joints[leg.upper].parent;
+      const glm::quat parent = pelvis >= 0 ? world_rotation(world[pelvis]) : glm::quat(1.f, 0.f, 0.f, 0.f);
+      s.bend_direction = glm::conjugate(parent) * glm::normalize(across);
+    }
+  }
+}
+
+// The source leg at a time (seconds), between its frames.
+SourceLeg source_at(const FootLock& lock, const LockedFoot& foot, double time) {
+  const int n = static_cast<int>(foot.source.size());
+  const double x = std::clamp(time / lock.frame_time, 0.0, static_cast<double>(n - 1));
+  const int i = std::min(static_cast<int>(x), n - 1), k = std::min(i + 1, n - 1);
+  const float u = static_cast<float>(x - i);
+  const SourceLeg &p = foot.source[i], &q = foot.source[k];
+  SourceLeg s;
+  s.ankle = glm::mix(p.ankle, q.ankle, u);
+  s.toe = glm::mix(p.toe, q.toe, u);
+  s.bend = p.bend + (q.bend - p.bend) * u;
+  const glm::vec3 d = glm::mix(p.bend_direction, q.bend_direction, u);
+  s.bend_direction = glm::dot(d, d) > 1e-12f ? glm::normalize(d) : glm::vec3(0.f);
+  return s;
 }
 
 }  // namespace
@@ -233,21 +300,37 @@ FootLock prepare_foot_lock(const Skeleton& skeleton, const Clip& clip, std::span
   std::vector<LowRun> runs;
   std::vector<float> scratch;
   for (size_t l = 0; l < legs.size(); ++l) {
-    tracks.push_back(track_ankle(at, nf, dt, legs[l], lock.up, settings));
+    tracks.push_back(track_ankle(at, nf, dt, legs[l], legs[l].end, lock.up, settings));
     add_low_runs(tracks.back(), l, scratch, runs);
   }
   const glm::vec3 belt = belt_direction(at, nf, legs, tracks, runs, lock.up, settings);
+  // Runs sliding the treadmill's way are on the moving ground.
+  const auto add_all = [&](const AnkleTrack& t, std::span<const LowRun> low, int joint, std::vector<Contact>& out) {
+    for (const LowRun& r : low) {
+      const float slide = glm::length(r.slide);
+      const bool on_belt = slide > settings.slide_speed * t.length && glm::dot(r.slide, belt) > 0.7f * slide;
+      add_contacts(at, t, r, on_belt ? r.slide : glm::vec3(0.f), dt, lock.up, settings, joint, out);
+    }
+  };
+  std::vector<LowRun> own;
   for (size_t l = 0; l < legs.size(); ++l) {
     LockedFoot foot;
     foot.leg = legs[l];
-    for (const LowRun& r : runs) {
-      if (r.leg != l) continue;
-      const float slide = glm::length(r.slide);
-      const bool on_belt = slide > settings.speed_tolerance * tracks[l].length && glm::dot(r.slide, belt) > 0.7f * slide;
-      add_contacts(at, tracks[l], r, on_belt ? r.slide : glm::vec3(0.f), dt, lock.up, settings, foot);
+    own.clear();
+    for (const LowRun& r : runs)
+      if (r.leg == l) own.push_back(r);
+    add_all(tracks[l], own, legs[l].end, foot.contacts);
+    // The toe's own contacts, on the same ground: it stays down while the heel lifts.
+    foot.toe = find_toe(skeleton, legs[l].end);
+    if (foot.toe >= 0) {
+      AnkleTrack toe = track_ankle(at, nf, dt, legs[l], foot.toe, lock.up, settings);
+      own.clear();
+      add_low_runs(toe, l, scratch, own);
+      add_all(toe, own, foot.toe, foot.toe_contacts);
     }
     lock.feet.push_back(std::move(foot));
   }
+  add_source_legs(skeleton, clip, at, lock.feet);
   // Bringing the feet together moves each footprint sideways towards the walk's centre line:
   // the midpoint of the hips averaged over a second around the contact (the hips' sway from
   // foot to foot averages out; the line follows turns). Sideways is along the axis from the
@@ -270,19 +353,20 @@ FootLock prepare_foot_lock(const Skeleton& skeleton, const Clip& clip, std::span
     for (LockedFoot& foot : lock.feet) {
       if (foot.partner < 0) continue;  // hips at non-finite places: nothing to pair
       const Limb& other = lock.feet[foot.partner].leg;
-      for (Contact& c : foot.contacts) {
-        glm::vec3 side(0.f);
-        for (int f = c.first; f <= c.last; ++f) {
-          const glm::vec3 across = horizontal(at(f, foot.leg.upper) - at(f, other.upper), lock.up);
-          if (const float len = glm::length(across); len > 1e-9f) side += across / len;
+      for (std::vector<Contact>* list : {&foot.contacts, &foot.toe_contacts})
+        for (Contact& c : *list) {
+          glm::vec3 side(0.f);
+          for (int f = c.first; f <= c.last; ++f) {
+            const glm::vec3 across = horizontal(at(f, foot.leg.upper) - at(f, other.upper), lock.up);
+            if (const float len = glm::length(across); len > 1e-9f) side += across / len;
+          }
+          const float len = glm::length(side);
+          if (len < 1e-9f) continue;
+          c.side = side / len;
+          const int lo = std::max(0, c.first - reach), hi = std::min(nf - 1, c.last + reach);
+          c.centre = glm::vec3((prefix[hi + 1] - prefix[lo]) / static_cast<double>(hi - lo + 1));
+          c.inward = -c.side * glm::dot(c.anchor - c.centre, c.side);
         }
-        const float len = glm::length(side);
-        if (len < 1e-9f) continue;
-        c.side = side / len;
-        const int lo = std::max(0, c.first - reach), hi = std::min(nf - 1, c.last + reach);
-        c.centre = glm::vec3((prefix[hi + 1] - prefix[lo]) / static_cast<double>(hi - lo + 1));
-        c.inward = -c.side * glm::dot(c.anchor - c.centre, c.side);
-      }
     }
   }
   return lock;
@@ -308,27 +392,68 @@ double feet_lateral_separation(const Skeleton& skeleton, const Clip& clip, const
   return frames > 0 ? 2.0 * sum / frames : 0.0;
 }
 
-float lock_weight(const FootLock& lock, const LockedFoot& foot, double time, int* contact) {
+float lock_weight(const FootLock& lock, std::span<const Contact> contacts, double time, int* contact) {
   if (contact) *contact = -1;
-  if (foot.contacts.empty() || !(lock.frame_time > 0.0)) return 0.f;
+  if (contacts.empty() || !(lock.frame_time > 0.0)) return 0.f;
   const double t = time / lock.frame_time;
   const double blend = std::max(1e-6, lock.settings.blend_time / lock.frame_time);
   // First contact whose blend-out has not ended by t.
-  const auto it = std::lower_bound(foot.contacts.begin(), foot.contacts.end(), t,
+  const auto it = std::lower_bound(contacts.begin(), contacts.end(), t,
                                    [&](const Contact& c, double v) { return c.last + blend < v; });
   float best = 0.f;
-  for (auto c = it; c != foot.contacts.end() && c->first - blend <= t; ++c) {
+  for (auto c = it; c != contacts.end() && c->first - blend <= t; ++c) {
     float w;
     if (t >= c->first && t <= c->last) w = 1.f;
     else if (t < c->first) w = smooth(static_cast<float>(1.0 - (c->first - t) / blend));
     else w = smooth(static_cast<float>(1.0 - (t - c->last) / blend));
     if (w > best) {
       best = w;
-      if (contact) *contact = static_cast<int>(c - foot.contacts.begin());
+      if (contact) *contact = static_cast<int>(c - contacts.begin());
     }
   }
   return best;
 }
+
+float lock_weight(const FootLock& lock, const LockedFoot& foot, double time, int* contact) {
+  return lock_weight(lock, foot.contacts, time, contact);
+}
+
+namespace {
+// Where the lock holds a joint against the source: over the contacts whose blends reach `time`,
+// their shifts across the ground from the source joint to the footprint (at most `radius` on
+// still ground, where a source sliding farther is followed; in full on a moving ground, which
+// is the clip's own estimate, so the lock evens out the belt's unevenness), each weighted by its
+// own ramp (to the fourth), so the shift never jumps from one contact to the next; feet_together's move is
+// added whole. Returns the lock weight (the largest ramp) and writes the shift.
+float held_shift(const FootLock& lock, std::span<const Contact> contacts, double time, const glm::vec3& source_joint,
+                 float radius, glm::vec3& shift) {
+  shift = glm::vec3(0.f);
+  if (contacts.empty() || !(lock.frame_time > 0.0)) return 0.f;
+  const double t = time / lock.frame_time;
+  const double blend = std::max(1e-6, lock.settings.blend_time / lock.frame_time);
+  const auto it = std::lower_bound(contacts.begin(), contacts.end(), t,
+                                   [&](const Contact& c, double v) { return c.last + blend < v; });
+  float best = 0.f, total = 0.f;
+  glm::vec3 sum(0.f);
+  for (auto c = it; c != contacts.end() && c->first - blend <= t; ++c) {
+    float w;
+    if (t >= c->first && t <= c->last) w = 1.f;
+    else if (t < c->first) w = smooth(static_cast<float>(1.0 - (c->first - t) / blend));
+    else w = smooth(static_cast<float>(1.0 - (t - c->last) / blend));
+    if (w <= 0.f) continue;
+    const glm::vec3 together = c->inward * std::clamp(lock.settings.feet_together, 0.f, 1.f);
+    glm::vec3 slip = horizontal(locked_position(lock, *c, time) - together - source_joint, lock.up);
+    if (const float len = glm::length(slip); c->ground_velocity == glm::vec3(0.f) && len > radius) slip *= radius / len;
+    // Weighted by the ramp's fourth power: inside a contact its own shift all but alone.
+    const float weight = (w * w) * (w * w);
+    sum += weight * (slip + together);
+    total += weight;
+    best = std::max(best, w);
+  }
+  if (total > 0.f) shift = sum / total;
+  return best;
+}
+}  // namespace
 
 FootLockState make_foot_lock_state(const Skeleton& skeleton) {
   FootLockState s;
@@ -341,30 +466,91 @@ void apply_foot_lock(const Skeleton& skeleton, const FootLock& lock, double time
   if (lock.feet.empty()) return;
   forward_kinematics(skeleton, pose, state.world);
   for (const LockedFoot& foot : lock.feet) {
-    int contact = -1;
-    const float w = lock_weight(lock, foot, time, &contact);
-    if (w <= 0.f || contact < 0) continue;
-    const glm::vec3 hip = position_of(state.world[foot.leg.upper]);
-    const glm::vec3 knee = position_of(state.world[foot.leg.middle]);
-    const glm::vec3 ankle = position_of(state.world[foot.leg.end]);
-    // Bend the knee where it bent before: a pole in front of the knee, off the hip-ankle line.
-    const glm::vec3 pole = knee + (knee - 0.5f * (hip + ankle));
-    apply_two_bone_ik(skeleton, pose, state.world, foot.leg, locked_position(lock, foot.contacts[contact], time), pole, w);
+    if (foot.source.empty()) continue;
+    const SourceLeg source = source_at(lock, foot, time);
+    const Limb& leg = foot.leg;
+    const glm::vec3 hip = position_of(state.world[leg.upper]);
+    const glm::vec3 knee = position_of(state.world[leg.middle]);
+    const glm::vec3 ankle = position_of(state.world[leg.end]);
+    // The foot is held as the source's foot (its height, its roll from heel to toe) moved across
+    // the ground by `shift` onto the planted joint's footprint: the ankle's, or the toe's while
+    // only the toe is down. The toe then turns onto its own footprint, by at most a few degrees
+    // of the foot against the source's. A shift is at most hold_radius of the leg: where the
+    // source does not skate the lock changes nothing, and where it slides on purpose the lock
+    // follows it.
+    const float radius = std::max(0.f, lock.settings.hold_radius) * (glm::length(knee - hip) + glm::length(ankle - knee));
+    glm::vec3 ankle_shift(0.f), toe_shift(0.f);
+    const float wa = held_shift(lock, foot.contacts, time, source.ankle, radius, ankle_shift);
+    const float wt = foot.toe >= 0 ? held_shift(lock, foot.toe_contacts, time, source.toe, radius, toe_shift) : 0.f;
+    if (wa <= 0.f && wt <= 0.f) continue;
+    const glm::vec3 shift = wa > 0.f ? (wt > 0.f ? glm::mix(toe_shift, ankle_shift, wa) : ankle_shift) : toe_shift;
+    glm::vec3 toe_turn = toe_shift - shift;
+    const float foot_length = glm::length(source.toe - source.ankle);
+    if (const float len = glm::length(toe_turn); len > kToeTurn * foot_length) toe_turn *= kToeTurn * foot_length / len;
+    const glm::vec3 toe_goal = source.toe + shift + toe_turn;
+    const float w = std::max(wa, wt);
+    const glm::vec3 goal = glm::mix(ankle, source.ankle + shift, w);
+    // The knee bends in the source knee's plane, carried with the hips.
+    const int pelvis = skeleton.joints[leg.upper].parent;
+    const glm::quat hips = pelvis >= 0 ? world_rotation(state.world[pelvis]) : glm::quat(1.f, 0.f, 0.f, 0.f);
+    const glm::vec3 pole = glm::dot(source.bend_direction, source.bend_direction) > 0.f
+                               ? hip + hips * source.bend_direction * glm::length(knee - hip)
+                               : knee;
+    TwoBoneLimits limits;
+    // The source's plane means something only where the source knee is bent.
+    limits.pole_weight = w * std::min(1.f, source.bend * kDegrees / kPlaneBend);
+    const glm::vec3 thigh = knee - hip, shin = ankle - knee;
+    const float bend_now = glm::dot(thigh, thigh) > 0.f && glm::dot(shin, shin) > 0.f
+                               ? std::acos(std::clamp(glm::dot(glm::normalize(thigh), glm::normalize(shin)), -1.f, 1.f))
+                               : 0.f;
+    const float margin = std::max(0.f, lock.settings.bend_margin) / kDegrees;
+    limits.min_bend = std::min(bend_now, source.bend) - margin;
+    limits.max_bend = std::max(bend_now, source.bend) + margin;
+    const TwoBoneRotations r = solve_two_bone_ik(hip, knee, ankle, goal, pole, limits);
+    turn_limb(skeleton, pose, state.world, leg, r);
+    if (foot.toe < 0 || w <= 0.f) continue;
+    // The foot keeps its turn in the world and moves with the ankle; then it turns, by the
+    // weight, to point from the ankle to the toe as the held source foot does (wherever the
+    // ankle got to: a foot short of its footprint keeps its direction rather than swing round).
+    const glm::quat turn = r.middle * r.upper;
+    const glm::vec3 now_dir = position_of(state.world[foot.toe]) - ankle, want_dir = toe_goal - (source.ankle + shift);
+    if (!(glm::dot(now_dir, now_dir) > 0.f) || !(glm::dot(want_dir, want_dir) > 0.f)) continue;
+    const glm::quat roll = glm::slerp(glm::quat(1.f, 0.f, 0.f, 0.f), rotation_between(now_dir, want_dir), w);
+    const glm::quat parent = turn * world_rotation(state.world[skeleton.joints[leg.end].parent]);
+    pose.rotations[leg.end] = glm::normalize(glm::conjugate(parent) * roll * parent * pose.rotations[leg.end]);
   }
 }
 
+namespace {
+// The horizontal travel of a joint over the ground between consecutive frames inside contacts.
+double skate_of(const std::vector<glm::vec3>& p, int joints, int frames, double dt, int joint,
+                std::span<const Contact> contacts, const glm::vec3& up) {
+  double travel = 0.0;
+  for (const Contact& c : contacts) {
+    const glm::vec3 ground_step = c.ground_velocity * static_cast<float>(dt);
+    for (int f = c.first; f < c.last && f + 1 < frames; ++f)
+      travel += glm::length(horizontal(p[static_cast<size_t>(f + 1) * joints + joint] -
+                                           p[static_cast<size_t>(f) * joints + joint] - ground_step,
+                                       up));
+  }
+  return travel;
+}
+}  // namespace
+
 double foot_skate(const Skeleton& skeleton, const Clip& clip, const FootLock& lock) {
   const std::vector<glm::vec3> p = all_positions(skeleton, clip);
-  const int nj = skeleton.size();
   double travel = 0.0;
   for (const LockedFoot& foot : lock.feet)
-    for (const Contact& c : foot.contacts) {
-      const glm::vec3 ground_step = c.ground_velocity * static_cast<float>(clip.frame_time);
-      for (int f = c.first; f < c.last && f + 1 < clip.frame_count; ++f)
-        travel += glm::length(horizontal(p[static_cast<size_t>(f + 1) * nj + foot.leg.end] -
-                                             p[static_cast<size_t>(f) * nj + foot.leg.end] - ground_step,
-                                         lock.up));
-    }
+    travel += skate_of(p, skeleton.size(), clip.frame_count, clip.frame_time, foot.leg.end, foot.contacts, lock.up);
+  return travel;
+}
+
+double toe_skate(const Skeleton& skeleton, const Clip& clip, const FootLock& lock) {
+  const std::vector<glm::vec3> p = all_positions(skeleton, clip);
+  double travel = 0.0;
+  for (const LockedFoot& foot : lock.feet)
+    if (foot.toe >= 0)
+      travel += skate_of(p, skeleton.size(), clip.frame_count, clip.frame_time, foot.toe, foot.toe_contacts, lock.up);
   return travel;
 }
 

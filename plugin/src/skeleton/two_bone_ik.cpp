@@ -6,7 +6,17 @@
 namespace toonamp {
 
 namespace {
-// The shortest rotation taking direction a to direction b (both non-zero).
+constexpr float kPi = 3.14159265f;
+constexpr float kPlaneBend = 0.35f;  // radians (20°): a limb bent less has a loosely defined plane
+
+// The signed angle from a to b about axis (unit), both taken across it; 0 when either lies on it.
+float angle_about(const glm::vec3& a, const glm::vec3& b, const glm::vec3& axis) {
+  const glm::vec3 u = a - axis * glm::dot(a, axis), v = b - axis * glm::dot(b, axis);
+  if (glm::dot(u, u) < 1e-12f || glm::dot(v, v) < 1e-12f) return 0.f;
+  return std::atan2(glm::dot(glm::cross(u, v), axis), glm::dot(u, v));
+}
+}  // namespace
+
 glm::quat rotation_between(const glm::vec3& a, const glm::vec3& b) {
   const glm::vec3 u = glm::normalize(a), v = glm::normalize(b);
   const float d = glm::dot(u, v);
@@ -14,12 +24,11 @@ glm::quat rotation_between(const glm::vec3& a, const glm::vec3& b) {
   if (d < -1.f + 1e-7f) {
     glm::vec3 axis = glm::cross(glm::vec3(1.f, 0.f, 0.f), u);
     if (glm::dot(axis, axis) < 1e-6f) axis = glm::cross(glm::vec3(0.f, 1.f, 0.f), u);
-    return glm::angleAxis(3.14159265f, glm::normalize(axis));
+    return glm::angleAxis(kPi, glm::normalize(axis));
   }
   const glm::vec3 c = glm::cross(u, v);
   return glm::normalize(glm::quat(1.f + d, c.x, c.y, c.z));
 }
-}  // namespace
 
 glm::quat world_rotation(const glm::mat4& world) {
   glm::mat3 m(world);
@@ -30,33 +39,70 @@ glm::quat world_rotation(const glm::mat4& world) {
 }
 
 TwoBoneRotations solve_two_bone_ik(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
-                                   const glm::vec3& target, const glm::vec3& pole) {
+                                   const glm::vec3& target, const glm::vec3& pole, const TwoBoneLimits& limits) {
   TwoBoneRotations r;
-  const float l1 = glm::length(b - a), l2 = glm::length(c - b);
-  glm::vec3 to_target = target - a;
-  float d = glm::length(to_target);
+  const glm::vec3 thigh = b - a, shin = c - b;
+  const float l1 = glm::length(thigh), l2 = glm::length(shin);
   if (l1 < 1e-8f || l2 < 1e-8f) return r;
-  const float lo = std::fabs(l1 - l2) + 1e-5f * (l1 + l2), hi = (l1 + l2) * (1.f - 1e-6f);
-  r.reached = d >= lo && d <= hi;
-  const glm::vec3 dir = d > 1e-8f ? to_target / d : glm::normalize(c - a);
-  d = std::clamp(d, lo, hi);
-  // The bend direction: the pole's component across the target line, or the current knee's.
-  glm::vec3 bend = (pole - a) - dir * glm::dot(pole - a, dir);
-  if (glm::dot(bend, bend) < 1e-10f * l1 * l1) bend = (b - a) - dir * glm::dot(b - a, dir);
-  if (glm::dot(bend, bend) < 1e-10f * l1 * l1) {
-    bend = glm::cross(dir, glm::vec3(1.f, 0.f, 0.f));
-    if (glm::dot(bend, bend) < 1e-6f) bend = glm::cross(dir, glm::vec3(0.f, 0.f, 1.f));
+  const glm::vec3 to_target = target - a;
+  const float want = glm::length(to_target);
+  const glm::vec3 dir = want > 1e-8f * l1 ? to_target / want : glm::normalize(c - a);
+  const glm::vec3 pole_across = (pole - a) - dir * glm::dot(pole - a, dir);
+
+  // The hinge: across the two bones, or for a straight limb the axis that bends it so the
+  // middle goes towards the pole.
+  glm::vec3 hinge = glm::cross(thigh, shin);
+  if (glm::dot(hinge, hinge) < 1e-8f * l1 * l1 * l2 * l2) hinge = glm::cross(pole_across, thigh);
+  if (glm::dot(hinge, hinge) < 1e-12f * l1 * l1 * l1 * l1) {
+    hinge = glm::cross(thigh, glm::vec3(1.f, 0.f, 0.f));
+    if (glm::dot(hinge, hinge) < 1e-6f * l1 * l1) hinge = glm::cross(thigh, glm::vec3(0.f, 0.f, 1.f));
   }
-  bend = glm::normalize(bend);
-  // Law of cosines for the angle at the upper joint.
-  const float cos_a = std::clamp((l1 * l1 + d * d - l2 * l2) / (2.f * l1 * d), -1.f, 1.f);
-  const float sin_a = std::sqrt(std::max(0.f, 1.f - cos_a * cos_a));
-  const glm::vec3 new_b = a + l1 * (cos_a * dir + sin_a * bend);
-  const glm::vec3 new_c = a + d * dir;
-  r.upper = rotation_between(b - a, new_b - a);
-  const glm::vec3 moved_lower = r.upper * (c - b);
-  r.middle = rotation_between(moved_lower, new_c - new_b);
+  hinge = glm::normalize(hinge);
+
+  // The bend (0 = straight) that spans the distance, by the law of cosines, held within the
+  // limits.
+  const auto bend_for = [&](float d) {
+    const float cos_inner = std::clamp((l1 * l1 + l2 * l2 - d * d) / (2.f * l1 * l2), -1.f, 1.f);
+    return kPi - std::acos(cos_inner);
+  };
+  const float now = bend_for(glm::length(c - a));
+  const float lo = std::fabs(l1 - l2) + 1e-5f * (l1 + l2), hi = (l1 + l2) * (1.f - 1e-6f);
+  const float least = std::clamp(limits.min_bend, 0.f, kPi), most = std::clamp(limits.max_bend, least, kPi);
+  float bend = bend_for(std::clamp(want, lo, hi));
+  r.reached = want >= lo && want <= hi && bend >= least - 1e-6f && bend <= most + 1e-6f;
+  bend = std::clamp(bend, least, most);
+
+  const glm::quat knee = glm::angleAxis(bend - now, hinge);
+  const glm::vec3 reach = thigh + knee * shin;  // upper joint to end after the knee turns
+  const glm::quat swing = rotation_between(reach, dir);
+  // Then about the line to the target, towards the pole: all the way up to 60° off, then less,
+  // none from a quarter turn on (a limb bent the other way is not spun round), and less the
+  // straighter the limb (none when straight), where the bend's plane is only noise.
+  const float off = angle_about(swing * thigh, pole_across, dir);
+  const float bent = std::min(1.f, std::min(now, bend) / kPlaneBend);
+  const float near = std::clamp(2.f * std::cos(off), 0.f, 1.f);
+  const float twist = off * near * bent * std::clamp(limits.pole_weight, 0.f, 1.f);
+  r.upper = glm::normalize(glm::angleAxis(twist, dir) * swing);
+  r.middle = glm::normalize(r.upper * knee * glm::conjugate(r.upper));
   return r;
+}
+
+void turn_limb(const Skeleton& skeleton, Pose& local, std::span<const glm::mat4> world, const Limb& limb,
+               const TwoBoneRotations& r, bool keep_end_rotation) {
+  // World delta R on joint j with parent world rotation P: local' = P^-1 R P local.
+  const int pu = skeleton.joints[limb.upper].parent;
+  const glm::quat Pu = pu >= 0 ? world_rotation(world[pu]) : glm::quat(1.f, 0.f, 0.f, 0.f);
+  local.rotations[limb.upper] = glm::normalize(glm::conjugate(Pu) * r.upper * Pu * local.rotations[limb.upper]);
+  // The middle's parent moved by r.upper: local' = Pm^-1 R1^-1 R2 R1 Pm local.
+  const glm::quat Pm = world_rotation(world[skeleton.joints[limb.middle].parent]);
+  local.rotations[limb.middle] = glm::normalize(glm::conjugate(Pm) * glm::conjugate(r.upper) * r.middle * r.upper *
+                                                Pm * local.rotations[limb.middle]);
+  if (keep_end_rotation) {
+    // The end's parent turned by r.middle * r.upper in world; undo it on the end.
+    const glm::quat Pe = world_rotation(world[skeleton.joints[limb.end].parent]);
+    const glm::quat turn = r.middle * r.upper;
+    local.rotations[limb.end] = glm::normalize(glm::conjugate(Pe) * glm::conjugate(turn) * Pe * local.rotations[limb.end]);
+  }
 }
 
 bool apply_two_bone_ik(const Skeleton& skeleton, Pose& local, std::span<const glm::mat4> world,
@@ -64,27 +110,11 @@ bool apply_two_bone_ik(const Skeleton& skeleton, Pose& local, std::span<const gl
                        float weight, bool keep_end_rotation) {
   if (weight <= 0.f) return true;
   const glm::vec3 a(world[limb.upper][3]), b(world[limb.middle][3]), c(world[limb.end][3]);
-  const glm::vec3 goal = c + (target - c) * std::min(weight, 1.f);
-  const TwoBoneRotations r = solve_two_bone_ik(a, b, c, goal, pole);
-  // World delta R on joint j with parent world rotation P: local' = P^-1 R P local.
-  const int pu = skeleton.joints[limb.upper].parent;
-  const glm::quat Pu = pu >= 0 ? world_rotation(world[pu]) : glm::quat(1.f, 0.f, 0.f, 0.f);
-  local.rotations[limb.upper] =
-      glm::normalize(glm::conjugate(Pu) * r.upper * Pu * local.rotations[limb.upper]);
-  // The middle's parent moved by r.upper: local' = Pm^-1 R1^-1 R2 R1 Pm local.
-  const int pm = skeleton.joints[limb.middle].parent;
-  const glm::quat Pm = world_rotation(world[pm]);
-  local.rotations[limb.middle] = glm::normalize(glm::conjugate(Pm) * glm::conjugate(r.upper) *
-                                                r.middle * r.upper * Pm *
-                                                local.rotations[limb.middle]);
-  if (keep_end_rotation) {
-    // The end's parent turned by r.middle * r.upper in world; undo it on the end.
-    const int pe = skeleton.joints[limb.end].parent;
-    const glm::quat Pe = world_rotation(world[pe]);
-    const glm::quat turn = r.middle * r.upper;
-    local.rotations[limb.end] = glm::normalize(glm::conjugate(Pe) * glm::conjugate(turn) * Pe *
-                                               local.rotations[limb.end]);
-  }
+  const float w = std::min(weight, 1.f);
+  TwoBoneLimits limits;
+  limits.pole_weight = w;  // so a small weight changes the limb a little
+  const TwoBoneRotations r = solve_two_bone_ik(a, b, c, c + (target - c) * w, pole, limits);
+  turn_limb(skeleton, local, world, limb, r, keep_end_rotation);
   return r.reached;
 }
 

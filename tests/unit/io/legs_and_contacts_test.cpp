@@ -196,7 +196,9 @@ TEST(FootLockContacts, CesiumMansWalkPlantsBothFeet) {
 // gallop about a fifth), each on the ground sliding back the same way under the fox, and the
 // lock holds them there against an exaggeration (C = 10: the skate over the ground cut by 70 %;
 // exaggerated shoulders cannot reach every original footprint of the front paws, the hind paws
-// are held within a tenth). Survey stands: every paw planted throughout.
+// are held within 15 %: a knee stays within bend_margin of its bends in the exaggerated pose and
+// the source, so a paw out of that reach stays short). Survey stands: every paw planted
+// throughout.
 TEST(FootLockContacts, FoxPlantsEveryPawOnItsWalkAndRun) {
   SKIP_WITHOUT_GLTF();
   const Gltf g = test::load_gltf((gltf_dir() / "Fox.glb").string());
@@ -232,7 +234,7 @@ TEST(FootLockContacts, FoxPlantsEveryPawOnItsWalkAndRun) {
       FootLock one = lock;
       one.feet = {lock.feet[f]};
       const auto [hind_loose, hind_locked] = skate(g.skeleton, clip, one, 10.f);
-      EXPECT_LE(hind_locked, 0.1 * hind_loose) << "hind paw " << f;
+      EXPECT_LE(hind_locked, 0.15 * hind_loose) << "hind paw " << f;
     }
     EXPECT_EQ(hind, 2);
   }

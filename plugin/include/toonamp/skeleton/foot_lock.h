@@ -1,8 +1,16 @@
 #pragma once
 // Foot lock: while a foot bears weight it stays where it landed; two-bone IK on the leg keeps
 // it there and the lock blends in and out (paper §3.5). Contacts come from the
-// original clip (the ankle near its local height minimum and moving with the ground), so they do
-// not depend on how strongly the clip is exaggerated, and the lock can follow a live C.
+// original clip (the joint near its local height minimum and moving with the ground), so they
+// do not depend on how strongly the clip is exaggerated, and the lock can follow a live C. The
+// ankle and the toe (the joint below it) have contacts of their own: a heel that lifts while
+// the toe stays down (the roll of a step) keeps the toe planted.
+//
+// The lock does what an animator's foot lock does and nothing more: a held foot stays at its
+// footprint across the ground and at the source's own height over it (the heel lifts as it did),
+// the knee bends in the source knee's plane (its pole comes from the source pose) and only
+// about its own hinge, the leg never straightens beyond half the source's bend, and the lock
+// blends in and out over blend_time. Where the source does not skate, the lock hardly moves it.
 //
 // The ground is still for a clip that travels. A clip that walks in place (the body stays while
 // the planted feet slide back, as on a treadmill: game clips, a fox's walk) has a moving ground
@@ -31,10 +39,23 @@ struct FootLockSettings {
   float height_range_tolerance = 0.15f;
   float window = 0.6f;
   // ...and moves horizontally, against the ground, slower than this many leg lengths per second
-  // (or the ground's own speed under it, whichever is larger: an animated belt is uneven).
-  float speed_tolerance = 0.6f;
+  // (or the ground's own speed under it, whichever is larger: an animated belt is uneven): a foot
+  // that slides faster (a dancer's slide, a pivot) is not planted, and the lock leaves it be.
+  float speed_tolerance = 0.2f;
+  // Low frames that slide faster than this many leg lengths per second, most of them one way,
+  // mean the clip walks in place on a moving ground (prepare_foot_lock).
+  float slide_speed = 0.6f;
   // Seconds over which the lock blends in before a contact and out after it.
   float blend_time = 0.12f;
+  // Degrees by which the lock may bend or straighten a knee beyond the bends of the pose it is
+  // given and of the source at that time: the knee stays between those two, give or take this,
+  // so it never straightens a leg the source has bent (a foot out of reach stays short) and a
+  // lock on the source itself turns no knee by more than this.
+  float bend_margin = 4.f;
+  // How far, in leg lengths, the lock moves a held foot from where the source has it against
+  // the source's own slide (its creep and jitter on a plant); a source foot that slides farther
+  // is followed, so a slide, a pivot or a shuffle in the source stays in.
+  float hold_radius = 0.02f;
   // Brings the planted feet closer together (the paper's stylised walk, §3.3.3: "anchor the
   // feet with IK handles and bring them closer together"): each footprint moves this fraction
   // of the way sideways towards the walk's centre line (0 = where the foot landed, 1 = on the
@@ -44,9 +65,10 @@ struct FootLockSettings {
   float feet_together = 0.f;
 };
 
-// One contact: frames [first, last] of the original clip with the foot planted at `anchor`
-// (the original ankle position at its lowest frame of the contact, `lowest`) on a ground that
-// moves at `ground_velocity` (units per second, horizontal; zero unless the clip walks in place).
+// One contact: frames [first, last] of the original clip with the joint (ankle or toe) planted
+// at `anchor` (the original joint position at its lowest frame of the contact, `lowest`) on a
+// ground that moves at `ground_velocity` (units per second, horizontal; zero unless the clip
+// walks in place).
 struct Contact {
   int first = 0, last = 0;
   glm::vec3 anchor{0.f};
@@ -61,10 +83,24 @@ struct Contact {
   glm::vec3 inward{0.f};
 };
 
+// The source clip's leg at one frame, what the lock keeps of it.
+struct SourceLeg {
+  glm::vec3 ankle{0.f}, toe{0.f};  // world positions
+  // The knee's bend direction (from the hip-ankle line to the knee, unit; zero for a straight
+  // leg) in the frame of the hip's parent, and the knee's bend in radians (0 = straight).
+  glm::vec3 bend_direction{0.f};
+  float bend = 0.f;
+};
+
 struct LockedFoot {
   Limb leg;
-  std::vector<Contact> contacts;  // in time order, not overlapping
+  // The toe: the joint below the ankle (its child farthest from it, a joint before an end site),
+  // -1 for none.
+  int toe = -1;
+  std::vector<Contact> contacts;      // the ankle's, in time order, not overlapping
+  std::vector<Contact> toe_contacts;  // the toe's, likewise
   int partner = -1;  // the foot it pairs with (the leg whose hip is closest), -1 for none
+  std::vector<SourceLeg> source;  // one per frame of the original clip
 };
 
 // Prepared data for one clip.
@@ -84,7 +120,7 @@ std::vector<Limb> find_legs(const Skeleton& skeleton);
 // contacts of every leg: the runs of frames where the ankle is near its local height minimum
 // (relative to the leg's length and to the foot's own range) and moves with the ground. The
 // ground moves when the clip walks in place: the body (the legs' hips) travels less than a
-// quarter of the feet's mean path, most low frames slide (faster than speed_tolerance) and they
+// quarter of the feet's mean path, most low frames slide (faster than slide_speed) and they
 // slide one way. A run of low frames sliding that way then has a ground moving at its median
 // velocity (for the test of which frames move with it), and each contact in it the least-squares
 // velocity of the ankle over the contact. Costs forward kinematics on every frame once plus
@@ -92,9 +128,12 @@ std::vector<Limb> find_legs(const Skeleton& skeleton);
 FootLock prepare_foot_lock(const Skeleton& skeleton, const Clip& clip, std::span<const Limb> legs,
                            const FootLockSettings& settings = {});
 
-// Takes a foot and a time in seconds; returns the lock weight in [0, 1] (1 inside a contact,
-// smooth ramps of blend_time around it) and the contact it belongs to (-1 for none).
+// Takes a foot and a time in seconds; returns the ankle's lock weight in [0, 1] (1 inside a
+// contact, smooth ramps of blend_time around it) and the contact it belongs to (-1 for none).
 float lock_weight(const FootLock& lock, const LockedFoot& foot, double time, int* contact);
+
+// The same for any list of contacts (a foot's toe_contacts).
+float lock_weight(const FootLock& lock, std::span<const Contact> contacts, double time, int* contact);
 
 // Scratch for apply_foot_lock, sized once per skeleton so the per-frame call never allocates.
 struct FootLockState {
@@ -103,9 +142,13 @@ struct FootLockState {
 FootLockState make_foot_lock_state(const Skeleton& skeleton);
 
 // Takes the prepared lock, a time on the original clip's timeline and the local pose for that
-// time (e.g. an exaggerated sample); moves each locked leg so its ankle goes to the contact's
-// locked_position at that time by the lock weight, the knee bending towards where it bent
-// before. Costs one forward kinematics pass plus an IK solve per locked foot; no allocation.
+// time (e.g. an exaggerated sample); moves each locked leg, by the lock weight, so the foot is
+// the source's foot at that time moved across the ground onto its footprint (the ankle's, or
+// while only the toe is down the toe's; at most hold_radius from the source, eased in and out at
+// the contact's ends); then the foot turns so the toe reaches its footprint too. The knee turns
+// about its hinge and stays within bend_margin of the bends of the given pose and the source;
+// the leg swings into the source knee's plane. Costs one forward kinematics pass plus an IK
+// solve per locked foot; no allocation.
 void apply_foot_lock(const Skeleton& skeleton, const FootLock& lock, double time, Pose& pose,
                      FootLockState& state);
 
@@ -120,9 +163,14 @@ glm::vec3 locked_position(const FootLock& lock, const Contact& contact, double t
 // single leg. The measure of feet_together. Costs forward kinematics on every frame.
 double feet_lateral_separation(const Skeleton& skeleton, const Clip& clip, const FootLock& lock);
 
-// Foot skate: the summed horizontal travel of the ankle over the ground (the contact's
-// ground_velocity taken off) over consecutive frames that are both inside contacts (the contacts
-// of `lock`), for a clip: what the foot lock's tests measure.
+// Foot skate, the measure of the foot lock: for a clip, the horizontal travel of the ankle over
+// the ground (the contact's ground_velocity taken off) from each frame to the next, summed over
+// the pairs of consecutive frames that are both inside one of the ankle's contacts (found on the
+// source clip, so the same frames count for the source, the exaggerated and the locked clip).
+// Costs forward kinematics on every frame.
 double foot_skate(const Skeleton& skeleton, const Clip& clip, const FootLock& lock);
+
+// The same for the toes, over the toes' own contacts.
+double toe_skate(const Skeleton& skeleton, const Clip& clip, const FootLock& lock);
 
 }  // namespace toonamp

@@ -27,14 +27,37 @@ struct TwoBoneRotations {
   bool reached = false;  // false when the target was out of reach (the limb points at it)
 };
 
-// Takes world positions of the three joints, a target for the end and a pole the middle
-// should bend towards; returns the two world rotations. Reachable targets (between |l1 - l2|
-// and l1 + l2) are met to float precision; others get the closest straight / folded limb.
-// A pole on the target line falls back to the current bend direction. Costs a few dozen
-// flops; no allocation.
+// How a solve may change the limb.
+struct TwoBoneLimits {
+  // The bend of the middle joint is kept within [min_bend, max_bend], radians from straight
+  // (0 and pi: it may straighten or fold fully). A target the bend cannot span within them is
+  // left short (or overshot), the limb pointing at it.
+  float min_bend = 0.f;
+  float max_bend = 3.14159265f;
+  // How far the limb turns about the upper-to-target line towards the pole: 1 all the way into
+  // the pole's plane, 0 not at all (the bend plane then moves only as much as reaching needs).
+  float pole_weight = 1.f;
+};
+
+// Takes world positions of the three joints, a target for the end, a pole the middle should
+// bend towards and limits; returns the two world rotations. The middle joint turns only about
+// its own hinge (the axis across the two bones; for a straight limb, the one that bends it
+// towards the pole), so a knee stays a hinge; then the whole limb swings about the upper joint
+// onto the target and turns about that line towards the pole by pole_weight. Reachable targets
+// (between |l1 - l2| and l1 + l2, and spanned by a bend within the limits) are met to float precision;
+// others get the closest limb. A pole on the target line keeps the current bend plane. Costs a
+// few dozen flops; no allocation.
 TwoBoneRotations solve_two_bone_ik(const glm::vec3& upper, const glm::vec3& middle,
                                    const glm::vec3& end, const glm::vec3& target,
-                                   const glm::vec3& pole);
+                                   const glm::vec3& pole, const TwoBoneLimits& limits = {});
+
+// Takes a skeleton, a local pose, its world matrices (forward_kinematics of that pose), a limb
+// and the rotations of a solve for it; changes the local rotations of limb.upper and
+// limb.middle (and of limb.end, so the end keeps its world orientation, when
+// keep_end_rotation) to turn the limb by them. `world` is not updated. Costs a few quaternion
+// products; no allocation.
+void turn_limb(const Skeleton& skeleton, Pose& local, std::span<const glm::mat4> world, const Limb& limb,
+               const TwoBoneRotations& r, bool keep_end_rotation = true);
 
 // Takes a skeleton, a local pose, its world matrices (forward_kinematics of that pose), a limb,
 // a target, a pole and a weight in [0,1]; changes the local rotations of limb.upper and
@@ -44,6 +67,10 @@ TwoBoneRotations solve_two_bone_ik(const glm::vec3& upper, const glm::vec3& midd
 bool apply_two_bone_ik(const Skeleton& skeleton, Pose& local, std::span<const glm::mat4> world,
                        const Limb& limb, const glm::vec3& target, const glm::vec3& pole,
                        float weight = 1.f, bool keep_end_rotation = true);
+
+// The shortest rotation taking direction a to direction b (both non-zero; opposite directions
+// turn half a circle about an axis across them).
+glm::quat rotation_between(const glm::vec3& a, const glm::vec3& b);
 
 // The rotation part of a world matrix (scale removed).
 glm::quat world_rotation(const glm::mat4& world);

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <random>
 
 #include "toonamp/skeleton/foot_lock.h"
@@ -82,8 +84,9 @@ TEST(FootLock, FindsLegsByName) {
   EXPECT_EQ(legs[0].end, 3);
 }
 
-// The hips slide forward while the foot should stay planted (frames 10..40): the lock keeps the
-// ankle at its landing spot; outside the contact nothing changes.
+// The hips slide forward while the foot stays planted (frames 10..40) in the clip the lock is
+// prepared from; the lock is given a pose whose hips slide on faster (an exaggeration's drift):
+// it keeps the ankle on its footprint; outside the contact nothing changes.
 TEST(FootLock, HoldsThePlantedFoot) {
   const Skeleton s = leg();
   Clip clip;
@@ -93,7 +96,7 @@ TEST(FootLock, HoldsThePlantedFoot) {
   float z = 0.f;
   for (int f = 0; f < 60; ++f) {
     const bool swing = f < 10 || f > 40;
-    z += swing ? 0.03f : 0.004f;  // a slow creep in the contact (12 cm/s), a fast swing outside
+    z += swing ? 0.03f : 0.f;  // still in the contact, a fast swing outside
     for (int j = 0; j < s.size(); ++j) {
       glm::vec3 t = s.joints[j].rest_offset;
       glm::quat q(1, 0, 0, 0);
@@ -107,26 +110,73 @@ TEST(FootLock, HoldsThePlantedFoot) {
   const FootLock lock = prepare_foot_lock(s, clip, legs);
   ASSERT_EQ(lock.feet.size(), 1u);
   ASSERT_EQ(lock.feet[0].contacts.size(), 1u);
-  EXPECT_EQ(lock.feet[0].contacts[0].first, 10);
-  EXPECT_EQ(lock.feet[0].contacts[0].last, 40);
+  EXPECT_NEAR(lock.feet[0].contacts[0].first, 10, 1);
+  EXPECT_NEAR(lock.feet[0].contacts[0].last, 40, 1);
   EXPECT_EQ(lock.up, glm::vec3(0.f, 1.f, 0.f));
-  const double before = foot_skate(s, clip, lock);
-  Clip locked = clip;
+  Clip drifting = clip, locked = clip;
   FootLockState state = make_foot_lock_state(s);
   Pose pose = rest_pose(s);
   for (int f = 0; f < 60; ++f) {
-    sample(clip, f * clip.frame_time, pose);
+    drifting.translation(f, 0).z += 0.004f * static_cast<float>(std::clamp(f - 10, 0, 30));
+    sample(drifting, f * clip.frame_time, pose);
     apply_foot_lock(s, lock, f * clip.frame_time, pose, state);
     for (int j = 0; j < s.size(); ++j) locked.rotation(f, j) = pose.rotations[j];
+    locked.translation(f, 0) = pose.translations[0];
   }
+  const double before = foot_skate(s, drifting, lock);
   const double after = foot_skate(s, locked, lock);
   EXPECT_GT(before, 0.1);
   EXPECT_LT(after, 0.01 * before);
+  EXPECT_LT(foot_skate(s, clip, lock), 1e-6);
   EXPECT_EQ(lock_weight(lock, lock.feet[0], 25 * clip.frame_time, nullptr), 1.f);
   EXPECT_EQ(lock_weight(lock, lock.feet[0], 0.0, nullptr), 0.f);
-  const float ramp = lock_weight(lock, lock.feet[0], 9 * clip.frame_time, nullptr);
+  const float ramp = lock_weight(lock, lock.feet[0], 8 * clip.frame_time, nullptr);
   EXPECT_GT(ramp, 0.f);
   EXPECT_LT(ramp, 1.f);
+}
+
+// A source foot that slides slowly (12 cm/s, under speed_tolerance) through its contact: the
+// lock moves it at most hold_radius of the leg from the source, so the slide stays (the lock
+// does no harm to a slide the source means); with a wide radius the lock holds it.
+TEST(FootLock, FollowsASlideTheSourceMeans) {
+  const Skeleton s = leg();
+  Clip clip;
+  clip.frame_time = 1.0 / 30.0;
+  clip.frame_count = 60;
+  clip.joint_count = s.size();
+  float z = 0.f;
+  for (int f = 0; f < 60; ++f) {
+    const bool swing = f < 10 || f > 40;
+    z += swing ? 0.03f : 0.004f;
+    for (int j = 0; j < s.size(); ++j) {
+      glm::vec3 t = s.joints[j].rest_offset;
+      if (j == 0) t.z = z;
+      if (j == 0 && swing) t.y = 1.f + 0.3f;
+      clip.rotations.push_back(glm::quat(1, 0, 0, 0));
+      clip.translations.push_back(t);
+    }
+  }
+  FootLock lock = prepare_foot_lock(s, clip, find_legs(s));
+  ASSERT_EQ(lock.feet.size(), 1u);
+  const auto locked_skate = [&] {
+    Clip locked = clip;
+    FootLockState state = make_foot_lock_state(s);
+    Pose pose = rest_pose(s);
+    for (int f = 0; f < 60; ++f) {
+      sample(clip, f * clip.frame_time, pose);
+      apply_foot_lock(s, lock, f * clip.frame_time, pose, state);
+      for (int j = 0; j < s.size(); ++j) locked.rotation(f, j) = pose.rotations[j];
+    }
+    return foot_skate(s, locked, lock);
+  };
+  const double slide = foot_skate(s, clip, lock);
+  const double kept = locked_skate();
+  lock.settings.hold_radius = 1.f;
+  const double held = locked_skate();
+  std::printf("  source slide %.3f m: locked %.3f m, with a wide hold radius %.4f m\n", slide, kept, held);
+  EXPECT_GT(slide, 0.1);
+  EXPECT_GT(kept, 0.7 * slide);
+  EXPECT_LT(held, 0.01 * slide);
 }
 
 }  // namespace
