@@ -11,7 +11,7 @@ namespace toonamp {
 
 namespace {
 constexpr float kDegrees = 57.2957795f;
-constexpr float kPlaneBend = 20.f;  // degrees: a source knee bent less has a loosely defined plane
+constexpr float kSourcePlaneBend = 20.f;  // degrees: a source knee bent less has a loosely defined plane
 constexpr float kToeTurn = 0.07f;  // of the foot's length: the toe's own footprint turns the foot up to 4°
 
 std::string lower(const std::string& s) {
@@ -498,7 +498,7 @@ void apply_foot_lock(const Skeleton& skeleton, const FootLock& lock, double time
                                : knee;
     TwoBoneLimits limits;
     // The source's plane means something only where the source knee is bent.
-    limits.pole_weight = w * std::min(1.f, source.bend * kDegrees / kPlaneBend);
+    limits.pole_weight = w * std::min(1.f, source.bend * kDegrees / kSourcePlaneBend);
     const glm::vec3 thigh = knee - hip, shin = ankle - knee;
     const float bend_now = glm::dot(thigh, thigh) > 0.f && glm::dot(shin, shin) > 0.f
                                ? std::acos(std::clamp(glm::dot(glm::normalize(thigh), glm::normalize(shin)), -1.f, 1.f))

@@ -123,8 +123,10 @@ std::vector<Limb> find_legs(const Skeleton& skeleton);
 // quarter of the feet's mean path, most low frames slide (faster than slide_speed) and they
 // slide one way. A run of low frames sliding that way then has a ground moving at its median
 // velocity (for the test of which frames move with it), and each contact in it the least-squares
-// velocity of the ankle over the contact. Costs forward kinematics on every frame once plus
-// O(frames · window) per leg; allocates.
+// velocity of the ankle over the contact. The toe of each leg (find its LockedFoot::toe) gets
+// contacts of its own the same way, and each foot keeps its source leg at every frame
+// (LockedFoot::source). Costs forward kinematics on every frame twice plus O(frames · window)
+// per leg and toe; allocates.
 FootLock prepare_foot_lock(const Skeleton& skeleton, const Clip& clip, std::span<const Limb> legs,
                            const FootLockSettings& settings = {});
 

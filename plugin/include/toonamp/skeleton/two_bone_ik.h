@@ -62,8 +62,9 @@ void turn_limb(const Skeleton& skeleton, Pose& local, std::span<const glm::mat4>
 // Takes a skeleton, a local pose, its world matrices (forward_kinematics of that pose), a limb,
 // a target, a pole and a weight in [0,1]; changes the local rotations of limb.upper and
 // limb.middle (and of limb.end, so the end keeps its world orientation when keep_end_rotation)
-// so the end reaches the target blended by weight. `world` is not updated. Returns whether the
-// target was reachable. Costs O(1) (a few quaternion products); no allocation.
+// so the end reaches the target blended by weight (the end moves that fraction of the way, and
+// the limb turns that fraction of the way towards the pole). `world` is not updated. Returns
+// whether the target was reachable. Costs O(1) (a few quaternion products); no allocation.
 bool apply_two_bone_ik(const Skeleton& skeleton, Pose& local, std::span<const glm::mat4> world,
                        const Limb& limb, const glm::vec3& target, const glm::vec3& pole,
                        float weight = 1.f, bool keep_end_rotation = true);
