@@ -89,7 +89,8 @@ class CharacterStyle_ : public ::testing::Test {
   CharacterStyle cpp_style_;
 };
 
-// The style learned the swagger: the spine's swing gain, the head's raise; nothing else moves.
+// The style learned the swagger: the spine's peaks and troughs each move out by (gain - 1) times
+// its 0.12 rad swing, the head's both move up by its raise.
 TEST_F(CharacterStyle_, TheStyleLearnedInCIsTheOneLearnedInCpp) {
   std::size_t n = 0;
   ASSERT_EQ(toonamp_style_joint_count(style_, &n), TOONAMP_OK);
@@ -99,8 +100,12 @@ TEST_F(CharacterStyle_, TheStyleLearnedInCIsTheOneLearnedInCpp) {
   EXPECT_EQ(n, std::size_t(3 * (kCreatureJoints - 1)));
   const int spine_x = 6 + 3 * (kSpine - 1) + 1;  // ZXY: X is each joint's second channel
   const int head_x = 6 + 3 * (kHead - 1) + 1;
-  EXPECT_NEAR(cpp_style_.coefficients.gain[spine_x], kSpineGain, 0.01f);
-  EXPECT_NEAR(cpp_style_.coefficients.bias[head_x], kHeadRaise * 180.f / 3.14159265f, 0.3f);
+  const StyleCoefficients& k = cpp_style_.coefficients;
+  const float spine_out = (kSpineGain - 1.f) * 0.12f * 180.f / 3.14159265f;
+  EXPECT_NEAR(k.maximum_shift[spine_x], spine_out, 0.05f);
+  EXPECT_NEAR(k.minimum_shift[spine_x], -spine_out, 0.05f);
+  EXPECT_NEAR(k.maximum_shift[head_x], kHeadRaise * 180.f / 3.14159265f, 0.3f);
+  EXPECT_NEAR(k.minimum_shift[head_x], kHeadRaise * 180.f / 3.14159265f, 0.3f);
 }
 
 // With every stage on, a placement every frame, a teleport and a hitch, the C character with the

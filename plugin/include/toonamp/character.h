@@ -70,9 +70,9 @@ struct LegJoints {
 
 // The stylised walk (paper §3.3.3): per-channel coefficients learned (learn_style) from a
 // neutral and a stylised walk, applied to the Character's clip with a live amount. The clip is
-// read in `layout`'s Euler channels (to_channel_curves), each learned channel moved by
-// amount · ((gain − 1)(x − mean x) + bias), and the change of each joint's rotation layered on
-// the exaggerated pose.
+// read in `layout`'s Euler channels (to_channel_curves), each learned channel's peaks and
+// troughs moved by amount times their learned shifts (cubic in between, style_offset), and the
+// change of each joint's rotation layered on the exaggerated pose.
 struct CharacterStyle {
   StyleCoefficients coefficients;     // empty (no channels) = no style
   std::vector<JointChannels> layout;  // the channels they were learned in, one per joint

@@ -91,13 +91,13 @@ void to_cpp(const toonamp_character_settings& s, CharacterSettings& out) {
   if (s.style) {
     // Assigned, not replaced: the same style again reuses the vectors (no allocation).
     const CharacterStyle& learned = s.style->learned->style;
-    out.style.coefficients.gain = learned.coefficients.gain;
-    out.style.coefficients.bias = learned.coefficients.bias;
+    out.style.coefficients.maximum_shift = learned.coefficients.maximum_shift;
+    out.style.coefficients.minimum_shift = learned.coefficients.minimum_shift;
     out.style.coefficients.learned = learned.coefficients.learned;
     out.style.layout = learned.layout;
   } else {
-    out.style.coefficients.gain.clear();
-    out.style.coefficients.bias.clear();
+    out.style.coefficients.maximum_shift.clear();
+    out.style.coefficients.minimum_shift.clear();
     out.style.coefficients.learned.clear();
     out.style.layout.clear();
   }

@@ -63,7 +63,7 @@ std::optional<TimeShift> prepare_shift(const AmplifiedClip& a, float amount) {
 
 Status prepare_character_style(const Skeleton& skeleton, const Clip& clip, const CharacterStyle& style,
                                std::optional<ExaggeratedClip>& out) {
-  if (style.coefficients.gain.empty()) {
+  if (style.coefficients.maximum_shift.empty()) {
     out.reset();
     return {};
   }

@@ -134,7 +134,7 @@ Status check_numbers(const CharacterSettings& s) {
 
 Status check_style(const Skeleton& skeleton, const CharacterStyle& style) {
   const StyleCoefficients& c = style.coefficients;
-  if (c.gain.empty() && c.bias.empty() && c.learned.empty()) return {};
+  if (c.maximum_shift.empty() && c.minimum_shift.empty() && c.learned.empty()) return {};
   if (style.layout.size() != static_cast<size_t>(skeleton.size()))
     return invalid("style.layout", "has " + std::to_string(style.layout.size()) + " joints; the skeleton has " +
                                        std::to_string(skeleton.size()));
@@ -147,20 +147,21 @@ Status check_style(const Skeleton& skeleton, const CharacterStyle& style) {
         return invalid("style.layout[" + std::to_string(j) + "]", "lists a channel that is not a position or rotation");
     channels += jc.count;
   }
-  if (c.gain.size() != channels || c.bias.size() != channels || c.learned.size() != channels)
-    return invalid("style.coefficients", "have " + std::to_string(c.gain.size()) + " gains, " + std::to_string(c.bias.size()) +
-                                             " biases and " + std::to_string(c.learned.size()) +
+  if (c.maximum_shift.size() != channels || c.minimum_shift.size() != channels || c.learned.size() != channels)
+    return invalid("style.coefficients", "have " + std::to_string(c.maximum_shift.size()) + " maximum shifts, " +
+                                             std::to_string(c.minimum_shift.size()) + " minimum shifts and " + std::to_string(c.learned.size()) +
                                              " learned flags; the layout has " + std::to_string(channels) +
                                              " channels (learned for another layout?)");
   for (size_t k = 0; k < channels; ++k)
-    if (!std::isfinite(c.gain[k]) || !std::isfinite(c.bias[k]))
-      return invalid("style.coefficients", "channel " + std::to_string(k) + " has gain " + number(c.gain[k]) + " and bias " +
-                                               number(c.bias[k]) + "; both must be finite");
+    if (!std::isfinite(c.maximum_shift[k]) || !std::isfinite(c.minimum_shift[k]))
+      return invalid("style.coefficients", "channel " + std::to_string(k) + " has maximum shift " + number(c.maximum_shift[k]) +
+                                               " and minimum shift " + number(c.minimum_shift[k]) + "; both must be finite");
   return {};
 }
 
 bool same_style(const CharacterStyle& a, const CharacterStyle& b) {
-  return a.layout == b.layout && a.coefficients.gain == b.coefficients.gain && a.coefficients.bias == b.coefficients.bias &&
+  return a.layout == b.layout && a.coefficients.maximum_shift == b.coefficients.maximum_shift &&
+         a.coefficients.minimum_shift == b.coefficients.minimum_shift &&
          a.coefficients.learned == b.coefficients.learned;
 }
 

@@ -1,4 +1,5 @@
-// Style transfer by per-channel gain and bias learned on aligned foot cycles (paper §3.3.3).
+// The stylised walk: per-channel moves of the maxima and minima, learned on aligned foot cycles
+// (paper §3.3.3) and applied by the exaggeration's extreme-and-cubic rebuild.
 
 #include "toonamp/skeleton/style.h"
 
@@ -7,6 +8,7 @@
 #include <string>
 #include <utility>
 
+#include "toonamp/character.h"
 #include "toonamp/skeleton/extrema.h"
 
 namespace toonamp {
@@ -29,16 +31,10 @@ Status fits(const ChannelCurves& c, const std::string& what) {
 Status fits(const ChannelCurves& c, const StyleCoefficients& style, const char* call) {
   if (Status st = fits(c, std::string(call) + ": the clip"); !st) return st;
   const size_t n = static_cast<size_t>(c.channel_count);
-  if (style.gain.size() != n || style.bias.size() != n || style.learned.size() != n)
-    return invalid(std::string(call) + ": the coefficients have " + std::to_string(style.gain.size()) +
+  if (style.maximum_shift.size() != n || style.minimum_shift.size() != n || style.learned.size() != n)
+    return invalid(std::string(call) + ": the coefficients have " + std::to_string(style.maximum_shift.size()) +
                    " channels; the clip has " + std::to_string(n) + " (learned for another channel layout)");
   return {};
-}
-
-double mean_of(const std::vector<float>& x) {
-  double sum = 0.0;
-  for (float v : x) sum += v;
-  return sum / double(std::max<size_t>(1, x.size()));
 }
 
 // The channel's curve, unwrapped if it is a rotation.
@@ -57,24 +53,48 @@ std::vector<bool> rotation_channels(const ChannelCurves& c) {
   return r;
 }
 
-// Mean cycle: every cycle [b_i, b_{i+1}] resampled to `samples` phases, then averaged.
-std::vector<double> mean_cycle(const std::vector<float>& x, std::span<const int> bounds, int samples) {
-  std::vector<double> out(static_cast<size_t>(samples), 0.0);
+// The mean over whole cycles [b_i, b_i+1] of the curve's highest and lowest value in each.
+struct CycleExtremes {
+  double maximum = 0.0, minimum = 0.0;
+};
+CycleExtremes cycle_extremes(const std::vector<float>& x, std::span<const int> bounds) {
+  CycleExtremes sum;
   int cycles = 0;
   for (size_t i = 0; i + 1 < bounds.size(); ++i) {
     const int a = bounds[i], b = bounds[i + 1];
     if (b <= a || a < 0 || b >= static_cast<int>(x.size())) continue;
-    for (int s = 0; s < samples; ++s) {
-      const double t = a + (b - a) * (s / static_cast<double>(samples));
-      const int k = static_cast<int>(t);
-      const double u = t - k;
-      out[s] += x[k] * (1.0 - u) + x[std::min(k + 1, b)] * u;
-    }
+    const auto [lo, hi] = std::minmax_element(x.begin() + a, x.begin() + b + 1);
+    sum.maximum += *hi;
+    sum.minimum += *lo;
     ++cycles;
   }
-  if (cycles > 0)
-    for (double& v : out) v /= cycles;
-  return out;
+  if (cycles > 0) {
+    sum.maximum /= cycles;
+    sum.minimum /= cycles;
+  }
+  return sum;
+}
+
+// Whether extreme k of `extrema` (alternating, time order) is a peak: higher than a
+// neighbouring extreme, or, alone, higher than the mean of the end frames.
+bool is_peak(std::span<const float> x, const std::vector<int>& extrema, size_t k) {
+  const float v = x[static_cast<size_t>(extrema[k])];
+  if (extrema.size() > 1) return v > x[static_cast<size_t>(extrema[k == 0 ? 1 : k - 1])];
+  return v > 0.5f * (x.front() + x.back());
+}
+
+// The rotation channels' offsets per unit of amount (degrees), channel-major [ch * frames + f];
+// zeros for channels that were not learned.
+std::vector<float> style_offsets(const ChannelCurves& curves, const StyleCoefficients& style) {
+  const size_t frames = static_cast<size_t>(curves.frame_count);
+  std::vector<float> offsets(static_cast<size_t>(curves.channel_count) * frames, 0.f);
+  for (int ch = 0; ch < curves.channel_count; ++ch) {
+    if (!style.learned[ch]) continue;
+    const std::vector<float> x = channel_curve(curves, ch, true);
+    style_offset(x, style.maximum_shift[ch], style.minimum_shift[ch],
+                 std::span<float>(offsets).subspan(ch * frames, frames), ExtremaSettings{}, curves.frame_time);
+  }
+  return offsets;
 }
 }  // namespace
 
@@ -89,8 +109,7 @@ std::vector<int> foot_cycles(const Skeleton& skeleton, const Clip& clip, const L
 }
 
 Status learn_style(const ChannelCurves& neutral, std::span<const int> neutral_cycles,
-                   const ChannelCurves& stylised, std::span<const int> stylised_cycles, StyleCoefficients& out,
-                   int phase_samples) {
+                   const ChannelCurves& stylised, std::span<const int> stylised_cycles, StyleCoefficients& out) {
   if (neutral.layout != stylised.layout)
     return invalid("learn_style: the neutral and stylised clips have different channel layouts");
   for (const auto& [name, cycles] : {std::pair{"neutral", neutral_cycles}, std::pair{"stylised", stylised_cycles}})
@@ -99,51 +118,94 @@ Status learn_style(const ChannelCurves& neutral, std::span<const int> neutral_cy
                      " cycle boundaries; it needs at least two (one whole foot cycle)");
   if (Status st = fits(neutral, "learn_style: the neutral clip"); !st) return st;
   if (Status st = fits(stylised, "learn_style: the stylised clip"); !st) return st;
-  phase_samples = std::max(phase_samples, 8);
   StyleCoefficients s;
   const int n = neutral.channel_count;
-  s.gain.assign(static_cast<size_t>(n), 1.f);
-  s.bias.assign(static_cast<size_t>(n), 0.f);
+  s.maximum_shift.assign(static_cast<size_t>(n), 0.f);
+  s.minimum_shift.assign(static_cast<size_t>(n), 0.f);
   s.learned.assign(static_cast<size_t>(n), 0);
   const std::vector<bool> rotation = rotation_channels(neutral);
   for (int ch = 0; ch < n; ++ch) {
     if (!rotation[ch]) continue;
-    const std::vector<double> a = mean_cycle(channel_curve(neutral, ch, true), neutral_cycles, phase_samples);
-    const std::vector<double> b = mean_cycle(channel_curve(stylised, ch, true), stylised_cycles, phase_samples);
-    double ma = 0.0, mb = 0.0;
-    for (int i = 0; i < phase_samples; ++i) {
-      ma += a[i];
-      mb += b[i];
-    }
-    ma /= phase_samples;
-    mb /= phase_samples;
-    double va = 0.0, vb = 0.0;
-    for (int i = 0; i < phase_samples; ++i) {
-      va += (a[i] - ma) * (a[i] - ma);
-      vb += (b[i] - mb) * (b[i] - mb);
-    }
-    // The gain is the ratio of the swings (the paper's "difference in amplitudes"), which does
-    // not care if a joint peaks a little earlier or later in the stylised cycle. A channel that
-    // does not swing in the neutral walk cannot be scaled: gain 1, bias only.
-    const double gain = va > 1e-6 * phase_samples ? std::clamp(std::sqrt(vb / va), 0.2, 5.0) : 1.0;
-    s.gain[ch] = static_cast<float>(gain);
-    s.bias[ch] = static_cast<float>(mb - ma);
+    const CycleExtremes a = cycle_extremes(channel_curve(neutral, ch, true), neutral_cycles);
+    const CycleExtremes b = cycle_extremes(channel_curve(stylised, ch, true), stylised_cycles);
+    s.maximum_shift[ch] = static_cast<float>(b.maximum - a.maximum);
+    s.minimum_shift[ch] = static_cast<float>(b.minimum - a.minimum);
     s.learned[ch] = 1;
   }
   out = std::move(s);
   return {};
 }
 
+Status learn_style(const Skeleton& skeleton, const Clip& neutral, const Clip& stylised,
+                   const std::vector<JointChannels>& layout, StyleCoefficients& out) {
+  if (layout.size() != skeleton.joints.size())
+    return invalid("learn_style: the layout has " + std::to_string(layout.size()) + " joints; the skeleton has " +
+                   std::to_string(skeleton.joints.size()));
+  std::vector<Limb> legs = find_legs_from_topology(skeleton, &neutral);  // as the foot lock finds them
+  if (legs.empty()) legs = find_legs(skeleton);
+  if (legs.empty()) return invalid("learn_style: no leg was found in the skeleton to mark the walk cycles");
+  const Limb& leg = legs.front();
+  std::vector<int> cycles[2];
+  const Clip* clips[2] = {&neutral, &stylised};
+  for (int i = 0; i < 2; ++i) {
+    cycles[i] = foot_cycles(skeleton, *clips[i], leg);
+    if (cycles[i].size() < 2)
+      return invalid(std::string("learn_style: the ") + (i == 0 ? "neutral" : "stylised") + " walk's foot (joint '" +
+                     skeleton.joints[static_cast<size_t>(leg.end)].name + "') lands " +
+                     std::to_string(cycles[i].size()) + " times; cutting it into cycles needs two landings");
+  }
+  return learn_style(to_channel_curves(skeleton, neutral, layout), cycles[0],
+                     to_channel_curves(skeleton, stylised, layout), cycles[1], out);
+}
+
+void style_offset(std::span<const float> x, float maximum_shift, float minimum_shift, std::span<float> offset,
+                  const ExtremaSettings& extrema_settings, double frame_time) {
+  const float mean_shift = 0.5f * (maximum_shift + minimum_shift);
+  const std::vector<int> extrema = x.size() > 2 ? find_extrema(x, extrema_settings, frame_time) : std::vector<int>{};
+  if (extrema.empty()) {
+    // Nothing to move: the gain-free fallback shifts the whole curve by the mean move.
+    std::fill(offset.begin(), offset.end(), mean_shift);
+    return;
+  }
+  std::vector<int> frames;
+  std::vector<float> values;
+  frames.reserve(extrema.size() + 2);
+  values.reserve(extrema.size() + 2);
+  double peaks = 0.0, troughs = 0.0;
+  int peak_count = 0;
+  std::vector<char> peak(extrema.size());
+  for (size_t k = 0; k < extrema.size(); ++k) {
+    peak[k] = is_peak(x, extrema, k);
+    (peak[k] ? peaks : troughs) += x[static_cast<size_t>(extrema[k])];
+    peak_count += peak[k];
+  }
+  const int trough_count = static_cast<int>(extrema.size()) - peak_count;
+  const auto [lo_it, hi_it] = std::minmax_element(x.begin(), x.end());
+  const double hi = peak_count ? peaks / peak_count : *hi_it, lo = trough_count ? troughs / trough_count : *lo_it;
+  // An end frame moves as far between the two shifts as its value lies between trough and peak.
+  const auto end_shift = [&](float v) {
+    const double t = hi > lo ? std::clamp((v - lo) / (hi - lo), 0.0, 1.0) : 0.5;
+    return static_cast<float>(minimum_shift + t * (maximum_shift - minimum_shift));
+  };
+  frames.push_back(0);
+  values.push_back(end_shift(x.front()));
+  for (size_t k = 0; k < extrema.size(); ++k) {
+    frames.push_back(extrema[k]);
+    values.push_back(peak[k] ? maximum_shift : minimum_shift);
+  }
+  frames.push_back(static_cast<int>(x.size()) - 1);
+  values.push_back(end_shift(x.back()));
+  interpolate_knots(frames, values, offset);
+}
+
 Status apply_style(const ChannelCurves& curves, const StyleCoefficients& style, ChannelCurves& styled, float amount) {
   if (Status st = fits(curves, style, "apply_style"); !st) return st;
+  const std::vector<float> offsets = style_offsets(curves, style);
+  const size_t frames = static_cast<size_t>(curves.frame_count);
   ChannelCurves out = curves;
   for (int ch = 0; ch < curves.channel_count; ++ch) {
     if (!style.learned[ch]) continue;
-    const std::vector<float> x = channel_curve(curves, ch, true);
-    const double mean = mean_of(x);
-    for (int f = 0; f < curves.frame_count; ++f)
-      out.value(f, ch) = static_cast<float>(
-          x[f] + amount * ((style.gain[ch] - 1.0) * (x[f] - mean) + style.bias[ch]));
+    for (int f = 0; f < curves.frame_count; ++f) out.value(f, ch) += amount * offsets[ch * frames + f];
   }
   styled = std::move(out);
   return {};
@@ -162,7 +224,9 @@ Status prepare_style(const Skeleton& skeleton, const ChannelCurves& curves, cons
   ExaggeratedClip e = prepare_exaggeration(skeleton, to_clip(skeleton, curves), &curves, settings);
   const int nj = e.joint_count;
   constexpr float kDegToRad = 3.14159265358979323846f / 180.f;
-  // The offset per unit of amount is apply_style's: (gain - 1) (x - mean(x)) + bias.
+  // The offset per unit of amount is apply_style's.
+  const std::vector<float> offsets = style_offsets(curves, style);
+  const size_t frames = static_cast<size_t>(curves.frame_count);
   for (int j = 0; j < nj; ++j) {
     const JointChannels& jc = curves.layout[j];
     int slot = 0;  // rotation channels in file order are the Euler order's components 0, 1, 2
@@ -170,11 +234,8 @@ Status prepare_style(const Skeleton& skeleton, const ChannelCurves& curves, cons
       if (!is_rotation(jc.channels[k])) continue;
       const int ch = curves.first_channel[j] + k, c = slot++;
       if (!style.learned[ch]) continue;
-      const std::vector<float> x = channel_curve(curves, ch, true);
-      const double mean = mean_of(x);
       for (int f = 0; f < curves.frame_count; ++f)
-        e.offset[(static_cast<size_t>(f) * 3 + c) * nj + j] =
-            static_cast<float>((style.gain[ch] - 1.0) * (x[f] - mean) + style.bias[ch]) * kDegToRad;
+        e.offset[(static_cast<size_t>(f) * 3 + c) * nj + j] = offsets[ch * frames + f] * kDegToRad;
     }
   }
   out = std::move(e);

@@ -194,8 +194,8 @@ TEST(CharacterBadInput, SetSettingsRefusesAndChangesNothing) {
   b.bone_squash = {"Spine", "Nose"};
   bad.push_back({"bone_squash[1]", b});
   b = everything_on();
-  b.style.coefficients.gain = {1.f};
-  b.style.coefficients.bias = {0.f};
+  b.style.coefficients.maximum_shift = {1.f};
+  b.style.coefficients.minimum_shift = {0.f};
   b.style.coefficients.learned = {1};
   bad.push_back({"style.layout", b});
   b = everything_on();

@@ -56,13 +56,26 @@ struct LearnedStyle {
   CharacterStyle style(float amount) const { return {coefficients, layout, amount}; }
 };
 
-// The style is learned as built: the spine's gain and the head's bias, the rest unchanged.
+// The style is learned as built: the spine's peaks and troughs move out by (gain - 1) times their
+// distance from its mean, the head's both move by its bias.
 TEST(CharacterStyle, TheFixtureLearnsTheStyleItWasGiven) {
   const Skeleton s = tailed_walker();
   const LearnedStyle learned(s, swinging(s));
-  EXPECT_NEAR(learned.coefficients.gain[learned.spine_x], kSpineGain, 0.01f);
-  EXPECT_NEAR(learned.coefficients.bias[learned.head_x], kHeadBias, 0.01f);
-  EXPECT_NEAR(learned.coefficients.gain[learned.head_x], 1.f, 1e-3f);
+  const ChannelCurves& n = learned.neutral;
+  double mean = 0.0, top = -1e9, bottom = 1e9;
+  for (int f = 0; f <= 60; ++f) {  // the two cycles learned
+    const float x = n.value(f, learned.spine_x);
+    top = std::max<double>(top, x);
+    bottom = std::min<double>(bottom, x);
+  }
+  for (int f = 0; f < n.frame_count; ++f) mean += n.value(f, learned.spine_x);
+  mean /= n.frame_count;
+  const StyleCoefficients& k = learned.coefficients;
+  EXPECT_GT(top - bottom, 10.0) << "the spine swings";
+  EXPECT_NEAR(k.maximum_shift[learned.spine_x], (kSpineGain - 1.f) * (top - mean), 0.05f);
+  EXPECT_NEAR(k.minimum_shift[learned.spine_x], (kSpineGain - 1.f) * (bottom - mean), 0.05f);
+  EXPECT_NEAR(k.maximum_shift[learned.head_x], kHeadBias, 0.01f);
+  EXPECT_NEAR(k.minimum_shift[learned.head_x], kHeadBias, 0.01f);
 }
 
 // At C = 0 the Character with the style plays the clip the style's own apply_style bakes, at any
@@ -100,7 +113,7 @@ TEST(CharacterStyle, TheStyleChangesThePoseByItsAmount) {
     // The layer reads the clip in the style's channels and the exaggeration in rotation vectors:
     // they agree to float rounding (measured 2e-7 rad).
     EXPECT_LT(worst, 1e-5f) << "amount " << amount;
-    // The head turns by the learned bias times the amount, the spine by up to its swing's
+    // The head turns by the learned shift times the amount, the spine by up to its swing's
     // (gain - 1) times the amount (the walker's spine swings 0.35 rad about X).
     EXPECT_NEAR(head_turn * 180.f / kPi, kHeadBias * std::fabs(amount), 0.2f) << "amount " << amount;
     EXPECT_GT(spine_turn, 0.9f * (kSpineGain - 1.f) * 0.35f * std::fabs(amount)) << "amount " << amount;
@@ -141,7 +154,7 @@ TEST(CharacterStyle, TheDefaultLeavesTheClipAsItWas) {
   settings.springs = {tail_chain()};
   settings.cartoon_filter = 1.5f;
   settings.foot_lock = true;
-  EXPECT_TRUE(settings.style.coefficients.gain.empty());
+  EXPECT_TRUE(settings.style.coefficients.maximum_shift.empty());
   CharacterSettings zero = settings;
   zero.style = LearnedStyle(s, walk).style(0.f);
   Character by_default = make(s, walk, settings), at_zero = make(s, walk, zero);
@@ -177,7 +190,7 @@ TEST(CharacterStyle, AStyleThatDoesNotFitIsRefused) {
   EXPECT_EQ(st.code(), StatusCode::kInvalidArgument);
   EXPECT_NE(st.message().find("style.layout"), std::string::npos) << st.message();
   bad.style = learned.style(1.f);
-  bad.style.coefficients.gain.pop_back();
+  bad.style.coefficients.maximum_shift.pop_back();
   st = ch.set_settings(bad);
   EXPECT_NE(st.message().find("style.coefficients"), std::string::npos) << st.message();
   EXPECT_FALSE(Character::create(s, walk, bad, ch).ok());
