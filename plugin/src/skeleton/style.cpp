@@ -45,14 +45,6 @@ std::vector<float> channel_curve(const ChannelCurves& c, int channel, bool rotat
   return x;
 }
 
-std::vector<bool> rotation_channels(const ChannelCurves& c) {
-  std::vector<bool> r(static_cast<size_t>(c.channel_count), false);
-  for (size_t j = 0; j < c.layout.size(); ++j)
-    for (int k = 0; k < c.layout[j].count; ++k)
-      r[c.first_channel[j] + k] = is_rotation(c.layout[j].channels[k]);
-  return r;
-}
-
 // The mean over whole cycles [b_i, b_i+1] of the curve's highest and lowest value in each.
 struct CycleExtremes {
   double maximum = 0.0, minimum = 0.0;
@@ -71,6 +63,20 @@ CycleExtremes cycle_extremes(const std::vector<float>& x, std::span<const int> b
   if (cycles > 0) {
     sum.maximum /= cycles;
     sum.minimum /= cycles;
+  }
+  return sum;
+}
+
+double middle(const CycleExtremes& e) { return 0.5 * (e.maximum + e.minimum); }
+
+// How far apart two joints' swings sit: the sum over channels of the squared distance of their
+// middles, each on the nearest whole turn (degrees squared).
+double middle_distance(const CycleExtremes* a, const CycleExtremes* b, int count) {
+  double sum = 0.0;
+  for (int r = 0; r < count; ++r) {
+    const double d = middle(b[r]) - middle(a[r]);
+    const double near = d - 360.0 * std::round(d / 360.0);
+    sum += near * near;
   }
   return sum;
 }
@@ -123,14 +129,36 @@ Status learn_style(const ChannelCurves& neutral, std::span<const int> neutral_cy
   s.maximum_shift.assign(static_cast<size_t>(n), 0.f);
   s.minimum_shift.assign(static_cast<size_t>(n), 0.f);
   s.learned.assign(static_cast<size_t>(n), 0);
-  const std::vector<bool> rotation = rotation_channels(neutral);
-  for (int ch = 0; ch < n; ++ch) {
-    if (!rotation[ch]) continue;
-    const CycleExtremes a = cycle_extremes(channel_curve(neutral, ch, true), neutral_cycles);
-    const CycleExtremes b = cycle_extremes(channel_curve(stylised, ch, true), stylised_cycles);
-    s.maximum_shift[ch] = static_cast<float>(b.maximum - a.maximum);
-    s.minimum_shift[ch] = static_cast<float>(b.minimum - a.minimum);
-    s.learned[ch] = 1;
+  for (size_t j = 0; j < neutral.layout.size(); ++j) {
+    const JointChannels& jc = neutral.layout[j];
+    int channels[3], count = 0;
+    for (int k = 0; k < jc.count; ++k)
+      if (is_rotation(jc.channels[k]) && count < 3) channels[count++] = neutral.first_channel[j] + k;
+    if (jc.rotation_count() != count) continue;
+    CycleExtremes a[3], b[3], other[3];
+    for (int r = 0; r < count; ++r) {
+      a[r] = cycle_extremes(channel_curve(neutral, channels[r], true), neutral_cycles);
+      b[r] = cycle_extremes(channel_curve(stylised, channels[r], true), stylised_cycles);
+    }
+    // Three Euler angles name every rotation twice, (x, y, z) and (x + 180, 180 - y, z + 180):
+    // two walks read on different solutions would learn a half turn of every channel. The
+    // stylised walk is read on the solution whose swings' middles lie nearest the neutral's.
+    if (count == 3) {
+      other[0] = {b[0].maximum + 180.0, b[0].minimum + 180.0};
+      other[1] = {180.0 - b[1].minimum, 180.0 - b[1].maximum};
+      other[2] = {b[2].maximum + 180.0, b[2].minimum + 180.0};
+      if (middle_distance(a, other, 3) < middle_distance(a, b, 3))
+        for (int r = 0; r < 3; ++r) b[r] = other[r];
+    }
+    for (int r = 0; r < count; ++r) {
+      const int ch = channels[r];
+      // Each curve is unwrapped from its own first frame: the shifts are taken on the branch
+      // that moves the middle of the swing least, so a style never turns a joint a whole turn.
+      const double turns = std::round((middle(b[r]) - middle(a[r])) / 360.0);
+      s.maximum_shift[ch] = static_cast<float>(b[r].maximum - a[r].maximum - 360.0 * turns);
+      s.minimum_shift[ch] = static_cast<float>(b[r].minimum - a[r].minimum - 360.0 * turns);
+      s.learned[ch] = 1;
+    }
   }
   out = std::move(s);
   return {};

@@ -37,7 +37,10 @@ std::vector<int> foot_cycles(const Skeleton& skeleton, const Clip& clip, const L
 // (at least two boundaries: one whole cycle); writes the coefficients to `out`. For every
 // rotation channel (unwrapped across ±180°) each whole cycle [b_i, b_i+1] gives its highest and
 // lowest value; maximum_shift = mean cycle maximum(stylised) - mean cycle maximum(neutral), and
-// minimum_shift likewise with the minima. Fails with kInvalidArgument when the layouts differ or
+// minimum_shift likewise with the minima, both less the whole turns (360°) that bring the middles
+// of the two swings closest. A joint with three rotation channels has its stylised walk read on
+// whichever of its two Euler solutions, (x, y, z) or (x + 180, 180 - y, z + 180), lies nearest
+// the neutral's (the walks' curves may sit on different Euler branches). Fails with kInvalidArgument when the layouts differ or
 // a clip has no whole cycle; `out` is then unchanged. Costs O(frames * channels).
 Status learn_style(const ChannelCurves& neutral, std::span<const int> neutral_cycles,
                    const ChannelCurves& stylised, std::span<const int> stylised_cycles,
