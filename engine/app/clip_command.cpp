@@ -22,6 +22,7 @@
 #include <glm/geometric.hpp>
 
 #include "clip_render.h"
+#include "style_options.h"
 #include "toonamp/render/device.h"
 #include "toonamp/render/gif.h"
 #include "toonamp/scene/clip.h"
@@ -89,6 +90,7 @@ std::string lower_extension(const std::string& path) {
 
 ClipOptions parse(Args& args, const std::string& command) {
   ClipOptions o;
+  bool style_amount = false;
   while (!args.done()) {
     const std::string a = args.next();
     if (a == "--gif" && command == "clip") {
@@ -131,6 +133,8 @@ ClipOptions parse(Args& args, const std::string& command) {
     } else if (a == "--size" && command == "clip") {
       o.size = parse_size(args.value_of(a), a);
       if (o.size.width < 2) throw UsageError("--size: at least 2 pixels wide (two halves)");
+    } else if (parse_style_option(args, a, o.settings)) {
+      style_amount = style_amount || a == "--style-amount";
     } else if (a.rfind("-", 0) == 0 && a.size() > 1) {
       throw UsageError(command + ": unknown option " + a);
     } else if (o.input.empty()) {
@@ -140,6 +144,7 @@ ClipOptions parse(Args& args, const std::string& command) {
     }
   }
   if (o.input.empty()) throw UsageError(command + ": no input clip given");
+  check_style_options(o.settings, style_amount);
   const std::string ext = lower_extension(o.input);
   if (command == "bake") {
     if (ext != ".bvh") throw UsageError(o.input + ": bake reads a .bvh file");

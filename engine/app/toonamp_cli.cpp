@@ -15,6 +15,7 @@
 
 #include "cli_args.h"
 #include "clip_command.h"
+#include "style_options.h"
 #include "toonamp/render/gif.h"
 #include "toonamp/scene/file_error.h"
 #include "toonamp/scene/player.h"
@@ -333,6 +334,9 @@ int sheet_command(Args& args) {
   return device->validation_messages() == 0 ? 0 : 1;
 }
 
+// The stylised walk's options and command, listed after the rest (style_options.h).
+constexpr const char* kStyleHelpHeading = "\nstylised walk (clip and bake, with AMPLIFY):\n";
+
 int run(int argc, char** argv) {
   if (argc < 2) {
     std::fputs(kUsage, stderr);
@@ -344,12 +348,16 @@ int run(int argc, char** argv) {
   if (command == "sheet") return sheet_command(args);
   if (command == "clip") return clip_command(args);
   if (command == "bake") return bake_command(args);
+  if (command == "style") return style_command(args);
   if (command == "version" || command == "--version") {
     std::printf("toonamp %s\n", toonamp::version());
     return 0;
   }
   if (command == "help" || command == "--help" || command == "-h") {
     std::fputs(kUsage, stdout);
+    std::fputs(kStyleHelpHeading, stdout);
+    std::fputs(kStyleOptionsHelp, stdout);
+    std::fputs(kStyleCommandHelp, stdout);
     return 0;
   }
   throw UsageError("unknown command '" + command + "' (try toonamp --help)");

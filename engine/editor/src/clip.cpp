@@ -111,6 +111,11 @@ void write_clip_sidecar(const std::string& scene_path, const ClipDocument& clip)
   j.add("spring_damping", io::Json::make_float(st.spring_damping));
   j.add("bone_squash", names(st.bone_squash));
   j.add("squash_strength", io::Json::make_float(st.squash_strength));
+  // The stylised walk: the files it comes from (as picked: absolute) and its amount.
+  if (!st.style_reference.empty()) j.add("style", io::Json::make_string(st.style_reference));
+  if (!st.style_neutral.empty()) j.add("style_neutral", io::Json::make_string(st.style_neutral));
+  if (!st.style_table.empty()) j.add("style_table", io::Json::make_string(st.style_table));
+  j.add("style_amount", io::Json::make_float(st.style_amount));
   scene::check_written(io::write_file_atomic(clip_sidecar_path(scene_path), io::write_json(j)));
 }
 
@@ -168,6 +173,17 @@ Status read_clip_sidecar(const std::string& scene_path, std::optional<ClipDocume
     into = std::move(names);
     return {};
   };
+  // The style's files came later too: a sidecar without them has no style. A relative path is the
+  // scene folder's, as the clip's is.
+  const auto path_field = [&](const char* name, std::string& into) -> Status {
+    const io::Json* v = r.optional(name);
+    if (!v) return {};
+    if (Status s = io::read_string(file, *v, name, into); !s) return s;
+    if (into.empty()) return io::error_at(file, *v, std::string(name) + ": an empty path");
+    if (const std::filesystem::path p(into); p.is_relative())
+      into = (std::filesystem::path(scene_path).parent_path() / p).lexically_normal().string();
+    return {};
+  };
   if (Status s = number_field("exaggerate", -scene::kMaxExaggerate, scene::kMaxExaggerate, st.exaggerate); !s) return s;
   if (const io::Json* v = r.optional("mode")) {
     std::string m;
@@ -186,7 +202,10 @@ Status read_clip_sidecar(const std::string& scene_path, std::optional<ClipDocume
         number_field("spring_stiffness", scene::kMinSpringStiffness, scene::kMaxSpringStiffness, st.spring_stiffness),
         number_field("spring_damping", 0.0, scene::kMaxSpringDamping, st.spring_damping),
         names_field("bone_squash", st.bone_squash),
-        number_field("squash_strength", 0.0, scene::kMaxSquashStrength, st.squash_strength), r.finish()})
+        number_field("squash_strength", 0.0, scene::kMaxSquashStrength, st.squash_strength),
+        path_field("style", st.style_reference), path_field("style_neutral", st.style_neutral),
+        path_field("style_table", st.style_table),
+        number_field("style_amount", -scene::kMaxStyleAmount, scene::kMaxStyleAmount, st.style_amount), r.finish()})
     if (!s) return s;
   out = std::move(c);
   return {};
@@ -221,6 +240,9 @@ bool Editor::open_clip(const std::string& path, std::string& error, const std::s
   if (next.path != s.clip.path) {  // but not the joints: they belong to the other skeleton
     next.settings.springs.clear();
     next.settings.bone_squash.clear();
+    next.settings.style_reference.clear();  // the style was picked for that clip's skeleton
+    next.settings.style_neutral.clear();
+    next.settings.style_table.clear();
   }
   // A glTF's first animation is named in the document, so the picker shows it.
   std::string load_error;

@@ -122,6 +122,56 @@ void draw_pose_amplifiers(Editor& e, State& s, const std::function<void(const ch
   ImGui::PopItemWidth();
 }
 
+// The stylised walk (paper §3.3.3): pick a stylised (reference) and a neutral walk of one
+// skeleton, or a saved table; Apply learns it (one undo step; a refusal says why in the status
+// bar). The amount slider is live, one undo step on release.
+void draw_style(Editor& e, State& s, const std::function<void(const char*)>& remember) {
+  if (!s.clip_loaded) return;
+  const scene::ClipSettings& st = s.clip.settings;
+  const std::string* paths[3] = {&st.style_reference, &st.style_neutral, &st.style_table};
+  for (int k = 0; k < 3; ++k)
+    if (s.style_paths_from[k] != *paths[k]) {
+      s.style_paths_from[k] = *paths[k];
+      std::snprintf(s.style_paths[k], sizeof s.style_paths[k], "%s", paths[k]->c_str());
+    }
+  ImGui::TextUnformatted("style (stylised walk):");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Each joint's peaks and troughs move as far as they lie from the neutral walk's in the "
+                      "stylised one (paper section 3.3.3); or load a table saved with toonamp style");
+  const char* labels[3] = {"stylised .bvh##style", "neutral .bvh##style", "or table .json##style"};
+  ImGui::PushItemWidth(190.f);
+  for (int k = 0; k < 3; ++k) {
+    ImGui::InputText(labels[k], s.style_paths[k], sizeof s.style_paths[k]);
+    remember(labels[k]);
+  }
+  ImGui::PopItemWidth();
+  if (ImGui::Button("Apply style")) {
+    scene::ClipSettings next = st;
+    next.style_reference = s.style_paths[0];
+    next.style_neutral = s.style_paths[1];
+    next.style_table = s.style_paths[2];
+    if (next.style_reference.empty() != next.style_neutral.empty() && next.style_table.empty())
+      s.status = "a style needs both walks: the stylised one and the neutral one (or a table)";
+    else e.set_clip_settings(next);  // refused: the status bar says why
+  }
+  remember("Apply style");
+  if (st.has_style()) {
+    ImGui::SameLine();
+    if (ImGui::Button("No style")) {
+      scene::ClipSettings next = st;
+      next.style_reference.clear();
+      next.style_neutral.clear();
+      next.style_table.clear();
+      e.set_clip_settings(next);
+    }
+    remember("No style");
+    ImGui::PushItemWidth(150.f);
+    clip_slider(e, s, "style amount##clip", &scene::ClipSettings::style_amount, -scene::kMaxStyleAmount,
+                scene::kMaxStyleAmount, "%.2f", ImGuiSliderFlags_None, remember);
+    ImGui::PopItemWidth();
+  }
+}
+
 }  // namespace
 
 void open_bake_prompt(State& s) {
@@ -253,6 +303,8 @@ void draw_clip_tab(Editor& e, State& s, const std::function<void(const char*)>& 
   ImGui::Separator();
   draw_pose_amplifiers(e, s, remember);
   ImGui::Separator();
+  draw_style(e, s, remember);
+  ImGui::Separator();
   ImGui::TextWrapped("The curve's handles (paper section 3.4): red, up/down: amplitude C of the extremes. "
                      "Orange, left/right: time near the extremes (right lingers there, left rushes "
                      "through). Purple, down: the cartoon filter's anticipation and follow-through.");
@@ -320,9 +372,9 @@ void draw_clip_curve(Editor& e, State& s, glm::vec2 win, float toolbar_width) {
   ImGui::TextColored(ImVec4(0.95f, 0.65f, 0.2f, 1.f), "time shift = %+.2f (%s)", st.time_shift,
                      st.time_shift > 0.f ? "slower at the extremes" : st.time_shift < 0.f ? "faster at the extremes" : "off");
   ImGui::TextColored(ImVec4(0.7f, 0.5f, 0.95f, 1.f), "cartoon filter A = %.2f", st.cartoon_filter);
-  ImGui::Text("%s%s%s%s%s", st.mode == ExaggerateMode::paper ? "paper mode" : "detail-preserving",
+  ImGui::Text("%s%s%s%s%s%s", st.mode == ExaggerateMode::paper ? "paper mode" : "detail-preserving",
               st.foot_lock ? ", foot lock on" : "", st.jump ? ", jump" : "", st.springs.empty() ? "" : ", springs",
-              st.bone_squash.empty() ? "" : ", bone squash");
+              st.bone_squash.empty() ? "" : ", bone squash", st.has_style() ? ", style" : "");
   const ImVec2 wpos = ImGui::GetWindowPos();
   ImGui::End();
   // The characters are framed in the canvas left of the toolbar and above this panel.

@@ -107,6 +107,10 @@ struct Editor::State {
   enum class FilePopup { none, open, save_as, export_gif, import_png, open_clip, bake_clip, export_clip_gif } file_popup = FilePopup::none;
   bool file_popup_pending = false;  // OpenPopup on the next draw_ui
   char path_buffer[1024] = {};
+  // The Clip tab's style picker: the reference, neutral and table paths as typed, and the
+  // settings' paths they were last filled from (a new clip or an undo fills them again).
+  char style_paths[3][1024] = {};
+  std::string style_paths_from[3];
   std::optional<Editor::Rect> icon_rects[kAmplifierCount];
   std::optional<Editor::Rect> profile_rects[2];
   std::map<std::string, Editor::Rect> control_rects;

@@ -110,9 +110,9 @@ std::string no_such_joint(const Skeleton& skeleton, const std::string& name) {
   return out + " (none is close; the joints are " + list + (skeleton.size() > 8 ? ", ..." : "") + ")";
 }
 
-// The Clip panel's settings in the Character's terms. Reuses `out`'s storage: the same joints
-// again allocate nothing.
-void to_character(const ClipSettings& in, CharacterSettings& out) {
+// The Clip panel's settings (and their loaded style) in the Character's terms. Reuses `out`'s
+// storage: the same joints and style again allocate nothing.
+void to_character(const ClipSettings& in, const CharacterStyle& style, CharacterSettings& out) {
   out.exaggerate = in.exaggerate;
   out.mode = in.mode;
   out.foot_lock = in.foot_lock;
@@ -139,6 +139,13 @@ void to_character(const ClipSettings& in, CharacterSettings& out) {
     out.bone_squash[b].index = -1;
   }
   out.squash.strength = in.squash_strength;
+  out.style.coefficients = style.coefficients;
+  out.style.layout = style.layout;
+  out.style.amount = in.style_amount;
+}
+
+bool same_style_source(const ClipSettings& a, const ClipSettings& b) {
+  return a.style_reference == b.style_reference && a.style_neutral == b.style_neutral && a.style_table == b.style_table;
 }
 
 bool same_joints(const ClipSettings& a, const ClipSettings& b) {
@@ -216,7 +223,8 @@ AmplifiedClip::AmplifiedClip(const ClipSource& source, const ClipSettings& setti
     : source_(source), settings_(settings) {
   if (const std::string bad = check_clip_joints(source.skeleton, settings); !bad.empty())
     throw ClipError(source.path + ": " + bad);
-  to_character(settings, character_settings_);
+  style_ = load_clip_style(source, settings);
+  to_character(settings, style_, character_settings_);
   const Status st = Character::create(borrowed(source.skeleton), borrowed(source.clip), character_settings_, character_);
   if (!st) throw ClipError(source.path + ": " + st.message());
 }
@@ -228,15 +236,24 @@ bool AmplifiedClip::set(const ClipSettings& settings, std::string* error) {
       if (error) *error = bad;
       return false;
     }
+  CharacterStyle style;
+  const bool new_style = !same_style_source(settings, settings_);
+  if (new_style) try {
+      style = load_clip_style(source_, settings);
+    } catch (const std::runtime_error& e) {
+      if (error) *error = e.what();
+      return false;
+    }
   const CharacterSettings before = character_settings_;
-  to_character(settings, character_settings_);
+  to_character(settings, new_style ? style : style_, character_settings_);
   if (const Status st = character_.set_settings(character_settings_); !st) {
     character_settings_ = before;
     if (error) *error = st.message();
     return false;
   }
   settings_ = settings;
-  if (new_joints) played_ = false;
+  if (new_style) style_ = std::move(style);
+  if (new_joints || new_style) played_ = false;
   return true;
 }
 

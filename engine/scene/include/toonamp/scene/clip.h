@@ -85,6 +85,13 @@ struct ClipSettings {
   // `squash_strength` of stretch per bone length per second of speed.
   std::vector<std::string> bone_squash;
   float squash_strength = 0.04f;
+  // The stylised walk (paper §3.3.3): each joint's peaks and troughs moved as far as they lie
+  // apart in a neutral and a stylised (reference) walk of one skeleton, both BVH; or as a saved
+  // coefficient table (toonamp/io/style_table.h) says. Off when all three paths are empty;
+  // a table wins over a pair. `style_amount` scales the moves, live (0 = the clip, 1 = the style).
+  std::string style_reference, style_neutral, style_table;
+  float style_amount = 1.f;
+  bool has_style() const { return !style_table.empty() || !style_reference.empty(); }
   friend bool operator==(const ClipSettings&, const ClipSettings&) = default;
 };
 
@@ -97,6 +104,7 @@ inline constexpr float kMaxCartoonFilter = 10.f;
 inline constexpr float kMinSpringStiffness = 0.1f, kMaxSpringStiffness = 8.f;  // Hz
 inline constexpr float kMaxSpringDamping = 2.f;
 inline constexpr float kMaxSquashStrength = 1.f;
+inline constexpr float kMaxStyleAmount = 3.f;  // past three times the learned moves, walks fall apart
 
 // Takes a skeleton and settings; returns what is wrong with the joints the springs and bone
 // squash name ("" when nothing is): a name the skeleton lacks (with the joints of close names),
@@ -106,6 +114,20 @@ std::string check_clip_joints(const Skeleton& skeleton, const ClipSettings& sett
 // Takes a skeleton and a name; returns up to `most` joint names that look like it (any case:
 // one contains the other, or a few letters differ), closest first.
 std::vector<std::string> close_joint_names(const Skeleton& skeleton, const std::string& name, int most = 5);
+
+// Takes the clip to style and the settings' style paths; returns the style fitted to the clip's
+// skeleton and channels (CharacterSettings::style, amount 1), empty coefficients when the
+// settings have no style. A pair is learned (learn_style: cycles from a foot's landings) then
+// matched to the clip by joint name; a table is matched by name. Throws InputError for a file
+// that cannot be read or is malformed (file:line:column) and ClipError when only one of the pair
+// is given, the pair's skeletons differ, or the clip lacks a joint or channel the style moves
+// (naming the joint). Costs two BVH reads and learn_style, or a table read; allocates.
+CharacterStyle load_clip_style(const ClipSource& source, const ClipSettings& settings);
+
+// Takes the style source (a table, else the pair) and a path; learns or reads it, then writes
+// it as a table by joint name (atomically). Throws as load_clip_style, and std::runtime_error
+// for a failed write (the previous file is untouched).
+void save_clip_style(const ClipSettings& settings, const std::string& path);
 
 // A source prepared for live amplification: a thin user of the plugin's toonamp::Character, so
 // the CLI and the editor pose a clip with the very code a game steps. Keeps a reference to the
@@ -120,11 +142,13 @@ class AmplifiedClip {
   AmplifiedClip(const AmplifiedClip&) = delete;
   AmplifiedClip& operator=(const AmplifiedClip&) = delete;
 
-  // New settings take effect at the next pose_at or play_to. C, mode, foot lock, A and the
-  // springs' and squash's numbers cost nothing; a new time-shift amount rebuilds the retiming
+  // New settings take effect at the next pose_at or play_to. C, mode, foot lock, A, the style's
+  // amount and the springs' and squash's numbers cost nothing; new style paths load and learn
+  // the style (load_clip_style) and rebuild its curves; a new time-shift amount rebuilds the retiming
   // table (O(frames * extremes), no clip is re-baked); new spring or squash joints rebuild those
   // and rewind the playing. Returns false, keeping the previous settings, for a setting that is
-  // not finite or joints that cannot carry it; then `error` (if given) says why.
+  // not finite, joints that cannot carry it or a style that does not load; then `error` (if
+  // given) says why.
   bool set(const ClipSettings& settings, std::string* error = nullptr);
   const ClipSettings& settings() const { return settings_; }
 
@@ -172,6 +196,7 @@ class AmplifiedClip {
   const ClipSource& source_;
   ClipSettings settings_;
   CharacterSettings character_settings_;  // settings_ in the Character's terms (kept: no allocation)
+  CharacterStyle style_;                  // settings_'s style, loaded (load_clip_style)
   Character character_;
   // play_to's state: whether it has played since rewind, the frame it steps by, the clip time
   // of its last pose.
