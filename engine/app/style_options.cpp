@@ -2,6 +2,7 @@
 
 #include "style_options.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>

@@ -23,19 +23,18 @@ float angle_between(const glm::quat& a, const glm::quat& b) {
   return 2.f * std::atan2(glm::length(glm::vec3(d.x, d.y, d.z)), std::fabs(d.w));
 }
 
-// The walk with its spine swinging 12 degrees further each way about its first rotation channel.
+// The walk with its spine's twist (its third channel, Yrotation) swinging twice as far about 0 and
+// turned 4 degrees further: its peaks move 6.4 degrees, its troughs 1.6.
 std::string write_stylised_walk(const test::TempDir& dir) {
   io::Bvh walk;
   EXPECT_TRUE(io::read_bvh(kWalk, walk).ok());
   const int spine = walk.skeleton.find("Spine");
   EXPECT_GE(spine, 0);
-  const int ch = walk.curves.first_channel[spine];
-  double mean = 0.0;
-  for (int f = 0; f < walk.curves.frame_count; ++f) mean += walk.curves.value(f, ch);
-  mean /= walk.curves.frame_count;
+  const int ch = walk.curves.first_channel[spine] + 2;
+  EXPECT_EQ(walk.curves.layout[spine].channels[2], Channel::y_rotation);
   for (int f = 0; f < walk.curves.frame_count; ++f) {
     float& v = walk.curves.value(f, ch);
-    v = float(mean + 2.0 * (v - mean) + 3.0);
+    v = 2.f * v + 4.f;
   }
   const std::string path = dir.file("swagger.bvh");
   EXPECT_TRUE(io::write_bvh(path, walk.skeleton, walk.curves).ok());
