@@ -81,6 +81,13 @@ double middle_distance(const CycleExtremes* a, const CycleExtremes* b, int count
   return sum;
 }
 
+// How many of the boundaries' cycles [b_i, b_i+1] are whole cycles inside a clip of `frames`.
+int whole_cycles(std::span<const int> bounds, int frames) {
+  int n = 0;
+  for (size_t i = 0; i + 1 < bounds.size(); ++i) n += bounds[i] >= 0 && bounds[i] < bounds[i + 1] && bounds[i + 1] < frames;
+  return n;
+}
+
 // Whether extreme k of `extrema` (alternating, time order) is a peak: higher than a
 // neighbouring extreme, or, alone, higher than the mean of the end frames.
 bool is_peak(std::span<const float> x, const std::vector<int>& extrema, size_t k) {
@@ -124,6 +131,10 @@ Status learn_style(const ChannelCurves& neutral, std::span<const int> neutral_cy
                      " cycle boundaries; it needs at least two (one whole foot cycle)");
   if (Status st = fits(neutral, "learn_style: the neutral clip"); !st) return st;
   if (Status st = fits(stylised, "learn_style: the stylised clip"); !st) return st;
+  if (whole_cycles(neutral_cycles, neutral.frame_count) == 0 || whole_cycles(stylised_cycles, stylised.frame_count) == 0)
+    return invalid(std::string("learn_style: the ") +
+                   (whole_cycles(neutral_cycles, neutral.frame_count) == 0 ? "neutral" : "stylised") +
+                   " clip's cycle boundaries make no whole cycle inside it (they must rise, within its frames)");
   StyleCoefficients s;
   const int n = neutral.channel_count;
   s.maximum_shift.assign(static_cast<size_t>(n), 0.f);

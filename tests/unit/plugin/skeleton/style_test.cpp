@@ -199,6 +199,9 @@ TEST(Style, RefusesMismatchedLayouts) {
   EXPECT_NE(st.message().find("different channel layouts"), std::string::npos) << st.message();
   st = learn_style(a, std::vector<int>{0}, a, cycles, out);
   EXPECT_NE(st.message().find("the neutral clip has 1 cycle boundaries"), std::string::npos) << st.message();
+  st = learn_style(a, std::vector<int>{5, 20}, a, cycles, out);
+  EXPECT_NE(st.message().find("the neutral clip's cycle boundaries make no whole cycle"), std::string::npos)
+      << st.message();
   EXPECT_EQ(out.maximum_shift, std::vector<float>{7.f}) << "a refusal leaves the output alone";
 }
 
