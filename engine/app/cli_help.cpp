@@ -6,6 +6,7 @@
 
 #include "cli_args.h"
 #include "clip_options.h"
+#include "style_options.h"
 
 namespace toonamp::cli {
 
@@ -63,6 +64,7 @@ std::string amplify_help() {
     if (o.needs) what += "; only with " + std::string(o.needs) + " (alone it does nothing)";
     out += option_line(std::string(o.flag) + (*o.value ? std::string(" ") + o.value : ""), what);
   }
+  out += kStyleOptionsHelp;
   out += "      An unknown joint name is bad input (exit 2); the message lists the close names.\n";
   return out;
 }
@@ -129,13 +131,14 @@ std::string command_help(const std::string& command) {
   if (command == "clip") return head + clip_help() + amplify_help();
   if (command == "bake") return head + bake_help();
   if (command == "version") return head + version_help();
+  if (command == "style") return head + kStyleCommandHelp;
   return "";
 }
 
 std::string full_help() {
   return "usage: toonamp <command> [options]   (toonamp <command> --help: that command alone)\n\n"
          "commands:\n" +
-         render_help() + sheet_help() + clip_help() + bake_help() + version_help() +
+         render_help() + sheet_help() + clip_help() + bake_help() + kStyleCommandHelp + version_help() +
          "\n"
          "environment:\n"
          "  TOONAMP_DEVICE=<substring>  use the Vulkan device whose name contains it\n"

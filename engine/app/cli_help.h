@@ -7,7 +7,7 @@
 
 namespace toonamp::cli {
 
-// Takes a command's name (render, sheet, clip, bake, version); returns its help, or "" for a
+// Takes a command's name (render, sheet, clip, bake, style, version); returns its help, or "" for a
 // name that is no command.
 std::string command_help(const std::string& command);
 

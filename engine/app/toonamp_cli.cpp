@@ -17,6 +17,7 @@
 #include "cli_args.h"
 #include "cli_help.h"
 #include "clip_command.h"
+#include "style_options.h"
 #include "toonamp/render/gif.h"
 #include "toonamp/scene/file_error.h"
 #include "toonamp/scene/player.h"
@@ -304,6 +305,7 @@ int run(int argc, char** argv) {
   if (command == "sheet") return sheet_command(args);
   if (command == "clip") return clip_command(args);
   if (command == "bake") return bake_command(args);
+  if (command == "style") return style_command(args);
   if (command == "version" || command == "--version") {
     std::printf("toonamp %s\n", toonamp::version());
     return 0;

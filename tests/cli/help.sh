@@ -21,12 +21,12 @@ help_of() { awk -v f="$1" 'index($0, "      " f " ") == 1 || $0 == "      " f {o
 
 for flag in --exaggerate --mode --cartoon-filter --time-shift --foot-lock --feet-together --jump --springs \
             --spring-stiffness --spring-damping --bone-squash --squash-strength --clip --size --phase --gif --out \
-            --frames --overlay --columns --cell; do
+            --frames --overlay --columns --cell --style --style-neutral --style-table --style-amount; do
   [ -n "$(help_of "$flag")" ] && echo "ok   --help lists $flag" || fail "--help does not list $flag"
 done
 # Every number's range, as the parser says it.
 for flag in --exaggerate --cartoon-filter --time-shift --feet-together --spring-stiffness --spring-damping \
-            --squash-strength; do
+            --squash-strength --style-amount; do
   "$cli" bake "$walk" -o "$tmp/x.bvh" "$flag" 1e9 >/dev/null 2>"$tmp/stderr"
   range="$(sed -n 's/.*expected a number from \(.* to [^ ]*\)$/\1/p' "$tmp/stderr")"
   if [ -z "$range" ]; then
@@ -38,13 +38,14 @@ for flag in --exaggerate --cartoon-filter --time-shift --feet-together --spring-
   fi
 done
 for pair in "--feet-together --foot-lock" "--spring-stiffness --springs" "--spring-damping --springs" \
-            "--squash-strength --bone-squash" "--phase --out"; do
+            "--squash-strength --bone-squash" "--phase --out" \
+            "--style-neutral --style" "--style-amount --style"; do
   set -- $pair
   help_of "$1" "$tmp/clip_help" | grep -qF -- "only with $2" && echo "ok   help: $1 only with $2" || fail "help: $1 does not say it needs $2"
 done
 
 # Each command's own help, on stdout, exit 0; the same from `toonamp help COMMAND`.
-for command in render sheet clip bake version; do
+for command in render sheet clip bake style version; do
   for how in "$command --help" "$command -h" "help $command"; do
     if "$cli" $how >"$tmp/one" 2>"$tmp/stderr" && [ ! -s "$tmp/stderr" ] && grep -q "^usage: toonamp $command" "$tmp/one"; then
       echo "ok   toonamp $how"
