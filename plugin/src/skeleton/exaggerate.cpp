@@ -54,14 +54,19 @@ glm::vec3 unwrapped_rotation_vector(const glm::quat& median, const glm::quat& q,
 // How close to an end of the clip an extreme makes that end hold its offset.
 constexpr double kEndHold = 0.25;  // seconds
 
+// How close (degrees) a curve's first and last frames must be for its ends to meet: a loop.
+constexpr float kEndsMeet = 0.5f;
+
 // The frames eq. (1)'s offsets are keyed at: the extremes (sorted), and each end frame unless an
 // extreme lies within kEndHold of it; that end then holds the extreme's offset. Many exports
 // start on a reference pose (a T-pose a frame before the take): keyed itself, it would be pushed
 // one way and the next beat the other within a frame, a pop on top of the source's own jump.
-std::vector<int> offset_knots(std::span<const int> extremes, int n, double frame_time) {
+// Where the ends meet (a loop: no reference pose there) both are keyed, as themselves, so the
+// exaggerated loop meets itself too.
+std::vector<int> offset_knots(std::span<const int> extremes, int n, double frame_time, bool ends_meet) {
   std::vector<int> knots;
   knots.reserve(extremes.size() + 2);
-  const int hold = frame_time > 0.0 ? static_cast<int>(kEndHold / frame_time) : 0;
+  const int hold = frame_time > 0.0 && !ends_meet ? static_cast<int>(kEndHold / frame_time) : 0;
   if (n > 0 && (extremes.empty() || extremes.front() > hold)) knots.push_back(0);
   knots.insert(knots.end(), extremes.begin(), extremes.end());
   if (n > 1 && (extremes.empty() || extremes.back() < n - 1 - hold)) knots.push_back(n - 1);
@@ -112,7 +117,7 @@ ChannelExaggeration exaggerate_curve(std::span<const float> x, ExaggerateMode mo
   c.minimum = *lo;
   c.maximum = *hi;
   c.extrema = find_extrema(x, extrema, frame_time);
-  const std::vector<int> knots = offset_knots(c.extrema, n, frame_time);
+  const std::vector<int> knots = offset_knots(c.extrema, n, frame_time, std::fabs(x[n - 1] - x[0]) <= kEndsMeet);
   std::vector<float> knot_offset(knots.size());
   for (size_t k = 0; k < knots.size(); ++k) knot_offset[k] = factor(x[knots[k]], c);
   interpolate_knots(knots, knot_offset, offset);
@@ -183,10 +188,13 @@ ChannelExaggeration exaggerate_joint(std::span<const glm::vec3> r, const Exagger
   std::sort(knots.begin(), knots.end());
   knots.erase(std::unique(knots.begin(), knots.end()), knots.end());
   summary.extrema = knots;  // interior frames only (find_extrema never gives the ends)
-  knots = offset_knots(summary.extrema, n, frame_time);
+  const bool ends_meet = n > 1 && glm::length(r[n - 1] - r[0]) <= kEndsMeet;
+  knots = offset_knots(summary.extrema, n, frame_time, ends_meet);
   const float scale = summary.maximum > 1e-3f ? 1.f / summary.maximum : 0.f;
-  const std::vector<glm::vec3> soft =
+  std::vector<glm::vec3> soft =
       smoothed(r, frame_time > 0.0 ? static_cast<float>(settings.extrema.smoothing / frame_time) : 0.f);
+  // (The smoothing renormalises at each end on its own side: a loop's ends share one value.)
+  if (ends_meet) soft[0] = soft[n - 1] = 0.5f * (soft[0] + soft[n - 1]);
   std::vector<float> knot_offset(knots.size());
   for (int c = 0; c < 3; ++c) {
     base[c].resize(n);

@@ -203,5 +203,44 @@ TEST(ExaggerateWrap, BakeKeepsTheSourcesEulerSolution) {
   EXPECT_GT(plain_worst, 90.0);  // the other solution: what a bake wrote before
 }
 
+// A looping clip whose extremes lie near its ends (within the hold that keeps a capture's
+// reference pose from popping): exaggerated in either mode and rotation space, its last frame is
+// still its first, so a game looping it sees no seam; a take whose ends do not meet keeps the
+// hold.
+TEST(ExaggerateLoop, ALoopStaysSeamless) {
+  const Skeleton s = two_joints();
+  Clip clip;
+  clip.frame_time = 1.0 / 30.0;
+  clip.frame_count = 61;  // two seconds, frame 60 = frame 0
+  clip.joint_count = 2;
+  for (int f = 0; f < clip.frame_count; ++f) {
+    // Peaks at 0.1 s past the start and before the end: inside the 0.25 s hold.
+    const float phase = kTwoPi * float(f) / 60.f;
+    const glm::vec3 hip(25.f * std::sin(phase + 1.2f), 10.f * std::sin(2.f * phase + 0.4f), 6.f * std::cos(phase));
+    clip.rotations.push_back(from_rotation_vector(glm::radians(hip)));
+    clip.rotations.push_back(from_rotation_vector(glm::radians(glm::vec3(30.f + 25.f * std::sin(phase - 1.2f), 0.f, 0.f))));
+    clip.translations.push_back(glm::vec3(0.f));
+    clip.translations.push_back(glm::vec3(0, -1, 0));
+  }
+  const ChannelCurves curves = to_channel_curves(s, clip, {root_channels(), joint_channels()});
+  for (const ExaggerateMode mode : {ExaggerateMode::detail_preserving, ExaggerateMode::paper})
+    for (const RotationSpace space : {RotationSpace::rotation_vectors, RotationSpace::euler_channels}) {
+      ExaggerateSettings settings;
+      settings.mode = mode;
+      settings.space = space;
+      const ExaggeratedClip e = prepare_exaggeration(s, clip, &curves, settings);
+      Pose first, last;
+      first.rotations.resize(2), first.translations.resize(2);
+      last.rotations.resize(2), last.translations.resize(2);
+      for (const float c : {10.f, 30.f}) {
+        sample(e, c, 0.0, first);
+        sample(e, c, clip.duration(), last);
+        for (int j = 0; j < 2; ++j)
+          EXPECT_LT(degrees_between(first.rotations[std::size_t(j)], last.rotations[std::size_t(j)]), 0.05)
+              << "joint " << j << " at C = " << c << ", mode " << int(mode) << ", space " << int(space);
+      }
+    }
+}
+
 }  // namespace
 }  // namespace toonamp
