@@ -33,26 +33,39 @@ void ClipPreview::ensure_characters(const editor::Editor::ClipView& v) {
   size_weights(v.source->clip, pose_);  // the clip's morph weights reach the characters
 }
 
-void ClipPreview::frame_camera(const editor::Editor::ClipView& v, glm::vec2 origin, glm::vec2 size) {
+void ClipPreview::frame_camera(const editor::Editor::ClipView& v, glm::vec2 origin, glm::vec2 size,
+                               bool keep_if_it_fits) {
   const ClipExtent e = measure_clip(*characters_, *v.clip);
   // Left to right along the way the character travels (else the box's longer side, +X).
   glm::vec3 across = glm::length(e.travel) > 0.f ? glm::normalize(e.travel) : glm::vec3(1.f, 0.f, 0.f);
   if (glm::length(e.travel) == 0.f && e.original.size().z > e.original.size().x) across = {0.f, 0.f, 1.f};
-  shift_ = glm::vec3(0.f);
-  bounds_ = render::Bounds{};
+  glm::vec3 shift(0.f);
+  render::Bounds bounds;
   auto add = [&](const render::Bounds& b, glm::vec3 by) {
-    bounds_.add(b.min + by);
-    bounds_.add(b.max + by);
+    bounds.add(b.min + by);
+    bounds.add(b.max + by);
   };
   if (v.show == editor::ClipShow::side_by_side) {
     const glm::vec3 s = e.original.size();
     const float along = std::abs(across.x) * s.x + std::abs(across.z) * s.z;
-    shift_ = across * (along + 0.35f * std::max(s.y, 1e-3f));
+    shift = across * (along + 0.35f * std::max(s.y, 1e-3f));
     add(e.original, {});
-    add(e.amplified, shift_);
+    add(e.amplified, shift);
   } else {
     add(v.show == editor::ClipShow::original ? e.original : e.amplified, {});
   }
+  // (Fits: every corner of the new box is on screen, inside the viewport, under the old camera.)
+  bool fits = !bounds_.empty() && !bounds.empty();
+  for (int k = 0; k < 8 && fits; ++k) {
+    const glm::vec3 corner((k & 1) ? bounds.max.x : bounds.min.x, (k & 2) ? bounds.max.y : bounds.min.y,
+                           (k & 4) ? bounds.max.z : bounds.min.z);
+    const glm::vec3 p = camera_.project(corner);
+    fits = p.x >= origin.x && p.y >= origin.y && p.x <= origin.x + size.x && p.y <= origin.y + size.y;
+  }
+  if (keep_if_it_fits && fits && across == across_ && shift == shift_) return;
+  bounds_ = bounds;
+  shift_ = shift;
+  across_ = across;
   render::SideViewSettings view;
   view.travel = across;
   ground_ = ground_point(e, bounds_);
@@ -70,7 +83,7 @@ const ShellContent::CanvasMeshes* ClipPreview::update(const editor::Editor::Clip
   // Re-framed when the clip, the committed settings, what is shown or the viewport change (not
   // while a handle moves: the camera holds still under the user's drag).
   if (settings_version_ != v.settings_version || show_ != v.show || port != framed_for_) {
-    frame_camera(v, lo, hi - lo);
+    frame_camera(v, lo, hi - lo, show_ == v.show && port == framed_for_ && settings_version_ != 0);
     settings_version_ = v.settings_version;
     show_ = v.show;
     framed_for_ = port;

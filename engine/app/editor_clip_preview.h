@@ -26,7 +26,10 @@ class ClipPreview {
   void export_gif(render::StrokeRenderer& renderer, const editor::Editor::ClipView& view, const std::string& path);
 
  private:
-  void frame_camera(const editor::Editor::ClipView& view, glm::vec2 origin, glm::vec2 size);
+  // Frames the camera on the clip as `view` shows it. With `keep_if_it_fits` (only the settings
+  // changed), the camera stays where it is while the characters are still all on screen under
+  // it: the original does not jump while the animator changes the amplified one.
+  void frame_camera(const editor::Editor::ClipView& view, glm::vec2 origin, glm::vec2 size, bool keep_if_it_fits);
   void ensure_characters(const editor::Editor::ClipView& view);
 
   std::optional<ClipCharacters> characters_;
@@ -34,7 +37,8 @@ class ClipPreview {
   editor::ClipShow show_ = editor::ClipShow::side_by_side;
   glm::vec4 framed_for_{-1.f};  // viewport (fb pixels) the camera was framed for
   render::Camera camera_;
-  render::Bounds bounds_;
+  render::Bounds bounds_;  // what the camera framed (world)
+  glm::vec3 across_{1.f, 0.f, 0.f};  // the direction it framed the travel along
   glm::vec3 ground_{0.f};  // a point of the ground line (ground_point)
   glm::vec3 shift_{0.f};  // where the amplified character stands beside the original (world)
   Pose pose_;
