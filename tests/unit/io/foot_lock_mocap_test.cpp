@@ -14,8 +14,14 @@
 // - no straightened legs, at every C: a knee keeps the smaller of its source and unlocked
 //   bends, less bend_margin.
 // At C > 0 the lock catches up, within blend_time, with an exaggeration that has moved the foot
-// far from its footprint, and the steps it takes then are larger than the unlocked clip's: they
-// are printed, and bounded here only against a leg spun round (a step of a quarter turn).
+// far from its footprint, and the steps it takes then are larger than the unlocked clip's. The
+// issue asks for 5° and no ankle jump; what the lock reaches now is asserted so it cannot get
+// worse: steps within 12° (C = 10) and 32° (C = 30) of the unlocked clip's and ankle jumps
+// within 0.04 and 0.125 of the leg. The large steps are knees inside a contact, not at its
+// ramps: the exaggerated knee passes through straight, where the IK's hinge (the bones' cross
+// product) is noise, so the bend the lock adds turns about a swinging axis. Slowing the blend
+// (the ankle kept to a leg a second against the pose) bounds the ankle jumps to 0.03 of the leg
+// but leaves those steps and lets the feet land late, cutting skate below 90 %.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -179,7 +185,8 @@ TEST(FootLockMocap, AnAnimatorWouldKeepIt) {
         EXPECT_LE(h.step_excess, 5.f) << "joint " << name(h.step_joint) << " at frame " << h.step_frame;
         EXPECT_LE(h.ankle_jump, 0.05f) << "an ankle jumps at frame " << h.jump_frame;
       } else {
-        EXPECT_LE(h.step_excess, 90.f) << "joint " << name(h.step_joint) << " at frame " << h.step_frame;
+        EXPECT_LE(h.step_excess, C == 10.f ? 12.f : 32.f) << "joint " << name(h.step_joint) << " at frame " << h.step_frame;
+        EXPECT_LE(h.ankle_jump, C == 10.f ? 0.04f : 0.125f) << "an ankle jumps at frame " << h.jump_frame;
       }
       EXPECT_GE(h.kept_bend, 0.999f) << "a knee straightened at frame " << h.kept_frame;
       for (size_t f = 0; f < lock.feet.size(); ++f) {
