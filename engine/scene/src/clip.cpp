@@ -226,7 +226,9 @@ AmplifiedClip::AmplifiedClip(const ClipSource& source, const ClipSettings& setti
     throw ClipError(source.path + ": " + bad);
   style_ = load_clip_style(source, settings);
   to_character(settings, style_, character_settings_);
-  const Status st = Character::create(borrowed(source.skeleton), borrowed(source.clip), character_settings_, character_);
+  // The file's own channels (a BVH's), which paper mode exaggerates.
+  const Status st = Character::create(borrowed(source.skeleton), borrowed(source.clip),
+                                      source.curves ? borrowed(*source.curves) : nullptr, character_settings_, character_);
   if (!st) throw ClipError(source.path + ": " + st.message());
 }
 

@@ -91,6 +91,8 @@ struct CharacterPlacement {
 struct CharacterSettings {
   // --- the clip's amplifiers (live: changing them costs nothing, except the time shift) ---
   float exaggerate = 15.f;  // C, degrees (paper eq. 1); 0 = the clip as it is
+  // Detail mode works on rotation vectors; paper mode on the clip's Euler channels (the file's
+  // own when create() is given them), as the paper did in Maya.
   ExaggerateMode mode = ExaggerateMode::detail_preserving;
   // Jump (paper §3.3.2): C also raises the root's apexes and deepens its landings, with a
   // rebound; the highest apex rises by C / 90 deg of the root's median height.
@@ -150,6 +152,13 @@ class TOONAMP_API Character {
   // any Character holds them). Fails with kInvalidArgument for a null pointer too.
   static Status create(std::shared_ptr<const Skeleton> skeleton, std::shared_ptr<const Clip> clip,
                        const CharacterSettings& settings, Character& out);
+  // The same with the clip's own channel curves (a BVH's, of which `clip` is to_clip), which
+  // paper mode reads: eq. (1) on the Euler channels the file stores, on its branch. Null, or
+  // curves whose joints or frames differ from the clip's, = the clip read in three Z X Y
+  // rotation channels per joint (what a clip without a file's channels, e.g. glTF, gets).
+  static Status create(std::shared_ptr<const Skeleton> skeleton, std::shared_ptr<const Clip> clip,
+                       std::shared_ptr<const ChannelCurves> curves, const CharacterSettings& settings,
+                       Character& out);
 
   // True once create() succeeded.
   bool valid() const { return impl_ != nullptr; }
@@ -166,7 +175,7 @@ class TOONAMP_API Character {
   const CharacterSettings& settings() const;
 
   // Takes another clip of the same skeleton (copied; or shared, which must not change while any
-  // Character holds it) and plays it from its start with the same settings: every stage is
+  // Character holds it; paper mode reads it in the usual channels, create()'s curves are dropped) and plays it from its start with the same settings: every stage is
   // prepared again for it as create() does (legs not named are found again), the outputs show its
   // first pose at once (time() is 0), and the placement and the springs' motion go on (a tail swinging as a walk turns into a run
   // swings on; the body's jump between the two clips swings it as any movement would, reset()

@@ -20,17 +20,34 @@ std::vector<Limb> find_character_legs(const Skeleton& skeleton, const Clip& clip
   return legs;
 }
 
+namespace {
+// The clip's Euler channels for paper mode: its own curves where they fit it, else the clip read
+// in the usual layout (three Z X Y rotation channels on every joint but an End Site).
+ChannelCurves paper_curves(const Skeleton& skeleton, const Clip& clip, const ChannelCurves* curves) {
+  if (curves && static_cast<int>(curves->layout.size()) == skeleton.size() && curves->frame_count == clip.frame_count)
+    return *curves;
+  std::vector<JointChannels> layout;
+  for (const Joint& j : skeleton.joints) layout.push_back(j.end_site ? JointChannels{} : joint_channels());
+  return to_channel_curves(skeleton, clip, layout);
+}
+}  // namespace
+
 Status prepare_amplified_clip(std::shared_ptr<const Skeleton> skeleton_ptr, std::shared_ptr<const Clip> clip_ptr,
-                              std::vector<Limb> legs, const CharacterSettings& settings, AmplifiedClip& out) {
+                              std::shared_ptr<const ChannelCurves> curves, std::vector<Limb> legs, const CharacterSettings& settings, AmplifiedClip& out) {
   AmplifiedClip a;
   a.skeleton = std::move(skeleton_ptr);
   a.clip = std::move(clip_ptr);
+  a.curves = std::move(curves);
   const Skeleton& skeleton = *a.skeleton;
   const Clip& clip = *a.clip;
+  // Paper mode is the paper's reading, eq. (1) on the Euler channels an animator keys (the
+  // source's own, so its branch and numbers); detail mode works on rotation vectors.
+  const ChannelCurves channels = paper_curves(skeleton, clip, a.curves.get());
   for (ExaggerateMode mode : {ExaggerateMode::paper, ExaggerateMode::detail_preserving}) {
     ExaggerateSettings es;
     es.mode = mode;
-    a.exaggerated[mode_index(mode)] = prepare_exaggeration(skeleton, clip, nullptr, es);
+    if (mode == ExaggerateMode::paper) es.space = RotationSpace::euler_channels;
+    a.exaggerated[mode_index(mode)] = prepare_exaggeration(skeleton, clip, &channels, es);
     JumpSettings js;
     js.mode = mode;
     a.jump[mode_index(mode)] = prepare_jump(skeleton, clip, js);

@@ -162,6 +162,12 @@ Status Character::create(const Skeleton& skeleton, const Clip& clip, const Chara
 
 Status Character::create(std::shared_ptr<const Skeleton> skeleton, std::shared_ptr<const Clip> clip,
                          const CharacterSettings& settings, Character& out) {
+  return create(std::move(skeleton), std::move(clip), nullptr, settings, out);
+}
+
+Status Character::create(std::shared_ptr<const Skeleton> skeleton, std::shared_ptr<const Clip> clip,
+                         std::shared_ptr<const ChannelCurves> curves, const CharacterSettings& settings,
+                         Character& out) {
   if (!skeleton) return invalid("Character::create: the skeleton is null");
   if (!clip) return invalid("Character::create: the clip is null");
   if (Status st = check_skeleton_and_clip("Character::create", *skeleton, *clip); !st) return st;
@@ -177,7 +183,8 @@ Status Character::create(std::shared_ptr<const Skeleton> skeleton, std::shared_p
   forward_kinematics(*skeleton, m->pose, m->model);
   m->inverse_rest.resize(m->model.size());
   for (size_t j = 0; j < m->model.size(); ++j) m->inverse_rest[j] = glm::inverse(m->model[j]);
-  if (Status st = detail::prepare_amplified_clip(std::move(skeleton), std::move(clip), std::move(joints.legs), settings,
+  if (Status st = detail::prepare_amplified_clip(std::move(skeleton), std::move(clip), std::move(curves),
+                                                std::move(joints.legs), settings,
                                                 m->amplified);
       !st)
     return st;
@@ -275,7 +282,8 @@ Status Character::set_clip(std::shared_ptr<const Clip> clip) {
   if (Status st = detail::check_settings(*skeleton, m.settings, &joints); !st) return st;
   // Everything new is built first and committed only when all of it succeeded.
   detail::AmplifiedClip amplified;
-  if (Status st = detail::prepare_amplified_clip(skeleton, clip, std::move(joints.legs), m.settings, amplified); !st)
+  if (Status st = detail::prepare_amplified_clip(skeleton, clip, nullptr, std::move(joints.legs), m.settings, amplified);
+      !st)
     return st;
   Pose pose = rest_pose(*skeleton);
   size_weights(*clip, pose);

@@ -59,7 +59,10 @@ bool same_style(const CharacterStyle& a, const CharacterStyle& b);
 struct AmplifiedClip {
   std::shared_ptr<const Skeleton> skeleton;
   std::shared_ptr<const Clip> clip;
-  ExaggeratedClip exaggerated[2];  // paper, detail_preserving
+  // The clip's own channel curves (a BVH's), which paper mode reads; null = the clip read in
+  // the usual layout (to_channel_curves).
+  std::shared_ptr<const ChannelCurves> curves;
+  ExaggeratedClip exaggerated[2];  // paper (Euler channels), detail_preserving (rotation vectors)
   ExaggeratedClip cartoon;
   JumpExaggeration jump[2];        // paper, detail_preserving
   float jump_units_per_degree = 0.f;
@@ -77,10 +80,11 @@ struct AmplifiedClip {
 };
 
 // Takes a skeleton and clip that fit (validated), the legs (empty: find them) and checked
-// settings; prepares every stage into `out`. Fails only as prepare_character_style does.
-// Allocates.
+// settings, and the clip's channel curves (may be null, or not fit the clip: then it is read in
+// the usual layout); prepares every stage into `out`. Fails only as prepare_character_style
+// does. Allocates.
 Status prepare_amplified_clip(std::shared_ptr<const Skeleton> skeleton, std::shared_ptr<const Clip> clip,
-                              std::vector<Limb> legs, const CharacterSettings& settings, AmplifiedClip& out);
+                              std::shared_ptr<const ChannelCurves> curves, std::vector<Limb> legs, const CharacterSettings& settings, AmplifiedClip& out);
 // Takes a time-shift amount; returns the table for it (empty for 0). Allocates.
 std::optional<TimeShift> prepare_shift(const AmplifiedClip& clip, float amount);
 // Takes the skeleton, clip and a style that fits them (check_style); writes its prepared curves

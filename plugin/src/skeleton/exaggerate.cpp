@@ -208,6 +208,35 @@ ChannelExaggeration exaggerate_joint(std::span<const glm::vec3> r, const Exagger
   }
   return summary;
 }
+// Euler channels: eq. (1) moves each channel by up to C, so a joint could turn by up to C·√3
+// (more near gimbal lock, where a small turn is a large change of two angles). Scales each
+// frame's offset so that the joint's turn away from its base is at most C at every C the
+// scale is checked at (their largest, 90 degrees, and below); the direction of each channel's
+// move, and so every extreme's side, is kept. O(frames · checks).
+void limit_total_turn(ExaggeratedClip& e, int j) {
+  constexpr float kChecks[] = {1.f, 2.f, 5.f, 10.f, 15.f, 20.f, 30.f, 45.f, 60.f, 90.f};
+  const int nj = e.joint_count;
+  auto at = [&](int f, int c) { return (static_cast<size_t>(f) * 3 + c) * nj + j; };
+  for (int f = 0; f < e.frame_count; ++f) {
+    const float b0 = e.base[at(f, 0)], b1 = e.base[at(f, 1)], b2 = e.base[at(f, 2)];
+    const float o0 = e.offset[at(f, 0)], o1 = e.offset[at(f, 1)], o2 = e.offset[at(f, 2)];
+    if (o0 == 0.f && o1 == 0.f && o2 == 0.f) continue;
+    const glm::quat q = euler_to_quat_f(e.axes[j], b0, b1, b2);
+    float scale = 1.f;
+    for (float C : kChecks) {
+      // The turn at this C with the scale so far; shrink until it is at most C (a few rounds).
+      for (int round = 0; round < 8; ++round) {
+        const float k = C * scale;
+        const glm::quat p = euler_to_quat_f(e.axes[j], b0 + k * o0, b1 + k * o1, b2 + k * o2);
+        const float d = std::min(1.f, std::fabs(glm::dot(q, p)));
+        const float turn = 2.f * std::acos(d) / kDegToRad;
+        if (turn <= C * 1.0005f) break;
+        scale *= C / turn;
+      }
+    }
+    for (int c = 0; c < 3; ++c) e.offset[at(f, c)] *= scale;
+  }
+}
 }  // namespace
 
 ExaggeratedClip prepare_exaggeration(const Skeleton& skeleton, const Clip& clip,
@@ -246,31 +275,37 @@ ExaggeratedClip prepare_exaggeration(const Skeleton& skeleton, const Clip& clip,
         e.offset[at(f, c, j)] = o.empty() ? 0.f : o[f] * weight * kDegToRad;
       }
     };
-    if (e.space == RotationSpace::rotation_vectors) {
-      for (int f = 0; f < nf; ++f) rotations[f] = clip.rotation(f, j);
-      e.median[j] = median_rotation(rotations);
-      glm::vec3 previous(0.f);
-      for (int f = 0; f < nf; ++f) {
-        previous = unwrapped_rotation_vector(e.median[j], rotations[f], previous);
-        motion[f] = previous / kDegToRad;
-      }
-      const glm::vec3 axis = moves ? hinge_axis_of(motion, settings.hinge_tolerance) : glm::vec3(0.f);
+    // The joint's motion about its median as rotation vectors: what a hinge is found from, in
+    // either space.
+    for (int f = 0; f < nf; ++f) rotations[f] = clip.rotation(f, j);
+    e.median[j] = median_rotation(rotations);
+    glm::vec3 previous(0.f);
+    for (int f = 0; f < nf; ++f) {
+      previous = unwrapped_rotation_vector(e.median[j], rotations[f], previous);
+      motion[f] = previous / kDegToRad;
+    }
+    const glm::vec3 axis = moves ? hinge_axis_of(motion, settings.hinge_tolerance) : glm::vec3(0.f);
+    const bool hinge = glm::length(axis) > 0.5f;
+    if (hinge) {
+      // A hinge (in Euler channels too: it is sampled about its median, so it turns about its
+      // axis alone): its angle about the axis exaggerated as a whole joint's turn (one scale for
+      // both sides, the larger: a knee's short side towards straight is pushed as little as it
+      // moves, not by C); what little it turns off the axis is kept as it is.
       e.hinge_axis[j] = axis;
+      for (int f = 0; f < nf; ++f) line[f] = glm::dot(motion[f], axis) * axis;
+      e.channels[j * 3] = exaggerate_joint(line, settings, clip.frame_time, joint_base, joint_offset);
+      e.limit[j] = std::max(e.channels[j * 3].maximum, 1e-3f);
+      for (int c = 0; c < 3; ++c) {
+        for (int f = 0; f < nf; ++f) joint_base[c][f] += motion[f][c] - line[f][c];
+        store(c, joint_base[c], joint_offset[c]);
+      }
+      continue;
+    }
+    if (e.space == RotationSpace::rotation_vectors) {
       if (!moves) {
         for (int c = 0; c < 3; ++c) {
           for (int f = 0; f < nf; ++f) curve[f] = motion[f][c];
           store(c, curve, {});
-        }
-      } else if (glm::length(axis) > 0.5f) {
-        // A hinge: its angle about the axis exaggerated as a whole joint's turn (one scale for
-        // both sides, the larger: a knee's short side towards straight is pushed as little as
-        // it moves, not by C); what little it turns off the axis is kept as it is.
-        for (int f = 0; f < nf; ++f) line[f] = glm::dot(motion[f], axis) * axis;
-        e.channels[j * 3] = exaggerate_joint(line, settings, clip.frame_time, joint_base, joint_offset);
-        e.limit[j] = std::max(e.channels[j * 3].maximum, 1e-3f);
-        for (int c = 0; c < 3; ++c) {
-          for (int f = 0; f < nf; ++f) joint_base[c][f] += motion[f][c] - line[f][c];
-          store(c, joint_base[c], joint_offset[c]);
         }
       } else {
         e.channels[j * 3] = exaggerate_joint(motion, settings, clip.frame_time, joint_base, joint_offset);
@@ -321,6 +356,7 @@ ExaggeratedClip prepare_exaggeration(const Skeleton& skeleton, const Clip& clip,
         store(c, curve, {});
       }
     }
+    if (moves) limit_total_turn(e, j);
   }
 
   e.median_soa.resize(static_cast<size_t>(nj) * 4);
@@ -432,7 +468,9 @@ void sample(const ExaggeratedClip& e, float coefficient, double time, Pose& out,
         const float v0 = b0[i] + Cj * o0[i], v1 = b1[i] + Cj * o1[i];
         r[c] = v0 + (v1 - v0) * a;
       }
-      out.rotations[j] = euler_to_quat_f(e.axes[j], r[0], r[1], r[2]);
+      const bool hinge = j < static_cast<int>(e.hinge_axis.size()) && e.hinge_axis[j] != glm::vec3(0.f);
+      out.rotations[j] = hinge ? e.median[j] * from_rotation_vector(glm::vec3(r[0], r[1], r[2]))
+                               : euler_to_quat_f(e.axes[j], r[0], r[1], r[2]);
     }
   }
   // Translations as flat float arrays (vec3 is three packed floats).

@@ -59,7 +59,12 @@ TEST(Character, ExaggerationIsThePreparedClipAtTheSameTime) {
     Character ch = make(s, clip, settings);
     ExaggerateSettings es;
     es.mode = mode;
-    const ExaggeratedClip prepared = prepare_exaggeration(s, clip, nullptr, es);
+    // Paper mode reads the clip's Euler channels: a clip without a file's, in Z X Y channels.
+    std::vector<JointChannels> layout;
+    for (const Joint& j : s.joints) layout.push_back(j.end_site ? JointChannels{} : joint_channels());
+    const ChannelCurves curves = to_channel_curves(s, clip, layout);
+    if (mode == ExaggerateMode::paper) es.space = RotationSpace::euler_channels;
+    const ExaggeratedClip prepared = prepare_exaggeration(s, clip, &curves, es);
     Pose reference = rest_pose(s), original = rest_pose(s);
     float moved = 0.f;
     for (int f = 0; f < 90; ++f) {
