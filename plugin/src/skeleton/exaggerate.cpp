@@ -285,7 +285,9 @@ ExaggeratedClip prepare_exaggeration(const Skeleton& skeleton, const Clip& clip,
       motion[f] = previous / kDegToRad;
     }
     const glm::vec3 axis = moves ? hinge_axis_of(motion, settings.hinge_tolerance) : glm::vec3(0.f);
-    const bool hinge = glm::length(axis) > 0.5f;
+    // Rotation vectors only: in Euler channels a turn about a hinge's axis (rarely an Euler
+    // axis) moves extremes of its channels towards their median, which the paper's reading keeps.
+    const bool hinge = glm::length(axis) > 0.5f && !euler;
     if (hinge) {
       // A hinge (in Euler channels too: it is sampled about its median, so it turns about its
       // axis alone): its angle about the axis exaggerated as a whole joint's turn (one scale for

@@ -7,9 +7,10 @@
 // extra turn of the joint's farthest pose and no frame turns by more. A joint whose motion stays
 // within 2° of one axis (a hinge: knee, elbow, found from the data, not from names) is turned
 // about that axis alone. A joint that turns less than C over the clip takes its own largest turn
-// as C (it is at most doubled). In Euler channels eq. 1 is the paper's, on each channel, with
-// two of the same rules: a hinge is turned about its axis alone, and each frame's move is scaled
-// down where the channels' moves together would turn the joint by more than C.
+// as C (it is at most doubled). In Euler channels eq. 1 is the paper's, on each channel, and
+// each frame's move is scaled down where the channels' moves together would turn the joint by
+// more than C (hinges are not singled out there: a turn about a tilted axis would move extremes
+// of its channels towards their median).
 //
 // Built once into offset curves, so the coefficient C stays live: sampling at any C costs the
 // same as sampling the original clip, with no re-bake (x'(t) = base(t) + C·offset(t)).
@@ -94,8 +95,7 @@ struct ExaggeratedClip {
   std::vector<float> median_soa;             // the same as x[J], y[J], z[J], w[J] (for sampling)
   std::vector<std::array<int, 3>> axes;      // per joint Euler order (euler_channels)
   // Per joint: the unit axis a hinge turns about (relative to its median), zero for a joint that
-  // is not a hinge. In euler_channels a hinge's base and offset are rotation vectors about its
-  // median too, so it turns about its axis alone.
+  // is not a hinge (and for every joint in euler_channels).
   std::vector<glm::vec3> hinge_axis;
   // Per joint: the largest |C| its offset is sampled with (degrees; empty = no limit). A
   // rotation-vector joint's is its own largest turn from the median (a hinge's: its larger
