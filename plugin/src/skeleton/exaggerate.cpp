@@ -275,8 +275,7 @@ ExaggeratedClip prepare_exaggeration(const Skeleton& skeleton, const Clip& clip,
         e.offset[at(f, c, j)] = o.empty() ? 0.f : o[f] * weight * kDegToRad;
       }
     };
-    // The joint's motion about its median as rotation vectors: what a hinge is found from, in
-    // either space.
+    // The joint's motion about its median as rotation vectors (a hinge is found from it).
     for (int f = 0; f < nf; ++f) rotations[f] = clip.rotation(f, j);
     e.median[j] = median_rotation(rotations);
     glm::vec3 previous(0.f);
@@ -470,9 +469,7 @@ void sample(const ExaggeratedClip& e, float coefficient, double time, Pose& out,
         const float v0 = b0[i] + Cj * o0[i], v1 = b1[i] + Cj * o1[i];
         r[c] = v0 + (v1 - v0) * a;
       }
-      const bool hinge = j < static_cast<int>(e.hinge_axis.size()) && e.hinge_axis[j] != glm::vec3(0.f);
-      out.rotations[j] = hinge ? e.median[j] * from_rotation_vector(glm::vec3(r[0], r[1], r[2]))
-                               : euler_to_quat_f(e.axes[j], r[0], r[1], r[2]);
+      out.rotations[j] = euler_to_quat_f(e.axes[j], r[0], r[1], r[2]);
     }
   }
   // Translations as flat float arrays (vec3 is three packed floats).
