@@ -7,7 +7,10 @@
 // extra turn of the joint's farthest pose and no frame turns by more. A joint whose motion stays
 // within 2° of one axis (a hinge: knee, elbow, found from the data, not from names) is turned
 // about that axis alone. A joint that turns less than C over the clip takes its own largest turn
-// as C (it is at most doubled). In Euler channels eq. 1 is the paper's, on each channel.
+// as C (it is at most doubled). In Euler channels eq. 1 is the paper's, on each channel, and
+// each frame's move is scaled down where the channels' moves together would turn the joint by
+// more than C (hinges are not singled out there: a turn about a tilted axis would move extremes
+// of its channels towards their median).
 //
 // Built once into offset curves, so the coefficient C stays live: sampling at any C costs the
 // same as sampling the original clip, with no re-bake (x'(t) = base(t) + C·offset(t)).
