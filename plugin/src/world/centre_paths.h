@@ -68,14 +68,14 @@ class RecordedPath final : public CentrePath {
 class DrivenPath final : public CentrePath {
  public:
   // now: where the centre is this step; h: the internal step (s).
-  DrivenPath(const Object& o, glm::vec2 now, float h) : o_(o), now_(now), h_(h), beyond_(beyond(o)) {}
+  DrivenPath(const Object& o, glm::vec2 now, float h) : o_(o), now_(now), h_(h) {}
   glm::vec2 at_arc(float sigma) const override {
     if (sigma >= 0.f || o_.history_count < 2) return now_ + sigma * o_.tangent;
     const float want = -sigma;
     const int count = o_.history_count;
     int lo = 0, hi = count - 1;
     if (want >= o_.history_arc[std::size_t(hi)])
-      return o_.history_at(hi) + (want - o_.history_arc[std::size_t(hi)]) * beyond_;
+      return o_.history_at(hi) + (want - o_.history_arc[std::size_t(hi)]) * beyond(o_);
     while (hi - lo > 1) {
       const int m = (lo + hi) / 2;
       (o_.history_arc[std::size_t(m)] <= want ? lo : hi) = m;
@@ -105,7 +105,7 @@ class DrivenPath final : public CentrePath {
   // it, measured to the first point clearly apart from it. A start from rest leaves a cluster of
   // points a step's crawl apart there, whose directions are noise (and a corner against the
   // path, which arcs would bend to meet, at some frame rates and not others); with none apart
-  // yet, back along the motion's direction. O(points in the cluster).
+  // yet, back along the motion's direction. O(points in the cluster), asked only past the end.
   static glm::vec2 beyond(const Object& o) {
     if (o.history_count < 2) return -o.tangent;
     const int oldest = o.history_count - 1;
@@ -118,7 +118,6 @@ class DrivenPath final : public CentrePath {
   const Object& o_;
   glm::vec2 now_;
   float h_;
-  glm::vec2 beyond_;
 };
 
 }  // namespace toonamp::detail
