@@ -12,7 +12,8 @@ namespace toonamp {
 namespace {
 constexpr float kDegrees = 57.2957795f;
 constexpr float kSourcePlaneBend = 20.f;  // degrees: a source knee bent less has a loosely defined plane
-constexpr float kToeTurn = 0.07f;  // of the foot's length: the toe's own footprint turns the foot up to 4°
+constexpr float kMaxLift = 0.1f;  // of the leg: how far a footprint out of reach may lift the ankle
+constexpr float kToeTurn = 0.05f;  // of the foot's length: the toe's own footprint turns the foot up to 4°
 
 std::string lower(const std::string& s) {
   std::string out = s;
@@ -23,6 +24,18 @@ glm::vec3 horizontal(const glm::vec3& v, const glm::vec3& up) { return v - up * 
 float smooth(float x) {
   x = std::clamp(x, 0.f, 1.f);
   return x * x * (3.f - 2.f * x);
+}
+
+// The knee's bend about a hinge (world): the signed angle from the thigh to the shin across
+// the hinge's projection off the thigh; `unsigned_bend` when the hinge lies along the thigh.
+float signed_bend(const glm::vec3& thigh, const glm::vec3& shin, const glm::vec3& hinge, float unsigned_bend) {
+  if (!(glm::dot(thigh, thigh) > 0.f)) return unsigned_bend;
+  const glm::vec3 h = hinge - thigh * (glm::dot(hinge, thigh) / glm::dot(thigh, thigh));
+  if (!(glm::dot(h, h) > 1e-6f)) return unsigned_bend;
+  const glm::vec3 axis = glm::normalize(h);
+  const glm::vec3 u = thigh - axis * glm::dot(thigh, axis), v = shin - axis * glm::dot(shin, axis);
+  if (glm::dot(u, u) < 1e-12f || glm::dot(v, v) < 1e-12f) return unsigned_bend;
+  return std::atan2(glm::dot(glm::cross(u, v), axis), glm::dot(u, v));
 }
 
 // World positions of every joint for every frame, frame-major.
@@ -172,17 +185,27 @@ void add_contacts(const Positions& at, const AnkleTrack& t, const LowRun& run, c
     }
     int g = f;
     while (g + 1 <= run.last && planted(g + 1)) ++g;
-    if (g > f) {
-      Contact c;
-      c.first = f;
+    // A stretch that follows one of this run after a gap of one or two frames (one bad sample
+    // spoils the two central differences around it), the joint moved less than the hold radius
+    // across the gap, is the same plant: two footprints would walk the held foot from one to
+    // the other.
+    Contact* same = nullptr;
+    if (!out.empty() && out.back().last >= run.first && f - out.back().last <= 3 &&
+        glm::length(horizontal(at(f, joint) - at(out.back().last, joint), up) -
+                    ground * static_cast<float>((f - out.back().last) * dt)) <= settings.hold_radius * t.length)
+      same = &out.back();
+    if (g > f || same) {
+      Contact fresh;
+      Contact& c = same ? *same : fresh;
+      if (!same) c.first = f;
       c.last = g;
-      c.lowest = f;
-      for (int k = f; k <= g; ++k)
+      c.lowest = c.first;
+      for (int k = c.first; k <= g; ++k)
         if (t.height[k] < t.height[c.lowest]) c.lowest = k;
       c.anchor = at(c.lowest, joint);
       // An animated belt is uneven: the fit keeps the held foot on the original's way.
-      if (ground != glm::vec3(0.f)) c.ground_velocity = fitted_velocity(at, joint, f, g, dt, up);
-      out.push_back(c);
+      if (ground != glm::vec3(0.f)) c.ground_velocity = fitted_velocity(at, joint, c.first, g, dt, up);
+      if (!same) out.push_back(c);
     }
     f = g + 1;
   }
@@ -204,11 +227,14 @@ int find_toe(const Skeleton& skeleton, int ankle) {
   return toe;
 }
 
-// Each foot's source leg at every frame (SourceLeg): its ankle and toe, and its knee's bend and
-// bend direction in the hip's parent's frame.
+// Each foot's source leg at every frame (SourceLeg): its ankle and toe, and its knee's signed
+// bend and bend direction in the hip's parent's frame; and the knee's hinge (LockedFoot::hinge).
 void add_source_legs(const Skeleton& skeleton, const Clip& clip, const Positions& at, std::vector<LockedFoot>& feet) {
   Pose pose = rest_pose(skeleton);
   std::vector<glm::mat4> world(skeleton.joints.size());
+  // The rotation of each knee's parent at every frame, foot-major: the hinge is in its frame.
+  std::vector<glm::quat> thigh_frames(feet.size() * static_cast<size_t>(clip.frame_count));
+  std::vector<glm::vec3> hinge_sums(feet.size(), glm::vec3(0.f));
   for (LockedFoot& foot : feet) foot.source.resize(static_cast<size_t>(clip.frame_count));
   for (int f = 0; f < clip.frame_count; ++f) {
     for (int j = 0; j < skeleton.size(); ++j) {
@@ -217,20 +243,38 @@ void add_source_legs(const Skeleton& skeleton, const Clip& clip, const Positions
       if (!clip.scales.empty()) pose.scales[j] = clip.scale(f, j);
     }
     forward_kinematics(skeleton, pose, world);
-    for (LockedFoot& foot : feet) {
+    for (size_t i = 0; i < feet.size(); ++i) {
+      LockedFoot& foot = feet[i];
       const Limb& leg = foot.leg;
       SourceLeg& s = foot.source[f];
       s.ankle = at(f, leg.end);
       s.toe = foot.toe >= 0 ? at(f, foot.toe) : s.ankle;
+      const glm::quat thigh_frame = world_rotation(world[skeleton.joints[leg.middle].parent]);
+      thigh_frames[i * clip.frame_count + f] = thigh_frame;
       const glm::vec3 hip = at(f, leg.upper), thigh = at(f, leg.middle) - hip, shin = s.ankle - at(f, leg.middle);
       const glm::vec3 line = s.ankle - hip;
       if (!(glm::dot(thigh, thigh) > 0.f) || !(glm::dot(shin, shin) > 0.f) || !(glm::dot(line, line) > 0.f)) continue;
+      // |cross| / (l1 l2) is the sine of the bend: a straight knee's noisy axis counts for little.
+      const glm::vec3 across_bones = glm::cross(glm::normalize(thigh), glm::normalize(shin));
+      if (std::isfinite(glm::dot(across_bones, across_bones))) hinge_sums[i] += glm::conjugate(thigh_frame) * across_bones;
       s.bend = std::acos(std::clamp(glm::dot(glm::normalize(thigh), glm::normalize(shin)), -1.f, 1.f));
       const glm::vec3 across = thigh - line * (glm::dot(thigh, line) / glm::dot(line, line));
       if (!(glm::length(across) >= 1e-4f * glm::length(thigh))) continue;
       const int pelvis = skeleton.joints[leg.upper].parent;
       const glm::quat parent = pelvis >= 0 ? world_rotation(world[pelvis]) : glm::quat(1.f, 0.f, 0.f, 0.f);
       s.bend_direction = glm::conjugate(parent) * glm::normalize(across);
+    }
+  }
+  // The bends' signs: about the hinge, a knee bent backwards is negative.
+  for (size_t i = 0; i < feet.size(); ++i) {
+    LockedFoot& foot = feet[i];
+    const float len = glm::length(hinge_sums[i]);
+    if (!(len > 1e-6f * static_cast<float>(clip.frame_count))) continue;
+    foot.hinge = hinge_sums[i] / len;
+    for (int f = 0; f < clip.frame_count; ++f) {
+      SourceLeg& s = foot.source[f];
+      const glm::vec3 hip = at(f, foot.leg.upper), knee = at(f, foot.leg.middle);
+      s.bend = signed_bend(knee - hip, s.ankle - knee, thigh_frames[i * clip.frame_count + f] * foot.hinge, s.bend);
     }
   }
 }
@@ -489,7 +533,10 @@ void apply_foot_lock(const Skeleton& skeleton, const FootLock& lock, double time
     if (const float len = glm::length(toe_turn); len > kToeTurn * foot_length) toe_turn *= kToeTurn * foot_length / len;
     const glm::vec3 toe_goal = source.toe + shift + toe_turn;
     const float w = std::max(wa, wt);
-    const glm::vec3 goal = glm::mix(ankle, source.ankle + shift, w);
+    // The leg is solved onto the footprint in full and the solve's turns blended in by the
+    // weight: a knee the pose has bent backwards past straight comes round to the source's
+    // side smoothly as the lock blends in, where a goal blended in space would make it jump.
+    const glm::vec3 goal = source.ankle + shift;
     // The knee bends in the source knee's plane, carried with the hips.
     const int pelvis = skeleton.joints[leg.upper].parent;
     const glm::quat hips = pelvis >= 0 ? world_rotation(state.world[pelvis]) : glm::quat(1.f, 0.f, 0.f, 0.f);
@@ -498,15 +545,35 @@ void apply_foot_lock(const Skeleton& skeleton, const FootLock& lock, double time
                                : knee;
     TwoBoneLimits limits;
     // The source's plane means something only where the source knee is bent.
-    limits.pole_weight = w * std::min(1.f, source.bend * kDegrees / kSourcePlaneBend);
+    limits.pole_weight = std::min(1.f, std::fabs(source.bend) * kDegrees / kSourcePlaneBend);
     const glm::vec3 thigh = knee - hip, shin = ankle - knee;
-    const float bend_now = glm::dot(thigh, thigh) > 0.f && glm::dot(shin, shin) > 0.f
-                               ? std::acos(std::clamp(glm::dot(glm::normalize(thigh), glm::normalize(shin)), -1.f, 1.f))
-                               : 0.f;
+    float bend_now = glm::dot(thigh, thigh) > 0.f && glm::dot(shin, shin) > 0.f
+                         ? std::acos(std::clamp(glm::dot(glm::normalize(thigh), glm::normalize(shin)), -1.f, 1.f))
+                         : 0.f;
+    // The bends are signed about the knee's own hinge, carried with the thigh.
+    if (glm::dot(foot.hinge, foot.hinge) > 0.f) {
+      limits.hinge = world_rotation(state.world[skeleton.joints[leg.middle].parent]) * foot.hinge;
+      bend_now = signed_bend(thigh, shin, limits.hinge, bend_now);
+    }
     const float margin = std::max(0.f, lock.settings.bend_margin) / kDegrees;
     limits.min_bend = std::min(bend_now, source.bend) - margin;
     limits.max_bend = std::max(bend_now, source.bend) + margin;
-    const TwoBoneRotations r = solve_two_bone_ik(hip, knee, ankle, goal, pole, limits);
+    TwoBoneRotations r = solve_two_bone_ik(hip, knee, ankle, goal, pole, limits);
+    if (!r.reached) {
+      // A footprint beyond the leg's reach (the knee may straighten no further) is met over the
+      // ground by lifting the ankle, as a heel comes up at the end of a step, by up to kMaxLift of
+      // the leg: the lift grows from nothing as the footprint passes out of reach.
+      const glm::vec3 got = hip + r.upper * (knee - hip) + r.middle * (r.upper * (ankle - knee));
+      const glm::vec3 to = goal - hip;
+      const float reach = glm::length(got - hip), below = -glm::dot(to, lock.up);
+      const glm::vec3 across = to + lock.up * below;
+      const float leg_length = glm::length(knee - hip) + glm::length(ankle - knee);
+      if (below > 0.f && reach < glm::length(to) && reach * reach > glm::dot(across, across)) {
+        const float lift = std::min(below - std::sqrt(reach * reach - glm::dot(across, across)), kMaxLift * leg_length);
+        r = solve_two_bone_ik(hip, knee, ankle, goal + lock.up * lift, pole, limits);
+      }
+    }
+    r = blend(r, w);
     turn_limb(skeleton, pose, state.world, leg, r);
     if (foot.toe < 0 || w <= 0.f) continue;
     // The foot keeps its turn in the world and moves with the ankle; then it turns, by the

@@ -15,6 +15,28 @@ float angle_about(const glm::vec3& a, const glm::vec3& b, const glm::vec3& axis)
   if (glm::dot(u, u) < 1e-12f || glm::dot(v, v) < 1e-12f) return 0.f;
   return std::atan2(glm::dot(glm::cross(u, v), axis), glm::dot(u, v));
 }
+
+// The rest of a solve: the middle turns by `turn` about `hinge`, the limb swings onto the
+// target line, then turns about it towards the pole. `now` and `bend` are the bends' sizes
+// before and after (radians from straight).
+TwoBoneRotations finish(const glm::vec3& thigh, const glm::vec3& shin, const glm::vec3& dir, const glm::vec3& pole_across,
+                        const glm::vec3& hinge, float turn, float now, float bend, const TwoBoneLimits& limits,
+                        TwoBoneRotations r) {
+  const glm::quat knee = glm::angleAxis(turn, hinge);
+  const glm::vec3 reach = thigh + knee * shin;  // upper joint to end after the knee turns
+  const glm::quat swing = rotation_between(reach, dir);
+  // Then about the line to the target, towards the pole: all the way up to 60° off, then less,
+  // none from a quarter turn on (a limb bent the other way is not spun round), and less the
+  // straighter the limb (none when straight), where the bend's plane is only noise.
+  const float off = angle_about(swing * thigh, pole_across, dir);
+  const float bent = std::min(1.f, std::min(now, bend) / kPlaneBend);
+  const float near = std::clamp(2.f * std::cos(off), 0.f, 1.f);
+  const float twist = off * near * bent * std::clamp(limits.pole_weight, 0.f, 1.f);
+  r.upper = glm::normalize(glm::angleAxis(twist, dir) * swing);
+  r.middle = glm::normalize(r.upper * knee * glm::conjugate(r.upper));
+  return r;
+}
+
 }  // namespace
 
 glm::quat rotation_between(const glm::vec3& a, const glm::vec3& b) {
@@ -49,9 +71,36 @@ TwoBoneRotations solve_two_bone_ik(const glm::vec3& a, const glm::vec3& b, const
   const glm::vec3 dir = want > 1e-8f * l1 ? to_target / want : glm::normalize(c - a);
   const glm::vec3 pole_across = (pole - a) - dir * glm::dot(pole - a, dir);
 
-  // The hinge: across the two bones, or for a straight limb the axis that bends it so the
+  // The bend (0 = straight) that spans the distance, by the law of cosines.
+  const auto bend_for = [&](float d) {
+    const float cos_inner = std::clamp((l1 * l1 + l2 * l2 - d * d) / (2.f * l1 * l2), -1.f, 1.f);
+    return kPi - std::acos(cos_inner);
+  };
+  const float lo = std::fabs(l1 - l2) + 1e-5f * (l1 + l2), hi = (l1 + l2) * (1.f - 1e-6f);
+
+  // A given hinge, across the thigh: the bend is the signed angle from the thigh to the shin
+  // about it. The shin's part along the hinge does not turn, so the distance spanned is
+  // l1² + l2² + 2·l1·|shin across|·cos(bend).
+  glm::vec3 hinge = limits.hinge - thigh * (glm::dot(limits.hinge, thigh) / (l1 * l1));
+  const float shin_across = glm::length(shin - hinge * (glm::dot(shin, hinge) / std::max(glm::dot(hinge, hinge), 1e-30f)));
+  if (glm::dot(hinge, hinge) > 1e-6f * glm::dot(limits.hinge, limits.hinge) && glm::dot(limits.hinge, limits.hinge) > 0.f &&
+      shin_across > 1e-3f * l2) {
+    hinge = glm::normalize(hinge);
+    const float now = angle_about(thigh, shin, hinge);
+    const float cos_bend = (want * want - l1 * l1 - l2 * l2) / (2.f * l1 * shin_across);
+    const float least = std::clamp(limits.min_bend, -kPi, kPi), most = std::clamp(limits.max_bend, least, kPi);
+    // The usual way (positive), then held within the limits: the sign is never chosen by which
+    // side fits, so the bend moves smoothly as the target and limits do.
+    float bend = std::acos(std::clamp(cos_bend, -1.f, 1.f));
+    r.reached = cos_bend >= -1.f && cos_bend <= 1.f && want >= lo && want <= hi && bend >= least - 1e-6f &&
+                bend <= most + 1e-6f;
+    bend = std::clamp(bend, least, most);
+    return finish(thigh, shin, dir, pole_across, hinge, bend - now, std::fabs(now), std::fabs(bend), limits, r);
+  }
+
+  // Otherwise across the two bones, or for a straight limb the axis that bends it so the
   // middle goes towards the pole.
-  glm::vec3 hinge = glm::cross(thigh, shin);
+  hinge = glm::cross(thigh, shin);
   if (glm::dot(hinge, hinge) < 1e-8f * l1 * l1 * l2 * l2) hinge = glm::cross(pole_across, thigh);
   if (glm::dot(hinge, hinge) < 1e-12f * l1 * l1 * l1 * l1) {
     hinge = glm::cross(thigh, glm::vec3(1.f, 0.f, 0.f));
@@ -59,32 +108,25 @@ TwoBoneRotations solve_two_bone_ik(const glm::vec3& a, const glm::vec3& b, const
   }
   hinge = glm::normalize(hinge);
 
-  // The bend (0 = straight) that spans the distance, by the law of cosines, held within the
-  // limits.
-  const auto bend_for = [&](float d) {
-    const float cos_inner = std::clamp((l1 * l1 + l2 * l2 - d * d) / (2.f * l1 * l2), -1.f, 1.f);
-    return kPi - std::acos(cos_inner);
-  };
+  // The bend that spans the distance, held within the limits.
   const float now = bend_for(glm::length(c - a));
-  const float lo = std::fabs(l1 - l2) + 1e-5f * (l1 + l2), hi = (l1 + l2) * (1.f - 1e-6f);
   const float least = std::clamp(limits.min_bend, 0.f, kPi), most = std::clamp(limits.max_bend, least, kPi);
   float bend = bend_for(std::clamp(want, lo, hi));
   r.reached = want >= lo && want <= hi && bend >= least - 1e-6f && bend <= most + 1e-6f;
   bend = std::clamp(bend, least, most);
+  return finish(thigh, shin, dir, pole_across, hinge, bend - now, now, bend, limits, r);
+}
 
-  const glm::quat knee = glm::angleAxis(bend - now, hinge);
-  const glm::vec3 reach = thigh + knee * shin;  // upper joint to end after the knee turns
-  const glm::quat swing = rotation_between(reach, dir);
-  // Then about the line to the target, towards the pole: all the way up to 60° off, then less,
-  // none from a quarter turn on (a limb bent the other way is not spun round), and less the
-  // straighter the limb (none when straight), where the bend's plane is only noise.
-  const float off = angle_about(swing * thigh, pole_across, dir);
-  const float bent = std::min(1.f, std::min(now, bend) / kPlaneBend);
-  const float near = std::clamp(2.f * std::cos(off), 0.f, 1.f);
-  const float twist = off * near * bent * std::clamp(limits.pole_weight, 0.f, 1.f);
-  r.upper = glm::normalize(glm::angleAxis(twist, dir) * swing);
-  r.middle = glm::normalize(r.upper * knee * glm::conjugate(r.upper));
-  return r;
+TwoBoneRotations blend(const TwoBoneRotations& r, float weight) {
+  const float w = std::clamp(weight, 0.f, 1.f);
+  if (w >= 1.f) return r;
+  const glm::quat none(1.f, 0.f, 0.f, 0.f);
+  // middle = upper · knee · upper⁻¹: the knee's own turn, before the limb swings.
+  const glm::quat knee = glm::normalize(glm::conjugate(r.upper) * r.middle * r.upper);
+  TwoBoneRotations out = r;
+  out.upper = glm::normalize(glm::slerp(none, r.upper, w));
+  out.middle = glm::normalize(out.upper * glm::slerp(none, knee, w) * glm::conjugate(out.upper));
+  return out;
 }
 
 void turn_limb(const Skeleton& skeleton, Pose& local, std::span<const glm::mat4> world, const Limb& limb,

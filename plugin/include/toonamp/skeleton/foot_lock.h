@@ -87,7 +87,8 @@ struct Contact {
 struct SourceLeg {
   glm::vec3 ankle{0.f}, toe{0.f};  // world positions
   // The knee's bend direction (from the hip-ankle line to the knee, unit; zero for a straight
-  // leg) in the frame of the hip's parent, and the knee's bend in radians (0 = straight).
+  // leg) in the frame of the hip's parent, and the knee's bend in radians about its hinge
+  // (LockedFoot::hinge): 0 straight, positive the usual way, negative bent backwards.
   glm::vec3 bend_direction{0.f};
   float bend = 0.f;
 };
@@ -100,6 +101,11 @@ struct LockedFoot {
   std::vector<Contact> contacts;      // the ankle's, in time order, not overlapping
   std::vector<Contact> toe_contacts;  // the toe's, likewise
   int partner = -1;  // the foot it pairs with (the leg whose hip is closest), -1 for none
+  // The knee's hinge (unit) in the frame of the knee's parent, found from the source: the mean
+  // of the axis across thigh and shin, weighted by how bent the knee is, pointing the way the
+  // knee usually bends. Zero when the source never bends it. The lock bends the knee about it
+  // with signed bends, so an exaggerated knee that passes through straight keeps its hinge.
+  glm::vec3 hinge{0.f};
   std::vector<SourceLeg> source;  // one per frame of the original clip
 };
 
@@ -125,7 +131,7 @@ std::vector<Limb> find_legs(const Skeleton& skeleton);
 // velocity (for the test of which frames move with it), and each contact in it the least-squares
 // velocity of the ankle over the contact. The toe of each leg (find its LockedFoot::toe) gets
 // contacts of its own the same way, and each foot keeps its source leg at every frame
-// (LockedFoot::source). Costs forward kinematics on every frame twice plus O(frames · window)
+// (LockedFoot::source) and its knee's hinge. Costs forward kinematics on every frame twice plus O(frames · window)
 // per leg and toe; allocates.
 FootLock prepare_foot_lock(const Skeleton& skeleton, const Clip& clip, std::span<const Limb> legs,
                            const FootLockSettings& settings = {});

@@ -37,12 +37,18 @@ struct TwoBoneLimits {
   // How far the limb turns about the upper-to-target line towards the pole: 1 all the way into
   // the pole's plane, 0 not at all (the bend plane then moves only as much as reaching needs).
   float pole_weight = 1.f;
+  // The middle joint's hinge in world space (the axis its bend turns about, pointing so that
+  // its usual bend is positive), or zero to take it from the bones. With a hinge, bends are
+  // signed (a knee bent backwards past straight is negative) and min_bend / max_bend are signed
+  // too, so a limb passing through straight keeps one hinge instead of the bones' cross product,
+  // which flips there; the solve bends the usual way, within the limits.
+  glm::vec3 hinge{0.f};
 };
 
 // Takes world positions of the three joints, a target for the end, a pole the middle should
 // bend towards and limits; returns the two world rotations. The middle joint turns only about
-// its own hinge (the axis across the two bones; for a straight limb, the one that bends it
-// towards the pole), so a knee stays a hinge; then the whole limb swings about the upper joint
+// its own hinge (limits.hinge, across the thigh; without one, the axis across the two bones or,
+// for a straight limb, the one that bends it towards the pole), so a knee stays a hinge; then the whole limb swings about the upper joint
 // onto the target and turns about that line towards the pole by pole_weight. Reachable targets
 // (between |l1 - l2| and l1 + l2, and spanned by a bend within the limits) are met to float precision;
 // others get the closest limb. A pole on the target line keeps the current bend plane. Costs a
@@ -50,6 +56,11 @@ struct TwoBoneLimits {
 TwoBoneRotations solve_two_bone_ik(const glm::vec3& upper, const glm::vec3& middle,
                                    const glm::vec3& end, const glm::vec3& target,
                                    const glm::vec3& pole, const TwoBoneLimits& limits = {});
+
+// Takes a solve and a weight in [0, 1]; returns the solve's turns scaled by the weight (the
+// upper turn and the middle's turn about its hinge each slerped from none), so a blend in and
+// out moves the joints smoothly whatever the end does. Costs a few quaternion products.
+TwoBoneRotations blend(const TwoBoneRotations& r, float weight);
 
 // Takes a skeleton, a local pose, its world matrices (forward_kinematics of that pose), a limb
 // and the rotations of a solve for it; changes the local rotations of limb.upper and

@@ -140,6 +140,50 @@ TEST(FootLockKnee, BendsInTheSourceKneesPlane) {
   EXPECT_NEAR(far, 40.f, 1.f);
 }
 
+// The pose given to the lock has the knee swept from 38° bent through straight to 12° bent
+// backwards in the middle of the contact and back (as an exaggeration at a large C may), the
+// hips 1 cm low,
+// so the lock must bend it. The axis across thigh and shin flips where the knee is straight; the
+// lock bends about the knee's own hinge (found from the source: the knee's X axis), so the knee
+// stays a one-axis joint, is bent the source's way inside the contact, and takes no step more
+// than 5° beyond the swept pose's.
+TEST(FootLockKnee, KeepsItsHingeThroughStraight) {
+  const Skeleton s = leg();
+  const Clip source = crouch(s, 20.f / kDegrees);
+  const FootLock lock = prepare_foot_lock(s, source, find_legs(s));
+  ASSERT_EQ(lock.feet.size(), 1u);
+  EXPECT_NEAR(std::fabs(lock.feet[0].hinge.x), 1.f, 1e-4f) << "the hinge is the knee's X axis";
+  FootLockState state = make_foot_lock_state(s);
+  Pose pose = rest_pose(s);
+  constexpr int kMiddle = (kFirst + kLast) / 2;
+  glm::quat previous(1, 0, 0, 0), previous_given(1, 0, 0, 0);
+  float worst_step = 0.f, worst_side = 0.f, least_inside = 180.f;
+  for (int f = 0; f < kFrames; ++f) {
+    const double t = f * source.frame_time;
+    sample(source, t, pose);
+    const float sweep = std::min(38.f, -12.f + 50.f * std::fabs(static_cast<float>(f - kMiddle)) / 12.f) / kDegrees;
+    pose.rotations[2] = glm::angleAxis(sweep, glm::vec3(1, 0, 0));
+    pose.translations[0].y -= 0.01f;
+    const glm::quat given = pose.rotations[2];
+    apply_foot_lock(s, lock, t, pose, state);
+    const glm::quat knee = pose.rotations[2];
+    // The knee's turn off its X axis: the angle left after taking out the turn about X.
+    const glm::quat about_x = glm::normalize(glm::quat(knee.w, knee.x, 0.f, 0.f));
+    worst_side = std::max(worst_side, angle_between(knee, about_x));
+    if (f > 0) worst_step = std::max(worst_step, angle_between(previous, knee) - angle_between(previous_given, given));
+    if (f >= kFirst && f <= kLast) least_inside = std::min(least_inside, 2.f * std::atan2(knee.x, knee.w) * kDegrees *
+                                                                                (lock.feet[0].hinge.x > 0.f ? 1.f : -1.f));
+    previous = knee;
+    previous_given = given;
+  }
+  std::printf("  knee swept through straight: off its hinge at most %.3f°, largest step beyond the pose's %.2f°, "
+              "least bend in the contact %.1f°\n",
+              worst_side, worst_step, least_inside);
+  EXPECT_LT(worst_side, 0.5f);
+  EXPECT_LT(worst_step, 5.f);
+  EXPECT_GT(least_inside, 0.f) << "bent the source's way";
+}
+
 // From the contact on, the hips drift forward 3 mm a frame against the planted foot (an
 // exaggeration's drift, 9 cm over the contact): the
 // lock holds the ankle inside the contact, blends in before it and out after it (weights rise

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <random>
 
@@ -60,6 +61,41 @@ TEST(TwoBoneIk, KneeBendsTowardsThePole) {
     EXPECT_NEAR(new_knee.x, 0.f, 1e-5f);
     EXPECT_TRUE(r.reached);
   }
+}
+
+// With the hinge given, bends are signed about it: a limb bent 6° backwards (its knee behind
+// the hip-ankle line) reaching a target that needs a 40° bend bends 40° the usual way, about
+// that hinge only, and meets the target; limits are signed too, so one that allows no more than
+// 10° leaves it short at 10°, and a blend of the solve by half turns the knee halfway.
+TEST(TwoBoneIk, SignedBendsAboutAGivenHinge) {
+  const glm::vec3 hinge(1.f, 0.f, 0.f);  // the usual bend brings the shin towards -z (behind)
+  const glm::vec3 a(0.f, 1.f, 0.f), b = a + glm::vec3(0.f, -0.45f, 0.f);
+  const float back = 6.f / 57.2957795f;
+  const glm::vec3 c = b + glm::angleAxis(-back, hinge) * glm::vec3(0.f, -0.42f, 0.f);
+  const auto bend_of = [&](const TwoBoneRotations& r) {
+    const glm::vec3 thigh = r.upper * (b - a), shin = r.middle * (r.upper * (c - b));
+    const glm::vec3 axis = r.upper * hinge;
+    return std::atan2(glm::dot(glm::cross(thigh, shin), axis), glm::dot(thigh, shin)) * 57.2957795f;
+  };
+  const auto end_of = [&](const TwoBoneRotations& r) { return a + r.upper * (b - a) + r.middle * (r.upper * (c - b)); };
+  const float l1 = 0.45f, l2 = 0.42f, want = 40.f / 57.2957795f;
+  const float d = std::sqrt(l1 * l1 + l2 * l2 + 2.f * l1 * l2 * std::cos(want));
+  const glm::vec3 target = a + glm::normalize(glm::vec3(0.f, -1.f, 0.2f)) * d;
+  TwoBoneLimits limits;
+  limits.hinge = hinge;
+  limits.min_bend = -back;
+  limits.pole_weight = 0.f;
+  TwoBoneRotations r = solve_two_bone_ik(a, b, c, target, b, limits);
+  EXPECT_TRUE(r.reached);
+  EXPECT_NEAR(bend_of(r), 40.f, 0.01f);
+  EXPECT_LT(glm::length(end_of(r) - target), 1e-5f);
+  // The knee turned about the hinge only: the hinge, carried by the limb's swing, is unmoved by it.
+  EXPECT_LT(glm::length(glm::conjugate(r.upper) * r.middle * r.upper * hinge - hinge), 1e-5f);
+  EXPECT_NEAR(bend_of(blend(r, 0.5f)), 0.5f * (-6.f + 40.f), 0.01f) << "halfway from -6° to 40°";
+  limits.max_bend = 10.f / 57.2957795f;
+  r = solve_two_bone_ik(a, b, c, target, b, limits);
+  EXPECT_FALSE(r.reached);
+  EXPECT_NEAR(bend_of(r), 10.f, 0.01f);
 }
 
 TEST(TwoBoneIk, UnreachableTargetStraightensTowardsIt) {
