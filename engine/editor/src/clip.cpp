@@ -81,6 +81,13 @@ bool commit_clip(State& s, ClipDocument candidate, const std::string& what) {
   return true;
 }
 
+std::string warnings_note(const scene::ClipSource& source) {
+  if (source.warnings.empty()) return "";
+  std::string note = "; " + source.warnings.front();
+  if (source.warnings.size() > 1) note += " (and " + std::to_string(source.warnings.size() - 1) + " more)";
+  return note;
+}
+
 std::string clip_sidecar_path(const std::string& scene_path) { return scene_path + ".clip.json"; }
 
 void write_clip_sidecar(const std::string& scene_path, const ClipDocument& clip) {
@@ -254,7 +261,8 @@ bool Editor::open_clip(const std::string& path, std::string& error, const std::s
     return false;
   }
   next.animation = s.clip_loaded->source->animation;
-  if (!detail::commit_clip(s, next, "opened clip " + std::filesystem::path(path).filename().string())) {
+  if (!detail::commit_clip(s, next, "opened clip " + std::filesystem::path(path).filename().string() +
+                                        detail::warnings_note(*s.clip_loaded->source))) {
     error = s.status;
     return false;
   }

@@ -232,6 +232,7 @@ bool Editor::open(const std::string& file, std::string& error) {
   }
   s.clip = clip;
   if (!clip.path.empty()) s.show_tab = Tab::clip;
+  if (!clip.path.empty() && s.clip_loaded) clip_note += detail::warnings_note(*s.clip_loaded->source);
   detail::reset_history(s);
   s.view_set_by_user = false;
   resize(s.window_size, s.content_scale);

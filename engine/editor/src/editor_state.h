@@ -145,6 +145,9 @@ void reset_history(State& s);
 bool sync_clip(State& s, const ClipDocument& target, std::string& error);
 // Makes `candidate` the clip document (one undo step named `what`); refused if it cannot load.
 bool commit_clip(State& s, ClipDocument candidate, const std::string& what);
+// What the reader accepted in a clip but the user should hear, for the status line: "" or
+// "; file:line: warning: what" (the first, and how many more).
+std::string warnings_note(const scene::ClipSource& source);
 // The clip sidecar saved beside a scene file: <scene>.clip.json.
 std::string clip_sidecar_path(const std::string& scene_path);
 // Writes / reads the sidecar ({"toonamp_clip": 1, ...}); with no clip (empty path) write removes

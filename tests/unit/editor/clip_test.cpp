@@ -1,6 +1,7 @@
 // Clips in the editor with no window: open, the curve panel's handles, foot lock, mode, bake,
 // undo / redo of each, the sidecar saved beside the scene, bad files.
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -107,6 +108,31 @@ TEST(EditorClip, BadFilesGetFileLineColumnAndChangeNothing) {
   std::string err;
   ASSERT_FALSE(e.open_clip(bad_channel, err));
   EXPECT_NE(err.find("Wrotation"), std::string::npos) << err;
+}
+
+// A BVH with more data rows than its Frames line says opens (every row read), and the reader's
+// warning, naming the first extra row's line, is in the status line.
+TEST(EditorClip, AClipsWarningsAreInTheStatus) {
+  test::TempDir dir("clip-warn");
+  const std::string extra = dir.file("extra_row.bvh");
+  std::ifstream in(kWalk);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_EQ(text.back(), '\n');
+  const std::size_t last_row = text.rfind('\n', text.size() - 2) + 1;
+  const int rows_line = static_cast<int>(std::count(text.begin(), text.end(), '\n')) + 1;
+  std::ofstream(extra) << text << text.substr(last_row);
+  Editor e;
+  std::string error;
+  ASSERT_TRUE(e.open_clip(extra, error)) << error;
+  EXPECT_NE(e.status_message().find("opened clip extra_row.bvh; "), std::string::npos) << e.status_message();
+  EXPECT_NE(e.status_message().find("extra_row.bvh:" + std::to_string(rows_line) + ": warning"), std::string::npos)
+      << e.status_message();
+  ASSERT_TRUE(e.clip_view());
+  const io::Bvh walk = toonamp::test::load_bvh(kWalk);
+  EXPECT_EQ(e.clip_view()->source->clip.frame_count, walk.curves.frame_count + 1);
+  // A clean file says nothing more.
+  ASSERT_TRUE(e.open_clip(kWalk, error)) << error;
+  EXPECT_EQ(e.status_message(), "opened clip walk.bvh");
 }
 
 TEST(EditorClip, DraggingTheAmplitudeHandleSetsCLiveAndCommitsOnRelease) {
