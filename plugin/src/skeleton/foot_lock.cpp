@@ -522,10 +522,19 @@ void apply_foot_lock(const Skeleton& skeleton, const FootLock& lock, double time
     // of the foot against the source's. A shift is at most hold_radius of the leg: where the
     // source does not skate the lock changes nothing, and where it slides on purpose the lock
     // follows it.
+    // The radius grows by how far the given pose has already moved the joint from the source
+    // across the ground: the lock may take the foot as far from the source's as the pose did
+    // (an exaggeration's skate, which it is there to cancel, and with it the source's own creep
+    // under it) but no farther than that plus hold_radius, so on the source itself it still
+    // changes almost nothing.
     const float radius = std::max(0.f, lock.settings.hold_radius) * (glm::length(knee - hip) + glm::length(ankle - knee));
+    const float ankle_moved = glm::length(horizontal(ankle - source.ankle, lock.up));
+    const float toe_moved =
+        foot.toe >= 0 ? glm::length(horizontal(position_of(state.world[foot.toe]) - source.toe, lock.up)) : 0.f;
     glm::vec3 ankle_shift(0.f), toe_shift(0.f);
-    const float wa = held_shift(lock, foot.contacts, time, source.ankle, radius, ankle_shift);
-    const float wt = foot.toe >= 0 ? held_shift(lock, foot.toe_contacts, time, source.toe, radius, toe_shift) : 0.f;
+    const float wa = held_shift(lock, foot.contacts, time, source.ankle, radius + ankle_moved, ankle_shift);
+    const float wt =
+        foot.toe >= 0 ? held_shift(lock, foot.toe_contacts, time, source.toe, radius + toe_moved, toe_shift) : 0.f;
     if (wa <= 0.f && wt <= 0.f) continue;
     const glm::vec3 shift = wa > 0.f ? (wt > 0.f ? glm::mix(toe_shift, ankle_shift, wa) : ankle_shift) : toe_shift;
     glm::vec3 toe_turn = toe_shift - shift;

@@ -53,8 +53,10 @@ struct FootLockSettings {
   // lock on the source itself turns no knee by more than this.
   float bend_margin = 4.f;
   // How far, in leg lengths, the lock moves a held foot from where the source has it against
-  // the source's own slide (its creep and jitter on a plant); a source foot that slides farther
-  // is followed, so a slide, a pivot or a shuffle in the source stays in.
+  // the source's own slide (its creep and jitter on a plant), beyond how far the pose it is
+  // given has already moved the foot from the source's (an exaggeration's skate, cancelled with
+  // the creep under it); a source foot that slides farther is followed, so on the source itself
+  // a slide, a pivot or a shuffle stays in.
   float hold_radius = 0.02f;
   // Brings the planted feet closer together (the paper's stylised walk, §3.3.3: "anchor the
   // feet with IK handles and bring them closer together"): each footprint moves this fraction
@@ -152,8 +154,8 @@ FootLockState make_foot_lock_state(const Skeleton& skeleton);
 // Takes the prepared lock, a time on the original clip's timeline and the local pose for that
 // time (e.g. an exaggerated sample); moves each locked leg, by the lock weight, so the foot is
 // the source's foot at that time moved across the ground onto its footprint (the ankle's, or
-// while only the toe is down the toe's; at most hold_radius from the source, eased in and out at
-// the contact's ends); then the foot turns so the toe reaches its footprint too. The knee turns
+// while only the toe is down the toe's; at most hold_radius, plus how far the given pose has
+// moved that joint across the ground, from the source; eased in and out at the contact's ends); then the foot turns so the toe reaches its footprint too. The knee turns
 // about its hinge and stays within bend_margin of the bends of the given pose and the source;
 // the leg swings into the source knee's plane. Costs one forward kinematics pass plus an IK
 // solve per locked foot; no allocation.
