@@ -50,6 +50,16 @@ render::Camera ClipFraming::at(std::size_t frame) const {
   return c;
 }
 
+render::Camera ClipFraming::at_time(double seconds, double frame_seconds) const {
+  if (track.empty() || !(frame_seconds > 0.0)) return still;
+  const double x = std::clamp(seconds / frame_seconds, 0.0, static_cast<double>(track.size() - 1));
+  const std::size_t i = std::min(static_cast<std::size_t>(x), track.size() - 1), k = std::min(i + 1, track.size() - 1);
+  render::Camera c = still;
+  const glm::vec3 offset = glm::mix(track[i], track[k], static_cast<float>(x - static_cast<double>(i)));
+  c.world_to_pixels = c.world_to_pixels * glm::translate(glm::mat4(1.f), -offset);
+  return c;
+}
+
 ClipFraming frame_clip(std::span<const ClipSample> samples, glm::vec3 up, glm::vec3 travel, double frame_seconds,
                        std::uint32_t width, std::uint32_t height) {
   render::SideViewSettings view;

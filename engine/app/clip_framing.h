@@ -27,6 +27,9 @@ struct ClipFraming {
   float scale = 0.f;             // pixels per world unit, the same in every frame
   // The camera for frame `i` (the still one when the camera does not track).
   render::Camera at(std::size_t frame) const;
+  // The camera at a time between the frames (`frame_seconds` apart), the track between them
+  // interpolated: a live preview's camera glides where the frames' would step.
+  render::Camera at_time(double seconds, double frame_seconds) const;
 };
 
 // Takes one sample per drawn frame (`frame_seconds` apart), the world's up (a unit axis), the way

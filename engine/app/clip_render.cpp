@@ -45,6 +45,8 @@ void merge(render::Bounds& into, const render::Bounds& b) {
   into.add(b.max);
 }
 
+}  // namespace
+
 // The root's way from the first frame to the last, across `up`; zero when that is under a quarter
 // of the height of `both` (the characters over the clip): a clip that stays put.
 glm::vec3 travel_of(const scene::ClipSource& source, int motion_root, const render::Bounds& both, glm::vec3 up) {
@@ -82,8 +84,6 @@ glm::vec3 up_of(const scene::ClipSource& source) {
   up[axis] = hang[axis] < 0.f ? -1.f : 1.f;
   return up;
 }
-
-}  // namespace
 
 ClipCharacters make_clip_characters(const scene::ClipSource& source, std::vector<std::string>* notes) {
   std::vector<render::SkinnedModel> models = models_of(source, notes);

@@ -43,6 +43,13 @@ ClipExtent measure_clip(ClipCharacters& characters, scene::AmplifiedClip& clip);
 std::vector<ClipSample> sample_clip(ClipCharacters& characters, scene::AmplifiedClip& clip, int count, double spacing,
                                     double play_step);
 
+// The root's way from the first frame to the last, across `up`; zero when that is under a
+// quarter of the height of `both` (the characters over the clip): a clip that stays put.
+glm::vec3 travel_of(const scene::ClipSource& source, int motion_root, const render::Bounds& both, glm::vec3 up);
+
+// The world's up for a clip: the world axis nearest to the way its legs hang in the first frame.
+glm::vec3 up_of(const scene::ClipSource& source);
+
 // A point of the floor the ground line shows: the original's lowest point over the clip (its
 // soles: the capture's floor), below the framed box. A character the exaggeration pushes lower
 // then sinks through the line -- what the foot lock is for -- instead of the line dropping and

@@ -35,42 +35,72 @@ void ClipPreview::ensure_characters(const editor::Editor::ClipView& v) {
 
 void ClipPreview::frame_camera(const editor::Editor::ClipView& v, glm::vec2 origin, glm::vec2 size,
                                bool keep_if_it_fits) {
-  const ClipExtent e = measure_clip(*characters_, *v.clip);
-  // Left to right along the way the character travels (else the box's longer side, +X).
-  glm::vec3 across = glm::length(e.travel) > 0.f ? glm::normalize(e.travel) : glm::vec3(1.f, 0.f, 0.f);
-  if (glm::length(e.travel) == 0.f && e.original.size().z > e.original.size().x) across = {0.f, 0.f, 1.f};
-  glm::vec3 shift(0.f);
-  render::Bounds bounds;
-  auto add = [&](const render::Bounds& b, glm::vec3 by) {
-    bounds.add(b.min + by);
-    bounds.add(b.max + by);
+  scene::AmplifiedClip& clip = *v.clip;
+  const Clip& original = clip.source().clip;
+  const double duration = std::max(original.duration(), clip.duration());
+  // The frames `toonamp clip` draws (at most 25 a second), sampled once per framing.
+  const double fps = std::min(25.0, 1.0 / std::max(original.frame_time, 1e-6));
+  const int count = std::clamp(static_cast<int>(std::lround(duration * fps)) + 1, 2, 1500);
+  const double step = duration / (count - 1);
+  std::vector<ClipSample> samples = sample_clip(*characters_, clip, count, step, step);
+  const auto add = [](render::Bounds& into, const render::Bounds& b) {
+    if (b.empty()) return;
+    into.add(b.min);
+    into.add(b.max);
   };
+  render::Bounds original_all, both;
+  for (const ClipSample& s : samples) add(original_all, s.original), add(both, s.original), add(both, s.amplified);
+  const glm::vec3 up = up_of(clip.source());
+  const glm::vec3 travel = travel_of(clip.source(), characters_->motion_root, both, up);
+  // Left to right along the way the character travels (else the box's longer side).
+  glm::vec3 across = glm::length(travel) > 0.f ? glm::normalize(travel) : glm::vec3(1.f, 0.f, 0.f);
+  if (glm::length(travel) == 0.f && std::abs(up.z) < 0.5f && original_all.size().z > original_all.size().x)
+    across = {0.f, 0.f, 1.f};
+  // Side by side, the amplified character stands beside the original, a figure's width and a
+  // third of its height on (the figure's own size over the clip, not its path's).
+  glm::vec3 shift(0.f);
   if (v.show == editor::ClipShow::side_by_side) {
-    const glm::vec3 s = e.original.size();
-    const float along = std::abs(across.x) * s.x + std::abs(across.z) * s.z;
-    shift = across * (along + 0.35f * std::max(s.y, 1e-3f));
-    add(e.original, {});
-    add(e.amplified, shift);
-  } else {
-    add(v.show == editor::ClipShow::original ? e.original : e.amplified, {});
+    float width = 0.f, height = 0.f;
+    for (const ClipSample& s : samples) {
+      if (s.original.empty()) continue;
+      const glm::vec3 d = s.original.size();
+      width = std::max(width, glm::dot(glm::abs(across), d));
+      height = std::max(height, glm::dot(glm::abs(up), d));
+    }
+    shift = across * (width + 0.35f * std::max(height, 1e-3f));
   }
-  // (Fits: every corner of the new box is on screen, inside the viewport, under the old camera.)
-  bool fits = !bounds_.empty() && !bounds.empty();
-  for (int k = 0; k < 8 && fits; ++k) {
-    const glm::vec3 corner((k & 1) ? bounds.max.x : bounds.min.x, (k & 2) ? bounds.max.y : bounds.min.y,
-                           (k & 4) ? bounds.max.z : bounds.min.z);
-    const glm::vec3 p = camera_.project(corner);
-    fits = p.x >= origin.x && p.y >= origin.y && p.x <= origin.x + size.x && p.y <= origin.y + size.y;
+  for (ClipSample& s : samples) {
+    if (v.show == editor::ClipShow::side_by_side && !s.amplified.empty()) {
+      s.amplified.min += shift;
+      s.amplified.max += shift;
+    } else if (v.show == editor::ClipShow::original) {
+      s.amplified = s.original;
+    } else if (v.show == editor::ClipShow::amplified) {
+      s.original = s.amplified;
+    }
   }
-  if (keep_if_it_fits && fits && across == across_ && shift == shift_) return;
-  bounds_ = bounds;
+  // Only the settings changed: the camera stays while every frame's characters are still on
+  // screen under it, so the original does not jump while the animator moves a handle.
+  if (keep_if_it_fits && framed_ && shift == shift_ && step == step_) {
+    bool fits = true;
+    for (std::size_t i = 0; i < samples.size() && fits; ++i) {
+      const render::Camera c = framing_.at_time(static_cast<double>(i) * step, step_);
+      for (const render::Bounds* b : {&samples[i].original, &samples[i].amplified}) {
+        if (b->empty()) continue;
+        for (int k = 0; k < 8 && fits; ++k) {
+          const glm::vec3 p = c.project(glm::vec3((k & 1) ? b->max.x : b->min.x, (k & 2) ? b->max.y : b->min.y,
+                                                  (k & 4) ? b->max.z : b->min.z));
+          fits = p.x >= 0.f && p.y >= 0.f && p.x <= size.x && p.y <= size.y;
+        }
+      }
+    }
+    if (fits) return;
+  }
+  framing_ = frame_clip(samples, up, across, step, std::uint32_t(std::max(size.x, 2.f)), std::uint32_t(std::max(size.y, 2.f)));
+  framed_ = true;
+  step_ = step;
   shift_ = shift;
-  across_ = across;
-  render::SideViewSettings view;
-  view.travel = across;
-  ground_ = ground_point(e, bounds_);
-  camera_ = render::side_view(bounds_, std::uint32_t(std::max(size.x, 2.f)), std::uint32_t(std::max(size.y, 2.f)), view);
-  camera_.world_to_pixels = glm::translate(glm::mat4(1.f), glm::vec3(origin, 0.f)) * camera_.world_to_pixels;
+  origin_ = origin;
 }
 
 const ShellContent::CanvasMeshes* ClipPreview::update(const editor::Editor::ClipView& v, std::uint32_t fb_width,
@@ -90,6 +120,10 @@ const ShellContent::CanvasMeshes* ClipPreview::update(const editor::Editor::Clip
   }
   ClipCharacters& c = *characters_;
   const double t = v.time;
+  // The framing's camera at this time (it follows a character that travels), in the viewport.
+  camera_ = framing_.at_time(t, step_);
+  camera_.world_to_pixels = glm::translate(glm::mat4(1.f), glm::vec3(origin_, 0.f)) * camera_.world_to_pixels;
+  const glm::vec3 ground = framing_.ground;
   const bool original = v.show != editor::ClipShow::amplified, amplified = v.show != editor::ClipShow::original;
   draws_.clear();
   std::size_t strokes = 0;  // strokes_ keeps its strokes (and their points) from frame to frame
@@ -97,7 +131,7 @@ const ShellContent::CanvasMeshes* ClipPreview::update(const editor::Editor::Clip
     v.clip->original_at(t, pose_);
     c.original.set_pose(pose_);
     draws_.insert(draws_.end(), c.original.draws().begin(), c.original.draws().end());
-    strokes = clip_strokes(c, c.original, camera_, ground_, float(fb_width), fb_scale, strokes_, strokes);
+    strokes = clip_strokes(c, c.original, camera_, ground, float(fb_width), fb_scale, strokes_, strokes);
   }
   if (amplified) {
     // Played as a game steps it, so the springs and bone squash swing (a scrub back replays).
@@ -105,7 +139,7 @@ const ShellContent::CanvasMeshes* ClipPreview::update(const editor::Editor::Clip
     shift_roots(v.source->skeleton, pose_, shift_);
     c.amplified.set_pose(pose_);
     draws_.insert(draws_.end(), c.amplified.draws().begin(), c.amplified.draws().end());
-    strokes = clip_strokes(c, c.amplified, camera_, ground_, float(fb_width), fb_scale, strokes_, strokes);
+    strokes = clip_strokes(c, c.amplified, camera_, ground, float(fb_width), fb_scale, strokes_, strokes);
   }
   out_.scene.camera = camera_;
   out_.scene.meshes = draws_;

@@ -26,9 +26,10 @@ class ClipPreview {
   void export_gif(render::StrokeRenderer& renderer, const editor::Editor::ClipView& view, const std::string& path);
 
  private:
-  // Frames the camera on the clip as `view` shows it. With `keep_if_it_fits` (only the settings
-  // changed), the camera stays where it is while the characters are still all on screen under
-  // it: the original does not jump while the animator changes the amplified one.
+  // Frames the clip as `view` shows it, over every frame (a character that travels is followed,
+  // as `toonamp clip` follows it). With `keep_if_it_fits` (only the settings changed), the
+  // framing stays while the characters of every frame are still on screen under it: the
+  // original does not jump while the animator changes the amplified one. O(frames * vertices).
   void frame_camera(const editor::Editor::ClipView& view, glm::vec2 origin, glm::vec2 size, bool keep_if_it_fits);
   void ensure_characters(const editor::Editor::ClipView& view);
 
@@ -36,10 +37,13 @@ class ClipPreview {
   std::uint64_t source_version_ = 0, settings_version_ = 0;
   editor::ClipShow show_ = editor::ClipShow::side_by_side;
   glm::vec4 framed_for_{-1.f};  // viewport (fb pixels) the camera was framed for
+  // The framing over the whole clip, as `toonamp clip` frames it (clip_framing.h), for samples
+  // step_ seconds apart, in a viewport at origin_ (fb pixels); and this frame's camera.
+  ClipFraming framing_;
+  bool framed_ = false;
+  double step_ = 0.0;
+  glm::vec2 origin_{0.f};
   render::Camera camera_;
-  render::Bounds bounds_;  // what the camera framed (world)
-  glm::vec3 across_{1.f, 0.f, 0.f};  // the direction it framed the travel along
-  glm::vec3 ground_{0.f};  // a point of the ground line (ground_point)
   glm::vec3 shift_{0.f};  // where the amplified character stands beside the original (world)
   Pose pose_;
   std::vector<render::SkinnedDraw> draws_;
