@@ -25,6 +25,7 @@ constexpr std::uint32_t kChunkJson = 0x4E4F534A;  // "JSON"
 constexpr std::uint32_t kChunkBin = 0x004E4942;   // "BIN\0"
 constexpr std::int64_t kMaxIndex = std::numeric_limits<std::int32_t>::max();
 constexpr double kMaxClipSeconds = 3600.0;          // key times beyond an hour are refused
+constexpr double kMaxKeyValue = 1e30;               // as node numbers: animated translation, scale, weights
 constexpr std::int64_t kMaxClipSamples = 1 << 24;  // frames × joints of a resampled clip (~450 MB)
 
 std::uint32_t read_u32(std::string_view b, size_t at) {
@@ -720,6 +721,14 @@ class Reader {
           c.components = c.path == kRotation ? 4 : 3;
           c.values = floats(index(*outj, "sampler.output", accessors_.size()), c.components, "sampler.output");
         }
+        // Keys as large as a node's own numbers may be (rotations are normalised): a finite key of
+        // 1e38 would overflow to infinity in the first sum that used it.
+        if (c.path != kRotation)
+          for (size_t k = 0; k < c.values.size(); ++k)
+            if (std::fabs(c.values[k]) > static_cast<float>(kMaxKeyValue))
+              fail_at(file_, *outj, "sampler.output (" + path + ") value " + std::to_string(k) + " is " +
+                                        number_text(c.values[k]) + "; animated " + path + " must be within +-" +
+                                        number_text(kMaxKeyValue));
         const size_t per_key = c.interpolation == 2 ? 3 : 1;
         if (c.times.empty()) fail_at(file_, *in, "sampler.input has no key times");
         if (c.values.size() != c.times.size() * per_key * static_cast<size_t>(c.components))

@@ -115,8 +115,14 @@ Status validate(const Skeleton& skeleton, const Clip& clip) {
   for (const MorphTrack& t : clip.morph_tracks)
     if (t.joint < 0 || t.joint >= clip.joint_count || t.first < 0 || t.count < 0 || t.first + t.count > clip.weight_count)
       return bad("a morph track of the clip points outside its joints or weights");
+  // Component by component: a sum of huge finite values would overflow and look infinite.
+  const auto finite = [](const auto& v) {
+    for (int c = 0; c < static_cast<int>(v.length()); ++c)
+      if (!std::isfinite(v[c])) return false;
+    return true;
+  };
   for (size_t i = 0; i < clip.scales.size(); ++i)
-    if (!std::isfinite(clip.scales[i].x + clip.scales[i].y + clip.scales[i].z))
+    if (!finite(clip.scales[i]))
       return bad("frame " + std::to_string(i / clip.joint_count) + ", joint '" +
              skeleton.joints[i % clip.joint_count].name + "' has a scale that is not finite");
   for (size_t i = 0; i < clip.weights.size(); ++i)
@@ -126,7 +132,7 @@ Status validate(const Skeleton& skeleton, const Clip& clip) {
     for (int j = 0; j < clip.joint_count; ++j) {
       const glm::quat& q = clip.rotation(f, j);
       const glm::vec3& t = clip.translation(f, j);
-      if (!std::isfinite(q.x + q.y + q.z + q.w) || !std::isfinite(t.x + t.y + t.z))
+      if (!finite(q) || !finite(t))
         return bad("frame " + std::to_string(f) + ", joint '" + skeleton.joints[j].name +
                "' is not finite");
       if (!(glm::dot(q, q) > 1e-12f))

@@ -225,10 +225,10 @@ TEST(GltfMalformed, TruncatedOrMutatedNeverCrashes) {
 // A root that grows from scale 1 to 2 over a second, and under it a three-vertex mesh with two
 // morph targets whose weights go from (0, 0) to (1, 0.5) (the mesh's default weights are
 // (0.25, 0)).
-std::string scaled_and_morphed_gltf(float last_key = 1.f) {
+std::string scaled_and_morphed_gltf(float last_key = 1.f, float grown = 2.f) {
   const std::vector<float> data = {
       0, last_key,                           // key times
-      1, 1, 1, 2, 2, 2,                      // root scale
+      1, 1, 1, grown, grown, grown,          // root scale
       0, 0, 1, 0.5f,                         // morph weights, two per key
       0, 0, 0, 1, 0, 0, 0, 1, 0,             // positions
       0, 0, 1, 0, 0, 1, 0, 0, 1,             // target 0: +Z
@@ -312,6 +312,35 @@ TEST(GltfChannels, KeyTimesAreBoundedSoAClipCannotAskForGigabytes) {
   for (float key : {std::numeric_limits<float>::infinity(), std::numeric_limits<float>::quiet_NaN()})
     EXPECT_NE(message(key).find("grow.gltf:4:16: sampler.input (key times) holds a value that is not finite"),
               std::string::npos);
+}
+
+// Animated scale keys as large as a float holds (found by the fuzzer: finite keys of -2.5e38 read
+// into a clip whose scales summed to infinity, refused later with no line or column) are
+// refused where the sampler's output is named; the limit is the one on a node's own numbers.
+// The fuzzer's own input, when the shared data is there, gets the same.
+TEST(GltfChannels, AnimatedKeysTooLargeToUseAreRefusedWhereTheSamplerIs) {
+  const auto message = [](float grown) {
+    Gltf g;
+    const Status st = parse_gltf(scaled_and_morphed_gltf(1.f, grown), "grow.gltf", ".", g);
+    if (st.ok() && !validate(g.skeleton, g.animations[0].clip).ok()) return std::string("a clip validate refuses");
+    return st.ok() ? std::string("no error") : st.message();
+  };
+  EXPECT_EQ(message(1e30f), "no error");
+  EXPECT_EQ(message(-1e30f), "no error");
+  for (float grown : {-2.545e38f, 1e31f}) {
+    const std::string m = message(grown);
+    EXPECT_NE(m.find("grow.gltf:7:64: sampler.output (scale) value 3 is"), std::string::npos) << m;
+    EXPECT_NE(m.find("must be within +-1e+30"), std::string::npos) << m;
+  }
+  const std::string fuzzed = std::string(TOONAMP_SHARED_DIR) + "/data/fuzz/gltf_nonfinite_scale.gltf";
+  if (!std::filesystem::exists(fuzzed)) GTEST_SKIP() << fuzzed << " absent (shared data)";
+  Gltf g;
+  const Status st = read_gltf(fuzzed, g);
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.message().find("gltf_nonfinite_scale.gltf:"), std::string::npos) << st.message();
+  // (Its translation keys, in the same bytes, are as large: the first sampler read is named.)
+  EXPECT_NE(st.message().find(": sampler.output ("), std::string::npos) << st.message();
+  EXPECT_NE(st.message().find("must be within +-1e+30"), std::string::npos) << st.message();
 }
 
 TEST(GltfChannels, SharedCharactersKeepScaleAndMorphWeights) {
