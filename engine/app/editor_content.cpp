@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 
 #include "editor_clip_preview.h"
 #include "editor_shell.h"
@@ -39,6 +40,11 @@ class EditorContent final : public ShellContent {
   editor::CanvasView view() const override { return editor_.view(); }
   Color background() const override { return editor_.background(); }
   bool wants_quit() const override { return editor_.wants_quit(); }
+  bool animating() const override { return editor_.animating(); }
+  std::uint64_t revision() const override {
+    return std::hash<std::string>{}(editor_.status_message()) ^ (std::uint64_t(editor_.dirty()) << 63) ^
+           (std::uint64_t(editor_.undo_steps()) << 32);
+  }
   void request_quit() override { editor_.request_quit(); }
   void set_overlays(const scene::Overlays& o) override { editor_.set_overlays(o); }
   std::string title() const override {

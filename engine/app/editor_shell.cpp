@@ -187,6 +187,14 @@ int run_shell(const ShellOptions& options, ShellContent& content_ref) {
   double last = window.time();
   bool screenshot_now = false, print_layout = false;
   bool gif_armed = !options.gif_on_key;  // --gif-on-key: recording starts at F10
+  // Idle: when nothing animates, no input comes and the window asks for nothing, the shell waits
+  // for events (a quarter second at most: the autosave clock runs on) instead of drawing the same
+  // frame again. After any input or change it draws for kSettleSeconds more (ImGui's hover
+  // delays and tooltips need frames with no input). A run of a set number of frames never idles.
+  constexpr double kSettleSeconds = 1.0, kIdleWait = 0.25;
+  const bool may_idle = options.frames <= 0 && options.bench_frames <= 0 && options.gif.empty();
+  double draw_until = 0.0;
+  std::uint64_t revision = content->revision();
 
   while (true) {
     const Clock::time_point t0 = Clock::now();
@@ -200,6 +208,18 @@ int run_shell(const ShellOptions& options, ShellContent& content_ref) {
       window.wait(0.1);  // minimised: nothing to draw until it comes back
       last = window.time();
       continue;
+    }
+    if (may_idle) {
+      if (!pending.empty() || window.take_redraw_request() || content->animating() || content->revision() != revision ||
+          content->clip_export_pending() || screenshot_now)
+        draw_until = window.time() + kSettleSeconds;
+      if (window.time() >= draw_until) {
+        window.wait(kIdleWait);
+        const double now = window.time();
+        content->update(std::min(now - last, 0.25));
+        last = now;
+        continue;  // the top of the loop takes what the wait brought
+      }
     }
     const glm::vec2 wsize = window.window_size();
     const float scale = window.content_scale();
@@ -355,6 +375,7 @@ int run_shell(const ShellOptions& options, ShellContent& content_ref) {
     }
 
     ++frame_index;
+    revision = content->revision();
     if (options.bench_frames > 0) {
       // The first frames build pipelines and upload fonts: not counted.
       if (frame_index > 5) {

@@ -38,6 +38,12 @@ class ShellContent {
   virtual editor::CanvasView view() const = 0;
   virtual Color background() const = 0;
   virtual bool wants_quit() const = 0;
+  // Something moves on the canvas (a scene playing, a clip, an export under way): the shell
+  // draws every frame. When false and no input comes, it waits for events instead.
+  virtual bool animating() const { return true; }
+  // Changes whenever what the UI shows may have changed without input (a status line after an
+  // autosave): an idle shell that sees it change draws again.
+  virtual std::uint64_t revision() const { return 0; }
   virtual void request_quit() = 0;
   virtual void set_overlays(const scene::Overlays& overlays) = 0;
   virtual std::string title() const = 0;  // the window title now

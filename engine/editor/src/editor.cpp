@@ -40,6 +40,12 @@ void Editor::update(double dt) {
   }
 }
 
+bool Editor::animating() const {
+  const State& s = *state_;
+  return !s.doc.objects.empty() || s.clip_loaded != nullptr || s.gesture != Gesture::none || s.clip_dragging.has_value() ||
+         s.live_edit;
+}
+
 const char* amplifier_name(Amplifier amplifier) {
   switch (amplifier) {
     case Amplifier::squash_stretch: return "Squash & stretch";

@@ -18,6 +18,7 @@ struct Window::Impl {
   std::vector<InputEvent> queue;
   std::uint64_t received = 0;
   bool close_requested = false;
+  bool redraw_requested = true;  // the window must be drawn again (shown, resized, uncovered, focus)
   bool imgui = false;
   glm::vec2 cursor{0.f};
   int send_buffer = 0;  // bytes the X socket may hold unread (0: not X11)
@@ -99,6 +100,11 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
   m.push(e);
 }
 
+void on_refresh(GLFWwindow* w) { impl_of(w).redraw_requested = true; }
+void on_size(GLFWwindow* w, int, int) { impl_of(w).redraw_requested = true; }
+void on_focus(GLFWwindow* w, int) { impl_of(w).redraw_requested = true; }
+void on_enter(GLFWwindow* w, int) { impl_of(w).redraw_requested = true; }
+
 void on_close(GLFWwindow* w) {
   impl_of(w).close_requested = true;
   glfwSetWindowShouldClose(w, GLFW_FALSE);
@@ -146,6 +152,10 @@ Window::Window(const WindowOptions& options) : impl_(std::make_unique<Impl>()) {
   glfwSetScrollCallback(w, on_scroll);
   glfwSetKeyCallback(w, on_key);
   glfwSetWindowCloseCallback(w, on_close);
+  glfwSetWindowRefreshCallback(w, on_refresh);
+  glfwSetFramebufferSizeCallback(w, on_size);
+  glfwSetWindowFocusCallback(w, on_focus);
+  glfwSetCursorEnterCallback(w, on_enter);
   double x = 0, y = 0;
   glfwGetCursorPos(w, &x, &y);
   impl_->cursor = {float(x), float(y)};
@@ -181,6 +191,12 @@ void Window::take_events(std::vector<InputEvent>& out) {
 }
 
 std::uint64_t Window::events_received() const { return impl_->received; }
+
+bool Window::take_redraw_request() {
+  const bool r = impl_->redraw_requested;
+  impl_->redraw_requested = false;
+  return r;
+}
 int Window::x11_send_buffer() const { return impl_->send_buffer; }
 
 glm::ivec2 Window::framebuffer_size() const {

@@ -404,3 +404,23 @@ TEST(EditorClip, ThePanelShowsTheClipTabAndTheCurveOnlyWithAClip) {
 
 }  // namespace
 }  // namespace toonamp::editor
+
+namespace toonamp::editor {
+namespace {
+
+// The shell idles (waits for events) only when nothing on the canvas moves: an empty canvas
+// does not animate; a clip or a scene with objects does.
+TEST(EditorIdle, AnimatesOnlyWhenSomethingMoves) {
+  Editor e;
+  EXPECT_FALSE(e.animating()) << "an empty canvas";
+  std::string error;
+  ASSERT_TRUE(e.open_clip(kWalk, error)) << error;
+  EXPECT_TRUE(e.animating()) << "a clip plays";
+  ASSERT_TRUE(e.close_clip());
+  EXPECT_FALSE(e.animating());
+  ASSERT_TRUE(e.open(std::string(TOONAMP_SOURCE_DIR) + "/assets/scenes/bouncing_ball.json", error)) << error;
+  EXPECT_TRUE(e.animating()) << "a scene's objects play their loop";
+}
+
+}  // namespace
+}  // namespace toonamp::editor

@@ -138,6 +138,9 @@ class Editor {
   // Steps the looping animation by dt seconds (recorded motion plays at once after recording).
   // Also runs the autosave clock.
   void update(double dt);
+  // Something on the canvas moves: objects play their loop, a clip plays, or a gesture or drag
+  // is under way. False on an empty canvas: the shell may then wait for input.
+  bool animating() const;
   // All panels and shortcuts (toolbar with Tools / Motion Controls tabs, the seven amplifier
   // icons, profile widgets, help, prompts). Call between ImGui::NewFrame and ImGui::Render.
   void draw_ui();

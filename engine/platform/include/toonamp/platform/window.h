@@ -59,6 +59,9 @@ class Window {
   void take_events(std::vector<InputEvent>& out);
   // Input events received since the window opened (all kinds), for "nothing dropped" checks.
   std::uint64_t events_received() const;
+  // The window asked to be drawn again since the last call (shown, resized, uncovered, focused,
+  // the pointer entering or leaving): what an idle loop must not sleep through.
+  bool take_redraw_request();
   // Bytes the X11 connection's socket may hold unread (widened so a software present does not
   // wait on the server); 0 when the window system is not X11.
   int x11_send_buffer() const;
