@@ -29,17 +29,17 @@ EDITOR_PID=$!
 timeout 60 xdotool search --sync --name 'toonamp' >/dev/null || fail "the editor window did not appear"
 sleep 3
 xdotool mousemove --sync 1100 700
-press ctrl e       # the export prompt, the path defaulting to ball.json.gif
+press ctrl e       # the export prompt, the path defaulting to ball.gif (the scene's name, .gif)
 press Return
-for _ in $(seq 300); do [ -s "$TMP/ball.json.gif" ] && break; sleep 0.1; done
-[ -s "$TMP/ball.json.gif" ] || fail "no GIF was exported"
+for _ in $(seq 300); do [ -s "$TMP/ball.gif" ] && break; sleep 0.1; done
+[ -s "$TMP/ball.gif" ] || fail "no GIF was exported"
 sleep 1
 press F12         # the window still draws after the export
 for _ in $(seq 50); do grep -q '^screenshot: ' "$TMP/editor.log" && break; sleep 0.1; done
 grep -q '^screenshot: ' "$TMP/editor.log" || fail "no frame after the export"
 press ctrl q
 expect_clean_exit "Ctrl+Q"
-python3 - "$TMP/ball.json.gif" <<'PY' || fail "the export is not a looping multi-frame GIF"
+python3 - "$TMP/ball.gif" <<'PY' || fail "the export is not a looping multi-frame GIF"
 import sys
 d = open(sys.argv[1], "rb").read()
 assert d[:6] in (b"GIF89a", b"GIF87a"), d[:6]

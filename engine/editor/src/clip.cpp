@@ -88,6 +88,11 @@ std::string warnings_note(const scene::ClipSource& source) {
   return note;
 }
 
+std::string export_gif_path(const std::string& scene_path) {
+  if (scene_path.empty()) return "scene.gif";
+  return std::filesystem::path(scene_path).replace_extension(".gif").string();
+}
+
 std::string clip_sidecar_path(const std::string& scene_path) { return scene_path + ".clip.json"; }
 
 void write_clip_sidecar(const std::string& scene_path, const ClipDocument& clip) {

@@ -114,6 +114,14 @@ void apply_live(State& s, std::size_t object) {
   (void)object;
 }
 
+namespace {
+// The serial of a new version (s.doc and s.clip): the saved one's when it has the saved
+// content again, so an edit undone by hand leaves the document clean.
+std::uint64_t serial_for(State& s) {
+  return s.doc == s.saved_doc && s.clip == s.saved_clip ? s.saved_serial : s.next_serial++;
+}
+}  // namespace
+
 bool commit(State& s, io::Scene candidate, const std::string& what) {
   if (s.live_edit) commit_live(s);
   std::string error;
@@ -123,7 +131,7 @@ bool commit(State& s, io::Scene candidate, const std::string& what) {
   }
   s.doc = std::move(candidate);
   s.history.resize(s.cursor + 1);
-  s.history.push_back({s.doc, s.clip, s.next_serial++});
+  s.history.push_back({s.doc, s.clip, serial_for(s)});
   if (s.history.size() > kMaxUndo) s.history.erase(s.history.begin());
   s.cursor = s.history.size() - 1;
   if (s.selected && *s.selected >= s.doc.objects.size()) s.selected.reset();
@@ -135,7 +143,7 @@ void commit_live(State& s) {
   if (!s.live_edit) return;
   s.live_edit = false;
   s.history.resize(s.cursor + 1);
-  s.history.push_back({s.doc, s.clip, s.next_serial++});
+  s.history.push_back({s.doc, s.clip, serial_for(s)});
   if (!(s.history[s.history.size() - 2].clip.settings == s.clip.settings)) ++s.clip_settings_version;
   if (s.history.size() > kMaxUndo) s.history.erase(s.history.begin());
   s.cursor = s.history.size() - 1;
@@ -146,6 +154,8 @@ void reset_history(State& s) {
   s.history.push_back({s.doc, s.clip, s.next_serial++});
   s.cursor = 0;
   s.saved_serial = s.history[0].serial;
+  s.saved_doc = s.doc;
+  s.saved_clip = s.clip;
   s.live_edit = false;
   s.dirty_time = 0.0;
 }
@@ -287,6 +297,8 @@ bool Editor::save(const std::string& file, std::string& error) {
   std::string ignored;
   (void)detail::sync_player(s, s.doc, ignored);
   s.saved_serial = s.history[s.cursor].serial;
+  s.saved_doc = s.history[s.cursor].scene;
+  s.saved_clip = s.history[s.cursor].clip;
   s.dirty_time = 0.0;
   s.status = "saved " + file;
   return true;

@@ -43,6 +43,10 @@ struct Editor::State {
   std::size_t cursor = 0;
   std::uint64_t next_serial = 1;
   std::uint64_t saved_serial = 0;
+  // The saved version's content: a commit that comes back to it (a toggle and its undoing by
+  // hand) takes its serial, so the document is clean again.
+  io::Scene saved_doc;
+  ClipDocument saved_clip;
   bool live_edit = false;  // doc or clip differs from history[cursor] (a slider, control point or handle being dragged)
   ClipDocument clip;       // the clip part of the document (history[cursor].clip unless live_edit)
 
@@ -148,6 +152,9 @@ bool commit_clip(State& s, ClipDocument candidate, const std::string& what);
 // What the reader accepted in a clip but the user should hear, for the status line: "" or
 // "; file:line: warning: what" (the first, and how many more).
 std::string warnings_note(const scene::ClipSource& source);
+// The GIF export's default name for a scene saved at `scene_path`: the scene's own name with
+// .gif for its extension (scene.json -> scene.gif); "scene.gif" for a never-saved document.
+std::string export_gif_path(const std::string& scene_path);
 // The clip sidecar saved beside a scene file: <scene>.clip.json.
 std::string clip_sidecar_path(const std::string& scene_path);
 // Writes / reads the sidecar ({"toonamp_clip": 1, ...}); with no clip (empty path) write removes

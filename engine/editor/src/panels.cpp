@@ -151,7 +151,7 @@ void Editor::draw_ui() {
         case Command::import_png: open_file_popup(s, State::FilePopup::import_png, ""); break;
         case Command::export_gif:
           if (!s.clip.path.empty() && s.clip_show != ClipShow::scene) detail::open_clip_export_prompt(s);
-          else open_file_popup(s, State::FilePopup::export_gif, s.path.empty() ? "scene.gif" : s.path + ".gif");
+          else open_file_popup(s, State::FilePopup::export_gif, detail::export_gif_path(s.path));
           break;
         case Command::quit: request_quit(); break;
         case Command::help: s.help = !s.help; break;
@@ -275,7 +275,7 @@ void Editor::draw_ui() {
       if (ImGui::Button("Save as...")) open_file_popup(s, State::FilePopup::save_as, s.path.empty() ? "scene.json" : s.path);
       if (ImGui::Button("Import PNG...")) open_file_popup(s, State::FilePopup::import_png, "");
       ImGui::SameLine();
-      if (ImGui::Button("Export GIF...")) open_file_popup(s, State::FilePopup::export_gif, s.path.empty() ? "scene.gif" : s.path + ".gif");
+      if (ImGui::Button("Export GIF...")) open_file_popup(s, State::FilePopup::export_gif, detail::export_gif_path(s.path));
       ImGui::Separator();
       ImGui::TextUnformatted("Objects");
       for (std::size_t i = 0; i < s.doc.objects.size(); ++i) {

@@ -131,6 +131,31 @@ TEST(EditorFile, SaveIsAtomicAndAFailedSaveLosesNothing) {
   EXPECT_FALSE(e.dirty());  // back at the saved version
 }
 
+// A change and its undoing by hand (an amplifier toggled on and off, a foot lock switched twice)
+// bring the saved content back: the document is clean again, while the two steps stay in the
+// history. A real change after them is dirty.
+TEST(EditorFile, AToggleAndItsUndoingByHandLeaveTheDocumentClean) {
+  test::TempDir dir("noop");
+  Editor e;
+  author(e);
+  e.select(0);
+  std::string error;
+  ASSERT_TRUE(e.save(dir.file("scene.json"), error)) << error;
+  ASSERT_FALSE(e.dirty());
+  const std::size_t steps = e.undo_steps();
+  ASSERT_TRUE(e.toggle_amplifier(Amplifier::arcs));
+  EXPECT_TRUE(e.dirty());
+  ASSERT_TRUE(e.toggle_amplifier(Amplifier::arcs));
+  EXPECT_FALSE(e.dirty()) << "arcs on and off again";
+  EXPECT_EQ(e.undo_steps(), steps + 2);
+  ASSERT_TRUE(e.undo());
+  EXPECT_TRUE(e.dirty()) << "undone to arcs on";
+  ASSERT_TRUE(e.redo());
+  EXPECT_FALSE(e.dirty());
+  e.add_stroke(Stroke{{{{5.f, 5.f}, 2.f}}, {}});
+  EXPECT_TRUE(e.dirty());
+}
+
 TEST(EditorFile, OpenOfAMalformedFileSaysWhereAndKeepsTheDocument) {
   test::TempDir dir("open");
   const std::string bad = dir.file("bad.json");
