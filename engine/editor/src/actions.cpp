@@ -177,11 +177,11 @@ bool Editor::toggle_amplifier(Amplifier amplifier) {
   flag = !flag;
   std::string what = std::string(amplifier_name(amplifier)) + (flag ? " on" : " off");
   if (flag && amplifier == Amplifier::secondary_motion && o.parent.empty())
-    what += " — draw a parent-link stroke from this object to its parent";
+    what += ": draw a parent-link stroke from this object to its parent";
   if (flag && amplifier == Amplifier::follow_through)
-    what += " — paint the rigid and stationary regions with the brushes";
+    what += ": paint the rigid and stationary regions with the brushes";
   if (flag && amplifier == Amplifier::anticipation && o.desc.amplifiers.anticipation.pose.empty())
-    what += " — sketch an anticipation pose to shape it";
+    what += ": sketch an anticipation pose to shape it";
   return commit(s, std::move(next), what);
 }
 

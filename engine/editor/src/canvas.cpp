@@ -64,7 +64,8 @@ void Editor::resize(glm::vec2 window_size, float content_scale) {
   s.content_scale = content_scale > 0.f ? content_scale : 1.f;
   if (s.view_set_by_user) return;
   // Fit the canvas into the window left of the toolbar, centred, never enlarged.
-  const glm::vec2 area{std::max(s.window_size.x - kToolbarWidth, 64.f), s.window_size.y};
+  const glm::vec2 area{std::max(s.window_size.x - kToolbarWidth, 64.f),
+                       std::max(s.window_size.y - detail::kStatusBarHeight, 64.f)};
   const glm::vec2 canvas{float(s.doc.canvas.width), float(s.doc.canvas.height)};
   s.view.scale = std::min({1.f, 0.92f * area.x / canvas.x, 0.92f * area.y / canvas.y});
   s.view.origin = 0.5f * canvas - 0.5f * area / s.view.scale;

@@ -313,7 +313,7 @@ void draw_clip_tab(Editor& e, State& s, const std::function<void(const char*)>& 
 void draw_clip_curve(Editor& e, State& s, glm::vec2 win, float toolbar_width) {
   s.curve_drawn = false;
   if (s.clip.path.empty()) return;
-  ImGui::SetNextWindowPos(ImVec2(8.f, win.y - 8.f), ImGuiCond_Always, ImVec2(0.f, 1.f));
+  ImGui::SetNextWindowPos(ImVec2(8.f, win.y - 8.f - kStatusBarHeight), ImGuiCond_Always, ImVec2(0.f, 1.f));
   ImGui::Begin("##clip_curve", nullptr,
                ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings |
                    ImGuiWindowFlags_NoMove);

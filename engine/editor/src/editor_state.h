@@ -152,6 +152,10 @@ bool commit_clip(State& s, ClipDocument candidate, const std::string& what);
 // What the reader accepted in a clip but the user should hear, for the status line: "" or
 // "; file:line: warning: what" (the first, and how many more).
 std::string warnings_note(const scene::ClipSource& source);
+// The status bar along the bottom of the window (pixels): the canvas and the panels end above
+// it, so a status message never moves anything.
+constexpr float kStatusBarHeight = 22.f;
+
 // The GIF export's default name for a scene saved at `scene_path`: the scene's own name with
 // .gif for its extension (scene.json -> scene.gif); "scene.gif" for a never-saved document.
 std::string export_gif_path(const std::string& scene_path);

@@ -219,19 +219,42 @@ void Editor::draw_ui() {
       ImGui::PopStyleColor(2);
       const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
       s.icon_rects[i] = Rect{{lo.x, lo.y}, {hi.x, hi.y}};
-      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (%s) — tap to toggle", amplifier_name(a), on ? "on" : "off");
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (%s): tap to toggle", amplifier_name(a), on ? "on" : "off");
     }
     ImGui::End();
   }
 
   // --- the toolbar: Tools and Motion Controls ---------------------------------------------------
+  // --- the status bar: one line along the bottom, the whole message on hover ----------------
+  const float bar = detail::kStatusBarHeight;
+  ImGui::SetNextWindowPos(ImVec2(0.f, win.y - bar));
+  ImGui::SetNextWindowSize(ImVec2(win.x, bar));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8.f, 4.f));
+  ImGui::Begin("##status", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+                   ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoBringToFrontOnFocus |
+                   ImGuiWindowFlags_NoScrollWithMouse);
+  ImGui::TextUnformatted(s.status.empty() ? "ready" : s.status.c_str());
+  remember("##status");
+  if (!s.status.empty() && ImGui::IsItemHovered() && ImGui::CalcTextSize(s.status.c_str()).x > win.x - 16.f) {
+    ImGui::BeginTooltip();
+    ImGui::PushTextWrapPos(std::min(win.x * 0.8f, 900.f));
+    ImGui::TextUnformatted(s.status.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::EndTooltip();
+  }
+  ImGui::End();
+  ImGui::PopStyleVar();
+
   ImGui::SetNextWindowPos(ImVec2(win.x - kToolbarWidth, 0.f));
-  ImGui::SetNextWindowSize(ImVec2(kToolbarWidth, win.y));
+  ImGui::SetNextWindowSize(ImVec2(kToolbarWidth, win.y - bar));
   ImGui::Begin("toonamp", nullptr,
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                    ImGuiWindowFlags_NoSavedSettings);
-  ImGui::TextWrapped("%s%s", s.path.empty() ? "(new document)" : s.path.c_str(), dirty() ? " *" : "");
-  if (!s.status.empty()) ImGui::TextWrapped("%s", s.status.c_str());
+  // One line (a long path is clipped, whole on hover): nothing below it moves.
+  const std::string title_line = (s.path.empty() ? std::string("(new document)") : s.path) + (dirty() ? " *" : "");
+  ImGui::TextUnformatted(title_line.c_str());
+  if (ImGui::IsItemHovered() && !s.path.empty()) ImGui::SetTooltip("%s", title_line.c_str());
   ImGui::Separator();
   if (ImGui::BeginTabBar("tabs")) {
     if (ImGui::BeginTabItem("Tools", nullptr, front == Tab::tools ? ImGuiTabItemFlags_SetSelected : 0)) {
@@ -360,7 +383,7 @@ void Editor::draw_ui() {
     const AmplifierSettings& a = s.doc.objects[i].desc.amplifiers;
     const bool show[2] = {a.slow_in_out.enabled, a.squash_stretch.enabled};
     if (show[0] || show[1]) {
-      ImGui::SetNextWindowPos(ImVec2(8.f, win.y - 8.f), ImGuiCond_Always, ImVec2(0.f, 1.f));
+      ImGui::SetNextWindowPos(ImVec2(8.f, win.y - 8.f - detail::kStatusBarHeight), ImGuiCond_Always, ImVec2(0.f, 1.f));
       ImGui::Begin("##profiles", nullptr,
                    ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                        ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoMove);

@@ -261,3 +261,41 @@ TEST(EditorCanvas, StrokesShowStillDrawingObjectsAndTheSketchInProgress) {
 
 }  // namespace
 }  // namespace toonamp::editor
+
+namespace toonamp::editor {
+namespace {
+
+// The status line lives in a bar along the bottom of the window: a message that appears, wraps
+// or goes away moves no control (the Bake button stays where it was, to the pixel), the bar
+// shows the message, and the canvas and the toolbar end above the bar.
+TEST(EditorPanels, AStatusMessageMovesNothing) {
+  test::NullImGui gui({1280.f, 720.f});
+  Editor e;
+  e.resize({1280.f, 720.f}, 1.f);
+  std::string error;
+  ASSERT_TRUE(e.open_clip(std::string(TOONAMP_SOURCE_DIR) + "/assets/clips/walk.bvh", error)) << error;
+  const auto bake_at = [&](const std::string& message) {
+    e.set_status_message(message);
+    for (int i = 0; i < 3; ++i) gui.frame(e);  // auto-sized windows settle a frame later
+    const auto r = e.control_rect("Bake BVH... (Ctrl+B)");
+    EXPECT_TRUE(r) << "no Bake button";
+    return r ? *r : Editor::Rect{};
+  };
+  const Editor::Rect before = bake_at("");
+  const std::string long_message(600, 'x');
+  for (const std::string& m : {std::string("opened clip walk.bvh"), long_message, std::string("foot lock on"), std::string()}) {
+    const Editor::Rect now = bake_at(m);
+    EXPECT_EQ(now.min, before.min) << "after the status \"" << m.substr(0, 40) << "\"";
+    EXPECT_EQ(now.max, before.max);
+  }
+  e.set_status_message("foot lock on");
+  gui.frame(e);
+  const auto bar = e.control_rect("##status");
+  ASSERT_TRUE(bar);
+  EXPECT_GE(bar->min.y, 720.f - 22.f);
+  EXPECT_LE(bar->max.y, 720.f);
+  EXPECT_LT(before.max.y, 720.f - 22.f) << "the toolbar ends above the bar";
+}
+
+}  // namespace
+}  // namespace toonamp::editor
