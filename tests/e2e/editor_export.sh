@@ -12,14 +12,6 @@ export TOONAMP_VALIDATION=${TOONAMP_VALIDATION:-1}
 source "$(dirname "$0")/lib/session.bash"
 need Xvfb xdotool python3
 skip_without_editor_core "$EDITOR"
-press() {  # press KEY...: held together for a while (ImGui 1.86 samples keys once a frame)
-  xdotool keydown "$@"
-  sleep 0.3
-  local rev=()
-  for ((i = $#; i >= 1; i--)); do rev+=("${!i}"); done
-  xdotool keyup "${rev[@]}"
-  sleep 0.5
-}
 start_xvfb 281 340 -screen 0 1600x1000x24
 
 cp "$SRC/assets/scenes/bouncing_ball.json" "$TMP/ball.json"

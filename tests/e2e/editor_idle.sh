@@ -12,14 +12,6 @@ export TOONAMP_VALIDATION=${TOONAMP_VALIDATION:-1}
 source "$(dirname "$0")/lib/session.bash"
 need Xvfb xdotool python3
 skip_without_editor_core "$EDITOR"
-press() {  # press KEY...: held together for a while (ImGui 1.86 samples keys once a frame)
-  xdotool keydown "$@"
-  sleep 0.3
-  local rev=()
-  for ((i = $#; i >= 1; i--)); do rev+=("${!i}"); done
-  xdotool keyup "${rev[@]}"
-  sleep 0.5
-}
 # cpu_share SECONDS: the editor's CPU time over SECONDS, as a share of one core.
 cpu_share() {
   python3 - "$EDITOR_PID" "$1" <<'PY'
@@ -36,12 +28,16 @@ PY
 }
 start_xvfb 401 460 -screen 0 1600x1000x24
 EDITOR=$(realpath "$EDITOR")
+# start_editor ARGS...: the editor in $TMP (its output in editor.log), its window up and settled.
+start_editor() {
+  (cd "$TMP" && exec "$EDITOR" "$@" >editor.log 2>&1) &
+  EDITOR_PID=$!
+  timeout 60 xdotool search --sync --name 'toonamp' >/dev/null || fail "the editor window did not appear"
+  sleep 3
+}
 
 # An empty canvas: nothing moves.
-(cd "$TMP" && exec "$EDITOR" --size 1280x720 --screenshot idle.png >editor.log 2>&1) &
-EDITOR_PID=$!
-timeout 60 xdotool search --sync --name 'toonamp' >/dev/null || fail "the editor window did not appear"
-sleep 3
+start_editor --size 1280x720 --screenshot idle.png
 idle=$(cpu_share 10)
 echo "empty canvas, no input, 10 s: $idle of a core"
 python3 -c "import sys; sys.exit(0 if $idle < 0.05 else 1)" || fail "idle editor used $idle of a core (limit 0.05)"
@@ -54,10 +50,7 @@ expect_clean_exit "Ctrl+Q"
 
 # A scene that plays: every frame is drawn.
 cp "$SRC/assets/scenes/bouncing_ball.json" "$TMP/ball.json"
-(cd "$TMP" && exec "$EDITOR" ball.json --size 1280x720 >editor.log 2>&1) &
-EDITOR_PID=$!
-timeout 60 xdotool search --sync --name 'toonamp' >/dev/null || fail "the editor window did not appear"
-sleep 3
+start_editor ball.json --size 1280x720
 playing=$(cpu_share 3)
 echo "bouncing ball playing, no input, 3 s: $playing of a core"
 python3 -c "import sys; sys.exit(0 if $playing > 0.15 else 1)" || fail "a playing scene used only $playing of a core: is it drawn?"

@@ -106,3 +106,14 @@ layout_when() {
   done
   printf '%s\n' "$L"
 }
+
+# press KEY...: the keys held together for a while (ImGui 1.86 samples keys once a frame), then
+# released in reverse order, and a moment for the editor to act on them.
+press() {
+  xdotool keydown "$@"
+  sleep 0.3
+  local rev=()
+  for ((i = $#; i >= 1; i--)); do rev+=("${!i}"); done
+  xdotool keyup "${rev[@]}"
+  sleep 0.5
+}
