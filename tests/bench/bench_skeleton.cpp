@@ -5,10 +5,12 @@
 // Counters are per element of work, per frame, on one core:
 //  - ExaggeratedForward/J: sampling an exaggerated clip (rotation vectors about the median,
 //    live C, 30 Hz keys) at 60 fps playback for J joints: local rotations + translations.
-//    ns_per_joint. ozz-animation 0.16 samples such a clip at 14-15 ns/joint on this machine.
+//    ns_per_joint. ozz-animation 0.16 built for AVX2 on this machine, alternated with ours,
+//    took 10.7-11.9 ns/joint (measured by the issue that asked for these targets; ozz is not in
+//    Debian, so it is not rerun here; the 14-15 once quoted came from another machine).
 //  - ExaggeratedRandomAccess/J: the same at random times over a 60 s clip (cold keys).
 //  - Skinning/V: linear blend skinning of V vertices, 4 influences, position + normal,
-//    ns_per_vertex (ozz: 4.6).
+//    ns_per_vertex (ozz 0.16, AVX2, on this machine alternated with ours: 4.75-5.13, as above).
 //  - MorphTargets/V/T: apply_morph_targets on V vertices with T targets (positions and normals)
 //    all at non-zero weights, what a character pays per frame and morphed mesh before skinning
 //    (render::SkinnedCharacter::set_pose), ns_per_vertex.
