@@ -6,7 +6,7 @@
 //  - ExaggeratedForward/J: sampling an exaggerated clip (rotation vectors about the median,
 //    live C, 30 Hz keys) at 60 fps playback for J joints: local rotations + translations.
 //    ns_per_joint. ozz-animation 0.16 built for AVX2 on this machine, alternated with ours,
-//    took 10.7-11.9 ns/joint (measured by the issue that asked for these targets; ozz is not in
+//    took 10.7-11.9 ns/joint (measured in an earlier round; ozz is not in
 //    Debian, so it is not rerun here; the 14-15 once quoted came from another machine).
 //  - ExaggeratedRandomAccess/J: the same at random times over a 60 s clip (cold keys).
 //  - Skinning/V: linear blend skinning of V vertices, 4 influences, position + normal,
