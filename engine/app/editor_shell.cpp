@@ -168,6 +168,7 @@ int run_shell(const ShellOptions& options, ShellContent& content_ref) {
   if (!options.overlays.empty()) content->set_overlays(scene::parse_overlays(options.overlays));
 
   std::vector<platform::InputEvent> pending, batch;
+  std::vector<int> tapped;  // keys pressed and released since the last frame
   std::vector<Stroke> swapped;  // this frame's strokes, red and blue exchanged (see below)
   std::vector<render::SpriteMesh> meshes;
   std::map<std::string, std::optional<render::Image>> textures;
@@ -226,6 +227,31 @@ int run_shell(const ShellOptions& options, ShellContent& content_ref) {
     io.FontGlobalScale = std::max(scale, 0.25f) / font_scale;  // a new monitor's scale without a font rebuild
     content->resize(wsize, scale);
 
+    // Taps: a key pressed and released since the last frame (a tap shorter than a frame) is
+    // held down for this one frame, so ImGui 1.86, which samples keys once a frame, sees it.
+    tapped.clear();
+    for (std::size_t i = 0; i < pending.size(); ++i) {
+      if (pending[i].kind != platform::InputEvent::Kind::key_down) continue;
+      const int key = pending[i].key;
+      bool up_last = false;
+      for (std::size_t k = i + 1; k < pending.size(); ++k) {
+        if (pending[k].key != key) continue;
+        if (pending[k].kind == platform::InputEvent::Kind::key_up) up_last = true;
+        if (pending[k].kind == platform::InputEvent::Kind::key_down) up_last = false;
+      }
+      if (up_last && key >= 0 && key < IM_ARRAYSIZE(io.KeysDown) &&
+          std::find(tapped.begin(), tapped.end(), key) == tapped.end())
+        tapped.push_back(key);
+    }
+    const auto sync_modifiers = [&] {  // as the GLFW backend derives them
+      io.KeyCtrl = io.KeysDown[GLFW_KEY_LEFT_CONTROL] || io.KeysDown[GLFW_KEY_RIGHT_CONTROL];
+      io.KeyShift = io.KeysDown[GLFW_KEY_LEFT_SHIFT] || io.KeysDown[GLFW_KEY_RIGHT_SHIFT];
+      io.KeyAlt = io.KeysDown[GLFW_KEY_LEFT_ALT] || io.KeysDown[GLFW_KEY_RIGHT_ALT];
+      io.KeySuper = io.KeysDown[GLFW_KEY_LEFT_SUPER] || io.KeysDown[GLFW_KEY_RIGHT_SUPER];
+    };
+    for (int key : tapped) io.KeysDown[key] = true;
+    if (!tapped.empty()) sync_modifiers();
+
     window.imgui_new_frame();
     ImGui::NewFrame();
 
@@ -270,6 +296,8 @@ int run_shell(const ShellOptions& options, ShellContent& content_ref) {
     content->update(dt);
     content->draw_ui();
     ImGui::Render();
+    for (int key : tapped) io.KeysDown[key] = false;  // released, as the tap was
+    if (!tapped.empty()) sync_modifiers();
     if (print_layout) {
       std::printf("layout: %s\n", content->layout_json().c_str());
       std::fflush(stdout);

@@ -112,7 +112,7 @@ layout_when() {
 press() {
   xdotool keydown "$@"
   sleep 0.3
-  local rev=()
+  local rev=() i
   for ((i = $#; i >= 1; i--)); do rev+=("${!i}"); done
   xdotool keyup "${rev[@]}"
   sleep 0.5
