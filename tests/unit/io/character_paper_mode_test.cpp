@@ -17,6 +17,7 @@
 #include "toonamp/io/bvh.h"
 #include "toonamp/skeleton/extrema.h"
 
+#include "extreme_moves.h"
 #include "io_status.h"
 #include "shared_data.h"
 
@@ -75,8 +76,6 @@ Clip baked_at(Played& p, float C) {
   return out;
 }
 
-float near_copy(float v, float near) { return v - 360.f * std::round((v - near) / 360.f); }
-
 // At C = 0 every joint of every frame is within 1 degree of the source (the rotation between
 // them); at C = 10, read back in the file's channels, no extreme of any rotation channel moves
 // by more than 2C or changes side of its median (or its sign, where it is more than C from
@@ -106,31 +105,14 @@ TEST(CharacterPaperMode, FaithfulOnEverySharedClip) {
       }
     const ChannelCurves& src = *p.curves;
     const ChannelCurves out = to_channel_curves(*p.skeleton, amplified, src);
-    std::vector<float> x(src.frame_count);
     double clip_move = 0.0;
-    for (int j = 0; j < p.skeleton->size(); ++j)
-      for (int c = 0; c < src.layout[j].count; ++c) {
-        if (!is_rotation(src.layout[j].channels[c])) continue;
-        const int ch = src.first_channel[j] + c;
-        for (int f = 0; f < src.frame_count; ++f) x[f] = src.value(f, ch);
-        unwrap_degrees(x);
-        std::vector<float> sorted = x;
-        std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-        const float median = sorted[sorted.size() / 2];
-        for (int e : find_extrema(x, {}, src.frame_time)) {
-          const float v = x[e], w = near_copy(out.value(e, ch), v);
-          const double move = std::fabs(w - v);
-          ++extremes;
-          clip_move = std::max(clip_move, move);
-          const bool side = (v - median) * (w - median) >= 0.f || std::fabs(v - median) < 0.5f;
-          const bool sign = std::fabs(v) <= C || v * w > 0.f;
-          EXPECT_LE(move, 2.0 * C) << p.skeleton->joints[j].name << " " << channel_name(src.layout[j].channels[c])
-                                   << " frame " << e << ": " << v << " -> " << w;
-          EXPECT_TRUE(side && sign) << p.skeleton->joints[j].name << " "
-                                    << channel_name(src.layout[j].channels[c]) << " frame " << e << ": " << v
-                                    << " -> " << w << " (median " << median << ")";
-        }
-      }
+    for (const test::ExtremeMove& m : test::extreme_moves(src, out)) {
+      ++extremes;
+      clip_move = std::max(clip_move, m.move());
+      const auto where = [&] { return test::where(m, p.skeleton->joints[m.joint].name, channel_name(src.layout[m.joint].channels[m.channel])); };
+      EXPECT_LE(m.move(), 2.0 * C) << where();
+      EXPECT_TRUE(m.kept_side(C)) << where();
+    }
     worst_move = std::max(worst_move, clip_move);
     std::printf("  %-36s C = 0: %.3f deg; C = %.0f: largest extreme move %.2f deg\n", p.name.c_str(), clip_zero, C,
                 clip_move);

@@ -19,6 +19,7 @@
 #include "toonamp/skeleton/rotation.h"
 #include "toonamp/skeleton/time_shift.h"
 
+#include "extreme_moves.h"
 #include "io_status.h"
 #include "shared_data.h"
 
@@ -109,9 +110,6 @@ TEST(ExaggerateTrust, NothingChangesAtZero) {
   }
 }
 
-// The source's angle on the branch nearest `near` (the 360-degree copy), degrees.
-float near_copy(float v, float near) { return v - 360.f * std::round((v - near) / 360.f); }
-
 // Paper mode at C = 10 written back to the file's channels: at every extreme the exaggeration
 // keys (the source channel's, unwrapped), the value moved by at most 2C and stays on its side of
 // the median; where it is more than C from zero it keeps its sign.
@@ -126,34 +124,18 @@ TEST(ExaggerateTrust, PaperModeKeepsEveryExtremeOnItsSide) {
       const ChannelCurves& src = l.bvh.curves;
       const ChannelCurves out =
           to_channel_curves(l.bvh.skeleton, bake(prepared(l, ExaggerateMode::paper, space), C), src);
-      std::vector<float> x(src.frame_count);
-      for (int j = 0; j < l.bvh.skeleton.size(); ++j)
-        for (int c = 0; c < src.layout[j].count; ++c) {
-          if (!is_rotation(src.layout[j].channels[c])) continue;
-          const int ch = src.first_channel[j] + c;
-          for (int f = 0; f < src.frame_count; ++f) x[f] = src.value(f, ch);
-          unwrap_degrees(x);
-          std::vector<float> sorted = x;
-          std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-          const float median = sorted[sorted.size() / 2];
-          for (int e : find_extrema(x, {}, src.frame_time)) {
-            const float v = x[e], w = near_copy(out.value(e, ch), v);
-            const double move = std::fabs(w - v);
-            ++extremes;
-            if (move > worst_move) worst_move = move;
-            const bool side = (v - median) * (w - median) >= 0.f || std::fabs(v - median) < 0.5f;
-            const bool sign = std::fabs(v) <= C || v * w > 0.f;
-            if (!side || !sign) ++flipped;
-            // The paper's reading works on these very channels; rotation vectors exaggerate the
-            // joint as a whole, so their Euler numbers are only reported (near gimbal lock one
-            // turn of C can swing two Euler angles by more).
-            if (space != RotationSpace::euler_channels) continue;
-            EXPECT_LE(move, 2.0 * C) << joint_name(l, j) << " " << channel_name(src.layout[j].channels[c])
-                                     << " frame " << e << ": " << v << " -> " << w;
-            EXPECT_TRUE(side && sign) << joint_name(l, j) << " " << channel_name(src.layout[j].channels[c])
-                                      << " frame " << e << ": " << v << " -> " << w << " (median " << median << ")";
-          }
-        }
+      for (const test::ExtremeMove& m : test::extreme_moves(src, out)) {
+        ++extremes;
+        if (m.move() > worst_move) worst_move = m.move();
+        if (!m.kept_side(C)) ++flipped;
+        // The paper's reading works on these very channels; rotation vectors exaggerate the
+        // joint as a whole, so their Euler numbers are only reported (near gimbal lock one
+        // turn of C can swing two Euler angles by more).
+        if (space != RotationSpace::euler_channels) continue;
+        const auto where = [&] { return test::where(m, joint_name(l, m.joint), channel_name(src.layout[m.joint].channels[m.channel])); };
+        EXPECT_LE(m.move(), 2.0 * C) << where();
+        EXPECT_TRUE(m.kept_side(C)) << where();
+      }
     }
     std::printf("  paper/%s C = %.0f: %ld extremes, largest move %.2f deg, %ld changed side or sign\n",
                 space_name(space), C, extremes, worst_move, flipped);

@@ -15,15 +15,14 @@
 #include "toonamp/skeleton/channels.h"
 #include "toonamp/skeleton/rotation.h"
 
+#include "extreme_moves.h"
+
 namespace toonamp {
 namespace {
 
 constexpr float kTwoPi = 2.f * std::numbers::pi_v<float>;
 
-double degrees_between(const glm::quat& a, const glm::quat& b) {
-  const double d = std::min(1.0, std::fabs(double(glm::dot(glm::normalize(a), glm::normalize(b)))));
-  return glm::degrees(2.0 * std::acos(d));
-}
+using test::degrees_between;
 
 // A hip turning about all three axes (swings of 30, 25 and 20 degrees) over a knee bending
 // 5..85 degrees about a tilted axis (no Euler axis), wobbling 0.6 degrees off it; as a BVH

@@ -14,15 +14,14 @@
 #include "toonamp/skeleton/extrema.h"
 #include "toonamp/skeleton/rotation.h"
 
+#include "extreme_moves.h"
+
 namespace toonamp {
 namespace {
 
 constexpr float kTwoPi = 2.f * std::numbers::pi_v<float>;
 
-double degrees_between(const glm::quat& a, const glm::quat& b) {
-  const double d = std::min(1.0, std::fabs(double(glm::dot(glm::normalize(a), glm::normalize(b)))));
-  return glm::degrees(2.0 * std::acos(d));
-}
+using test::degrees_between;
 
 Skeleton two_joints() {
   Skeleton s;
