@@ -26,18 +26,6 @@ float smooth(float x) {
   return x * x * (3.f - 2.f * x);
 }
 
-// The knee's bend about a hinge (world): the signed angle from the thigh to the shin across
-// the hinge's projection off the thigh; `unsigned_bend` when the hinge lies along the thigh.
-float signed_bend(const glm::vec3& thigh, const glm::vec3& shin, const glm::vec3& hinge, float unsigned_bend) {
-  if (!(glm::dot(thigh, thigh) > 0.f)) return unsigned_bend;
-  const glm::vec3 h = hinge - thigh * (glm::dot(hinge, thigh) / glm::dot(thigh, thigh));
-  if (!(glm::dot(h, h) > 1e-6f)) return unsigned_bend;
-  const glm::vec3 axis = glm::normalize(h);
-  const glm::vec3 u = thigh - axis * glm::dot(thigh, axis), v = shin - axis * glm::dot(shin, axis);
-  if (glm::dot(u, u) < 1e-12f || glm::dot(v, v) < 1e-12f) return unsigned_bend;
-  return std::atan2(glm::dot(glm::cross(u, v), axis), glm::dot(u, v));
-}
-
 // World positions of every joint for every frame, frame-major.
 std::vector<glm::vec3> all_positions(const Skeleton& skeleton, const Clip& clip) {
   std::vector<glm::vec3> out(static_cast<size_t>(clip.frame_count) * skeleton.size());
@@ -527,7 +515,8 @@ void apply_foot_lock(const Skeleton& skeleton, const FootLock& lock, double time
     // (an exaggeration's skate, which it is there to cancel, and with it the source's own creep
     // under it) but no farther than that plus hold_radius, so on the source itself it still
     // changes almost nothing.
-    const float radius = std::max(0.f, lock.settings.hold_radius) * (glm::length(knee - hip) + glm::length(ankle - knee));
+    const float leg_length = glm::length(knee - hip) + glm::length(ankle - knee);
+    const float radius = std::max(0.f, lock.settings.hold_radius) * leg_length;
     const float ankle_moved = glm::length(horizontal(ankle - source.ankle, lock.up));
     const float toe_moved =
         foot.toe >= 0 ? glm::length(horizontal(position_of(state.world[foot.toe]) - source.toe, lock.up)) : 0.f;
@@ -576,7 +565,6 @@ void apply_foot_lock(const Skeleton& skeleton, const FootLock& lock, double time
       const glm::vec3 to = goal - hip;
       const float reach = glm::length(got - hip), below = -glm::dot(to, lock.up);
       const glm::vec3 across = to + lock.up * below;
-      const float leg_length = glm::length(knee - hip) + glm::length(ankle - knee);
       if (below > 0.f && reach < glm::length(to) && reach * reach > glm::dot(across, across)) {
         const float lift = std::min(below - std::sqrt(reach * reach - glm::dot(across, across)), kMaxLift * leg_length);
         r = solve_two_bone_ik(hip, knee, ankle, goal + lock.up * lift, pole, limits);

@@ -39,6 +39,16 @@ TwoBoneRotations finish(const glm::vec3& thigh, const glm::vec3& shin, const glm
 
 }  // namespace
 
+float signed_bend(const glm::vec3& thigh, const glm::vec3& shin, const glm::vec3& hinge, float fallback) {
+  if (!(glm::dot(thigh, thigh) > 0.f)) return fallback;
+  const glm::vec3 h = hinge - thigh * (glm::dot(hinge, thigh) / glm::dot(thigh, thigh));
+  if (!(glm::dot(h, h) > 1e-6f * glm::dot(hinge, hinge))) return fallback;
+  const glm::vec3 axis = glm::normalize(h);
+  const glm::vec3 u = thigh - axis * glm::dot(thigh, axis), v = shin - axis * glm::dot(shin, axis);
+  if (glm::dot(u, u) < 1e-12f || glm::dot(v, v) < 1e-12f) return fallback;
+  return angle_about(thigh, shin, axis);
+}
+
 glm::quat rotation_between(const glm::vec3& a, const glm::vec3& b) {
   const glm::vec3 u = glm::normalize(a), v = glm::normalize(b);
   const float d = glm::dot(u, v);

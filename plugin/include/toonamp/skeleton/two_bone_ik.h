@@ -80,6 +80,12 @@ bool apply_two_bone_ik(const Skeleton& skeleton, Pose& local, std::span<const gl
                        const Limb& limb, const glm::vec3& target, const glm::vec3& pole,
                        float weight = 1.f, bool keep_end_rotation = true);
 
+// Takes a limb's two bones (upper to middle, middle to end) and a hinge (any length); returns
+// the bend from the first to the second about the hinge, taken across the first bone: radians,
+// 0 straight, positive the hinge's way round (negative a knee bent backwards). `fallback` when
+// the hinge lies along the first bone or a bone has no length across it.
+float signed_bend(const glm::vec3& thigh, const glm::vec3& shin, const glm::vec3& hinge, float fallback);
+
 // The shortest rotation taking direction a to direction b (both non-zero; opposite directions
 // turn half a circle about an axis across them).
 glm::quat rotation_between(const glm::vec3& a, const glm::vec3& b);
