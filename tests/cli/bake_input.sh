@@ -3,13 +3,7 @@
 # of it, a symbolic or a hard link) is refused with exit 2 and one line, the input untouched; a
 # BVH with more data rows than its Frames line is read whole, with one warning naming the line;
 # fewer rows or a cut row stay an error naming the line.
-set -u
-cli="$1"
-src="$2"
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() { echo "FAIL $*"; failures=$((failures + 1)); }
+source "$(dirname "$0")/lib/checks.bash"
 
 mkdir "$tmp/dir"
 cp "$src/assets/clips/walk.bvh" "$tmp/dir/in.bvh"

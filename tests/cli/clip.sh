@@ -2,13 +2,7 @@
 # `toonamp clip` and `toonamp bake`: bad input gets one line on stderr naming the file (and for a
 # malformed file, file:line:col), exit code 2 and no output left behind; good clips render side
 # by side and bake to a BVH that reads back; no progress bar when stderr is not a terminal.
-set -u
-cli="$1"
-src="$2"
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-walk="$src/assets/clips/walk.bvh"
+source "$(dirname "$0")/lib/checks.bash"
 
 printf 'HIERARCHY\nROOT Hips\n{\n\tOFFSET 0 0 0\n\tCHANNELS 3 Xposition Yposition Wrotation\n}\nMOTION\nFrames: 1\nFrame Time: 0.033\n0 0 0\n' >"$tmp/bad_channel.bvh"
 head -c 2000 "$walk" >"$tmp/truncated.bvh"

@@ -3,13 +3,7 @@
 # glTF files, in frames spread over the clip, the figure (in both panels) spans at least 60 % of
 # the panel's height and never touches its edges (nothing cut off). Measured in the rendered PNGs
 # (figure_extent.py). Skips without the shared data.
-set -u
-cli="$1"
-src="$2"
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() { echo "FAIL $*"; failures=$((failures + 1)); }
+source "$(dirname "$0")/lib/checks.bash"
 here="$(dirname "$0")"
 data="$src/../shared/data"
 if [ ! -d "$data/mocap" ] || [ ! -d "$data/gltf" ]; then

@@ -3,14 +3,7 @@
 # size takes (almost) no more memory, where holding the frames would take 0.2 MiB more a frame,
 # and its GIF has every frame. A size too large to draw is refused up front: exit 2, one line,
 # no output.
-set -u
-cli="$1"
-src="$2"
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() { echo "FAIL $*"; failures=$((failures + 1)); }
-walk="$src/assets/clips/walk.bvh"
+source "$(dirname "$0")/lib/checks.bash"
 here="$(dirname "$0")"
 
 for size in 8192x4096 3841x100 100x2161; do

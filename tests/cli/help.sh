@@ -3,14 +3,7 @@
 # enforces (read back from the parser's own error for an out-of-range value), every command's
 # --help (and `toonamp help COMMAND`) works, and an option that does nothing without another
 # says so in the help and, given alone, as one warning on stderr.
-set -u
-cli="$1"
-src="$2"
-tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-walk="$src/assets/clips/walk.bvh"
-fail() { echo "FAIL $*"; failures=$((failures + 1)); }
+source "$(dirname "$0")/lib/checks.bash"
 
 if ! "$cli" --help >"$tmp/help" 2>"$tmp/stderr" || [ -s "$tmp/stderr" ]; then fail "--help: exit or stderr"; fi
 "$cli" clip --help >"$tmp/clip_help" 2>/dev/null

@@ -8,7 +8,7 @@ tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 failures=0
 walk="$src/assets/clips/walk.bvh"
-fail() { echo "FAIL $1"; failures=$((failures + 1)); }
+fail() { echo "FAIL $*"; failures=$((failures + 1)); }
 
 # expect NAME PATTERN OUTPUT ARGS... : exit 2, exactly one stderr line matching PATTERN, OUTPUT absent.
 expect() {
